@@ -1,0 +1,11 @@
+# HOPE "Normal" parallel level (peers.md): slot length 5.86-6.36 m, 3 extra obstacles.
+name: parallel_normal
+lot: {dir: ../sumo_net/parallel}
+slots: {length_m: [5.86, 6.36]}
+occupancy: {source: random, probability: 0.6}
+obstacles: {count: 3, size_m: [0.4, 0.8]}
+parked_cars: {length_m: [4.2, 4.8], width_m: [1.7, 1.9], lateral_jitter_m: 0.1, longitudinal_jitter_m: 0.4, flip_probability: 0}
+target: {choose: any_free}
+start: {mode: lane, distance_m: [8, 14], lateral_m: [-0.2, 0.2], heading_noise_deg: 3}
+vehicle: passenger
+direction: reverse

@@ -1,0 +1,30 @@
+// An output folder that appears whole or not at all: work goes into a
+// temporary sibling, commit() renames it into place; a StagedDir that is
+// destroyed uncommitted removes its temporary folder. An existing folder is
+// never touched unless `replace` is set, and then only at commit().
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+namespace parkrl {
+
+class StagedDir {
+ public:
+  // Throws InputError if `final_dir` exists and !replace.
+  StagedDir(std::filesystem::path final_dir, bool replace);
+  ~StagedDir();
+  StagedDir(const StagedDir&) = delete;
+  StagedDir& operator=(const StagedDir&) = delete;
+
+  const std::filesystem::path& path() const { return staging_; }
+  void commit();
+
+ private:
+  std::filesystem::path final_;
+  std::filesystem::path staging_;
+  bool replace_ = false;
+  bool committed_ = false;
+};
+
+}  // namespace parkrl

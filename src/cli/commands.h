@@ -1,0 +1,18 @@
+// The parkrl subcommands. Each registers its flags on a CLI11 app and
+// returns the function that runs it (STYLE.md 12: thin mains, one table).
+#pragma once
+
+#include <functional>
+
+namespace CLI {
+class App;
+}
+
+namespace parkrl {
+
+using CommandRun = std::function<int()>;
+
+CommandRun add_generate_command(CLI::App& app);
+CommandRun add_bench_command(CLI::App& app);
+
+}  // namespace parkrl

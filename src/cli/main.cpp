@@ -1,0 +1,39 @@
+// parkrl: parse flags, call the library, print, return a status
+// (0 ok, 2 bad input, 1 internal failure).
+#include <CLI/CLI.hpp>
+
+#include <iostream>
+#include <map>
+
+#include "cli/commands.h"
+#include "core/error.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"parkrl: learn to park a car in SUMO-defined lots"};
+  app.require_subcommand(1);
+  std::map<CLI::App*, parkrl::CommandRun> commands;
+  auto add = [&](const char* name, const char* help, parkrl::CommandRun (*make)(CLI::App&)) {
+    CLI::App* sub = app.add_subcommand(name, help);
+    commands[sub] = make(*sub);
+  };
+  add("generate", "generate seeded scenarios from a scenario spec", parkrl::add_generate_command);
+  add("bench", "measure speed (scenarios per second, ...)", parkrl::add_bench_command);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : 2;
+  }
+  try {
+    for (auto& [sub, run] : commands) {
+      if (sub->parsed()) return run();
+    }
+  } catch (const parkrl::InputError& e) {
+    std::cerr << "parkrl: error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "parkrl: internal error: " << e.what() << "\n";
+    return 1;
+  }
+  return 1;
+}

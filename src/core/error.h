@@ -1,0 +1,21 @@
+// The error types of parkrl (STYLE.md 7): bad user input is an InputError
+// (exit status 2) whose message names the file, line and value; anything else
+// is an internal failure (exit status 1).
+#pragma once
+
+#include <stdexcept>
+#include <string>
+
+namespace parkrl {
+
+class InputError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// "file:line: what" (ninja's form); line 0 means "no line", giving "file: what".
+std::string located(const std::string& file, int line, const std::string& what);
+
+[[noreturn]] void throw_input_error(const std::string& file, int line, const std::string& what);
+
+}  // namespace parkrl

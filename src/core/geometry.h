@@ -1,0 +1,86 @@
+// Planar geometry in the ground frame: X east, Y north, metres; headings in
+// radians from +X, counter-clockwise (rarlap.md's ground frame).
+// Pure values and functions; thread-safe.
+#pragma once
+
+#include <Eigen/Core>
+
+#include <array>
+#include <cmath>
+#include <vector>
+
+namespace parkrl {
+
+using Vec2 = Eigen::Vector2d;
+
+inline constexpr double kPi = 3.14159265358979323846;
+inline double deg_to_rad(double deg) { return deg * kPi / 180.0; }
+inline double rad_to_deg(double rad) { return rad * 180.0 / kPi; }
+
+// Wraps an angle to (-pi, pi].
+double wrap_angle_rad(double angle_rad);
+
+// Unit vector of a heading.
+inline Vec2 heading_dir(double heading_rad) { return {std::cos(heading_rad), std::sin(heading_rad)}; }
+
+// A planar pose: position and heading in the ground frame.
+struct Pose2 {
+  double x_m = 0.0;
+  double y_m = 0.0;
+  double heading_rad = 0.0;
+
+  Vec2 position() const { return {x_m, y_m}; }
+  bool operator==(const Pose2&) const = default;
+};
+
+// A rectangle: centre, heading of its length axis, full length and width.
+struct OrientedBox {
+  Vec2 centre_m = Vec2::Zero();
+  double heading_rad = 0.0;
+  double length_m = 0.0;  // along heading
+  double width_m = 0.0;   // across heading
+
+  // Corners counter-clockwise, starting front-left.
+  std::array<Vec2, 4> corners() const;
+  bool contains(const Vec2& p_m) const;
+  double area_m2() const { return length_m * width_m; }
+};
+
+// True when the two boxes share interior area (separating-axis test);
+// touching edges do not count.
+bool overlaps(const OrientedBox& a, const OrientedBox& b);
+
+// Axis-aligned bounds.
+struct Bounds2 {
+  Vec2 min_m{0.0, 0.0};
+  Vec2 max_m{0.0, 0.0};
+  bool contains(const Vec2& p) const {
+    return p.x() >= min_m.x() && p.y() >= min_m.y() && p.x() <= max_m.x() && p.y() <= max_m.y();
+  }
+  void expand(const Vec2& p);
+  static Bounds2 empty();
+  bool is_empty() const { return min_m.x() > max_m.x(); }
+};
+
+// A polyline (SUMO lane shape).
+using Polyline = std::vector<Vec2>;
+
+double polyline_length_m(const Polyline& line);
+// Point at arc length s (clamped to [0, length]).
+Vec2 polyline_point_at(const Polyline& line, double s_m);
+// Unit direction of the segment that contains arc length s.
+Vec2 polyline_dir_at(const Polyline& line, double s_m);
+// The piece of the line between arc lengths s0 <= s1.
+Polyline polyline_subpart(const Polyline& line, double s0_m, double s1_m);
+// Every vertex moved sideways by offset (positive: to the right of the
+// direction of travel, as SUMO's PositionVector::move2side), with mitred joints.
+Polyline polyline_offset_right(const Polyline& line, double offset_m);
+// Arc length of the point of the line nearest to p, and the squared distance.
+struct PolylineProjection {
+  double s_m = 0.0;
+  double distance_m = 0.0;
+  Vec2 point_m = Vec2::Zero();
+};
+PolylineProjection polyline_project(const Polyline& line, const Vec2& p_m);
+
+}  // namespace parkrl

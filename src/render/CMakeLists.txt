@@ -1,0 +1,5 @@
+add_library(parkrl_render
+  birdseye.cpp
+  montage.cpp
+)
+target_link_libraries(parkrl_render PUBLIC parkrl_scenario PRIVATE opencv_core opencv_imgproc opencv_imgcodecs)

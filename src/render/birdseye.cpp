@@ -1,0 +1,124 @@
+#include "render/birdseye.h"
+
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+#include "render/cv_image.h"
+
+namespace parkrl {
+
+int PixelFrame::width_px() const {
+  return static_cast<int>(std::ceil((bounds.max_m.x() - bounds.min_m.x()) * style.px_per_m)) + 2 * style.margin_px;
+}
+int PixelFrame::height_px() const {
+  return static_cast<int>(std::ceil((bounds.max_m.y() - bounds.min_m.y()) * style.px_per_m)) + 2 * style.margin_px +
+         style.caption_px;
+}
+Vec2 PixelFrame::to_px(const Vec2& p_m) const {
+  return {style.margin_px + (p_m.x() - bounds.min_m.x()) * style.px_per_m,
+          style.caption_px + style.margin_px + (bounds.max_m.y() - p_m.y()) * style.px_per_m};
+}
+
+PixelFrame pixel_frame(const Scenario& scenario, const BirdseyeStyle& style) { return {scenario.bounds, style}; }
+
+namespace {
+
+cv::Scalar colour(const Image::Bgr& c) { return {static_cast<double>(c.b), static_cast<double>(c.g), static_cast<double>(c.r)}; }
+
+// Sub-pixel drawing: OpenCV takes fixed-point coordinates with this many
+// fraction bits.
+constexpr int kShift = 4;
+cv::Point fixed(const Vec2& px) { return {static_cast<int>(std::lround(px.x() * 16)), static_cast<int>(std::lround(px.y() * 16))}; }
+
+std::vector<cv::Point> box_points(const PixelFrame& f, const OrientedBox& b) {
+  std::vector<cv::Point> pts;
+  for (const Vec2& c : b.corners()) pts.push_back(fixed(f.to_px(c)));
+  return pts;
+}
+
+void fill_box(cv::Mat& img, const PixelFrame& f, const OrientedBox& b, const Image::Bgr& c) {
+  const std::vector<cv::Point> pts = box_points(f, b);
+  cv::fillConvexPoly(img, pts, colour(c), cv::LINE_AA, kShift);
+}
+
+void outline_box(cv::Mat& img, const PixelFrame& f, const OrientedBox& b, const Image::Bgr& c, int thickness) {
+  const std::vector<std::vector<cv::Point>> pts{box_points(f, b)};
+  cv::polylines(img, pts, true, colour(c), thickness, cv::LINE_AA, kShift);
+}
+
+// A car footprint with a wedge at its front, so headings can be read.
+void draw_car(cv::Mat& img, const PixelFrame& f, const OrientedBox& b, const Image::Bgr& c) {
+  fill_box(img, f, b, c);
+  const Vec2 h = heading_dir(b.heading_rad);
+  const Vec2 l(-h.y(), h.x());
+  const Vec2 nose = b.centre_m + 0.5 * b.length_m * h;
+  const std::vector<cv::Point> wedge{fixed(f.to_px(nose)), fixed(f.to_px(nose - 0.3 * b.length_m * h + 0.3 * b.width_m * l)),
+                                     fixed(f.to_px(nose - 0.3 * b.length_m * h - 0.3 * b.width_m * l))};
+  cv::fillConvexPoly(img, wedge, cv::Scalar(240, 240, 240), cv::LINE_AA, kShift);
+}
+
+void draw_metre_bar(cv::Mat& img, const PixelFrame& f) {
+  const double metres = 5.0;
+  const int x0 = f.style.margin_px + 4;
+  const int y0 = img.rows - f.style.margin_px / 2 - 2;
+  const int x1 = x0 + static_cast<int>(std::lround(metres * f.style.px_per_m));
+  cv::line(img, {x0, y0}, {x1, y0}, cv::Scalar(255, 255, 255), 2);
+  cv::line(img, {x0, y0 - 4}, {x0, y0 + 1}, cv::Scalar(255, 255, 255), 2);
+  cv::line(img, {x1, y0 - 4}, {x1, y0 + 1}, cv::Scalar(255, 255, 255), 2);
+  cv::putText(img, "5 m", {x1 + 4, y0 + 4}, cv::FONT_HERSHEY_SIMPLEX, 0.4, cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
+}
+
+}  // namespace
+
+Image draw_scenario(const Scenario& sc, const BirdseyeStyle& style, const std::string& caption) {
+  const PixelFrame f = pixel_frame(sc, style);
+  cv::Mat img(f.height_px(), f.width_px(), CV_8UC3, colour(palette::kGround));
+  // Lanes as their corridors.
+  for (const ScenarioLane& lane : sc.lanes) {
+    for (size_t i = 1; i < lane.shape_m.size(); ++i) {
+      const Vec2 d = lane.shape_m[i] - lane.shape_m[i - 1];
+      fill_box(img, f, {0.5 * (lane.shape_m[i] + lane.shape_m[i - 1]), std::atan2(d.y(), d.x()), d.norm(), lane.width_m},
+               palette::kLane);
+    }
+  }
+  fill_box(img, f, sc.target.box, palette::kTarget);
+  for (const ScenarioSlot& s : sc.slots) outline_box(img, f, s.box, palette::kSlotLine, 1);
+  for (const StaticBox& s : sc.statics) {
+    switch (s.kind) {
+      case StaticKind::kParkedCar: draw_car(img, f, s.box, palette::kParkedCar); break;
+      case StaticKind::kPillar: fill_box(img, f, s.box, palette::kPillar); break;
+      case StaticKind::kWall:
+      case StaticKind::kCurb: fill_box(img, f, s.box, palette::kWall); break;
+    }
+  }
+  const Vec2 m = f.to_px(sc.milestone_m);
+  cv::circle(img, fixed(m), static_cast<int>(std::lround(sc.milestone_radius_m * style.px_per_m * 16)),
+             colour(palette::kMilestone), 2, cv::LINE_AA, kShift);
+  // Goal heading arrows inside the target.
+  for (double h : sc.target.goal_headings_rad) {
+    const Vec2 c = sc.target.box.centre_m;
+    cv::arrowedLine(img, fixed(f.to_px(c - 1.0 * heading_dir(h))), fixed(f.to_px(c + 1.0 * heading_dir(h))),
+                    cv::Scalar(255, 255, 255), 1, cv::LINE_AA, kShift, 0.3);
+  }
+  draw_car(img, f, {sc.start.position(), sc.start.heading_rad, sc.vehicle.length_m, sc.vehicle.width_m}, palette::kStart);
+  draw_metre_bar(img, f);
+  if (style.caption_px > 0 && !caption.empty()) {
+    cv::putText(img, caption, {style.margin_px, style.caption_px - 8}, cv::FONT_HERSHEY_SIMPLEX, 0.5,
+                cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
+  }
+  return from_mat(img);
+}
+
+void write_png(const Image& image, const std::string& path) {
+  const cv::Mat mat = to_mat(image);
+  const std::string tmp = path + ".tmp.png";
+  if (!cv::imwrite(tmp, mat)) throw std::runtime_error("cannot write image " + tmp);
+  std::filesystem::rename(tmp, path);
+}
+
+}  // namespace parkrl

@@ -1,0 +1,10 @@
+add_library(parkrl_scenario
+  spec_yaml.cpp
+  occupancy.cpp
+  generator.cpp
+  scenario_json.cpp
+  scenario_export.cpp
+  vehicle_presets.cpp
+)
+target_link_libraries(parkrl_scenario PUBLIC parkrl_core parkrl_sumo
+  PRIVATE yaml-cpp nlohmann_json::nlohmann_json)

@@ -1,0 +1,378 @@
+#include "scenario/generator.h"
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+
+#include "core/error.h"
+#include "core/rng.h"
+#include "scenario/occupancy.h"
+#include "scenario/vehicle_presets.h"
+#include "sumo/readers.h"
+
+namespace parkrl {
+
+LotSpec load_spec_lot(const ScenarioSpec& spec) {
+  if (!spec.lot.dir.empty()) return load_lot_dir(spec.lot.dir);
+  return load_lot(spec.lot.net_file, spec.lot.additional_file);
+}
+
+namespace {
+
+double draw(const Range& r, Rng& rng) { return r.lo == r.hi ? r.lo : rng.uniform(r.lo, r.hi); }
+
+struct LaneHit {
+  const ScenarioLane* lane = nullptr;
+  PolylineProjection projection;
+};
+
+LaneHit nearest_lane(const std::vector<ScenarioLane>& lanes, const Vec2& p) {
+  LaneHit best;
+  best.projection.distance_m = INFINITY;
+  for (const ScenarioLane& lane : lanes) {
+    const PolylineProjection proj = polyline_project(lane.shape_m, p);
+    if (proj.distance_m < best.projection.distance_m) best = {&lane, proj};
+  }
+  return best;
+}
+
+// Moves and resizes the slots of each parking area as the spec asks: rows
+// keep their spacing in proportion to the slot size, and the side of each
+// slot that faces its lane stays where it was (plus the aisle offset).
+std::vector<ScenarioSlot> vary_slots(const LotSpec& lot, const std::vector<ScenarioLane>& lanes,
+                                     const SlotVariation& variation, Rng& rng) {
+  std::vector<ScenarioSlot> slots;
+  slots.reserve(lot.slots.size());
+  for (const SlotSpec& s : lot.slots) slots.push_back({s.id, s.area_id, s.lane_id, s.box, false});
+  // 0: keep the lot's own size.
+  const double width_m = variation.width_m ? draw(*variation.width_m, rng) : 0.0;
+  const double length_m = variation.length_m ? draw(*variation.length_m, rng) : 0.0;
+  const double aisle_offset_m = draw(variation.aisle_offset_m, rng);
+  if (width_m == 0.0 && length_m == 0.0 && aisle_offset_m == 0.0) return slots;
+  for (const ParkingAreaSpec& area : lot.areas) {
+    const std::vector<int>& idx = area.slot_indices;
+    const OrientedBox& first = lot.slots[idx.front()].box;
+    Vec2 row = Vec2(-std::sin(first.heading_rad), std::cos(first.heading_rad));
+    if (idx.size() >= 2) {
+      const Vec2 d = lot.slots[idx.back()].box.centre_m - first.centre_m;
+      if (d.norm() > 1e-6) row = d.normalized();
+    }
+    Vec2 anchor = Vec2::Zero();
+    for (int i : idx) anchor += lot.slots[i].box.centre_m;
+    anchor /= static_cast<double>(idx.size());
+    // The normal of the row that points away from the lane.
+    Vec2 away(-row.y(), row.x());
+    const LaneHit hit = nearest_lane(lanes, anchor);
+    if ((anchor - hit.projection.point_m).dot(away) < 0.0) away = -away;
+    for (int i : idx) {
+      const OrientedBox& old_box = lot.slots[i].box;
+      OrientedBox box = old_box;
+      box.width_m = width_m > 0.0 ? width_m : old_box.width_m;
+      box.length_m = length_m > 0.0 ? length_m : old_box.length_m;
+      const Vec2 h = heading_dir(old_box.heading_rad);
+      const Vec2 l(-h.y(), h.x());
+      auto extent = [&](const Vec2& axis, double len, double wid) {
+        return std::abs(axis.dot(h)) * len + std::abs(axis.dot(l)) * wid;
+      };
+      const Vec2 rel = old_box.centre_m - anchor;
+      const double along = rel.dot(row);
+      const double scale = extent(row, box.length_m, box.width_m) / extent(row, old_box.length_m, old_box.width_m);
+      const double grow_away = 0.5 * (extent(away, box.length_m, box.width_m) - extent(away, old_box.length_m, old_box.width_m));
+      box.centre_m = anchor + along * scale * row + (rel - along * row) + (grow_away + aisle_offset_m) * away;
+      slots[static_cast<size_t>(i)].box = box;
+    }
+  }
+  return slots;
+}
+
+// The middle of the slot edge nearest the slot's lane, the heading that
+// drives into the slot from there, and whether the slot is parallel to it.
+struct SlotApproach {
+  Vec2 aisle_end_m;
+  double into_heading_rad;
+  bool parallel;
+  Vec2 lane_point_m;
+  double lane_heading_rad;
+};
+
+SlotApproach approach(const OrientedBox& slot, const std::vector<ScenarioLane>& lanes) {
+  const LaneHit hit = nearest_lane(lanes, slot.centre_m);
+  const Vec2 lane_dir = polyline_dir_at(hit.lane->shape_m, hit.projection.s_m);
+  const Vec2 h = heading_dir(slot.heading_rad);
+  const Vec2 l(-h.y(), h.x());
+  const Vec2 to_lane = hit.projection.point_m - slot.centre_m;
+  // Parallel slots lie within about 25 degrees of their lane.
+  const bool parallel = std::abs(h.dot(lane_dir)) > 0.9;
+  const Vec2 axis = parallel ? l : h;
+  const double half = parallel ? 0.5 * slot.width_m : 0.5 * slot.length_m;
+  const Vec2 out = axis.dot(to_lane) >= 0.0 ? axis : Vec2(-axis);
+  const Vec2 aisle_end = slot.centre_m + half * out;
+  const double into = parallel ? std::atan2(lane_dir.y(), lane_dir.x()) : std::atan2(-out.y(), -out.x());
+  const PolylineProjection end_proj = polyline_project(hit.lane->shape_m, aisle_end);
+  return {aisle_end, into, parallel, end_proj.point_m, std::atan2(lane_dir.y(), lane_dir.x())};
+}
+
+OrientedBox footprint(const Pose2& pose, const VehicleDims& v) {
+  return {pose.position(), pose.heading_rad, v.length_m, v.width_m};
+}
+
+OrientedBox inflate(OrientedBox b, double margin_m) {
+  b.length_m += 2.0 * margin_m;
+  b.width_m += 2.0 * margin_m;
+  return b;
+}
+
+bool hits_any(const OrientedBox& box, const std::vector<StaticBox>& statics) {
+  return std::any_of(statics.begin(), statics.end(), [&](const StaticBox& s) { return overlaps(box, s.box); });
+}
+
+std::vector<OrientedBox> lane_corridors(const std::vector<ScenarioLane>& lanes) {
+  std::vector<OrientedBox> boxes;
+  for (const ScenarioLane& lane : lanes) {
+    for (size_t i = 1; i < lane.shape_m.size(); ++i) {
+      const Vec2 d = lane.shape_m[i] - lane.shape_m[i - 1];
+      boxes.push_back({0.5 * (lane.shape_m[i] + lane.shape_m[i - 1]), std::atan2(d.y(), d.x()), d.norm(), lane.width_m});
+    }
+  }
+  return boxes;
+}
+
+struct Attempt {
+  std::optional<Scenario> scenario;
+  std::string why_not;
+};
+
+Attempt generate_once(const LotSpec& lot, const ScenarioSpec& spec, const VehicleDims& vehicle,
+                      const std::vector<OccupancySnapshot>& snapshots, Rng& rng) {
+  Attempt result;
+  Scenario sc;
+  sc.spec_name = spec.name;
+  sc.lot_name = lot.name;
+  sc.net_file = lot.net_file;
+  sc.bounds = lot.bounds;
+  sc.vehicle = vehicle;
+  sc.sensor = spec.sensor;
+  sc.direction = to_string(spec.direction);
+  for (const LaneSpec& l : lot.lanes) sc.lanes.push_back({l.id, l.edge_id, l.width_m, l.length_m, l.shape_m});
+
+  // 1. Slots and occupancy.
+  sc.slots = vary_slots(lot, sc.lanes, spec.slots, rng);
+  const std::vector<SlotOccupancy> occupancy =
+      draw_occupancy(spec.occupancy, static_cast<int>(sc.slots.size()), snapshots, rng);
+  for (size_t i = 0; i < sc.slots.size(); ++i) sc.slots[i].occupied = occupancy[i].occupied;
+
+  // 2. Start pose when it does not depend on the target.
+  const double noise_m = spec.start.position_noise_m;
+  auto noisy = [&](Pose2 p) {
+    p.x_m += noise_m > 0.0 ? rng.uniform(-noise_m, noise_m) : 0.0;
+    p.y_m += noise_m > 0.0 ? rng.uniform(-noise_m, noise_m) : 0.0;
+    const double hn = spec.start.heading_noise_deg;
+    p.heading_rad = wrap_angle_rad(p.heading_rad + (hn > 0.0 ? deg_to_rad(rng.uniform(-hn, hn)) : 0.0));
+    return p;
+  };
+  if (spec.start.mode == StartMode::kFixed) sc.start = noisy(spec.start.pose);
+  if (spec.start.mode == StartMode::kMarker) {
+    const MarkerSpec* m = lot.find_marker("parkrl.start");
+    sc.start = noisy({m->position_m.x(), m->position_m.y(), m->heading_rad});
+  }
+
+  // 3. Target.
+  int target = -1;
+  if (spec.target.choice == TargetChoice::kId) {
+    target = lot.find_slot(spec.target.id);
+    sc.slots[target].occupied = false;
+  } else {
+    std::vector<int> free;
+    for (size_t i = 0; i < sc.slots.size(); ++i) {
+      if (!sc.slots[i].occupied) free.push_back(static_cast<int>(i));
+    }
+    if (free.empty()) {
+      result.why_not = "no free slot";
+      return result;
+    }
+    if (spec.target.choice == TargetChoice::kAnyFree) {
+      target = free[rng.uniform_index(free.size())];
+    } else {
+      double best = INFINITY;
+      for (int i : free) {
+        const double d = (sc.slots[i].box.centre_m - sc.start.position()).norm();
+        if (d < best) best = d, target = i;
+      }
+    }
+  }
+  const ScenarioSlot& target_slot = sc.slots[target];
+  const SlotApproach app = approach(target_slot.box, sc.lanes);
+  sc.target.slot = target;
+  sc.target.box = target_slot.box;
+  sc.target.aisle_end_m = app.aisle_end_m;
+  const double fwd = wrap_angle_rad(app.into_heading_rad);
+  const double rev = wrap_angle_rad(app.into_heading_rad + kPi);
+  switch (spec.direction) {
+    case ParkingDirection::kForward: sc.target.goal_headings_rad = {fwd}; break;
+    case ParkingDirection::kReverse: sc.target.goal_headings_rad = {app.parallel ? fwd : rev}; break;
+    case ParkingDirection::kEither: sc.target.goal_headings_rad = {fwd, rev}; break;
+  }
+
+  // 4. Start pose on the lane, upstream of the target.
+  if (spec.start.mode == StartMode::kLane) {
+    const LaneHit hit = nearest_lane(sc.lanes, app.aisle_end_m);
+    const double s = hit.projection.s_m - draw(spec.start.distance_m, rng);
+    const double lane_len = polyline_length_m(hit.lane->shape_m);
+    if (s < 0.0 || s > lane_len) {
+      result.why_not = "start distance falls off lane '" + hit.lane->id + "'";
+      return result;
+    }
+    const Vec2 dir = polyline_dir_at(hit.lane->shape_m, s);
+    const Vec2 p = polyline_point_at(hit.lane->shape_m, s) + draw(spec.start.lateral_m, rng) * Vec2(-dir.y(), dir.x());
+    sc.start = noisy({p.x(), p.y(), std::atan2(dir.y(), dir.x())});
+  }
+
+  // 5. Milestone.
+  sc.milestone_radius_m = spec.milestone.radius_m;
+  switch (spec.milestone.mode) {
+    case MilestoneMode::kAuto: sc.milestone_m = app.lane_point_m; break;
+    case MilestoneMode::kFixed: sc.milestone_m = spec.milestone.point_m; break;
+    case MilestoneMode::kMarker: {
+      const MarkerSpec* m = lot.find_marker("parkrl.milestone");
+      sc.milestone_m = m->position_m;
+      if (auto it = m->params.find("radius_m"); it != m->params.end()) sc.milestone_radius_m = std::stod(it->second);
+      break;
+    }
+  }
+
+  // 6. Static obstacles: the lot's walls, the parked cars, pillars.
+  sc.statics = lot.walls;
+  const ParkedCarSpec& pc = spec.parked_cars;
+  for (size_t i = 0; i < sc.slots.size(); ++i) {
+    if (!sc.slots[i].occupied) continue;
+    const OrientedBox& slot = sc.slots[i].box;
+    const SlotOccupancy& occ = occupancy[i];
+    // A car fits its slot with 5 cm to spare, whatever was drawn.
+    const double len = std::min(occ.length_m > 0.0 ? occ.length_m : draw(pc.length_m, rng), slot.length_m - 0.05);
+    const double wid = std::min(occ.width_m > 0.0 ? occ.width_m : draw(pc.width_m, rng), slot.width_m - 0.05);
+    const double room_lat = std::max(0.0, 0.5 * (slot.width_m - wid) - 0.05);
+    const double room_lon = std::max(0.0, 0.5 * (slot.length_m - len) - 0.05);
+    const double lat = std::min(pc.lateral_jitter_m, room_lat);
+    const double lon = std::min(pc.longitudinal_jitter_m, room_lon);
+    const Vec2 h = heading_dir(slot.heading_rad);
+    const Vec2 l(-h.y(), h.x());
+    OrientedBox car;
+    car.centre_m = slot.centre_m + (lat > 0.0 ? rng.uniform(-lat, lat) : 0.0) * l + (lon > 0.0 ? rng.uniform(-lon, lon) : 0.0) * h;
+    car.length_m = len;
+    car.width_m = wid;
+    const double hj = pc.heading_jitter_deg;
+    car.heading_rad = slot.heading_rad + (hj > 0.0 ? deg_to_rad(rng.uniform(-hj, hj)) : 0.0);
+    if (rng.bernoulli(pc.flip_probability)) car.heading_rad += kPi;
+    car.heading_rad = wrap_angle_rad(car.heading_rad);
+    sc.statics.push_back({"car:" + sc.slots[i].id, StaticKind::kParkedCar, car});
+  }
+  const OrientedBox start_box = footprint(sc.start, vehicle);
+  const int pillars = static_cast<int>(std::lround(draw(spec.obstacles.count, rng)));
+  const std::vector<OrientedBox> corridors = lane_corridors(sc.lanes);
+  for (int k = 0; k < pillars; ++k) {
+    for (int tries = 0; tries < 30; ++tries) {
+      const double size = draw(spec.obstacles.size_m, rng);
+      const Vec2 p(rng.uniform(sc.bounds.min_m.x(), sc.bounds.max_m.x()), rng.uniform(sc.bounds.min_m.y(), sc.bounds.max_m.y()));
+      const OrientedBox pillar{p, 0.0, size, size};
+      const bool blocked =
+          hits_any(pillar, sc.statics) || overlaps(pillar, inflate(target_slot.box, 0.3)) ||
+          overlaps(pillar, inflate(start_box, 0.5)) ||
+          std::any_of(corridors.begin(), corridors.end(), [&](const OrientedBox& c) { return overlaps(pillar, c); });
+      if (!blocked) {
+        sc.statics.push_back({"pillar:" + std::to_string(k), StaticKind::kPillar, pillar});
+        break;
+      }
+    }
+  }
+
+  // 7. Feasibility.
+  if (hits_any(inflate(target_slot.box, -0.02), sc.statics)) {
+    result.why_not = "target slot '" + target_slot.id + "' overlaps an obstacle";
+    return result;
+  }
+  if (hits_any(start_box, sc.statics)) {
+    result.why_not = "start pose collides with an obstacle";
+    return result;
+  }
+  for (const Vec2& c : start_box.corners()) {
+    if (!sc.bounds.contains(c)) {
+      result.why_not = "start pose leaves the lot bounds";
+      return result;
+    }
+  }
+  result.scenario = std::move(sc);
+  return result;
+}
+
+}  // namespace
+
+ScenarioGenerator::ScenarioGenerator(ScenarioSpec spec, uint64_t occupancy_seed)
+    : ScenarioGenerator(load_spec_lot(spec), ScenarioSpec(spec), occupancy_seed) {}  // copy: argument order is unspecified
+
+ScenarioGenerator::ScenarioGenerator(LotSpec lot, ScenarioSpec spec, uint64_t occupancy_seed)
+    : lot_(std::move(lot)), spec_(std::move(spec)) {
+  vehicle_ = vehicle_dims(spec_.vehicle, spec_.file);
+  check_sensor_preset(spec_.sensor, spec_.file);
+  check_spec();
+  if (spec_.occupancy.source == OccupancySource::kSumo) {
+    snapshots_ = simulate_occupancy(lot_, spec_.occupancy.demand, occupancy_seed);
+    if (snapshots_.empty()) throw InputError(spec_.file + ": the SUMO run gave no occupancy snapshot");
+  }
+}
+
+void ScenarioGenerator::check_spec() const {
+  const std::string& file = spec_.file;
+  const int n = static_cast<int>(lot_.slots.size());
+  const bool forced_target = spec_.target.choice == TargetChoice::kId;
+  if (forced_target && lot_.find_slot(spec_.target.id) < 0) {
+    std::string some;
+    for (int i = 0; i < std::min(n, 4); ++i) some += (i ? ", " : "") + lot_.slots[i].id;
+    throw_input_error(file, 0, "key 'target.id': no slot '" + spec_.target.id + "' in lot '" + lot_.name + "' (slots: " +
+                                   some + (n > 4 ? ", ..." : "") + ")");
+  }
+  const OccupancySpec& occ = spec_.occupancy;
+  const std::string lot_size = " (lot '" + lot_.name + "' has " + std::to_string(n) + " slots)";
+  if (!forced_target && occ.source == OccupancySource::kRandom) {
+    if (occ.count && occ.count->lo >= n) {
+      throw_input_error(file, 0, "key 'occupancy.count': at least " + std::to_string(static_cast<int>(occ.count->lo)) +
+                                     " parked cars leave no free slot" + lot_size);
+    }
+    if (!occ.count && occ.probability >= 1.0) {
+      throw_input_error(file, 0, "key 'occupancy.probability': 1 leaves no free slot" + lot_size);
+    }
+  }
+  if (occ.source == OccupancySource::kPattern) {
+    if (static_cast<int>(occ.pattern.size()) != n) {
+      throw_input_error(file, 0, "key 'occupancy.pattern': has " + std::to_string(occ.pattern.size()) +
+                                     " places, the lot has " + std::to_string(n) + " slots");
+    }
+    if (!forced_target && occ.pattern.find_first_of(".?") == std::string::npos) {
+      throw_input_error(file, 0, "key 'occupancy.pattern': '" + occ.pattern + "' leaves no free slot");
+    }
+  }
+  if (spec_.start.mode == StartMode::kMarker && !lot_.find_marker("parkrl.start")) {
+    throw_input_error(file, 0, "key 'start.mode': marker needs a <poi type=\"parkrl.start\"> in " + lot_.additional_file);
+  }
+  if (spec_.milestone.mode == MilestoneMode::kMarker && !lot_.find_marker("parkrl.milestone")) {
+    throw_input_error(file, 0,
+                      "key 'milestone.mode': marker needs a <poi type=\"parkrl.milestone\"> in " + lot_.additional_file);
+  }
+}
+
+Scenario ScenarioGenerator::generate(uint64_t seed) const {
+  std::string why;
+  for (int attempt = 0; attempt < spec_.max_attempts; ++attempt) {
+    Rng rng = Rng::stream(seed, static_cast<uint64_t>(attempt));
+    Attempt a = generate_once(lot_, spec_, vehicle_, snapshots_, rng);
+    if (a.scenario) {
+      a.scenario->seed = seed;
+      a.scenario->attempt = attempt;
+      return std::move(*a.scenario);
+    }
+    why = a.why_not;
+  }
+  throw InputError(spec_.file + ": no feasible scenario in " + std::to_string(spec_.max_attempts) +
+                   " attempts for seed " + std::to_string(seed) + ": " + why);
+}
+
+}  // namespace parkrl

@@ -1,0 +1,44 @@
+// The seeded scenario generator: generate(lot, spec, seed) -> Scenario.
+// A ScenarioGenerator loads the lot and checks the spec against it once
+// (and runs SUMO once for SUMO occupancy); generate() is then const and
+// thread-safe, and the same seed gives the same Scenario.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "scenario/scenario.h"
+#include "scenario/spec.h"
+#include "sumo/lot.h"
+#include "sumo/occupancy_sim.h"
+
+namespace parkrl {
+
+class ScenarioGenerator {
+ public:
+  // Loads the spec's lot. `occupancy_seed` seeds the SUMO run when the spec
+  // asks for SUMO occupancy. Throws InputError for a spec the lot cannot meet.
+  explicit ScenarioGenerator(ScenarioSpec spec, uint64_t occupancy_seed = 1);
+  ScenarioGenerator(LotSpec lot, ScenarioSpec spec, uint64_t occupancy_seed = 1);
+
+  // Redraws up to spec.max_attempts times until the scenario is feasible
+  // (free target, start clear of obstacles); else InputError with the reason.
+  Scenario generate(uint64_t seed) const;
+
+  const LotSpec& lot() const { return lot_; }
+  const ScenarioSpec& spec() const { return spec_; }
+  const std::vector<OccupancySnapshot>& sumo_snapshots() const { return snapshots_; }
+
+ private:
+  void check_spec() const;
+
+  LotSpec lot_;
+  ScenarioSpec spec_;
+  VehicleDims vehicle_;
+  std::vector<OccupancySnapshot> snapshots_;
+};
+
+// Loads a lot as a spec names it.
+LotSpec load_spec_lot(const ScenarioSpec& spec);
+
+}  // namespace parkrl

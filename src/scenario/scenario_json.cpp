@@ -1,0 +1,124 @@
+#include "scenario/scenario_json.h"
+
+#include <nlohmann/json.hpp>
+
+#include "core/error.h"
+
+namespace parkrl {
+
+using Json = nlohmann::ordered_json;
+
+namespace {
+
+Json vec(const Vec2& v) { return Json::array({v.x(), v.y()}); }
+Vec2 vec(const Json& j) { return {j.at(0).get<double>(), j.at(1).get<double>()}; }
+
+Json box(const OrientedBox& b) {
+  return {{"centre_m", vec(b.centre_m)}, {"heading_rad", b.heading_rad}, {"length_m", b.length_m}, {"width_m", b.width_m}};
+}
+OrientedBox box(const Json& j) {
+  return {vec(j.at("centre_m")), j.at("heading_rad").get<double>(), j.at("length_m").get<double>(),
+          j.at("width_m").get<double>()};
+}
+
+StaticKind kind_from(const std::string& s) {
+  for (StaticKind k : {StaticKind::kWall, StaticKind::kCurb, StaticKind::kPillar, StaticKind::kParkedCar}) {
+    if (s == to_string(k)) return k;
+  }
+  throw std::invalid_argument("unknown static kind '" + s + "'");
+}
+
+}  // namespace
+
+std::string scenario_to_json(const Scenario& sc) {
+  Json j;
+  j["format"] = "parkrl.scenario.v1";
+  j["spec_name"] = sc.spec_name;
+  j["lot_name"] = sc.lot_name;
+  j["net_file"] = sc.net_file;
+  j["seed"] = sc.seed;
+  j["attempt"] = sc.attempt;
+  j["bounds"] = {{"min_m", vec(sc.bounds.min_m)}, {"max_m", vec(sc.bounds.max_m)}};
+  j["vehicle"] = {{"preset", sc.vehicle.preset}, {"length_m", sc.vehicle.length_m}, {"width_m", sc.vehicle.width_m}};
+  j["sensor"] = sc.sensor;
+  j["direction"] = sc.direction;
+  j["start"] = {{"x_m", sc.start.x_m}, {"y_m", sc.start.y_m}, {"heading_rad", sc.start.heading_rad}};
+  j["target"] = {{"slot", sc.target.slot},
+                 {"box", box(sc.target.box)},
+                 {"goal_headings_rad", sc.target.goal_headings_rad},
+                 {"aisle_end_m", vec(sc.target.aisle_end_m)}};
+  j["milestone"] = {{"point_m", vec(sc.milestone_m)}, {"radius_m", sc.milestone_radius_m}};
+  Json lanes = Json::array();
+  for (const ScenarioLane& l : sc.lanes) {
+    Json shape = Json::array();
+    for (const Vec2& p : l.shape_m) shape.push_back(vec(p));
+    lanes.push_back({{"id", l.id}, {"edge_id", l.edge_id}, {"width_m", l.width_m}, {"length_m", l.length_m}, {"shape_m", shape}});
+  }
+  j["lanes"] = lanes;
+  Json slots = Json::array();
+  for (const ScenarioSlot& s : sc.slots) {
+    slots.push_back({{"id", s.id}, {"area_id", s.area_id}, {"lane_id", s.lane_id}, {"box", box(s.box)}, {"occupied", s.occupied}});
+  }
+  j["slots"] = slots;
+  Json statics = Json::array();
+  for (const StaticBox& s : sc.statics) statics.push_back({{"id", s.id}, {"kind", to_string(s.kind)}, {"box", box(s.box)}});
+  j["statics"] = statics;
+  return j.dump(1) + "\n";
+}
+
+Scenario scenario_from_json(const std::string& text, const std::string& file) {
+  Json j;
+  try {
+    j = Json::parse(text);
+  } catch (const Json::parse_error& e) {
+    throw InputError(file + ": malformed JSON: " + e.what());
+  }
+  try {
+    if (j.at("format").get<std::string>() != "parkrl.scenario.v1") {
+      throw InputError(file + ": not a parkrl scenario (format '" + j.at("format").get<std::string>() + "')");
+    }
+    Scenario sc;
+    sc.spec_name = j.at("spec_name").get<std::string>();
+    sc.lot_name = j.at("lot_name").get<std::string>();
+    sc.net_file = j.at("net_file").get<std::string>();
+    sc.seed = j.at("seed").get<uint64_t>();
+    sc.attempt = j.at("attempt").get<int>();
+    sc.bounds = {vec(j.at("bounds").at("min_m")), vec(j.at("bounds").at("max_m"))};
+    const Json& v = j.at("vehicle");
+    sc.vehicle = {v.at("preset").get<std::string>(), v.at("length_m").get<double>(), v.at("width_m").get<double>()};
+    sc.sensor = j.at("sensor").get<std::string>();
+    sc.direction = j.at("direction").get<std::string>();
+    const Json& st = j.at("start");
+    sc.start = {st.at("x_m").get<double>(), st.at("y_m").get<double>(), st.at("heading_rad").get<double>()};
+    const Json& t = j.at("target");
+    sc.target.slot = t.at("slot").get<int>();
+    sc.target.box = box(t.at("box"));
+    sc.target.goal_headings_rad = t.at("goal_headings_rad").get<std::vector<double>>();
+    sc.target.aisle_end_m = vec(t.at("aisle_end_m"));
+    sc.milestone_m = vec(j.at("milestone").at("point_m"));
+    sc.milestone_radius_m = j.at("milestone").at("radius_m").get<double>();
+    for (const Json& l : j.at("lanes")) {
+      ScenarioLane lane{l.at("id").get<std::string>(), l.at("edge_id").get<std::string>(), l.at("width_m").get<double>(),
+                        l.at("length_m").get<double>(), {}};
+      for (const Json& p : l.at("shape_m")) lane.shape_m.push_back(vec(p));
+      sc.lanes.push_back(std::move(lane));
+    }
+    for (const Json& s : j.at("slots")) {
+      sc.slots.push_back({s.at("id").get<std::string>(), s.at("area_id").get<std::string>(),
+                          s.at("lane_id").get<std::string>(), box(s.at("box")), s.at("occupied").get<bool>()});
+    }
+    for (const Json& s : j.at("statics")) {
+      sc.statics.push_back({s.at("id").get<std::string>(), kind_from(s.at("kind").get<std::string>()), box(s.at("box"))});
+    }
+    if (sc.target.slot < 0 || sc.target.slot >= static_cast<int>(sc.slots.size())) {
+      throw InputError(file + ": target.slot " + std::to_string(sc.target.slot) + " is not a slot index");
+    }
+    return sc;
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw InputError(file + ": bad scenario: " + e.what());
+  }
+}
+
+}  // namespace parkrl

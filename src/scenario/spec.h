@@ -1,0 +1,106 @@
+// ScenarioSpec: how a lot is varied, as written in scenarios/*.yaml. Every
+// field has its default here (Drake-style member initialisers); the YAML
+// reader fills what the file gives and rejects anything else.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/geometry.h"
+#include "sumo/occupancy_sim.h"
+
+namespace parkrl {
+
+// A closed interval to draw from uniformly; lo == hi is a constant.
+struct Range {
+  double lo = 0.0;
+  double hi = 0.0;
+  bool operator==(const Range&) const = default;
+};
+
+enum class OccupancySource { kNone, kRandom, kPattern, kSumo };
+enum class TargetChoice { kAnyFree, kNearest, kId };
+enum class StartMode { kLane, kFixed, kMarker };
+enum class MilestoneMode { kAuto, kMarker, kFixed };
+enum class ParkingDirection { kForward, kReverse, kEither };
+
+struct LotSource {
+  std::string dir;                // a sumo_net/<lot>/ folder, or
+  std::string net_file;           // explicit files
+  std::string additional_file;
+};
+
+struct SlotVariation {
+  std::optional<Range> width_m;   // every slot's width; rows keep abutting
+  std::optional<Range> length_m;  // every slot's length; aisle side fixed
+  Range aisle_offset_m{0.0, 0.0}; // slots move away from their lane by this
+};
+
+struct OccupancySpec {
+  OccupancySource source = OccupancySource::kRandom;
+  double probability = 0.5;             // kRandom, unless count is given
+  std::optional<Range> count;           // kRandom: an exact number of cars
+  std::string pattern;                  // kPattern: 'X' occupied, '.' free, '?' random; slot order
+  SumoDemand demand;                    // kSumo
+};
+
+struct ParkedCarSpec {
+  Range length_m{4.3, 4.9};
+  Range width_m{1.75, 1.95};
+  double lateral_jitter_m = 0.15;       // uniform +-, inside the slot
+  double longitudinal_jitter_m = 0.25;
+  double heading_jitter_deg = 3.0;
+  double flip_probability = 0.3;        // parked the other way round
+};
+
+struct ObstacleSpec {
+  Range count{0.0, 0.0};                // pillars placed off the lanes
+  Range size_m{0.4, 0.8};
+};
+
+struct TargetSpec {
+  TargetChoice choice = TargetChoice::kAnyFree;
+  std::string id;                       // kId
+};
+
+struct StartSpec {
+  StartMode mode = StartMode::kLane;
+  Range distance_m{6.0, 12.0};          // kLane: along the lane, upstream of the target
+  Range lateral_m{-0.3, 0.3};           // kLane: offset to the left of the lane centre
+  Pose2 pose;                           // kFixed (heading in rad)
+  double position_noise_m = 0.0;        // all modes
+  double heading_noise_deg = 0.0;       // all modes
+};
+
+struct MilestoneSpec {
+  MilestoneMode mode = MilestoneMode::kAuto;
+  Vec2 point_m = Vec2::Zero();          // kFixed
+  double radius_m = 1.0;
+};
+
+struct ScenarioSpec {
+  std::string name;
+  std::string file;                     // where it was read from (messages)
+  LotSource lot;
+  SlotVariation slots;
+  OccupancySpec occupancy;
+  ParkedCarSpec parked_cars;
+  ObstacleSpec obstacles;
+  TargetSpec target;
+  StartSpec start;
+  MilestoneSpec milestone;
+  std::string vehicle = "passenger";    // vehicle preset
+  std::string sensor = "rarlap";        // sensor preset
+  ParkingDirection direction = ParkingDirection::kForward;
+  int max_attempts = 100;               // redraws before "infeasible"
+};
+
+const char* to_string(OccupancySource v);
+const char* to_string(TargetChoice v);
+const char* to_string(StartMode v);
+const char* to_string(MilestoneMode v);
+const char* to_string(ParkingDirection v);
+
+}  // namespace parkrl

@@ -1,0 +1,402 @@
+#include "scenario/spec_yaml.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <filesystem>
+#include <functional>
+#include <set>
+
+#include "core/error.h"
+#include "sumo/xml_util.h"
+
+namespace parkrl {
+
+const char* to_string(OccupancySource v) {
+  switch (v) {
+    case OccupancySource::kNone: return "none";
+    case OccupancySource::kRandom: return "random";
+    case OccupancySource::kPattern: return "pattern";
+    case OccupancySource::kSumo: return "sumo";
+  }
+  return "?";
+}
+const char* to_string(TargetChoice v) {
+  switch (v) {
+    case TargetChoice::kAnyFree: return "any_free";
+    case TargetChoice::kNearest: return "nearest";
+    case TargetChoice::kId: return "id";
+  }
+  return "?";
+}
+const char* to_string(StartMode v) {
+  switch (v) {
+    case StartMode::kLane: return "lane";
+    case StartMode::kFixed: return "fixed";
+    case StartMode::kMarker: return "marker";
+  }
+  return "?";
+}
+const char* to_string(MilestoneMode v) {
+  switch (v) {
+    case MilestoneMode::kAuto: return "auto";
+    case MilestoneMode::kMarker: return "marker";
+    case MilestoneMode::kFixed: return "fixed";
+  }
+  return "?";
+}
+const char* to_string(ParkingDirection v) {
+  switch (v) {
+    case ParkingDirection::kForward: return "forward";
+    case ParkingDirection::kReverse: return "reverse";
+    case ParkingDirection::kEither: return "either";
+  }
+  return "?";
+}
+
+namespace {
+
+// Reads one YAML mapping, remembering which keys were used so that the rest
+// can be reported as unknown.
+class MapReader {
+ public:
+  MapReader(const YAML::Node& node, const std::string& file, std::string path)
+      : node_(node), file_(file), path_(std::move(path)) {
+    if (!node_.IsMap()) fail(node_, "", "must be a mapping");
+  }
+
+  [[noreturn]] void fail(const YAML::Node& at, const std::string& key, const std::string& what) const {
+    const std::string full = key.empty() ? path_ : (path_.empty() ? key : path_ + "." + key);
+    throw_input_error(file_, at.Mark().line + 1, "key '" + full + "': " + what);
+  }
+
+  bool has(const std::string& key) const { return static_cast<bool>(node_[key]); }
+
+  YAML::Node take(const std::string& key) {
+    used_.insert(key);
+    return node_[key];
+  }
+
+  void number(const std::string& key, double& out) {
+    const YAML::Node n = take(key);
+    if (!n) return;
+    out = as_number(n, key);
+  }
+  void integer(const std::string& key, int& out) {
+    const YAML::Node n = take(key);
+    if (!n) return;
+    const double v = as_number(n, key);
+    if (v != static_cast<int>(v)) fail(n, key, "must be an integer, found '" + n.Scalar() + "'");
+    out = static_cast<int>(v);
+  }
+  void text(const std::string& key, std::string& out) {
+    const YAML::Node n = take(key);
+    if (!n) return;
+    if (!n.IsScalar()) fail(n, key, "must be a string");
+    out = n.Scalar();
+  }
+  // A number (constant) or [lo, hi].
+  void range(const std::string& key, Range& out) {
+    const YAML::Node n = take(key);
+    if (!n) return;
+    out = as_range(n, key);
+  }
+  void range(const std::string& key, std::optional<Range>& out) {
+    const YAML::Node n = take(key);
+    if (!n) return;
+    if (n.IsNull()) {
+      out.reset();
+      return;
+    }
+    out = as_range(n, key);
+  }
+  template <typename Enum>
+  void choice(const std::string& key, Enum& out, std::initializer_list<Enum> values) {
+    const YAML::Node n = take(key);
+    if (!n) return;
+    std::string names;
+    for (Enum v : values) {
+      if (n.IsScalar() && n.Scalar() == to_string(v)) {
+        out = v;
+        return;
+      }
+      names += std::string(names.empty() ? "" : ", ") + to_string(v);
+    }
+    fail(n, key, "must be one of " + names + ", found '" + (n.IsScalar() ? n.Scalar() : std::string("?")) + "'");
+  }
+  void map(const std::string& key, const std::function<void(MapReader&)>& read) {
+    const YAML::Node n = take(key);
+    if (!n) return;
+    MapReader child(n, file_, path_.empty() ? key : path_ + "." + key);
+    read(child);
+    child.finish();
+  }
+  // Fails on the first key that no getter asked for.
+  void finish() const {
+    for (const auto& kv : node_) {
+      const std::string key = kv.first.Scalar();
+      if (!used_.count(key)) fail(kv.first, key, "is not a known key");
+    }
+  }
+  const std::string& file() const { return file_; }
+
+ private:
+  double as_number(const YAML::Node& n, const std::string& key) const {
+    double v = 0.0;
+    if (!n.IsScalar() || !YAML::convert<double>::decode(n, v)) {
+      fail(n, key, "must be a number, found '" + (n.IsScalar() ? n.Scalar() : std::string("a ") + (n.IsMap() ? "mapping" : "list")) + "'");
+    }
+    return v;
+  }
+  Range as_range(const YAML::Node& n, const std::string& key) const {
+    if (n.IsScalar()) {
+      const double v = as_number(n, key);
+      return {v, v};
+    }
+    if (!n.IsSequence() || n.size() != 2) fail(n, key, "must be a number or a list [lo, hi]");
+    Range r{as_number(n[0], key), as_number(n[1], key)};
+    if (r.lo > r.hi) fail(n, key, "range [lo, hi] needs lo <= hi");
+    return r;
+  }
+
+  YAML::Node node_;
+  const std::string& file_;
+  std::string path_;
+  std::set<std::string> used_;
+};
+
+void check(bool ok, MapReader& r, const std::string& key, const std::string& what) {
+  if (!ok) r.fail(r.take(key), key, what);
+}
+
+void read_demand(MapReader& d, SumoDemand& demand) {
+  d.number("arrival_rate_per_h", demand.arrival_rate_per_h);
+  d.number("duration_mean_s", demand.duration_mean_s);
+  d.number("duration_std_s", demand.duration_std_s);
+  d.number("min_duration_s", demand.min_duration_s);
+  d.number("warmup_s", demand.warmup_s);
+  d.number("snapshot_interval_s", demand.snapshot_interval_s);
+  d.integer("snapshots", demand.snapshots);
+  check(demand.arrival_rate_per_h > 0.0 && demand.arrival_rate_per_h <= 3600.0, d, "arrival_rate_per_h",
+        "must be in (0, 3600]");
+  check(demand.snapshots >= 1, d, "snapshots", "must be >= 1");
+  check(demand.snapshot_interval_s >= 1.0, d, "snapshot_interval_s", "must be >= 1");
+  if (d.has("vehicle_types")) {
+    const YAML::Node list = d.take("vehicle_types");
+    if (!list.IsSequence() || list.size() == 0) d.fail(list, "vehicle_types", "must be a non-empty list");
+    demand.vehicle_types.clear();
+    for (size_t i = 0; i < list.size(); ++i) {
+      MapReader t(list[i], d.file(), "occupancy.demand.vehicle_types[" + std::to_string(i) + "]");
+      VehicleTypeSpec type;
+      t.text("id", type.id);
+      t.number("length_m", type.length_m);
+      t.number("width_m", type.width_m);
+      t.number("probability", type.probability);
+      check(type.length_m > 0.0 && type.width_m > 0.0, t, "length_m", "sizes must be > 0");
+      check(type.probability > 0.0, t, "probability", "must be > 0");
+      t.finish();
+      demand.vehicle_types.push_back(type);
+    }
+  }
+}
+
+}  // namespace
+
+ScenarioSpec parse_scenario_spec(const std::string& yaml_text, const std::string& file) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml_text);
+  } catch (const YAML::Exception& e) {
+    throw_input_error(file, e.mark.line + 1, "malformed YAML: " + e.msg);
+  }
+  if (!root || root.IsNull()) throw_input_error(file, 0, "empty scenario file");
+  ScenarioSpec spec;
+  spec.file = file;
+  spec.name = std::filesystem::path(file).stem().string();
+  MapReader r(root, file, "");
+  r.text("name", spec.name);
+  const std::filesystem::path base = std::filesystem::path(file).parent_path();
+  auto resolve = [&](std::string& p) {
+    if (!p.empty() && std::filesystem::path(p).is_relative()) p = (base / p).lexically_normal().string();
+  };
+  r.map("lot", [&](MapReader& m) {
+    m.text("dir", spec.lot.dir);
+    m.text("net_file", spec.lot.net_file);
+    m.text("additional_file", spec.lot.additional_file);
+  });
+  if (spec.lot.dir.empty() && (spec.lot.net_file.empty() || spec.lot.additional_file.empty())) {
+    r.fail(root, "lot", "needs 'dir' or both 'net_file' and 'additional_file'");
+  }
+  resolve(spec.lot.dir);
+  resolve(spec.lot.net_file);
+  resolve(spec.lot.additional_file);
+  r.map("slots", [&](MapReader& m) {
+    m.range("width_m", spec.slots.width_m);
+    m.range("length_m", spec.slots.length_m);
+    m.range("aisle_offset_m", spec.slots.aisle_offset_m);
+    check(!spec.slots.width_m || spec.slots.width_m->lo > 0.0, m, "width_m", "must be > 0");
+    check(!spec.slots.length_m || spec.slots.length_m->lo > 0.0, m, "length_m", "must be > 0");
+  });
+  r.map("occupancy", [&](MapReader& m) {
+    m.choice("source", spec.occupancy.source,
+             {OccupancySource::kNone, OccupancySource::kRandom, OccupancySource::kPattern, OccupancySource::kSumo});
+    m.number("probability", spec.occupancy.probability);
+    m.range("count", spec.occupancy.count);
+    m.text("pattern", spec.occupancy.pattern);
+    m.map("demand", [&](MapReader& d) { read_demand(d, spec.occupancy.demand); });
+    check(spec.occupancy.probability >= 0.0 && spec.occupancy.probability <= 1.0, m, "probability", "must be in [0, 1]");
+    check(!spec.occupancy.count || spec.occupancy.count->lo >= 0.0, m, "count", "must be >= 0");
+    check(spec.occupancy.pattern.find_first_not_of("X.?") == std::string::npos, m, "pattern",
+          "may only hold 'X' (occupied), '.' (free) and '?' (random)");
+    check(spec.occupancy.source != OccupancySource::kPattern || !spec.occupancy.pattern.empty(), m, "pattern",
+          "is needed when source is pattern");
+  });
+  r.map("parked_cars", [&](MapReader& m) {
+    ParkedCarSpec& c = spec.parked_cars;
+    m.range("length_m", c.length_m);
+    m.range("width_m", c.width_m);
+    m.number("lateral_jitter_m", c.lateral_jitter_m);
+    m.number("longitudinal_jitter_m", c.longitudinal_jitter_m);
+    m.number("heading_jitter_deg", c.heading_jitter_deg);
+    m.number("flip_probability", c.flip_probability);
+    check(c.length_m.lo > 0.0 && c.width_m.lo > 0.0, m, "length_m", "sizes must be > 0");
+    check(c.flip_probability >= 0.0 && c.flip_probability <= 1.0, m, "flip_probability", "must be in [0, 1]");
+  });
+  r.map("obstacles", [&](MapReader& m) {
+    m.range("count", spec.obstacles.count);
+    m.range("size_m", spec.obstacles.size_m);
+    check(spec.obstacles.count.lo >= 0.0, m, "count", "must be >= 0");
+    check(spec.obstacles.size_m.lo > 0.0, m, "size_m", "must be > 0");
+  });
+  r.map("target", [&](MapReader& m) {
+    m.choice("choose", spec.target.choice, {TargetChoice::kAnyFree, TargetChoice::kNearest, TargetChoice::kId});
+    m.text("id", spec.target.id);
+    check(spec.target.choice != TargetChoice::kId || !spec.target.id.empty(), m, "id", "is needed when choose is id");
+  });
+  r.map("start", [&](MapReader& m) {
+    m.choice("mode", spec.start.mode, {StartMode::kLane, StartMode::kFixed, StartMode::kMarker});
+    m.range("distance_m", spec.start.distance_m);
+    m.range("lateral_m", spec.start.lateral_m);
+    if (m.has("pose")) {
+      const YAML::Node p = m.take("pose");
+      std::vector<double> v;
+      if (!p.IsSequence() || p.size() != 3 || !YAML::convert<std::vector<double>>::decode(p, v)) {
+        m.fail(p, "pose", "must be [x_m, y_m, heading_deg]");
+      }
+      spec.start.pose = {v[0], v[1], deg_to_rad(v[2])};
+    }
+    m.number("position_noise_m", spec.start.position_noise_m);
+    m.number("heading_noise_deg", spec.start.heading_noise_deg);
+  });
+  if (spec.target.choice == TargetChoice::kNearest && spec.start.mode == StartMode::kLane) {
+    r.fail(root["target"], "target.choose", "nearest needs start.mode fixed or marker (the start is drawn from the target in lane mode)");
+  }
+  r.map("milestone", [&](MapReader& m) {
+    m.choice("mode", spec.milestone.mode, {MilestoneMode::kAuto, MilestoneMode::kMarker, MilestoneMode::kFixed});
+    if (m.has("point")) {
+      const YAML::Node p = m.take("point");
+      std::vector<double> v;
+      if (!p.IsSequence() || p.size() != 2 || !YAML::convert<std::vector<double>>::decode(p, v)) {
+        m.fail(p, "point", "must be [x_m, y_m]");
+      }
+      spec.milestone.point_m = {v[0], v[1]};
+    }
+    m.number("radius_m", spec.milestone.radius_m);
+    check(spec.milestone.radius_m > 0.0, m, "radius_m", "must be > 0");
+  });
+  r.text("vehicle", spec.vehicle);
+  r.text("sensor", spec.sensor);
+  r.choice("direction", spec.direction, {ParkingDirection::kForward, ParkingDirection::kReverse, ParkingDirection::kEither});
+  r.integer("max_attempts", spec.max_attempts);
+  check(spec.max_attempts >= 1, r, "max_attempts", "must be >= 1");
+  r.finish();
+  return spec;
+}
+
+ScenarioSpec load_scenario_spec(const std::string& path) {
+  return parse_scenario_spec(sumo_xml::read_text_file(path), path);
+}
+
+namespace {
+void emit_range(YAML::Emitter& out, const char* key, const Range& r) {
+  out << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginSeq << r.lo << r.hi << YAML::EndSeq;
+}
+}  // namespace
+
+std::string scenario_spec_to_yaml(const ScenarioSpec& spec) {
+  YAML::Emitter out;
+  out.SetDoublePrecision(17);
+  out << YAML::BeginMap;
+  out << YAML::Key << "name" << YAML::Value << spec.name;
+  out << YAML::Key << "lot" << YAML::Value << YAML::BeginMap;
+  if (!spec.lot.dir.empty()) out << YAML::Key << "dir" << YAML::Value << spec.lot.dir;
+  if (!spec.lot.net_file.empty()) out << YAML::Key << "net_file" << YAML::Value << spec.lot.net_file;
+  if (!spec.lot.additional_file.empty()) out << YAML::Key << "additional_file" << YAML::Value << spec.lot.additional_file;
+  out << YAML::EndMap;
+  out << YAML::Key << "slots" << YAML::Value << YAML::BeginMap;
+  if (spec.slots.width_m) emit_range(out, "width_m", *spec.slots.width_m);
+  if (spec.slots.length_m) emit_range(out, "length_m", *spec.slots.length_m);
+  emit_range(out, "aisle_offset_m", spec.slots.aisle_offset_m);
+  out << YAML::EndMap;
+  const OccupancySpec& o = spec.occupancy;
+  out << YAML::Key << "occupancy" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "source" << YAML::Value << to_string(o.source);
+  out << YAML::Key << "probability" << YAML::Value << o.probability;
+  if (o.count) emit_range(out, "count", *o.count);
+  if (!o.pattern.empty()) out << YAML::Key << "pattern" << YAML::Value << o.pattern;
+  out << YAML::Key << "demand" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "arrival_rate_per_h" << YAML::Value << o.demand.arrival_rate_per_h;
+  out << YAML::Key << "duration_mean_s" << YAML::Value << o.demand.duration_mean_s;
+  out << YAML::Key << "duration_std_s" << YAML::Value << o.demand.duration_std_s;
+  out << YAML::Key << "min_duration_s" << YAML::Value << o.demand.min_duration_s;
+  out << YAML::Key << "warmup_s" << YAML::Value << o.demand.warmup_s;
+  out << YAML::Key << "snapshot_interval_s" << YAML::Value << o.demand.snapshot_interval_s;
+  out << YAML::Key << "snapshots" << YAML::Value << o.demand.snapshots;
+  out << YAML::Key << "vehicle_types" << YAML::Value << YAML::BeginSeq;
+  for (const VehicleTypeSpec& t : o.demand.vehicle_types) {
+    out << YAML::BeginMap << YAML::Key << "id" << YAML::Value << t.id << YAML::Key << "length_m" << YAML::Value
+        << t.length_m << YAML::Key << "width_m" << YAML::Value << t.width_m << YAML::Key << "probability"
+        << YAML::Value << t.probability << YAML::EndMap;
+  }
+  out << YAML::EndSeq << YAML::EndMap << YAML::EndMap;
+  const ParkedCarSpec& c = spec.parked_cars;
+  out << YAML::Key << "parked_cars" << YAML::Value << YAML::BeginMap;
+  emit_range(out, "length_m", c.length_m);
+  emit_range(out, "width_m", c.width_m);
+  out << YAML::Key << "lateral_jitter_m" << YAML::Value << c.lateral_jitter_m;
+  out << YAML::Key << "longitudinal_jitter_m" << YAML::Value << c.longitudinal_jitter_m;
+  out << YAML::Key << "heading_jitter_deg" << YAML::Value << c.heading_jitter_deg;
+  out << YAML::Key << "flip_probability" << YAML::Value << c.flip_probability;
+  out << YAML::EndMap;
+  out << YAML::Key << "obstacles" << YAML::Value << YAML::BeginMap;
+  emit_range(out, "count", spec.obstacles.count);
+  emit_range(out, "size_m", spec.obstacles.size_m);
+  out << YAML::EndMap;
+  out << YAML::Key << "target" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "choose" << YAML::Value << to_string(spec.target.choice);
+  if (!spec.target.id.empty()) out << YAML::Key << "id" << YAML::Value << spec.target.id;
+  out << YAML::EndMap;
+  const StartSpec& s = spec.start;
+  out << YAML::Key << "start" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "mode" << YAML::Value << to_string(s.mode);
+  emit_range(out, "distance_m", s.distance_m);
+  emit_range(out, "lateral_m", s.lateral_m);
+  out << YAML::Key << "pose" << YAML::Value << YAML::Flow << YAML::BeginSeq << s.pose.x_m << s.pose.y_m
+      << rad_to_deg(s.pose.heading_rad) << YAML::EndSeq;
+  out << YAML::Key << "position_noise_m" << YAML::Value << s.position_noise_m;
+  out << YAML::Key << "heading_noise_deg" << YAML::Value << s.heading_noise_deg;
+  out << YAML::EndMap;
+  out << YAML::Key << "milestone" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "mode" << YAML::Value << to_string(spec.milestone.mode);
+  out << YAML::Key << "point" << YAML::Value << YAML::Flow << YAML::BeginSeq << spec.milestone.point_m.x()
+      << spec.milestone.point_m.y() << YAML::EndSeq;
+  out << YAML::Key << "radius_m" << YAML::Value << spec.milestone.radius_m;
+  out << YAML::EndMap;
+  out << YAML::Key << "vehicle" << YAML::Value << spec.vehicle;
+  out << YAML::Key << "sensor" << YAML::Value << spec.sensor;
+  out << YAML::Key << "direction" << YAML::Value << to_string(spec.direction);
+  out << YAML::Key << "max_attempts" << YAML::Value << spec.max_attempts;
+  out << YAML::EndMap;
+  return std::string(out.c_str()) + "\n";
+}
+
+}  // namespace parkrl

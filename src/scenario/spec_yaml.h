@@ -1,0 +1,17 @@
+// ScenarioSpec <-> YAML. Unknown keys and wrong types are InputErrors of the
+// form "file:line: key 'a.b': what"; readers take text (tests need no file).
+#pragma once
+
+#include <string>
+
+#include "scenario/spec.h"
+
+namespace parkrl {
+
+// `file` names the text in messages; relative lot paths resolve against its folder.
+ScenarioSpec parse_scenario_spec(const std::string& yaml_text, const std::string& file);
+ScenarioSpec load_scenario_spec(const std::string& path);
+// Writes every field, so the text reads back to an equal spec.
+std::string scenario_spec_to_yaml(const ScenarioSpec& spec);
+
+}  // namespace parkrl

@@ -1,0 +1,97 @@
+#include <cmath>
+#include <string>
+
+#include "core/error.h"
+#include "sumo/readers.h"
+#include "sumo/xml_util.h"
+
+namespace parkrl {
+
+namespace {
+
+Params read_params(const sumo_xml::Document& doc, const pugi::xml_node& node) {
+  Params params;
+  for (const pugi::xml_node& p : node.children("param")) {
+    params[doc.required(p, "key")] = doc.optional(p, "value", "");
+  }
+  return params;
+}
+
+ParkingAreaSpec read_area(const sumo_xml::Document& doc, const pugi::xml_node& node) {
+  // The attribute set of parkingAreaType in SUMO 1.15's additional_file.xsd,
+  // plus `lefthand`, which later SUMO versions accept.
+  doc.check_attributes(node, {"id", "lane", "roadsideCapacity", "onRoad", "startPos", "endPos", "friendlyPos",
+                              "lines", "width", "length", "angle", "name", "departPos", "lefthand"});
+  ParkingAreaSpec area;
+  area.id = doc.required(node, "id");
+  area.lane_id = doc.required(node, "lane");
+  area.start_pos_m = doc.number(node, "startPos", 0.0);
+  area.end_pos_m = doc.number(node, "endPos", std::nan(""));  // NaN: the lane end, resolved in build_lot
+  area.roadside_capacity = doc.integer(node, "roadsideCapacity", 0);
+  if (area.roadside_capacity < 0) {
+    doc.fail(node, "parkingArea '" + area.id + "': roadsideCapacity must be >= 0, found " +
+                       std::to_string(area.roadside_capacity));
+  }
+  area.on_road = doc.boolean(node, "onRoad", false);
+  area.friendly_pos = doc.boolean(node, "friendlyPos", false);
+  area.lefthand = doc.boolean(node, "lefthand", false);
+  area.width_m = doc.number(node, "width", 3.2);
+  area.length_m = doc.number(node, "length", 0.0);
+  area.angle_deg = doc.number(node, "angle", 0.0);
+  if (area.width_m <= 0.0) doc.fail(node, "parkingArea '" + area.id + "': width must be > 0");
+  if (node.attribute("length") && area.length_m <= 0.0) doc.fail(node, "parkingArea '" + area.id + "': length must be > 0");
+  area.name = doc.optional(node, "name", "");
+  area.lines = doc.optional(node, "lines", "");
+  area.depart_pos = doc.optional(node, "departPos", "");
+  area.params = read_params(doc, node);
+  area.line = doc.line_of(node);
+  return area;
+}
+
+RawSpace read_space(const sumo_xml::Document& doc, const pugi::xml_node& node, const ParkingAreaSpec& area) {
+  doc.check_attributes(node, {"x", "y", "z", "name", "width", "length", "angle", "slope"});
+  RawSpace space;
+  space.position_m = {doc.required_number(node, "x"), doc.required_number(node, "y")};
+  // A space inherits width, length and angle from its parkingArea (SUMO's
+  // NLHandler::addParkingSpace); an area length of 0 means 7.5 m there.
+  space.width_m = doc.number(node, "width", area.width_m);
+  space.length_m = doc.number(node, "length", area.length_m > 0.0 ? area.length_m : 7.5);
+  space.angle_deg = doc.number(node, "angle", area.angle_deg);
+  if (space.width_m <= 0.0 || space.length_m <= 0.0) doc.fail(node, "space width and length must be > 0");
+  space.name = doc.optional(node, "name", "");
+  space.line = doc.line_of(node);
+  return space;
+}
+
+}  // namespace
+
+AdditionalContent read_additional(const std::string& xml, const std::string& file) {
+  const sumo_xml::Document doc(xml, file);
+  const pugi::xml_node root = doc.doc().child("additional");
+  if (!root) throw_input_error(file, 1, "not a SUMO additional file: no <additional> element");
+  AdditionalContent content;
+  for (const pugi::xml_node& node : root.children()) {
+    const std::string tag = node.name();
+    if (tag == "parkingArea") {
+      content.areas.push_back(read_area(doc, node));
+      std::vector<RawSpace> spaces;
+      for (const pugi::xml_node& s : node.children("space")) spaces.push_back(read_space(doc, s, content.areas.back()));
+      content.spaces.push_back(std::move(spaces));
+    } else if (tag == "poly") {
+      RawPoly poly{doc.required(node, "id"), doc.optional(node, "type", ""), doc.shape(node, "shape"), doc.line_of(node)};
+      content.polys.push_back(std::move(poly));
+    } else if (tag == "poi") {
+      MarkerSpec marker;
+      marker.id = doc.required(node, "id");
+      marker.type = doc.optional(node, "type", "");
+      marker.position_m = {doc.required_number(node, "x"), doc.required_number(node, "y")};
+      marker.heading_rad = navi_deg_to_heading_rad(doc.number(node, "angle", 0.0));
+      marker.params = read_params(doc, node);
+      content.markers.push_back(std::move(marker));
+    }
+    // Other SUMO additionals (detectors, vTypes, ...) are legal and not ours.
+  }
+  return content;
+}
+
+}  // namespace parkrl

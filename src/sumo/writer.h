@@ -1,0 +1,47 @@
+// Writes parkrl lots back as SUMO files. The inputs are plain SUMO-level
+// values (src/scenario converts a Scenario into them), so this module knows
+// nothing of scenarios. Thread-safe.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "sumo/lot.h"
+
+namespace parkrl {
+
+// One parkingArea holding exactly one space, so that each parked vehicle
+// stands in its own space at its own pose.
+struct ExportSpace {
+  std::string area_id;
+  std::string lane_id;
+  double lane_length_m = 0.0;
+  OrientedBox footprint;  // the car's footprint (SUMO's front at one end)
+  std::string name;
+};
+
+struct ExportVehicle {
+  std::string id;
+  std::string area_id;
+  std::string edge_id;
+  double length_m = 4.5;
+  double width_m = 1.8;
+};
+
+struct SumoExport {
+  std::vector<ExportSpace> spaces;
+  std::vector<StaticBox> statics;
+  std::vector<MarkerSpec> markers;
+  std::vector<ExportVehicle> vehicles;
+};
+
+std::string additional_xml(const SumoExport& lot);
+std::string routes_xml(const SumoExport& lot);
+// A .sumocfg that loads the three files for the given time.
+std::string sumocfg_xml(const std::string& net_file, const std::string& additional_file, const std::string& routes_file,
+                        double end_time_s);
+
+// Number text as SUMO files carry it: fixed, trailing zeros trimmed.
+std::string sumo_number(double value);
+
+}  // namespace parkrl

@@ -1,0 +1,42 @@
+<?xml version="1.0" encoding="UTF-8"?>
+
+<!-- generated on 2026-12-12 13:58:48 by Eclipse SUMO netconvert Version 1.15.0
+<configuration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/netconvertConfiguration.xsd">
+
+    <input>
+        <node-files value="/work/main/sumo_net/angled//angled.nod.xml"/>
+        <edge-files value="/work/main/sumo_net/angled//angled.edg.xml"/>
+    </input>
+
+    <output>
+        <output-file value="/work/main/sumo_net/angled//angled.net.xml"/>
+        <output.street-names value="false"/>
+    </output>
+
+    <processing>
+        <offset.disable-normalization value="true"/>
+    </processing>
+
+    <junctions>
+        <no-turnarounds value="true"/>
+    </junctions>
+
+    <report>
+        <no-warnings value="true"/>
+    </report>
+
+</configuration>
+-->
+
+<net version="1.9" junctionCornerDetail="5" limitTurnSpeed="5.50" xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/net_file.xsd">
+
+    <location netOffset="0.00,0.00" convBoundary="0.00,0.00,64.00,0.00" origBoundary="0.00,0.00,64.00,0.00" projParameter="!"/>
+
+    <edge id="aisle" from="w" to="e" priority="-1" spreadType="center">
+        <lane id="aisle_0" index="0" speed="3.00" length="64.00" width="4.00" shape="0.00,0.00 64.00,0.00"/>
+    </edge>
+
+    <junction id="e" type="dead_end" x="64.00" y="0.00" incLanes="aisle_0" intLanes="" shape="64.00,-2.00 64.00,2.00"/>
+    <junction id="w" type="dead_end" x="0.00" y="0.00" incLanes="" intLanes="" shape="0.00,2.00 0.00,-2.00"/>
+
+</net>

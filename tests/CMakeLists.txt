@@ -1,0 +1,22 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_executable(parkrl_tests
+  core/geometry_test.cpp
+  core/rng_test.cpp
+  sumo/readers_test.cpp
+  sumo/sumo_oracle_test.cpp
+  scenario/spec_yaml_test.cpp
+  scenario/generator_test.cpp
+  scenario/scenario_json_test.cpp
+  scenario/scenario_export_test.cpp
+  render/birdseye_test.cpp
+)
+target_include_directories(parkrl_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(parkrl_tests PRIVATE parkrl_scenario parkrl_render parkrl_sumo SUMO::libsumocpp GTest::gtest_main)
+target_compile_definitions(parkrl_tests PRIVATE
+  PARKRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}" PARKRL_BINARY="$<TARGET_FILE:parkrl>")
+gtest_discover_tests(parkrl_tests PROPERTIES ENVIRONMENT "SUMO_HOME=/usr/share/sumo" DISCOVERY_TIMEOUT 60)
+
+add_subdirectory(cli)
+add_subdirectory(bench)

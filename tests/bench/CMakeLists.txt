@@ -1,0 +1,5 @@
+find_package(benchmark REQUIRED)
+add_executable(parkrl_bench_generate generate_bench.cpp)
+target_link_libraries(parkrl_bench_generate PRIVATE parkrl_scenario benchmark::benchmark_main)
+target_compile_definitions(parkrl_bench_generate PRIVATE PARKRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_include_directories(parkrl_bench_generate PRIVATE ${PROJECT_SOURCE_DIR}/tests)

@@ -1,0 +1,7 @@
+# End-to-end checks of the parkrl binary: exit status 2 and one-line errors
+# for bad input, and no partial output folder.
+add_test(NAME cli.generate_errors
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/generate_errors_test.sh $<TARGET_FILE:parkrl> ${PROJECT_SOURCE_DIR})
+add_test(NAME cli.generate_deterministic
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/generate_deterministic_test.sh $<TARGET_FILE:parkrl> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.generate_errors cli.generate_deterministic PROPERTIES ENVIRONMENT "SUMO_HOME=/usr/share/sumo")

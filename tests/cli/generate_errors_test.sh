@@ -1,0 +1,52 @@
+#!/usr/bin/env bash
+# Each bad input: exit status 2, a one-line error naming file and line/key,
+# and no output folder (nor a staging folder) left behind.
+set -u
+parkrl=$1
+src=$2
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+fail=0
+expect() {  # expect <name> <expected error line> <parkrl args...>
+  local name=$1 want=$2
+  shift 2
+  local out="$tmp/out_$name"
+  local err
+  err=$("$parkrl" generate "$@" --out "$out" 2>&1 >/dev/null)
+  local code=$?
+  if [[ $code -ne 2 ]]; then echo "FAIL $name: exit $code, want 2 ($err)"; fail=1; fi
+  if [[ $(printf '%s\n' "$err" | wc -l) -ne 1 ]]; then echo "FAIL $name: not one line: $err"; fail=1; fi
+  if [[ "$err" != "$want" ]]; then echo "FAIL $name: got '$err' want '$want'"; fail=1; fi
+  if ls -A "$tmp" | grep -q "out_$name"; then echo "FAIL $name: partial output left"; fail=1; fi
+}
+mkdir -p "$tmp/lot"
+cp "$src/sumo_net/bay/bay.net.xml" "$tmp/lot/"
+printf 'lot: {dir: lot}\n' > "$tmp/ok.yaml"
+
+expect missing_file "parkrl: error: $tmp/none.yaml: cannot open file: No such file or directory" --scenario "$tmp/none.yaml"
+
+printf '<additional>\n  <parkingArea id="pa" lane="aisle_e_0" roadsideCapacity="3">\n</additional>\n' > "$tmp/lot/bay.add.xml"
+expect malformed_xml "parkrl: error: $tmp/lot/bay.add.xml:3: malformed XML: Start-end tags mismatch" --scenario "$tmp/ok.yaml"
+
+printf '<additional>\n  <parkingArea id="pa" lane="nolane_0" roadsideCapacity="3"/>\n</additional>\n' > "$tmp/lot/bay.add.xml"
+expect unknown_lane "parkrl: error: $tmp/lot/bay.add.xml:2: <parkingArea>: parkingArea 'pa' is on unknown lane 'nolane_0'" --scenario "$tmp/ok.yaml"
+
+printf '<additional>\n  <parkingArea id="pa" lane="aisle_e_0" roadsideCapacity="0"/>\n</additional>\n' > "$tmp/lot/bay.add.xml"
+expect zero_capacity "parkrl: error: $tmp/lot/bay.add.xml:2: <parkingArea>: parkingArea 'pa' has capacity 0 (roadsideCapacity 0 and no <space>)" --scenario "$tmp/ok.yaml"
+
+printf 'lot: {dir: %s/sumo_net/bay}\nocupancy: {source: random}\n' "$src" > "$tmp/key.yaml"
+expect unknown_key "parkrl: error: $tmp/key.yaml:2: key 'ocupancy': is not a known key" --scenario "$tmp/key.yaml"
+
+printf 'lot: {dir: %s/sumo_net/bay}\nocCupancy: 1\n' "$src" | sed 's/ocCupancy: 1/occupancy: {probability: high}/' > "$tmp/type.yaml"
+expect wrong_type "parkrl: error: $tmp/type.yaml:2: key 'occupancy.probability': must be a number, found 'high'" --scenario "$tmp/type.yaml"
+
+printf 'lot: {dir: %s/sumo_net/bay}\noccupancy: {source: random, count: 40}\n' "$src" > "$tmp/full.yaml"
+expect no_free_slot "parkrl: error: $tmp/full.yaml: key 'occupancy.count': at least 40 parked cars leave no free slot (lot 'bay' has 40 slots)" --scenario "$tmp/full.yaml"
+
+# An existing folder is never overwritten without --overwrite.
+mkdir -p "$tmp/keep" && echo precious > "$tmp/keep/file"
+err=$("$parkrl" generate --scenario "$src/scenarios/bay.yaml" --count 1 --out "$tmp/keep" 2>&1 >/dev/null)
+if [[ $? -ne 2 || "$(cat "$tmp/keep/file")" != precious ]]; then echo "FAIL existing folder: $err"; fail=1; fi
+
+if [[ $fail -eq 0 ]]; then echo "all generate error cases passed"; fi
+exit $fail

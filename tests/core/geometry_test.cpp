@@ -1,0 +1,48 @@
+#include "core/geometry.h"
+
+#include <gtest/gtest.h>
+
+namespace parkrl {
+namespace {
+
+TEST(Geometry, WrapAngle) {
+  EXPECT_NEAR(wrap_angle_rad(3.0 * kPi), kPi, 1e-12);
+  EXPECT_NEAR(wrap_angle_rad(-kPi / 2 - 2 * kPi), -kPi / 2, 1e-12);
+  EXPECT_NEAR(wrap_angle_rad(0.25), 0.25, 1e-15);
+}
+
+TEST(Geometry, BoxCornersAndContains) {
+  const OrientedBox b{{1.0, 2.0}, kPi / 2, 4.0, 2.0};  // long axis along +Y
+  const auto c = b.corners();
+  EXPECT_NEAR(c[0].x(), 0.0, 1e-12);  // front-left: front is +Y, left is -X
+  EXPECT_NEAR(c[0].y(), 4.0, 1e-12);
+  EXPECT_TRUE(b.contains({1.9, 3.9}));
+  EXPECT_FALSE(b.contains({2.1, 2.0}));
+}
+
+TEST(Geometry, OverlapSeparatingAxis) {
+  const OrientedBox a{{0, 0}, 0.0, 2.0, 2.0};
+  EXPECT_TRUE(overlaps(a, {{1.9, 0}, 0.0, 2.0, 2.0}));
+  EXPECT_FALSE(overlaps(a, {{2.0, 0}, 0.0, 2.0, 2.0}));  // touching is not overlapping
+  // A diamond whose corner reaches x = 1 + sqrt(2) - 0.01 from centre 2.4.
+  EXPECT_TRUE(overlaps(a, {{2.4, 0}, kPi / 4, 2.0, 2.0}));
+  EXPECT_FALSE(overlaps(a, {{2.5, 0}, kPi / 4, 2.0, 2.0}));
+}
+
+TEST(Geometry, PolylineWalkAndOffset) {
+  const Polyline line{{0, 0}, {10, 0}, {10, 10}};
+  EXPECT_DOUBLE_EQ(polyline_length_m(line), 20.0);
+  EXPECT_TRUE(polyline_point_at(line, 15.0).isApprox(Vec2(10, 5)));
+  EXPECT_TRUE(polyline_dir_at(line, 12.0).isApprox(Vec2(0, 1)));
+  const Polyline right = polyline_offset_right({{0, 0}, {10, 0}}, 2.0);
+  EXPECT_TRUE(right[0].isApprox(Vec2(0, -2)));
+  const PolylineProjection p = polyline_project(line, {12, 4});
+  EXPECT_NEAR(p.s_m, 14.0, 1e-12);
+  EXPECT_NEAR(p.distance_m, 2.0, 1e-12);
+  const Polyline sub = polyline_subpart(line, 5.0, 15.0);
+  ASSERT_EQ(sub.size(), 3u);
+  EXPECT_TRUE(sub[1].isApprox(Vec2(10, 0)));
+}
+
+}  // namespace
+}  // namespace parkrl

@@ -1,0 +1,121 @@
+#include "scenario/generator.h"
+
+#include <gtest/gtest.h>
+
+#include "core/error.h"
+#include "scenario/scenario_json.h"
+#include "scenario/spec_yaml.h"
+#include "test_paths.h"
+
+namespace parkrl {
+namespace {
+
+ScenarioSpec spec_of(const std::string& name) { return load_scenario_spec(test::source_path("scenarios/" + name + ".yaml")); }
+
+std::string message_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+TEST(Generator, SameSeedSameBytesDifferentSeedsDiffer) {
+  const ScenarioGenerator gen(spec_of("bay"));
+  EXPECT_EQ(scenario_to_json(gen.generate(11)), scenario_to_json(gen.generate(11)));
+  EXPECT_NE(scenario_to_json(gen.generate(11)), scenario_to_json(gen.generate(12)));
+  // A second generator from the same spec agrees byte for byte.
+  const ScenarioGenerator again(spec_of("bay"));
+  EXPECT_EQ(scenario_to_json(gen.generate(5)), scenario_to_json(again.generate(5)));
+}
+
+TEST(Generator, FeasibleOverManySeeds) {
+  for (const char* name : {"bay", "parallel", "angled", "bay_complex", "parallel_extreme"}) {
+    const ScenarioGenerator gen(spec_of(name));
+    for (uint64_t seed = 0; seed < 200; ++seed) {
+      const Scenario sc = gen.generate(seed);
+      ASSERT_FALSE(sc.slots[sc.target.slot].occupied) << name << " " << seed;
+      const OrientedBox ego{sc.start.position(), sc.start.heading_rad, sc.vehicle.length_m, sc.vehicle.width_m};
+      for (const StaticBox& s : sc.statics) {
+        ASSERT_FALSE(overlaps(ego, s.box)) << name << " seed " << seed << " start hits " << s.id;
+        OrientedBox inner = sc.target.box;
+        inner.length_m -= 0.04;
+        inner.width_m -= 0.04;
+        ASSERT_FALSE(overlaps(inner, s.box)) << name << " seed " << seed << " target hits " << s.id;
+      }
+    }
+  }
+}
+
+TEST(Generator, RarlapSceneIsThePapers) {
+  const ScenarioGenerator gen(spec_of("rarlap"));
+  const Scenario a = gen.generate(1);
+  const Scenario b = gen.generate(2);
+  EXPECT_EQ(scenario_to_json(a).substr(scenario_to_json(a).find("\"bounds\"")),
+            scenario_to_json(b).substr(scenario_to_json(b).find("\"bounds\"")));  // fixed scene
+  // rarlap.md: target (-1.5, -7.21), start (16.67, 3.16) heading 180 deg,
+  // milestone (5.34, 2.79) 1 x 1 m, six parked cars 1.8 x 4.5 m.
+  EXPECT_NEAR(a.target.box.centre_m.x(), -1.5, 1e-9);
+  EXPECT_NEAR(a.target.box.centre_m.y(), -7.21, 1e-9);
+  EXPECT_NEAR(a.start.x_m, 16.67, 1e-9);
+  EXPECT_NEAR(a.start.y_m, 3.16, 1e-9);
+  EXPECT_NEAR(std::abs(a.start.heading_rad), kPi, 1e-9);
+  EXPECT_NEAR(a.milestone_m.x(), 5.34, 1e-9);
+  EXPECT_NEAR(a.milestone_radius_m, 0.5, 1e-12);
+  int cars = 0;
+  for (const StaticBox& s : a.statics) {
+    if (s.kind != StaticKind::kParkedCar) continue;
+    ++cars;
+    EXPECT_NEAR(s.box.length_m, 4.5, 1e-12);
+    EXPECT_NEAR(s.box.width_m, 1.8, 1e-12);
+    EXPECT_NEAR(s.box.heading_rad, kPi / 2, 1e-9);  // nose along +Y
+  }
+  EXPECT_EQ(cars, 6);
+  ASSERT_EQ(a.target.goal_headings_rad.size(), 1u);
+  EXPECT_NEAR(a.target.goal_headings_rad[0], -kPi / 2, 1e-9);  // forward into the slot
+}
+
+TEST(Generator, SlotVariationKeepsRowsAbutting) {
+  ScenarioSpec spec = spec_of("bay");
+  spec.slots.width_m = Range{3.0, 3.0};
+  const ScenarioGenerator gen(spec);
+  const Scenario sc = gen.generate(3);
+  for (size_t i = 1; i < 20; ++i) {  // the north row
+    EXPECT_NEAR(sc.slots[i].box.width_m, 3.0, 1e-12);
+    EXPECT_NEAR((sc.slots[i].box.centre_m - sc.slots[i - 1].box.centre_m).norm(), 3.0, 1e-9);
+  }
+}
+
+TEST(Generator, ImpossibleSpecsAreClearErrors) {
+  ScenarioSpec full = spec_of("bay");
+  full.occupancy.count = Range{40, 40};
+  EXPECT_EQ(message_of([&] { ScenarioGenerator g(full); }),
+            full.file + ": key 'occupancy.count': at least 40 parked cars leave no free slot (lot 'bay' has 40 slots)");
+  ScenarioSpec bad_target = spec_of("bay");
+  bad_target.target = {TargetChoice::kId, "north/99"};
+  EXPECT_NE(message_of([&] { ScenarioGenerator g(bad_target); }).find("key 'target.id': no slot 'north/99' in lot 'bay'"),
+            std::string::npos);
+  ScenarioSpec far = spec_of("bay");
+  far.start.distance_m = Range{500, 600};
+  far.max_attempts = 5;
+  const ScenarioGenerator g(far);
+  EXPECT_EQ(message_of([&] { g.generate(1); }),
+            far.file + ": no feasible scenario in 5 attempts for seed 1: start distance falls off lane 'aisle_w_0'");
+}
+
+TEST(Generator, SumoOccupancyGivesBusyLot) {
+  const ScenarioGenerator gen(spec_of("bay_sumo"), 3);
+  ASSERT_EQ(gen.sumo_snapshots().size(), 16u);
+  // 60 arrivals/h x 1800 s mean stay: about 30 of the 40 places taken.
+  size_t occupied = gen.sumo_snapshots().back().occupants.size();
+  EXPECT_GE(occupied, 15u);
+  EXPECT_LE(occupied, 40u);
+  const Scenario sc = gen.generate(4);
+  EXPECT_FALSE(sc.slots[sc.target.slot].occupied);
+  const ScenarioGenerator again(spec_of("bay_sumo"), 3);
+  EXPECT_EQ(scenario_to_json(gen.generate(9)), scenario_to_json(again.generate(9)));
+}
+
+}  // namespace
+}  // namespace parkrl

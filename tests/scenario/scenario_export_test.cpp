@@ -1,0 +1,62 @@
+// Exported scenarios load in `sumo` with validation, SUMO parks each
+// vehicle where the scenario has its car, and the additional file reads back
+// as a parkrl lot with the same slots.
+#include "scenario/scenario_export.h"
+
+#include <gtest/gtest.h>
+#include <libsumo/libsumo.h>
+
+#include <cstdlib>
+#include <filesystem>
+
+#include "scenario/generator.h"
+#include "scenario/spec_yaml.h"
+#include "sumo/occupancy_sim.h"
+#include "sumo/readers.h"
+#include "test_paths.h"
+
+namespace parkrl {
+namespace {
+
+namespace fs = std::filesystem;
+
+class Export : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(Export, SumoLoadsAndParksTheCars) {
+  ensure_sumo_home();
+  const ScenarioGenerator gen(load_scenario_spec(test::source_path("scenarios/" + GetParam() + ".yaml")));
+  const Scenario sc = gen.generate(8);
+  const fs::path dir = fs::temp_directory_path() / ("parkrl_export_" + GetParam() + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const SumoFiles files = export_scenario_to_sumo(sc, dir.string(), "lot");
+  const std::string cmd = "cd " + dir.string() + " && sumo -c " + files.config +
+                          " --xml-validation always --no-step-log > sumo.log 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+
+  const LotSpec back = load_lot((dir / files.net).string(), (dir / files.additional).string());
+  ASSERT_EQ(back.slots.size(), sc.slots.size());
+  EXPECT_NE(back.find_marker("parkrl.start"), nullptr);
+
+  libsumo::Simulation::start({"sumo", "-c", (dir / files.config).string(), "--no-step-log", "--no-warnings"});
+  for (int t = 0; t < 60 + 2 * static_cast<int>(sc.statics.size()) + 100; ++t) libsumo::Simulation::step();
+  int checked = 0;
+  for (const StaticBox& s : sc.statics) {
+    if (s.kind != StaticKind::kParkedCar) continue;
+    std::string id = "parked_" + s.id.substr(4);
+    for (char& c : id) c = (c == '/' || c == ':') ? '_' : c;
+    const libsumo::TraCIPosition p = libsumo::Vehicle::getPosition(id);
+    const double heading = navi_deg_to_heading_rad(libsumo::Vehicle::getAngle(id));
+    const Vec2 centre = Vec2(p.x, p.y) - 0.5 * s.box.length_m * heading_dir(heading);
+    EXPECT_LT((centre - s.box.centre_m).norm(), 0.05) << id;
+    ++checked;
+  }
+  libsumo::Simulation::close();
+  EXPECT_GT(checked, 0);
+  fs::remove_all(dir);
+}
+
+INSTANTIATE_TEST_SUITE_P(Lots, Export, ::testing::Values("bay", "rarlap", "parallel"));
+
+}  // namespace
+}  // namespace parkrl

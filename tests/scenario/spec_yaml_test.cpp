@@ -1,0 +1,80 @@
+#include "scenario/spec_yaml.h"
+
+#include <gtest/gtest.h>
+
+#include "core/error.h"
+
+namespace parkrl {
+namespace {
+
+std::string message_of(const std::string& yaml) {
+  try {
+    parse_scenario_spec(yaml, "s.yaml");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+TEST(SpecYaml, ReadsFieldsAndResolvesLotPath) {
+  const ScenarioSpec s = parse_scenario_spec(R"(
+name: t
+lot: {dir: ../sumo_net/bay}
+slots: {width_m: [2.4, 2.8]}
+occupancy: {source: random, count: [3, 5]}
+start: {mode: fixed, pose: [1, 2, 90]}
+target: {choose: nearest}
+direction: either
+)", "scenarios/t.yaml");
+  EXPECT_EQ(s.name, "t");
+  EXPECT_EQ(s.lot.dir, "sumo_net/bay");
+  ASSERT_TRUE(s.slots.width_m.has_value());
+  EXPECT_EQ(*s.slots.width_m, (Range{2.4, 2.8}));
+  EXPECT_EQ(*s.occupancy.count, (Range{3, 5}));
+  EXPECT_NEAR(s.start.pose.heading_rad, kPi / 2, 1e-12);
+  EXPECT_EQ(s.direction, ParkingDirection::kEither);
+}
+
+TEST(SpecYaml, UnknownKeyNamesFileLineAndKey) {
+  EXPECT_EQ(message_of("lot: {dir: x}\noccupancy:\n  source: random\n  probabilty: 0.4\n"),
+            "s.yaml:4: key 'occupancy.probabilty': is not a known key");
+}
+
+TEST(SpecYaml, WrongTypeNamesValue) {
+  EXPECT_EQ(message_of("lot: {dir: x}\nobstacles:\n  count: many\n"),
+            "s.yaml:3: key 'obstacles.count': must be a number, found 'many'");
+  EXPECT_EQ(message_of("lot: {dir: x}\ndirection: sideways\n"),
+            "s.yaml:2: key 'direction': must be one of forward, reverse, either, found 'sideways'");
+}
+
+TEST(SpecYaml, MissingLotAndBadRange) {
+  EXPECT_EQ(message_of("name: x\n"), "s.yaml:1: key 'lot': needs 'dir' or both 'net_file' and 'additional_file'");
+  EXPECT_EQ(message_of("lot: {dir: x}\nslots: {width_m: [3, 2]}\n"), "s.yaml:2: key 'slots.width_m': range [lo, hi] needs lo <= hi");
+  EXPECT_EQ(message_of("lot: {dir: x}\nname: [\n"), "s.yaml:3: malformed YAML: end of sequence flow not found");
+}
+
+TEST(SpecYaml, RoundTrip) {
+  ScenarioSpec s = parse_scenario_spec(R"(
+lot: {dir: /lots/bay}
+slots: {length_m: 5.5, aisle_offset_m: [-0.5, 0.25]}
+occupancy:
+  source: sumo
+  demand: {arrival_rate_per_h: 90, vehicle_types: [{id: a, length_m: 4, width_m: 1.8, probability: 2}]}
+obstacles: {count: [1, 3]}
+start: {mode: fixed, pose: [3.5, -2, 45], heading_noise_deg: 4}
+milestone: {mode: fixed, point: [1, 2], radius_m: 0.5}
+vehicle: rarlap
+)", "s.yaml");
+  const ScenarioSpec back = parse_scenario_spec(scenario_spec_to_yaml(s), "s.yaml");
+  EXPECT_EQ(scenario_spec_to_yaml(back), scenario_spec_to_yaml(s));
+  EXPECT_EQ(back.lot.dir, "/lots/bay");
+  EXPECT_EQ(*back.slots.length_m, (Range{5.5, 5.5}));
+  EXPECT_EQ(back.occupancy.source, OccupancySource::kSumo);
+  EXPECT_EQ(back.occupancy.demand.vehicle_types.at(0).id, "a");
+  EXPECT_NEAR(back.start.pose.heading_rad, s.start.pose.heading_rad, 1e-12);
+  EXPECT_EQ(back.milestone.point_m, s.milestone.point_m);
+  EXPECT_EQ(back.vehicle, "rarlap");
+}
+
+}  // namespace
+}  // namespace parkrl
