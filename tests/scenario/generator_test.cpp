@@ -10,16 +10,9 @@
 namespace parkrl {
 namespace {
 
-ScenarioSpec spec_of(const std::string& name) { return load_scenario_spec(test::source_path("scenarios/" + name + ".yaml")); }
+using test::message_of;
 
-std::string message_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "no error";
-}
+ScenarioSpec spec_of(const std::string& name) { return load_scenario_spec(test::source_path("scenarios/" + name + ".yaml")); }
 
 TEST(Generator, SameSeedSameBytesDifferentSeedsDiffer) {
   const ScenarioGenerator gen(spec_of("bay"));

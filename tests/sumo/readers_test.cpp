@@ -4,9 +4,12 @@
 
 #include "core/error.h"
 #include "sumo/placement.h"
+#include "test_paths.h"
 
 namespace parkrl {
 namespace {
+
+using test::message_of;
 
 const char* kNet = R"(<net version="1.9">
   <edge id=":j_0" function="internal"><lane id=":j_0_0" index="0" length="1" shape="0,0 1,0"/></edge>
@@ -15,15 +18,6 @@ const char* kNet = R"(<net version="1.9">
   </edge>
 </net>
 )";
-
-std::string message_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "no error";
-}
 
 TEST(NetReader, SkipsInternalEdges) {
   const auto lanes = read_net_lanes(kNet, "t.net.xml");

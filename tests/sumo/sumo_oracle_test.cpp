@@ -15,17 +15,12 @@
 namespace parkrl {
 namespace {
 
-class SumoOracle : public ::testing::TestWithParam<std::string> {};
-
-TEST_P(SumoOracle, EverySlotWhereSumoParks) {
-  ensure_sumo_home();
-  const LotSpec lot = load_lot_dir(test::lot_dir(GetParam()));
-  ASSERT_FALSE(lot.slots.empty());
+// Starts libsumo on the lot's files and has SUMO park one vehicle in every
+// slot, each as long as its slot; returns vehicle id -> slot index. SUMO
+// fills a parking area's lots in order, so the k-th arrival takes lot k.
+std::map<std::string, int> park_every_slot(const LotSpec& lot) {
   libsumo::Simulation::start({"sumo", "-n", lot.net_file, "-a", lot.additional_file, "--no-step-log", "--no-warnings",
                               "--xml-validation", "never"});
-  // A vehicle as long as its slot has its centre at the slot centre (SUMO
-  // puts a parked car's front at the space's front). SUMO fills a parking
-  // area's lots in order, so the k-th arrival at an area takes lot k.
   std::map<std::string, int> vehicle_slot;
   int depart = 0;
   for (const ParkingAreaSpec& area : lot.areas) {
@@ -35,12 +30,24 @@ TEST_P(SumoOracle, EverySlotWhereSumoParks) {
       libsumo::VehicleType::copy("DEFAULT_VEHTYPE", "t" + v);
       libsumo::VehicleType::setLength("t" + v, lot.slots[s].box.length_m);
       libsumo::VehicleType::setWidth("t" + v, std::min(1.8, lot.slots[s].box.width_m));
-      libsumo::Vehicle::add(v, "r_" + area.id, "t" + v, std::to_string(2 * depart++));
+      libsumo::Vehicle::add(v, "r_" + area.id, "t" + v, std::to_string(3 * depart++));
       libsumo::Vehicle::setStop(v, area.id, 1.0, 0, 1e5, libsumo::STOP_PARKING | libsumo::STOP_PARKING_AREA);
       vehicle_slot[v] = s;
     }
   }
-  for (int t = 0; t < 2 * depart + 300; ++t) libsumo::Simulation::step();
+  for (int t = 0; t < 3 * depart + 300; ++t) libsumo::Simulation::step();
+  return vehicle_slot;
+}
+
+class SumoOracle : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(SumoOracle, EverySlotWhereSumoParks) {
+  ensure_sumo_home();
+  const LotSpec lot = load_lot_dir(test::lot_dir(GetParam()));
+  ASSERT_FALSE(lot.slots.empty());
+  // A vehicle as long as its slot has its centre at the slot centre (SUMO
+  // puts a parked car's front at the space's front).
+  const std::map<std::string, int> vehicle_slot = park_every_slot(lot);
   int parked = 0;
   for (const auto& [v, s] : vehicle_slot) {
     const SlotSpec& slot = lot.slots[s];
@@ -75,21 +82,7 @@ TEST(SumoOracleRoadside, DiagonalLaneAllAngleCases) {
   const std::string net = test::source_path("tests/data/diagonal/diagonal.net.xml");
   const std::string add = test::source_path("tests/data/diagonal/diagonal.add.xml");
   const LotSpec lot = load_lot(net, add);
-  libsumo::Simulation::start({"sumo", "-n", net, "-a", add, "--no-step-log", "--no-warnings", "--xml-validation", "never"});
-  int depart = 0;
-  std::map<std::string, int> vehicle_slot;
-  for (const ParkingAreaSpec& area : lot.areas) {
-    libsumo::Route::add("r_" + area.id, {lot.find_lane(area.lane_id)->edge_id});
-    for (int s : area.slot_indices) {
-      const std::string v = "v" + std::to_string(s);
-      libsumo::VehicleType::copy("DEFAULT_VEHTYPE", "t" + v);
-      libsumo::VehicleType::setLength("t" + v, lot.slots[s].box.length_m);
-      libsumo::Vehicle::add(v, "r_" + area.id, "t" + v, std::to_string(3 * depart++));
-      libsumo::Vehicle::setStop(v, area.id, 1.0, 0, 1e5, libsumo::STOP_PARKING | libsumo::STOP_PARKING_AREA);
-      vehicle_slot[v] = s;
-    }
-  }
-  for (int t = 0; t < 3 * depart + 300; ++t) libsumo::Simulation::step();
+  const std::map<std::string, int> vehicle_slot = park_every_slot(lot);
   for (const auto& [v, s] : vehicle_slot) {
     const SlotSpec& slot = lot.slots[s];
     ASSERT_TRUE(libsumo::Vehicle::getStopState(v) & 2) << v;
