@@ -269,10 +269,16 @@ Attempt generate_once(const LotSpec& lot, const ScenarioSpec& spec, const Vehicl
   const OrientedBox start_box = footprint(sc.start, vehicle);
   const int pillars = static_cast<int>(std::lround(draw(spec.obstacles.count, rng)));
   const std::vector<OrientedBox> corridors = lane_corridors(sc.lanes);
+  // Pillars stand among the slots (where they are in the way), not on the
+  // lanes or beyond the curbs.
+  Bounds2 slot_area = Bounds2::empty();
+  for (const ScenarioSlot& s : sc.slots) {
+    for (const Vec2& c : s.box.corners()) slot_area.expand(c);
+  }
   for (int k = 0; k < pillars; ++k) {
     for (int tries = 0; tries < 30; ++tries) {
       const double size = draw(spec.obstacles.size_m, rng);
-      const Vec2 p(rng.uniform(sc.bounds.min_m.x(), sc.bounds.max_m.x()), rng.uniform(sc.bounds.min_m.y(), sc.bounds.max_m.y()));
+      const Vec2 p(rng.uniform(slot_area.min_m.x(), slot_area.max_m.x()), rng.uniform(slot_area.min_m.y(), slot_area.max_m.y()));
       const OrientedBox pillar{p, 0.0, size, size};
       const bool blocked =
           hits_any(pillar, sc.statics) || overlaps(pillar, inflate(target_slot.box, 0.3)) ||
