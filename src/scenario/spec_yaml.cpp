@@ -70,6 +70,7 @@ class MapReader {
   }
 
   bool has(const std::string& key) const { return static_cast<bool>(node_[key]); }
+  const YAML::Node& node() const { return node_; }
 
   YAML::Node take(const std::string& key) {
     used_.insert(key);
@@ -164,8 +165,10 @@ class MapReader {
   std::set<std::string> used_;
 };
 
+// Fails at the key's line, or at its mapping's line when the key is absent
+// (a missing node has no position).
 void check(bool ok, MapReader& r, const std::string& key, const std::string& what) {
-  if (!ok) r.fail(r.take(key), key, what);
+  if (!ok) r.fail(r.has(key) ? r.take(key) : r.node(), key, what);
 }
 
 void read_demand(MapReader& d, SumoDemand& demand) {

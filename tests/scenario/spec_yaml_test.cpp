@@ -53,6 +53,11 @@ TEST(SpecYaml, MissingLotAndBadRange) {
   EXPECT_EQ(message_of("lot: {dir: x}\nname: [\n"), "s.yaml:3: malformed YAML: end of sequence flow not found");
 }
 
+TEST(SpecYaml, MissingDependentKeyNamesItsMapping) {
+  EXPECT_EQ(message_of("lot: {dir: x}\noccupancy:\n  source: pattern\n"),
+            "s.yaml:3: key 'occupancy.pattern': is needed when source is pattern");
+}
+
 TEST(SpecYaml, RoundTrip) {
   ScenarioSpec s = parse_scenario_spec(R"(
 lot: {dir: /lots/bay}
