@@ -54,6 +54,10 @@ void Bounds2::expand(const Vec2& p) {
   max_m = max_m.cwiseMax(p);
 }
 
+void Bounds2::expand(const OrientedBox& box) {
+  for (const Vec2& c : box.corners()) expand(c);
+}
+
 Bounds2 Bounds2::empty() {
   constexpr double inf = std::numeric_limits<double>::infinity();
   return {Vec2(inf, inf), Vec2(-inf, -inf)};
@@ -119,6 +123,15 @@ Polyline polyline_offset_right(const Polyline& line, double offset_m) {
     out[i] = line[i] + (offset_m / cos_half) * n;
   }
   return out;
+}
+
+std::vector<OrientedBox> polyline_strips(const Polyline& line, double width_m) {
+  std::vector<OrientedBox> strips;
+  for (size_t i = 1; i < line.size(); ++i) {
+    const Vec2 d = line[i] - line[i - 1];
+    strips.push_back({0.5 * (line[i] + line[i - 1]), std::atan2(d.y(), d.x()), d.norm(), width_m});
+  }
+  return strips;
 }
 
 PolylineProjection polyline_project(const Polyline& line, const Vec2& p_m) {

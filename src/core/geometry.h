@@ -19,6 +19,12 @@ inline double rad_to_deg(double rad) { return rad * 180.0 / kPi; }
 
 // Wraps an angle to (-pi, pi].
 double wrap_angle_rad(double angle_rad);
+// Wraps degrees to [0, 360) (SUMO's angle range).
+inline double wrap_deg_360(double deg) {
+  while (deg < 0.0) deg += 360.0;
+  while (deg >= 360.0) deg -= 360.0;
+  return deg;
+}
 
 // Unit vector of a heading.
 inline Vec2 heading_dir(double heading_rad) { return {std::cos(heading_rad), std::sin(heading_rad)}; }
@@ -58,6 +64,7 @@ struct Bounds2 {
     return p.x() >= min_m.x() && p.y() >= min_m.y() && p.x() <= max_m.x() && p.y() <= max_m.y();
   }
   void expand(const Vec2& p);
+  void expand(const OrientedBox& box);
   static Bounds2 empty();
   bool is_empty() const { return min_m.x() > max_m.x(); }
 };
@@ -82,5 +89,8 @@ struct PolylineProjection {
   Vec2 point_m = Vec2::Zero();
 };
 PolylineProjection polyline_project(const Polyline& line, const Vec2& p_m);
+// The strip of the given width along each segment of the line, one box a
+// segment (a lane's drivable corridor).
+std::vector<OrientedBox> polyline_strips(const Polyline& line, double width_m);
 
 }  // namespace parkrl

@@ -80,11 +80,7 @@ Image draw_scenario(const Scenario& sc, const BirdseyeStyle& style, const std::s
   cv::Mat img(f.height_px(), f.width_px(), CV_8UC3, colour(palette::kGround));
   // Lanes as their corridors.
   for (const ScenarioLane& lane : sc.lanes) {
-    for (size_t i = 1; i < lane.shape_m.size(); ++i) {
-      const Vec2 d = lane.shape_m[i] - lane.shape_m[i - 1];
-      fill_box(img, f, {0.5 * (lane.shape_m[i] + lane.shape_m[i - 1]), std::atan2(d.y(), d.x()), d.norm(), lane.width_m},
-               palette::kLane);
-    }
+    for (const OrientedBox& strip : polyline_strips(lane.shape_m, lane.width_m)) fill_box(img, f, strip, palette::kLane);
   }
   fill_box(img, f, sc.target.box, palette::kTarget);
   for (const ScenarioSlot& s : sc.slots) outline_box(img, f, s.box, palette::kSlotLine, 1);

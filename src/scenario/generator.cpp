@@ -129,10 +129,8 @@ bool hits_any(const OrientedBox& box, const std::vector<StaticBox>& statics) {
 std::vector<OrientedBox> lane_corridors(const std::vector<ScenarioLane>& lanes) {
   std::vector<OrientedBox> boxes;
   for (const ScenarioLane& lane : lanes) {
-    for (size_t i = 1; i < lane.shape_m.size(); ++i) {
-      const Vec2 d = lane.shape_m[i] - lane.shape_m[i - 1];
-      boxes.push_back({0.5 * (lane.shape_m[i] + lane.shape_m[i - 1]), std::atan2(d.y(), d.x()), d.norm(), lane.width_m});
-    }
+    const std::vector<OrientedBox> strips = polyline_strips(lane.shape_m, lane.width_m);
+    boxes.insert(boxes.end(), strips.begin(), strips.end());
   }
   return boxes;
 }
@@ -272,9 +270,7 @@ Attempt generate_once(const LotSpec& lot, const ScenarioSpec& spec, const Vehicl
   // Pillars stand among the slots (where they are in the way), not on the
   // lanes or beyond the curbs.
   Bounds2 slot_area = Bounds2::empty();
-  for (const ScenarioSlot& s : sc.slots) {
-    for (const Vec2& c : s.box.corners()) slot_area.expand(c);
-  }
+  for (const ScenarioSlot& s : sc.slots) slot_area.expand(s.box);
   for (int k = 0; k < pillars; ++k) {
     for (int tries = 0; tries < 30; ++tries) {
       const double size = draw(spec.obstacles.size_m, rng);

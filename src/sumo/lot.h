@@ -100,11 +100,6 @@ struct LotSpec {
 
 // SUMO angles are navigation degrees (0 = north, clockwise).
 inline double navi_deg_to_heading_rad(double navi_deg) { return wrap_angle_rad(deg_to_rad(90.0 - navi_deg)); }
-inline double heading_rad_to_navi_deg(double heading_rad) {
-  double navi = 90.0 - rad_to_deg(heading_rad);
-  while (navi < 0.0) navi += 360.0;
-  while (navi >= 360.0) navi -= 360.0;
-  return navi;
-}
+inline double heading_rad_to_navi_deg(double heading_rad) { return wrap_deg_360(90.0 - rad_to_deg(heading_rad)); }
 
 }  // namespace parkrl

@@ -86,10 +86,6 @@ OrientedBox rectangle_from_poly(const RawPoly& poly, const std::string& file) {
   return {centre, std::atan2(e1.y(), e1.x()), e1.norm(), e0.norm()};
 }
 
-void expand_bounds(Bounds2& bounds, const OrientedBox& box) {
-  for (const Vec2& c : box.corners()) bounds.expand(c);
-}
-
 }  // namespace
 
 LotSpec build_lot(std::string name, std::vector<LaneSpec> lanes, const AdditionalContent& additional,
@@ -154,13 +150,10 @@ LotSpec build_lot(std::string name, std::vector<LaneSpec> lanes, const Additiona
 
   lot.bounds = Bounds2::empty();
   for (const LaneSpec& lane : lot.lanes) {
-    for (size_t i = 1; i < lane.shape_m.size(); ++i) {
-      const Vec2 d = lane.shape_m[i] - lane.shape_m[i - 1];
-      expand_bounds(lot.bounds, {0.5 * (lane.shape_m[i] + lane.shape_m[i - 1]), std::atan2(d.y(), d.x()), d.norm(), lane.width_m});
-    }
+    for (const OrientedBox& strip : polyline_strips(lane.shape_m, lane.width_m)) lot.bounds.expand(strip);
   }
-  for (const SlotSpec& s : lot.slots) expand_bounds(lot.bounds, s.box);
-  for (const StaticBox& w : lot.walls) expand_bounds(lot.bounds, w.box);
+  for (const SlotSpec& s : lot.slots) lot.bounds.expand(s.box);
+  for (const StaticBox& w : lot.walls) lot.bounds.expand(w.box);
   for (const MarkerSpec& m : lot.markers) lot.bounds.expand(m.position_m);
   constexpr double kMargin_m = 1.0;
   lot.bounds.min_m -= Vec2(kMargin_m, kMargin_m);

@@ -12,10 +12,7 @@ OrientedBox space_footprint(const Vec2& sumo_xy_m, double sumo_angle_deg, double
 
 SumoSpace footprint_to_space(const OrientedBox& footprint) {
   const Vec2 front = footprint.centre_m + 0.5 * footprint.length_m * heading_dir(footprint.heading_rad);
-  double angle_deg = rad_to_deg(footprint.heading_rad) + 90.0;
-  while (angle_deg < 0.0) angle_deg += 360.0;
-  while (angle_deg >= 360.0) angle_deg -= 360.0;
-  return {front, angle_deg};
+  return {front, wrap_deg_360(rad_to_deg(footprint.heading_rad) + 90.0)};
 }
 
 std::vector<OrientedBox> roadside_footprints(const ParkingAreaSpec& area, const LaneSpec& lane) {
