@@ -21,11 +21,15 @@ find_package(CLI11 CONFIG REQUIRED)
 find_package(SUMO CONFIG REQUIRED HINTS /usr/share/sumo/cmake)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(Threads REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
+find_package(PCL 1.13 REQUIRED COMPONENTS common io)  # name components (toolchain.md)
 
 # Every folder is a library whose link line states what it may use (DESIGN.md).
 add_subdirectory(src/core)
 add_subdirectory(src/sumo)
 add_subdirectory(src/scenario)
+add_subdirectory(src/sim)
 add_subdirectory(src/render)
 add_subdirectory(src/cli)
 

@@ -1,4 +1,5 @@
-// parkrl bench generate: scenarios per second, one core.
+// parkrl bench generate|sim: scenarios per second, physics steps per second;
+// one core.
 #include <CLI/CLI.hpp>
 
 #include <chrono>
@@ -9,6 +10,8 @@
 #include "core/error.h"
 #include "scenario/generator.h"
 #include "scenario/spec_yaml.h"
+#include "scenario/vehicle_presets.h"
+#include "sim/bench_drive.h"
 
 namespace parkrl {
 
@@ -18,6 +21,7 @@ struct BenchConfig {
   std::string what = "generate";
   std::string scenario_file = "scenarios/bay.yaml";
   double seconds = 2.0;
+  int parked_cars = 39;  // sim: the bay lot full but for the target
 };
 
 // Generates for about `seconds` and returns scenarios per second.
@@ -34,8 +38,7 @@ double scenarios_per_second(const ScenarioGenerator& gen, double seconds) {
   return static_cast<double>(n) / s;
 }
 
-int run_bench(const BenchConfig& cfg) {
-  if (cfg.what != "generate") throw InputError("bench: unknown benchmark '" + cfg.what + "' (known: generate)");
+int bench_generate(const BenchConfig& cfg) {
   ScenarioSpec spec = load_scenario_spec(cfg.scenario_file);
   spec.occupancy.source = OccupancySource::kRandom;
   const ScenarioGenerator random_gen(spec);
@@ -49,13 +52,68 @@ int run_bench(const BenchConfig& cfg) {
   return 0;
 }
 
+// Physics steps per second for one World: alone, with the paper's rays, with
+// a 64-ray lidar (the same drive as tests/bench/sim_bench.cpp).
+int bench_sim(const BenchConfig& cfg) {
+  ScenarioSpec spec = load_scenario_spec(cfg.scenario_file);
+  spec.occupancy.source = OccupancySource::kRandom;
+  spec.occupancy.count = Range{static_cast<double>(cfg.parked_cars), static_cast<double>(cfg.parked_cars)};
+  const Scenario sc = ScenarioGenerator(spec).generate(1);
+  const VehicleParams car = vehicle_preset(sc.vehicle.preset, spec.file);
+  int parked = 0;
+  for (const StaticBox& s : sc.statics) parked += s.kind == StaticKind::kParkedCar ? 1 : 0;
+  std::cout << "sim: " << sc.lot_name << " lot, " << parked << " parked cars, " << sc.statics.size()
+            << " static boxes, dt " << SimConfig{}.step_s << " s, one thread\n";
+  for (const char* sensor : {"", "rarlap", "lidar64"}) {
+    World world(sc, car);
+    std::unique_ptr<RayScanner> scanner;
+    if (sensor[0] != '\0') scanner = std::make_unique<RayScanner>(ray_layout_preset(sensor, "bench"));
+    BenchDrive drive(&world, scanner.get());
+    using clock = std::chrono::steady_clock;
+    const auto t0 = clock::now();
+    double s = 0.0;
+    while (s < cfg.seconds) {
+      for (int k = 0; k < 256; ++k) drive.step();
+      s = std::chrono::duration<double>(clock::now() - t0).count();
+    }
+    if (drive.checksum() == 0.123456) std::cerr << "";
+    std::cout << (sensor[0] != '\0' ? sensor : "physics") << ": " << static_cast<long>(drive.steps() / s)
+              << " steps/s (" << drive.resets() << " resets)\n";
+  }
+  // An episode change: another scenario's statics into the same World, then a reset.
+  std::vector<Scenario> lots;
+  const ScenarioGenerator gen(spec);
+  for (uint64_t seed = 0; seed < 64; ++seed) lots.push_back(gen.generate(seed));
+  World world(sc, car);
+  using clock = std::chrono::steady_clock;
+  const auto t0 = clock::now();
+  int64_t n = 0;
+  double s = 0.0;
+  while (s < cfg.seconds) {
+    for (int k = 0; k < 64; ++k, ++n) {
+      world.set_scenario(lots[n % lots.size()]);
+      world.reset(lots[n % lots.size()].start);
+    }
+    s = std::chrono::duration<double>(clock::now() - t0).count();
+  }
+  std::cout << "reset(new scenario): " << static_cast<long>(n / s) << " resets/s\n";
+  return 0;
+}
+
+int run_bench(const BenchConfig& cfg) {
+  if (cfg.what == "generate") return bench_generate(cfg);
+  if (cfg.what == "sim") return bench_sim(cfg);
+  throw InputError("bench: unknown benchmark '" + cfg.what + "' (known: generate, sim)");
+}
+
 }  // namespace
 
 CommandRun add_bench_command(CLI::App& app) {
   auto cfg = std::make_shared<BenchConfig>();
-  app.add_option("what", cfg->what, "benchmark: generate")->capture_default_str();
+  app.add_option("what", cfg->what, "benchmark: generate | sim")->capture_default_str();
   app.add_option("--scenario", cfg->scenario_file, "scenario spec (YAML)")->capture_default_str();
   app.add_option("--seconds", cfg->seconds, "time per case")->capture_default_str();
+  app.add_option("--parked-cars", cfg->parked_cars, "sim: parked cars in the lot")->capture_default_str();
   return [cfg] { return run_bench(*cfg); };
 }
 

@@ -17,7 +17,8 @@ int main(int argc, char** argv) {
     commands[sub] = make(*sub);
   };
   add("generate", "generate seeded scenarios from a scenario spec", parkrl::add_generate_command);
-  add("bench", "measure speed (scenarios per second, ...)", parkrl::add_bench_command);
+  add("bench", "measure speed: generate (scenarios/s), sim (physics steps/s)", parkrl::add_bench_command);
+  add("scan", "one range scan of a generated scenario, printed and saved as PCD", parkrl::add_scan_command);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

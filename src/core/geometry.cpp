@@ -152,4 +152,44 @@ PolylineProjection polyline_project(const Polyline& line, const Vec2& p_m) {
   return best;
 }
 
+// Sutherland-Hodgman: clip a's corners by each edge of b (both
+// counter-clockwise). A convex quad cut by 4 half-planes has at most 8 corners.
+// Written here because the packaged polygon libraries allocate per call.
+double intersection_area_m2(const OrientedBox& a, const OrientedBox& b) {
+  constexpr int kMax = 12;
+  std::array<Vec2, kMax> poly{};
+  std::array<Vec2, kMax> next{};
+  const std::array<Vec2, 4> ca = a.corners();
+  const std::array<Vec2, 4> cb = b.corners();
+  int n = 4;
+  for (int i = 0; i < 4; ++i) poly[i] = ca[i];
+  for (int e = 0; e < 4 && n > 0; ++e) {
+    const Vec2 p0 = cb[e];
+    const Vec2 edge = cb[(e + 1) % 4] - p0;
+    // Inside means left of the edge (counter-clockwise polygon).
+    auto side = [&](const Vec2& p) { return edge.x() * (p.y() - p0.y()) - edge.y() * (p.x() - p0.x()); };
+    int m = 0;
+    for (int i = 0; i < n; ++i) {
+      const Vec2& cur = poly[i];
+      const Vec2& prev = poly[(i + n - 1) % n];
+      const double s_cur = side(cur);
+      const double s_prev = side(prev);
+      if ((s_cur >= 0.0) != (s_prev >= 0.0)) {
+        const double t = s_prev / (s_prev - s_cur);
+        if (m < kMax) next[m++] = prev + t * (cur - prev);
+      }
+      if (s_cur >= 0.0 && m < kMax) next[m++] = cur;
+    }
+    poly = next;
+    n = m;
+  }
+  double twice_area = 0.0;
+  for (int i = 0; i < n; ++i) {
+    const Vec2& p = poly[i];
+    const Vec2& q = poly[(i + 1) % n];
+    twice_area += p.x() * q.y() - q.x() * p.y();
+  }
+  return 0.5 * std::abs(twice_area);
+}
+
 }  // namespace parkrl

@@ -56,6 +56,10 @@ struct OrientedBox {
 // touching edges do not count.
 bool overlaps(const OrientedBox& a, const OrientedBox& b);
 
+// Area shared by two boxes (convex clipping, allocation-free: the parking
+// check runs every step).
+double intersection_area_m2(const OrientedBox& a, const OrientedBox& b);
+
 // Axis-aligned bounds.
 struct Bounds2 {
   Vec2 min_m{0.0, 0.0};

@@ -5,6 +5,7 @@ add_library(parkrl_scenario
   scenario_json.cpp
   scenario_export.cpp
   vehicle_presets.cpp
+  vehicle_yaml.cpp
 )
 target_link_libraries(parkrl_scenario PUBLIC parkrl_core parkrl_sumo
   PRIVATE yaml-cpp nlohmann_json::nlohmann_json)

@@ -7,6 +7,7 @@
 #include <set>
 
 #include "core/error.h"
+#include "scenario/yaml_reader.h"
 #include "sumo/xml_util.h"
 
 namespace parkrl {
@@ -54,122 +55,6 @@ const char* to_string(ParkingDirection v) {
 }
 
 namespace {
-
-// Reads one YAML mapping, remembering which keys were used so that the rest
-// can be reported as unknown.
-class MapReader {
- public:
-  MapReader(const YAML::Node& node, const std::string& file, std::string path)
-      : node_(node), file_(file), path_(std::move(path)) {
-    if (!node_.IsMap()) fail(node_, "", "must be a mapping");
-  }
-
-  [[noreturn]] void fail(const YAML::Node& at, const std::string& key, const std::string& what) const {
-    const std::string full = key.empty() ? path_ : (path_.empty() ? key : path_ + "." + key);
-    throw_input_error(file_, at.Mark().line + 1, "key '" + full + "': " + what);
-  }
-
-  bool has(const std::string& key) const { return static_cast<bool>(node_[key]); }
-  const YAML::Node& node() const { return node_; }
-
-  YAML::Node take(const std::string& key) {
-    used_.insert(key);
-    return node_[key];
-  }
-
-  void number(const std::string& key, double& out) {
-    const YAML::Node n = take(key);
-    if (!n) return;
-    out = as_number(n, key);
-  }
-  void integer(const std::string& key, int& out) {
-    const YAML::Node n = take(key);
-    if (!n) return;
-    const double v = as_number(n, key);
-    if (v != static_cast<int>(v)) fail(n, key, "must be an integer, found '" + n.Scalar() + "'");
-    out = static_cast<int>(v);
-  }
-  void text(const std::string& key, std::string& out) {
-    const YAML::Node n = take(key);
-    if (!n) return;
-    if (!n.IsScalar()) fail(n, key, "must be a string");
-    out = n.Scalar();
-  }
-  // A number (constant) or [lo, hi].
-  void range(const std::string& key, Range& out) {
-    const YAML::Node n = take(key);
-    if (!n) return;
-    out = as_range(n, key);
-  }
-  void range(const std::string& key, std::optional<Range>& out) {
-    const YAML::Node n = take(key);
-    if (!n) return;
-    if (n.IsNull()) {
-      out.reset();
-      return;
-    }
-    out = as_range(n, key);
-  }
-  template <typename Enum>
-  void choice(const std::string& key, Enum& out, std::initializer_list<Enum> values) {
-    const YAML::Node n = take(key);
-    if (!n) return;
-    std::string names;
-    for (Enum v : values) {
-      if (n.IsScalar() && n.Scalar() == to_string(v)) {
-        out = v;
-        return;
-      }
-      names += std::string(names.empty() ? "" : ", ") + to_string(v);
-    }
-    fail(n, key, "must be one of " + names + ", found '" + (n.IsScalar() ? n.Scalar() : std::string("?")) + "'");
-  }
-  void map(const std::string& key, const std::function<void(MapReader&)>& read) {
-    const YAML::Node n = take(key);
-    if (!n) return;
-    MapReader child(n, file_, path_.empty() ? key : path_ + "." + key);
-    read(child);
-    child.finish();
-  }
-  // Fails on the first key that no getter asked for.
-  void finish() const {
-    for (const auto& kv : node_) {
-      const std::string key = kv.first.Scalar();
-      if (!used_.count(key)) fail(kv.first, key, "is not a known key");
-    }
-  }
-  const std::string& file() const { return file_; }
-
- private:
-  double as_number(const YAML::Node& n, const std::string& key) const {
-    double v = 0.0;
-    if (!n.IsScalar() || !YAML::convert<double>::decode(n, v)) {
-      fail(n, key, "must be a number, found '" + (n.IsScalar() ? n.Scalar() : std::string("a ") + (n.IsMap() ? "mapping" : "list")) + "'");
-    }
-    return v;
-  }
-  Range as_range(const YAML::Node& n, const std::string& key) const {
-    if (n.IsScalar()) {
-      const double v = as_number(n, key);
-      return {v, v};
-    }
-    if (!n.IsSequence() || n.size() != 2) fail(n, key, "must be a number or a list [lo, hi]");
-    Range r{as_number(n[0], key), as_number(n[1], key)};
-    if (r.lo > r.hi) fail(n, key, "range [lo, hi] needs lo <= hi");
-    return r;
-  }
-
-  YAML::Node node_;
-  const std::string& file_;
-  std::string path_;
-  std::set<std::string> used_;
-};
-
-// Fails at the key's line, or at its mapping's line when the key is absent
-// (a missing node has no position).
-void check(bool ok, MapReader& r, const std::string& key, const std::string& what) {
-  if (!ok) r.fail(r.has(key) ? r.take(key) : r.node(), key, what);
-}
 
 void read_demand(MapReader& d, SumoDemand& demand) {
   d.number("arrival_rate_per_h", demand.arrival_rate_per_h);

@@ -29,6 +29,20 @@ TEST(Geometry, OverlapSeparatingAxis) {
   EXPECT_FALSE(overlaps(a, {{2.5, 0}, kPi / 4, 2.0, 2.0}));
 }
 
+TEST(Geometry, IntersectionAreaOfBoxes) {
+  const OrientedBox unit{{0.0, 0.0}, 0.0, 2.0, 2.0};
+  EXPECT_NEAR(intersection_area_m2(unit, unit), 4.0, 1e-12);
+  EXPECT_NEAR(intersection_area_m2(unit, {{1.0, 0.0}, 0.0, 2.0, 2.0}), 2.0, 1e-12);
+  EXPECT_NEAR(intersection_area_m2(unit, {{1.0, 1.0}, 0.0, 2.0, 2.0}), 1.0, 1e-12);
+  EXPECT_EQ(intersection_area_m2(unit, {{3.0, 0.0}, 0.0, 2.0, 2.0}), 0.0);
+  // A square turned 45 deg inside a large one, and the reverse.
+  const OrientedBox diamond{{0.0, 0.0}, kPi / 4, 1.0, 1.0};
+  EXPECT_NEAR(intersection_area_m2(unit, diamond), 1.0, 1e-12);
+  EXPECT_NEAR(intersection_area_m2(diamond, unit), 1.0, 1e-12);
+  // Two squares of side s = 2, one turned 45 deg: an octagon of area 2 (sqrt 2 - 1) s^2.
+  EXPECT_NEAR(intersection_area_m2(unit, {{0.0, 0.0}, kPi / 4, 2.0, 2.0}), 8.0 * (std::sqrt(2.0) - 1.0), 1e-12);
+}
+
 TEST(Geometry, PolylineWalkAndOffset) {
   const Polyline line{{0, 0}, {10, 0}, {10, 10}};
   EXPECT_DOUBLE_EQ(polyline_length_m(line), 20.0);

@@ -1,0 +1,10 @@
+// ODE's process and thread set-up: dInitODE2 once per process, and ODE's
+// per-thread data for every thread that touches a World (the VecEnv's pool).
+// Thread-safe; cheap after the first call on a thread.
+#pragma once
+
+namespace parkrl {
+
+void ensure_ode_thread();
+
+}  // namespace parkrl
