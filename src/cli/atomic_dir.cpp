@@ -1,5 +1,8 @@
 #include "cli/atomic_dir.h"
 
+#include <fstream>
+#include <stdexcept>
+
 #include <unistd.h>
 
 #include "core/error.h"
@@ -37,6 +40,12 @@ void StagedDir::commit() {
     fs::rename(staging_, final_);
   }
   committed_ = true;
+}
+
+void write_text(const std::filesystem::path& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary);
+  out << text;
+  if (!out) throw std::runtime_error("cannot write " + path.string());
 }
 
 }  // namespace parkrl

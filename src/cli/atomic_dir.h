@@ -27,4 +27,7 @@ class StagedDir {
   bool committed_ = false;
 };
 
+// Writes a whole file (inside a StagedDir); throws std::runtime_error naming it.
+void write_text(const std::filesystem::path& path, const std::string& text);
+
 }  // namespace parkrl

@@ -8,9 +8,11 @@
 
 #include "cli/commands.h"
 #include "core/error.h"
+#include "core/rng.h"
 #include "scenario/generator.h"
 #include "scenario/spec_yaml.h"
 #include "scenario/vehicle_presets.h"
+#include "env/vec_env.h"
 #include "sim/bench_drive.h"
 
 namespace parkrl {
@@ -22,6 +24,8 @@ struct BenchConfig {
   std::string scenario_file = "scenarios/bay.yaml";
   double seconds = 2.0;
   int parked_cars = 39;  // sim: the bay lot full but for the target
+  int envs = 16;         // env
+  int threads = 2;       // env
 };
 
 // Generates for about `seconds` and returns scenarios per second.
@@ -100,20 +104,56 @@ int bench_sim(const BenchConfig& cfg) {
   return 0;
 }
 
+// VecEnv throughput: random actions, auto-resets (new scenarios) included,
+// full control mode at the default control period, the scenario's sensor.
+int bench_env(const BenchConfig& cfg) {
+  auto sampler = std::make_shared<GeneratorSampler>(
+      std::make_shared<const ScenarioGenerator>(load_scenario_spec(cfg.scenario_file)));
+  EnvConfig env_cfg;
+  VecEnv vec(env_cfg, sampler, cfg.envs, 1, cfg.threads);
+  const int n = vec.num_envs() * vec.spec().action_size;
+  std::vector<float> actions(n);
+  Rng rng(7);
+  vec.reset();
+  using clock = std::chrono::steady_clock;
+  const auto t0 = clock::now();
+  int64_t steps = 0;
+  int64_t episodes = 0;
+  double s = 0.0;
+  while (s < cfg.seconds) {
+    for (int k = 0; k < 16; ++k) {
+      for (float& a : actions) a = static_cast<float>(rng.uniform(-1.0, 1.0));
+      vec.step(actions.data());
+      steps += vec.num_envs();
+      for (int i = 0; i < vec.num_envs(); ++i) episodes += vec.terminated()[i] || vec.truncated()[i];
+    }
+    s = std::chrono::duration<double>(clock::now() - t0).count();
+  }
+  std::cout << "env: " << vec.num_envs() << " envs on " << vec.threads() << " threads, " << sampler->generator()->lot().name
+            << " lot, " << vec.spec().observation_size << " observations, control period "
+            << env_cfg.control_period_s << " s, " << episodes << " episodes\n";
+  std::cout << "env: " << static_cast<long>(steps / s) << " steps/s\n";
+  std::cout << "env: " << static_cast<long>(steps * env_cfg.control_period_s / s) << " sim-s/s\n";
+  return 0;
+}
+
 int run_bench(const BenchConfig& cfg) {
   if (cfg.what == "generate") return bench_generate(cfg);
   if (cfg.what == "sim") return bench_sim(cfg);
-  throw InputError("bench: unknown benchmark '" + cfg.what + "' (known: generate, sim)");
+  if (cfg.what == "env") return bench_env(cfg);
+  throw InputError("bench: unknown benchmark '" + cfg.what + "' (known: generate, sim, env)");
 }
 
 }  // namespace
 
 CommandRun add_bench_command(CLI::App& app) {
   auto cfg = std::make_shared<BenchConfig>();
-  app.add_option("what", cfg->what, "benchmark: generate | sim")->capture_default_str();
+  app.add_option("what", cfg->what, "benchmark: generate | sim | env")->capture_default_str();
   app.add_option("--scenario", cfg->scenario_file, "scenario spec (YAML)")->capture_default_str();
   app.add_option("--seconds", cfg->seconds, "time per case")->capture_default_str();
   app.add_option("--parked-cars", cfg->parked_cars, "sim: parked cars in the lot")->capture_default_str();
+  app.add_option("--envs", cfg->envs, "env: environments")->capture_default_str();
+  app.add_option("--threads", cfg->threads, "env: threads")->capture_default_str();
   return [cfg] { return run_bench(*cfg); };
 }
 

@@ -15,5 +15,6 @@ using CommandRun = std::function<int()>;
 CommandRun add_generate_command(CLI::App& app);
 CommandRun add_bench_command(CLI::App& app);
 CommandRun add_scan_command(CLI::App& app);
+CommandRun add_drive_command(CLI::App& app);
 
 }  // namespace parkrl

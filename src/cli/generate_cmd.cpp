@@ -35,12 +35,6 @@ struct GenerateConfig {
   bool overwrite = false;
 };
 
-void write_text(const std::filesystem::path& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-  if (!out) throw std::runtime_error("cannot write " + path.string());
-}
-
 // The seed of scenario i of a run: independent streams of the run seed.
 uint64_t scenario_seed(uint64_t run_seed, int index) { return Rng::stream(run_seed, static_cast<uint64_t>(index)).next_u64(); }
 

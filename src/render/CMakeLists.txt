@@ -1,5 +1,6 @@
 add_library(parkrl_render
   birdseye.cpp
   montage.cpp
+  episode_view.cpp
 )
 target_link_libraries(parkrl_render PUBLIC parkrl_scenario PRIVATE opencv_core opencv_imgproc opencv_imgcodecs)

@@ -6,6 +6,7 @@ add_library(parkrl_scenario
   scenario_export.cpp
   vehicle_presets.cpp
   vehicle_yaml.cpp
+  episode_json.cpp
 )
 target_link_libraries(parkrl_scenario PUBLIC parkrl_core parkrl_sumo
   PRIVATE yaml-cpp nlohmann_json::nlohmann_json)

@@ -353,6 +353,7 @@ void World::reset(const Pose2& start) {
 }
 
 void World::step(const VehicleControl& control) {
+  ensure_ode_thread();  // a pool may move a World between threads
   Impl& m = *impl_;
   const double dt = m.config.step_s / m.config.substeps;
   const bool milestone = m.events.milestone_reached;

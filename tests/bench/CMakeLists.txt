@@ -8,3 +8,8 @@ add_executable(parkrl_bench_sim sim_bench.cpp)
 target_link_libraries(parkrl_bench_sim PRIVATE parkrl_sim benchmark::benchmark_main)
 target_compile_definitions(parkrl_bench_sim PRIVATE PARKRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_include_directories(parkrl_bench_sim PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+
+add_executable(parkrl_bench_env env_bench.cpp)
+target_link_libraries(parkrl_bench_env PRIVATE parkrl_env benchmark::benchmark_main)
+target_compile_definitions(parkrl_bench_env PRIVATE PARKRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_include_directories(parkrl_bench_env PRIVATE ${PROJECT_SOURCE_DIR}/tests)

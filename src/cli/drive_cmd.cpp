@@ -1,0 +1,127 @@
+// parkrl drive: runs a built-in controller in the environment - `scripted`
+// (pure pursuit into the slot: the task is solvable) or `random` - prints
+// each episode and the success rate, and optionally writes the episodes
+// (JSON, CSV) and bird's-eye images into a folder that appears whole.
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <fstream>
+#include <memory>
+
+#include "cli/atomic_dir.h"
+#include "cli/commands.h"
+#include "core/error.h"
+#include "core/rng.h"
+#include "env/parking_env.h"
+#include "env/scripted_driver.h"
+#include "render/episode_view.h"
+#include "scenario/episode_json.h"
+#include "scenario/spec_yaml.h"
+
+namespace parkrl {
+
+namespace {
+
+struct DriveConfig {
+  std::string controller = "scripted";
+  std::string scenario_file = "scenarios/default.yaml";
+  std::string mode = "full";
+  std::string reward;  // default: mar for rarlap, pose for full
+  int episodes = 10;
+  uint64_t seed = 1;
+  std::string out_dir;
+  bool overwrite = false;
+};
+
+RewardKind reward_kind(const std::string& name) {
+  for (RewardKind k : {RewardKind::kGor, RewardKind::kDpr, RewardKind::kMar, RewardKind::kPose}) {
+    if (name == to_string(k)) return k;
+  }
+  throw InputError("--reward: unknown reward '" + name + "' (known: gor, dpr, mar, pose)");
+}
+
+int run_drive(const DriveConfig& cfg) {
+  if (cfg.controller != "scripted" && cfg.controller != "random") {
+    throw InputError("--controller: unknown controller '" + cfg.controller + "' (known: scripted, random)");
+  }
+  if (cfg.mode != "rarlap" && cfg.mode != "full") {
+    throw InputError("--mode: unknown mode '" + cfg.mode + "' (known: rarlap, full)");
+  }
+  if (cfg.episodes < 1) throw InputError("--episodes must be >= 1, found " + std::to_string(cfg.episodes));
+  const bool rarlap = cfg.mode == "rarlap";
+  const RewardKind reward = reward_kind(cfg.reward.empty() ? (rarlap ? "mar" : "pose") : cfg.reward);
+  EnvConfig env_cfg;
+  if (rarlap) {
+    env_cfg = rarlap_env_config(reward);
+  } else {
+    env_cfg.reward = reward;
+  }
+  auto sampler = std::make_shared<GeneratorSampler>(
+      std::make_shared<const ScenarioGenerator>(load_scenario_spec(cfg.scenario_file)));
+  ParkingEnv env(env_cfg, sampler, cfg.seed);
+  env.set_recording(true);
+  ScriptedDriver driver(env);
+  Rng random(cfg.seed);
+  std::unique_ptr<StagedDir> out;
+  if (!cfg.out_dir.empty()) out = std::make_unique<StagedDir>(cfg.out_dir, cfg.overwrite);
+
+  std::vector<float> obs(env.spec().observation_size);
+  std::vector<float> action(env.spec().action_size);
+  int successes = 0;
+  double total_steps = 0.0;
+  for (int ep = 0; ep < cfg.episodes; ++ep) {
+    env.reset(obs.data());
+    driver.plan(env);
+    StepResult r;
+    while (!r.terminated && !r.truncated) {
+      if (cfg.controller == "scripted") {
+        driver.act(env, action.data());
+      } else {
+        for (float& a : action) a = static_cast<float>(random.uniform(-1.0, 1.0));
+      }
+      r = env.step(action.data(), obs.data());
+    }
+    const Episode& e = env.episode();
+    successes += r.info.success ? 1 : 0;
+    total_steps += r.info.episode_length;
+    std::printf("episode %3d  seed %20llu  %-13s  %4d steps  return %9.2f  position error %5.2f m  heading error %5.1f deg%s\n",
+                ep, static_cast<unsigned long long>(e.scenario_seed), to_string(e.outcome), r.info.episode_length,
+                e.episode_return, e.final_position_error_m, e.final_heading_error_deg, e.parked ? "  parked" : "");
+    if (out) {
+      char name[32];
+      std::snprintf(name, sizeof(name), "episode_%03d", ep);
+      write_text(out->path() / (std::string(name) + ".json"), episode_to_json(e));
+      write_text(out->path() / (std::string(name) + ".csv"), episode_to_csv(e));
+      char caption[160];
+      std::snprintf(caption, sizeof(caption), "%s  %s  %d steps  err %.2f m %.1f deg", cfg.controller.c_str(),
+                    to_string(e.outcome), r.info.episode_length, e.final_position_error_m, e.final_heading_error_deg);
+      write_png(draw_episode(env.world().scenario(), e, BirdseyeStyle{}, caption),
+                (out->path() / (std::string(name) + ".png")).string());
+    }
+  }
+  std::printf("drive: %s controller, %s mode, %s reward: %d/%d successes (%.0f %%), %.1f steps per episode\n",
+              cfg.controller.c_str(), cfg.mode.c_str(), to_string(reward), successes, cfg.episodes,
+              100.0 * successes / cfg.episodes, total_steps / cfg.episodes);
+  if (out) {
+    out->commit();
+    std::printf("wrote %s\n", cfg.out_dir.c_str());
+  }
+  return 0;
+}
+
+}  // namespace
+
+CommandRun add_drive_command(CLI::App& app) {
+  auto cfg = std::make_shared<DriveConfig>();
+  app.add_option("--controller", cfg->controller, "scripted | random")->capture_default_str();
+  app.add_option("--scenario", cfg->scenario_file, "scenario spec (YAML)")->capture_default_str();
+  app.add_option("--mode", cfg->mode, "control mode: rarlap | full")->capture_default_str();
+  app.add_option("--reward", cfg->reward, "gor | dpr | mar | pose (default: mar for rarlap, pose for full)");
+  app.add_option("--episodes", cfg->episodes, "episodes to drive")->capture_default_str();
+  app.add_option("--seed", cfg->seed, "seed of the episodes' scenarios")->capture_default_str();
+  app.add_option("--out", cfg->out_dir, "write episodes (JSON, CSV) and images here");
+  app.add_flag("--overwrite", cfg->overwrite, "replace an existing --out folder");
+  return [cfg] { return run_drive(*cfg); };
+}
+
+}  // namespace parkrl

@@ -1,0 +1,9 @@
+add_library(parkrl_env
+  scenario_sampler.cpp
+  observation.cpp
+  reward.cpp
+  parking_env.cpp
+  vec_env.cpp
+  scripted_driver.cpp
+)
+target_link_libraries(parkrl_env PUBLIC parkrl_sim parkrl_scenario PRIVATE OpenMP::OpenMP_CXX)

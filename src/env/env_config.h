@@ -1,0 +1,88 @@
+// EnvConfig: how a ParkingEnv turns actions into controls, what it observes,
+// how it rewards and when an episode ends (STYLE.md 3: one definition struct,
+// units in the names). Plain data; the trainer's YAML sets it.
+#pragma once
+
+#include <string>
+
+#include "sim/sim_config.h"
+
+namespace parkrl {
+
+enum class ControlMode {
+  kRarlap,  // the paper: one action = a change of the steering angle, constant forward speed
+  kFull,    // steering and signed speed: the policy can stop and reverse
+};
+enum class ObservationKind {
+  kRarlap,  // the paper's eq. 1: agent position, target position, rays, distance
+  kEgo,     // target pose in the car frame, speed, steering, scaled rays, previous action
+};
+enum class RewardKind { kGor, kDpr, kMar, kPose };
+enum class SteerInput { kAngle, kRate };     // full mode: action 0 sets the angle, or its rate
+enum class SpeedInput { kSpeed, kAccel };    // full mode: action 1 sets the speed, or its change
+
+const char* to_string(ControlMode v);
+const char* to_string(ObservationKind v);
+const char* to_string(RewardKind v);
+const char* to_string(SteerInput v);
+const char* to_string(SpeedInput v);
+
+// The paper's constants (rarlap.md, from the shipped script) and parkrl's
+// choices where the paper gives none.
+struct RewardConfig {
+  double success = 3000.0;   // F_G
+  double collision = -100.0; // F_C (also out of bounds)
+  double living = -0.1;      // F_L
+  // DPR = p_beta - p_alpha * D. Not published; chosen so that DPR equals the
+  // living penalty's magnitude at the target and crosses zero 10 m away.
+  double dpr_alpha_per_m = 0.01;
+  double dpr_beta = 0.1;
+  double mar_zeta = 13.0;  // MAR after the milestone: zeta - D
+  // pose (full mode): potential-based shaping (Ng et al. 1999) on
+  // phi = -distance - heading weight * heading error + inside weight * inside fraction,
+  // plus a time cost, a bonus for the parked event and a penalty for a crash.
+  double pose_success = 100.0;
+  double pose_collision = -50.0;
+  double pose_time_cost = 0.05;
+  double pose_shaping_scale = 1.0;
+  double pose_heading_weight_per_rad = 1.0;
+  double pose_inside_weight = 2.0;
+  // The shaping's discount. 1, not the trainer's 0.99: with 0.99 and phi ~ -d,
+  // standing still d metres away earns (1 - 0.99) d per step, more than the
+  // time cost 20 m out. With 1 the shaping telescopes to phi(end) - phi(start).
+  double pose_shaping_gamma = 1.0;
+};
+
+struct EnvConfig {
+  ControlMode control = ControlMode::kFull;
+  ObservationKind observation = ObservationKind::kEgo;
+  RewardKind reward = RewardKind::kPose;
+  double control_period_s = 0.1;  // one decision; the sim steps SimConfig::step_s within it
+  int max_steps = 300;            // decisions per episode, then truncated
+  // rarlap mode. The paper's throttle is not published: 2 m/s is walking pace
+  // for a car in a lot. One action of +-1 changes the angle by +-0.1 rad.
+  double rarlap_speed_m_s = 2.0;
+  double rarlap_steer_step_rad = 0.1;
+  // Collision as the paper's script checks it: any ray reading, after
+  // subtracting the car's half length, at or below this (rarlap.md: 0.2 m).
+  // Negative: only the physical contact counts.
+  double ray_collision_m = -1.0;
+  // full mode.
+  SteerInput steer_input = SteerInput::kAngle;
+  SpeedInput speed_input = SpeedInput::kSpeed;
+  double full_max_speed_m_s = 2.5;       // HOPE's +-2.5 m/s (peers.md)
+  double full_max_reverse_m_s = 2.5;
+  double full_max_accel_m_s2 = 2.0;      // kAccel: speed change per second at action 1
+  // ego observation: the target's offset is clipped to this.
+  double max_target_distance_m = 40.0;
+  RewardConfig rewards;
+  SimConfig sim;
+  std::string vehicle;  // a preset name overriding the scenario's; empty: the scenario's
+  std::string sensor;   // a preset name overriding the scenario's; empty: the scenario's
+};
+
+// The paper's setting: rarlap control, observation and rays; the chosen
+// reward; the ray collision check of its script.
+EnvConfig rarlap_env_config(RewardKind reward);
+
+}  // namespace parkrl

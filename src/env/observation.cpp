@@ -1,0 +1,87 @@
+#include "env/observation.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace parkrl {
+
+namespace {
+
+// rarlap positions are clipped to a box far larger than any lot.
+constexpr float kMaxCoordinateM = 1000.0f;
+constexpr float kMaxDistanceM = 2000.0f;
+
+float clip(double v, float lo, float hi) { return std::clamp(static_cast<float>(v), lo, hi); }
+
+}  // namespace
+
+int observation_size(ObservationKind kind, int ray_count, int action_size) {
+  return kind == ObservationKind::kRarlap ? 3 + 3 + ray_count + 1 : 2 + 2 + 1 + 1 + ray_count + action_size;
+}
+
+void observation_bounds(ObservationKind kind, int ray_count, int action_size, double max_range_m,
+                        std::vector<float>* low, std::vector<float>* high) {
+  low->clear();
+  high->clear();
+  auto add = [&](int n, float lo, float hi) {
+    low->insert(low->end(), n, lo);
+    high->insert(high->end(), n, hi);
+  };
+  if (kind == ObservationKind::kRarlap) {
+    add(6, -kMaxCoordinateM, kMaxCoordinateM);
+    add(ray_count, 0.0f, static_cast<float>(max_range_m));
+    add(1, 0.0f, kMaxDistanceM);
+  } else {
+    add(6, -1.0f, 1.0f);
+    add(ray_count, 0.0f, 1.0f);
+    add(action_size, -1.0f, 1.0f);
+  }
+}
+
+TargetInCarFrame target_in_car_frame(const Pose2& car, const ScenarioTarget& target) {
+  const Vec2 d = target.box.centre_m - Vec2(car.x_m, car.y_m);
+  const double c = std::cos(car.heading_rad);
+  const double s = std::sin(car.heading_rad);
+  TargetInCarFrame t{{c * d.x() + s * d.y(), -s * d.x() + c * d.y()}, 0.0};
+  double best = kPi + 1.0;
+  for (double goal : target.goal_headings_rad) {
+    const double e = wrap_angle_rad(goal - car.heading_rad);
+    if (std::abs(e) < std::abs(best)) best = e;
+  }
+  t.heading_error_rad = target.goal_headings_rad.empty() ? 0.0 : best;
+  return t;
+}
+
+void build_observation(ObservationKind kind, const ObservationInput& in, float* out) {
+  const VehicleState& s = *in.state;
+  const Scan& scan = *in.scan;
+  const int rays = static_cast<int>(scan.range_m.size());
+  int k = 0;
+  if (kind == ObservationKind::kRarlap) {
+    const Vec2 goal = in.target->box.centre_m;
+    out[k++] = clip(s.pose.x_m, -kMaxCoordinateM, kMaxCoordinateM);
+    out[k++] = clip(s.pose.y_m, -kMaxCoordinateM, kMaxCoordinateM);
+    out[k++] = 0.0f;
+    out[k++] = clip(goal.x(), -kMaxCoordinateM, kMaxCoordinateM);
+    out[k++] = clip(goal.y(), -kMaxCoordinateM, kMaxCoordinateM);
+    out[k++] = 0.0f;
+    for (int i = 0; i < rays; ++i) out[k++] = clip(scan.range_m[i], 0.0f, static_cast<float>(scan.max_range_m));
+    out[k++] = clip((goal - Vec2(s.pose.x_m, s.pose.y_m)).norm(), 0.0f, kMaxDistanceM);
+    return;
+  }
+  const EnvConfig& cfg = *in.config;
+  const TargetInCarFrame t = target_in_car_frame(s.pose, *in.target);
+  const double inv_d = 1.0 / cfg.max_target_distance_m;
+  out[k++] = clip(t.offset_m.x() * inv_d, -1.0f, 1.0f);
+  out[k++] = clip(t.offset_m.y() * inv_d, -1.0f, 1.0f);
+  out[k++] = clip(std::cos(t.heading_error_rad), -1.0f, 1.0f);
+  out[k++] = clip(std::sin(t.heading_error_rad), -1.0f, 1.0f);
+  const double max_speed = s.speed_m_s >= 0.0 ? in.vehicle->max_speed_m_s : in.vehicle->max_reverse_speed_m_s;
+  out[k++] = clip(s.speed_m_s / max_speed, -1.0f, 1.0f);
+  out[k++] = clip(s.steer_rad / in.vehicle->max_steer_rad, -1.0f, 1.0f);
+  const double inv_range = 1.0 / scan.max_range_m;
+  for (int i = 0; i < rays; ++i) out[k++] = clip(scan.range_m[i] * inv_range, 0.0f, 1.0f);
+  for (int a = 0; a < in.action_size; ++a) out[k++] = clip(in.previous_action[a], -1.0f, 1.0f);
+}
+
+}  // namespace parkrl

@@ -1,0 +1,47 @@
+// The two observation layouts and their bounds. Pure functions, thread-safe.
+//
+// rarlap (the paper's eq. 1, rarlap.md): agent position (x, y, height),
+//   target position (x, y, height), the ray ranges (m, from each ray's
+//   origin), the distance to the target (m); heights are 0 in parkrl's 2-D
+//   ground frame, kept so the layout has the paper's size (17 for 10 rays).
+// ego: target offset in the car frame / max_target_distance_m (2, clipped),
+//   cos and sin of the heading error, speed / max speed, steering / max
+//   steering, ray ranges / max range (N), previous action (A); all in [-1, 1].
+#pragma once
+
+#include <vector>
+
+#include "env/env_config.h"
+#include "scenario/scenario.h"
+#include "scenario/vehicle_params.h"
+#include "sim/scan.h"
+#include "sim/vehicle_state.h"
+
+namespace parkrl {
+
+int observation_size(ObservationKind kind, int ray_count, int action_size);
+void observation_bounds(ObservationKind kind, int ray_count, int action_size, double max_range_m,
+                        std::vector<float>* low, std::vector<float>* high);
+
+struct ObservationInput {
+  const VehicleState* state;
+  const ScenarioTarget* target;
+  const Scan* scan;
+  const VehicleParams* vehicle;
+  const EnvConfig* config;
+  const double* previous_action;  // action_size values
+  int action_size;
+};
+
+// Writes observation_size() floats to `out`.
+void build_observation(ObservationKind kind, const ObservationInput& in, float* out);
+
+// The target slot's pose in the car frame: (dx, dy) and the heading error
+// to the nearest accepted goal heading (goal - car, wrapped).
+struct TargetInCarFrame {
+  Vec2 offset_m;
+  double heading_error_rad;
+};
+TargetInCarFrame target_in_car_frame(const Pose2& car, const ScenarioTarget& target);
+
+}  // namespace parkrl

@@ -1,0 +1,222 @@
+#include "env/parking_env.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/error.h"
+#include "env/observation.h"
+#include "env/reward.h"
+#include "scenario/vehicle_presets.h"
+
+namespace parkrl {
+
+const char* to_string(ControlMode v) { return v == ControlMode::kRarlap ? "rarlap" : "full"; }
+const char* to_string(ObservationKind v) { return v == ObservationKind::kRarlap ? "rarlap" : "ego"; }
+const char* to_string(RewardKind v) {
+  switch (v) {
+    case RewardKind::kGor: return "gor";
+    case RewardKind::kDpr: return "dpr";
+    case RewardKind::kMar: return "mar";
+    case RewardKind::kPose: return "pose";
+  }
+  return "?";
+}
+const char* to_string(SteerInput v) { return v == SteerInput::kAngle ? "angle" : "rate"; }
+const char* to_string(SpeedInput v) { return v == SpeedInput::kSpeed ? "speed" : "accel"; }
+
+EnvConfig rarlap_env_config(RewardKind reward) {
+  EnvConfig c;
+  c.control = ControlMode::kRarlap;
+  c.observation = ObservationKind::kRarlap;
+  c.reward = reward;
+  c.ray_collision_m = 0.2;  // rarlap.md: F_C when a reading minus 2 m is <= 0.2 m
+  c.max_steps = 400;
+  return c;
+}
+
+ParkingEnv::ParkingEnv(const EnvConfig& config, std::shared_ptr<const ScenarioSampler> sampler, uint64_t seed,
+                       uint64_t env_id)
+    : config_(config), sampler_(std::move(sampler)), rng_(Rng::stream(seed, env_id)) {
+  vehicle_ = vehicle_preset(config_.vehicle.empty() ? sampler_->vehicle_preset() : config_.vehicle, "env");
+  layout_ = ray_layout_preset(config_.sensor.empty() ? sampler_->sensor_preset() : config_.sensor, "env");
+  const double ratio = config_.control_period_s / config_.sim.step_s;
+  physics_steps_per_decision_ = static_cast<int>(std::lround(ratio));
+  if (physics_steps_per_decision_ < 1 || std::abs(ratio - physics_steps_per_decision_) > 1e-9) {
+    throw InputError("env: control_period_s " + std::to_string(config_.control_period_s) +
+                     " must be a whole multiple of the physics step " + std::to_string(config_.sim.step_s));
+  }
+  if (config_.max_steps < 1) throw InputError("env: max_steps must be >= 1");
+  const int rays = static_cast<int>(layout_.rays.size());
+  spec_.action_size = config_.control == ControlMode::kRarlap ? 1 : 2;
+  spec_.action_low.assign(spec_.action_size, -1.0f);
+  spec_.action_high.assign(spec_.action_size, 1.0f);
+  spec_.observation_size = observation_size(config_.observation, rays, spec_.action_size);
+  observation_bounds(config_.observation, rays, spec_.action_size, layout_.max_range_m, &spec_.observation_low,
+                     &spec_.observation_high);
+  spec_.control_period_s = config_.control_period_s;
+  spec_.max_steps = config_.max_steps;
+  action_.assign(spec_.action_size, 0.0);
+  scanner_ = std::make_unique<RayScanner>(layout_);
+}
+
+ParkingEnv::~ParkingEnv() = default;
+
+void ParkingEnv::reset(float* observation) {
+  const uint64_t seed = rng_.next_u64();
+  start_episode(sampler_->sample(seed), seed, observation);
+}
+
+void ParkingEnv::reset_to(const Scenario& scenario, uint64_t scenario_seed, float* observation) {
+  start_episode(scenario, scenario_seed, observation);
+}
+
+void ParkingEnv::start_episode(const Scenario& scenario, uint64_t scenario_seed, float* observation) {
+  if (!world_) {
+    world_ = std::make_unique<World>(scenario, vehicle_, config_.sim);
+  } else {
+    world_->set_scenario(scenario);
+  }
+  world_->reset(scenario.start);
+  scanner_->reseed(scenario_seed ^ 0x5ca9'5eedULL);
+  scanner_->scan(*world_, &scan_);
+  scenario_seed_ = scenario_seed;
+  std::fill(action_.begin(), action_.end(), 0.0);
+  steer_command_rad_ = 0.0;
+  speed_command_m_s_ = 0.0;
+  potential_ = potential();
+  return_ = 0.0;
+  length_ = 0;
+  episode_ = Episode{};
+  episode_.scenario_seed = scenario_seed;
+  episode_.spec_name = scenario.spec_name;
+  if (recording_) record(0.0);
+  observe(observation);
+}
+
+StepResult ParkingEnv::step(const float* action, float* observation) {
+  // 1. The action, clipped to the spec's bounds (kept for the observation).
+  for (int a = 0; a < spec_.action_size; ++a) {
+    const float v = std::isfinite(action[a]) ? action[a] : 0.0f;
+    action_[a] = std::clamp(v, spec_.action_low[a], spec_.action_high[a]);
+  }
+  // 2. Physics for one control period, or until the episode ends.
+  simulate(control_from_action());
+  // 3. Sensors, events, reward, flags.
+  scanner_->scan(*world_, &scan_);
+  const SimEvents& e = world_->events();
+  const bool ray_crash = config_.ray_collision_m >= 0.0 &&
+                         scan_.min_range_m() - 0.5 * vehicle_.length_m <= config_.ray_collision_m;
+  const bool success = config_.control == ControlMode::kRarlap ? e.trigger_touched : e.parked;
+  const bool crashed = !success && (e.collision || e.out_of_bounds || ray_crash);
+  RewardInput in;
+  in.success = success;
+  in.crashed = crashed;
+  in.distance_m = e.position_error_m;
+  in.milestone_reached = e.milestone_reached;
+  in.potential_before = potential_;
+  potential_ = potential();
+  in.potential_after = potential_;
+  const double r = reward(config_.reward, config_.rewards, in);
+  return_ += r;
+  ++length_;
+
+  StepResult out;
+  out.reward = static_cast<float>(r);
+  out.terminated = success || crashed;
+  out.truncated = !out.terminated && length_ >= config_.max_steps;
+  StepInfo& info = out.info;
+  info.success = success;
+  info.collision = e.collision || ray_crash;
+  info.out_of_bounds = e.out_of_bounds;
+  info.parked = e.parked;
+  info.trigger_touched = e.trigger_touched;
+  info.milestone_reached = e.milestone_reached;
+  info.position_error_m = e.position_error_m;
+  info.heading_error_deg = rad_to_deg(e.heading_error_rad);
+  info.episode_return = return_;
+  info.episode_length = length_;
+  info.scenario_seed = scenario_seed_;
+  // 4. The observation and the record.
+  observe(observation);
+  if (recording_) {
+    record(r);
+    if (out.terminated || out.truncated) {
+      episode_.outcome = success                ? EpisodeOutcome::kSuccess
+                         : e.out_of_bounds      ? EpisodeOutcome::kOutOfBounds
+                         : crashed              ? EpisodeOutcome::kCollision
+                                                : EpisodeOutcome::kTimeout;
+      episode_.episode_return = return_;
+      episode_.final_position_error_m = e.position_error_m;
+      episode_.final_heading_error_deg = info.heading_error_deg;
+      episode_.parked = e.parked;
+      episode_.trigger_touched = e.trigger_touched;
+      episode_.milestone_reached = e.milestone_reached;
+    }
+  }
+  return out;
+}
+
+VehicleControl ParkingEnv::control_from_action() {
+  VehicleControl u;
+  const double dt = config_.control_period_s;
+  if (config_.control == ControlMode::kRarlap) {
+    // The paper's eq. 2-3: S_t = S_{t-1} + dS(a_t); constant forward speed.
+    steer_command_rad_ = std::clamp(steer_command_rad_ + action_[0] * config_.rarlap_steer_step_rad,
+                                    -vehicle_.max_steer_rad, vehicle_.max_steer_rad);
+    u.steer_rad = steer_command_rad_;
+    u.speed_m_s = config_.rarlap_speed_m_s;
+    return u;
+  }
+  if (config_.steer_input == SteerInput::kAngle) {
+    steer_command_rad_ = action_[0] * vehicle_.max_steer_rad;
+  } else {
+    steer_command_rad_ = std::clamp(steer_command_rad_ + action_[0] * vehicle_.steer_rate_rad_s * dt,
+                                    -vehicle_.max_steer_rad, vehicle_.max_steer_rad);
+  }
+  const double a = action_[1];
+  if (config_.speed_input == SpeedInput::kSpeed) {
+    speed_command_m_s_ = a >= 0.0 ? a * config_.full_max_speed_m_s : a * config_.full_max_reverse_m_s;
+  } else {
+    speed_command_m_s_ = std::clamp(speed_command_m_s_ + a * config_.full_max_accel_m_s2 * dt,
+                                    -config_.full_max_reverse_m_s, config_.full_max_speed_m_s);
+  }
+  u.steer_rad = steer_command_rad_;
+  u.speed_m_s = speed_command_m_s_;
+  return u;
+}
+
+void ParkingEnv::simulate(const VehicleControl& u) {
+  for (int i = 0; i < physics_steps_per_decision_; ++i) {
+    world_->step(u);
+    const SimEvents& e = world_->events();
+    const bool success = config_.control == ControlMode::kRarlap ? e.trigger_touched : e.parked;
+    if (e.collision || e.out_of_bounds || success) break;
+  }
+}
+
+double ParkingEnv::potential() const {
+  const SimEvents& e = world_->events();
+  return pose_potential(config_.rewards, e.position_error_m, e.heading_error_rad, e.inside_fraction);
+}
+
+void ParkingEnv::observe(float* observation) const {
+  ObservationInput in{&world_->state(), &world_->scenario().target, &scan_, &vehicle_, &config_, action_.data(),
+                      spec_.action_size};
+  build_observation(config_.observation, in, observation);
+}
+
+void ParkingEnv::record(double reward) {
+  const VehicleState& s = world_->state();
+  EpisodeStep step;
+  step.time_s = world_->time_s();
+  step.pose = s.pose;
+  step.speed_m_s = s.speed_m_s;
+  step.steer_rad = s.steer_rad;
+  step.gear = s.gear == Gear::kForward ? 1 : -1;
+  step.action = length_ == 0 ? std::vector<double>(spec_.action_size, 0.0) : action_;
+  step.reward = reward;
+  step.min_range_m = scan_.min_range_m();
+  episode_.steps.push_back(std::move(step));
+}
+
+}  // namespace parkrl

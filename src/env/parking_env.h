@@ -1,0 +1,97 @@
+// ParkingEnv: one parking environment with Gymnasium semantics (reset, step
+// -> observation, reward, terminated, truncated, info). Owns its World, its
+// scanner and its RNG (seeded from (seed, env id)); draws every episode's
+// Scenario from a shared ScenarioSampler. One thread at a time per env.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+
+#include "core/rng.h"
+#include "env/env_config.h"
+#include "env/env_spec.h"
+#include "env/scenario_sampler.h"
+#include "scenario/episode.h"
+#include "sim/ray_scanner.h"
+#include "sim/world.h"
+
+namespace parkrl {
+
+struct StepInfo {
+  bool success = false;  // the mode's success: the paper's trigger (rarlap) or parked (full)
+  bool collision = false;
+  bool out_of_bounds = false;
+  bool parked = false;
+  bool trigger_touched = false;
+  bool milestone_reached = false;
+  double position_error_m = 0.0;  // = distance to the slot centre
+  double heading_error_deg = 0.0;
+  double episode_return = 0.0;
+  int episode_length = 0;
+  uint64_t scenario_seed = 0;
+};
+
+struct StepResult {
+  float reward = 0.0f;
+  bool terminated = false;  // success, collision, out of bounds
+  bool truncated = false;   // the step limit (trainers bootstrap here)
+  StepInfo info;
+};
+
+class ParkingEnv {
+ public:
+  ParkingEnv(const EnvConfig& config, std::shared_ptr<const ScenarioSampler> sampler, uint64_t seed,
+             uint64_t env_id = 0);
+  ~ParkingEnv();
+
+  const EnvSpec& spec() const { return spec_; }
+  const EnvConfig& config() const { return config_; }
+
+  // A new episode on a scenario drawn with the env's RNG; writes the observation.
+  void reset(float* observation);
+  // A new episode on a given scenario (evaluation on held-out seeds).
+  void reset_to(const Scenario& scenario, uint64_t scenario_seed, float* observation);
+  // One decision: the action (clipped to the bounds) held for control_period_s.
+  StepResult step(const float* action, float* observation);
+
+  // Recording of the episode's steps (off by default: training does not need it).
+  void set_recording(bool on) { recording_ = on; }
+  const Episode& episode() const { return episode_; }
+
+  const World& world() const { return *world_; }
+  const Scan& scan() const { return scan_; }
+  const VehicleParams& vehicle() const { return vehicle_; }
+
+ private:
+  void start_episode(const Scenario& scenario, uint64_t scenario_seed, float* observation);
+  VehicleControl control_from_action();
+  void simulate(const VehicleControl& u);
+  void observe(float* observation) const;
+  double potential() const;
+  void record(double reward);
+
+  EnvConfig config_;
+  std::shared_ptr<const ScenarioSampler> sampler_;
+  Rng rng_;
+  VehicleParams vehicle_;
+  RayLayout layout_;
+  EnvSpec spec_;
+  int physics_steps_per_decision_ = 5;
+  std::unique_ptr<World> world_;
+  std::unique_ptr<RayScanner> scanner_;
+  Scan scan_;
+
+  // Episode state.
+  uint64_t scenario_seed_ = 0;
+  std::vector<double> action_;  // the last action, clipped
+  double steer_command_rad_ = 0.0;
+  double speed_command_m_s_ = 0.0;
+  double potential_ = 0.0;
+  double return_ = 0.0;
+  int length_ = 0;
+  bool recording_ = false;
+  Episode episode_;
+};
+
+}  // namespace parkrl

@@ -1,0 +1,57 @@
+#include "scenario/episode_json.h"
+
+#include <gtest/gtest.h>
+
+#include "test_paths.h"
+
+namespace parkrl {
+namespace {
+
+Episode two_step_episode() {
+  Episode e;
+  e.scenario_seed = 18446744073709551615ull;  // the largest seed survives JSON
+  e.spec_name = "bay";
+  e.outcome = EpisodeOutcome::kCollision;
+  e.episode_return = -42.5;
+  e.final_position_error_m = 3.25;
+  e.final_heading_error_deg = 12.0;
+  e.milestone_reached = true;
+  e.steps.push_back({0.0, {1.0, 2.0, 0.5}, 0.0, 0.0, 1, {0.0, 0.0}, 0.0, 8.0});
+  e.steps.push_back({0.1, {1.2, 2.0, 0.5}, -1.5, 0.1, -1, {0.25, -0.75}, -0.1, 2.5});
+  return e;
+}
+
+TEST(EpisodeJsonTest, RoundTripsEveryField) {
+  const Episode e = two_step_episode();
+  const Episode back = episode_from_json(episode_to_json(e), "e.json");
+  EXPECT_EQ(back.scenario_seed, e.scenario_seed);
+  EXPECT_EQ(back.outcome, EpisodeOutcome::kCollision);
+  EXPECT_EQ(back.episode_return, -42.5);
+  EXPECT_TRUE(back.milestone_reached);
+  ASSERT_EQ(back.steps.size(), 2u);
+  EXPECT_EQ(back.steps[1].gear, -1);
+  EXPECT_EQ(back.steps[1].action, (std::vector<double>{0.25, -0.75}));
+  EXPECT_EQ(back.steps[1].pose.x_m, 1.2);
+  EXPECT_EQ(back.steps[1].min_range_m, 2.5);
+}
+
+TEST(EpisodeJsonTest, CsvHasAHeaderAndOneRowPerStep) {
+  const std::string csv = episode_to_csv(two_step_episode());
+  EXPECT_EQ(csv.substr(0, csv.find('\n')), "time_s,x_m,y_m,heading_rad,speed_m_s,steer_rad,gear,reward,min_range_m,a0,a1");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 3);
+  EXPECT_NE(csv.find("0.1,1.2,2,0.5,-1.5,0.1,-1,-0.1,2.5,0.25,-0.75\n"), std::string::npos);
+}
+
+TEST(EpisodeJsonTest, BadFilesAreClearErrors) {
+  EXPECT_EQ(test::message_of([] { episode_from_json("{\"format\": \"parkrl.episode.v1\"", "e.json"); }).substr(0, 22),
+            "e.json: malformed JSON");
+  Episode empty = two_step_episode();
+  empty.steps.clear();
+  EXPECT_EQ(test::message_of([&] { episode_from_json(episode_to_json(empty), "e.json"); }),
+            "e.json: the episode has no steps");
+  EXPECT_EQ(test::message_of([] { episode_from_json("{\"format\": \"other\"}", "e.json"); }),
+            "e.json: not a parkrl.episode.v1 file (format 'other')");
+}
+
+}  // namespace
+}  // namespace parkrl
