@@ -10,6 +10,19 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 add_compile_options(-Wall -Wextra -Wpedantic)
+# AVX2 + FMA make the Eigen MLPs about 3x faster than generic x86-64
+# (toolchain.md); on by default when the building CPU has them.
+set(parkrl_has_avx2 OFF)
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND EXISTS /proc/cpuinfo)
+  file(READ /proc/cpuinfo parkrl_cpuinfo)
+  if(parkrl_cpuinfo MATCHES " avx2 " AND parkrl_cpuinfo MATCHES " fma ")
+    set(parkrl_has_avx2 ON)
+  endif()
+endif()
+option(PARKRL_AVX2 "compile with -mavx2 -mfma" ${parkrl_has_avx2})
+if(PARKRL_AVX2)
+  add_compile_options(-mavx2 -mfma)
+endif()
 # GCC 12 warns falsely on std::string concatenation (GCC bug 105329).
 add_compile_options($<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
 
@@ -33,6 +46,7 @@ add_subdirectory(src/scenario)
 add_subdirectory(src/sim)
 add_subdirectory(src/env)
 add_subdirectory(src/render)
+add_subdirectory(trainer)
 add_subdirectory(src/cli)
 
 include(CTest)

@@ -18,10 +18,16 @@ add_executable(parkrl_tests
   env/reward_test.cpp
   env/parking_env_test.cpp
   env/scripted_driver_test.cpp
+  trainer/math_test.cpp
+  trainer/ppo_test.cpp
+  trainer/sac_test.cpp
+  trainer/checkpoint_test.cpp
+  trainer/train_test.cpp
+  trainer/curriculum_test.cpp
   sim/ray_scanner_test.cpp
 )
 target_include_directories(parkrl_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(parkrl_tests PRIVATE parkrl_env parkrl_sim_pcl parkrl_sim parkrl_scenario parkrl_render parkrl_sumo SUMO::libsumocpp GTest::gtest_main)
+target_link_libraries(parkrl_tests PRIVATE parkrl_trainer parkrl_env parkrl_sim_pcl parkrl_sim parkrl_scenario parkrl_render parkrl_sumo SUMO::libsumocpp GTest::gtest_main)
 target_compile_definitions(parkrl_tests PRIVATE
   PARKRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}" PARKRL_BINARY="$<TARGET_FILE:parkrl>")
 gtest_discover_tests(parkrl_tests PROPERTIES ENVIRONMENT "SUMO_HOME=/usr/share/sumo" DISCOVERY_TIMEOUT 60)

@@ -4,8 +4,10 @@ add_library(parkrl_cli_lib
   bench_cmd.cpp
   scan_cmd.cpp
   drive_cmd.cpp
+  train_cmd.cpp
+  eval_cmd.cpp
 )
-target_link_libraries(parkrl_cli_lib PUBLIC parkrl_env parkrl_sim_pcl parkrl_sim parkrl_scenario parkrl_render parkrl_sumo
+target_link_libraries(parkrl_cli_lib PUBLIC parkrl_trainer parkrl_env parkrl_sim_pcl parkrl_sim parkrl_scenario parkrl_render parkrl_sumo
   PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json)
 add_executable(parkrl main.cpp)
 target_link_libraries(parkrl PRIVATE parkrl_cli_lib CLI11::CLI11)

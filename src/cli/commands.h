@@ -16,5 +16,7 @@ CommandRun add_generate_command(CLI::App& app);
 CommandRun add_bench_command(CLI::App& app);
 CommandRun add_scan_command(CLI::App& app);
 CommandRun add_drive_command(CLI::App& app);
+CommandRun add_train_command(CLI::App& app);
+CommandRun add_eval_command(CLI::App& app);
 
 }  // namespace parkrl

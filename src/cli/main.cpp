@@ -18,6 +18,8 @@ int main(int argc, char** argv) {
   };
   add("generate", "generate seeded scenarios from a scenario spec", parkrl::add_generate_command);
   add("bench", "measure speed: generate (scenarios/s), sim (physics steps/s)", parkrl::add_bench_command);
+  add("train", "train a policy (PPO or SAC) from a run YAML", parkrl::add_train_command);
+  add("eval", "evaluate a trained policy on held-out scenarios", parkrl::add_eval_command);
   add("drive", "drive a built-in controller (scripted, random) in the environment", parkrl::add_drive_command);
   add("scan", "one range scan of a generated scenario, printed and saved as PCD", parkrl::add_scan_command);
   try {

@@ -18,6 +18,15 @@ std::array<Vec2, 4> OrientedBox::corners() const {
   return {centre_m + u + v, centre_m - u + v, centre_m - u - v, centre_m + u - v};
 }
 
+double OrientedBox::distance_m(const Vec2& p_m) const {
+  const Vec2 d = p_m - centre_m;
+  const Vec2 u = heading_dir(heading_rad);
+  const Vec2 v(-u.y(), u.x());
+  const double dx = std::max(0.0, std::abs(d.dot(u)) - 0.5 * length_m);
+  const double dy = std::max(0.0, std::abs(d.dot(v)) - 0.5 * width_m);
+  return std::hypot(dx, dy);
+}
+
 bool OrientedBox::contains(const Vec2& p_m) const {
   const Vec2 d = p_m - centre_m;
   const Vec2 u = heading_dir(heading_rad);

@@ -50,6 +50,8 @@ struct OrientedBox {
   std::array<Vec2, 4> corners() const;
   bool contains(const Vec2& p_m) const;
   double area_m2() const { return length_m * width_m; }
+  // Distance from the box to a point; 0 inside.
+  double distance_m(const Vec2& p_m) const;
 };
 
 // True when the two boxes share interior area (separating-axis test);

@@ -5,6 +5,7 @@
 // environment or generator owns its Rng (DESIGN.md, determinism).
 #pragma once
 
+#include <array>
 #include <cstdint>
 
 namespace parkrl {
@@ -27,6 +28,12 @@ class Rng {
   // the state is just the four words).
   double normal(double mean = 0.0, double stddev = 1.0);
   double exponential(double rate);
+
+  // The four state words, for checkpoints.
+  std::array<uint64_t, 4> state() const { return {s_[0], s_[1], s_[2], s_[3]}; }
+  void set_state(const std::array<uint64_t, 4>& s) {
+    for (int i = 0; i < 4; ++i) s_[i] = s[i];
+  }
 
  private:
   uint64_t s_[4];

@@ -39,7 +39,8 @@ struct RewardConfig {
   double dpr_beta = 0.1;
   double mar_zeta = 13.0;  // MAR after the milestone: zeta - D
   // pose (full mode): potential-based shaping (Ng et al. 1999) on
-  // phi = -distance - heading weight * heading error + inside weight * inside fraction,
+  // phi = -distance - heading weight * heading error + inside weight * inside fraction
+  //       - speed weight * |speed| * inside fraction,
   // plus a time cost, a bonus for the parked event and a penalty for a crash.
   double pose_success = 100.0;
   double pose_collision = -50.0;
@@ -47,6 +48,8 @@ struct RewardConfig {
   double pose_shaping_scale = 1.0;
   double pose_heading_weight_per_rad = 1.0;
   double pose_inside_weight = 2.0;
+  // Slowing down inside the slot: -weight * |speed| * inside fraction in phi.
+  double pose_speed_weight_per_m_s = 1.0;
   // The shaping's discount. 1, not the trainer's 0.99: with 0.99 and phi ~ -d,
   // standing still d metres away earns (1 - 0.99) d per step, more than the
   // time cost 20 m out. With 1 the shaping telescopes to phi(end) - phi(start).
@@ -67,12 +70,18 @@ struct EnvConfig {
   // subtracting the car's half length, at or below this (rarlap.md: 0.2 m).
   // Negative: only the physical contact counts.
   double ray_collision_m = -1.0;
+  // rarlap observation: put the heading (rad) in the agent position's third
+  // component, which is the constant height in the paper's 3-D frame.
+  bool rarlap_observe_heading = false;
   // full mode.
   SteerInput steer_input = SteerInput::kAngle;
   SpeedInput speed_input = SpeedInput::kSpeed;
   double full_max_speed_m_s = 2.5;       // HOPE's +-2.5 m/s (peers.md)
   double full_max_reverse_m_s = 2.5;
   double full_max_accel_m_s2 = 2.0;      // kAccel: speed change per second at action 1
+  // kSpeed: |action| below this commands a stop (the brake pedal), so that a
+  // stochastic policy can stand still; above it the speed grows from 0.
+  double full_stop_deadband = 0.15;
   // ego observation: the target's offset is clipped to this.
   double max_target_distance_m = 40.0;
   RewardConfig rewards;

@@ -61,7 +61,7 @@ void build_observation(ObservationKind kind, const ObservationInput& in, float* 
     const Vec2 goal = in.target->box.centre_m;
     out[k++] = clip(s.pose.x_m, -kMaxCoordinateM, kMaxCoordinateM);
     out[k++] = clip(s.pose.y_m, -kMaxCoordinateM, kMaxCoordinateM);
-    out[k++] = 0.0f;
+    out[k++] = in.config->rarlap_observe_heading ? static_cast<float>(s.pose.heading_rad) : 0.0f;
     out[k++] = clip(goal.x(), -kMaxCoordinateM, kMaxCoordinateM);
     out[k++] = clip(goal.y(), -kMaxCoordinateM, kMaxCoordinateM);
     out[k++] = 0.0f;

@@ -89,6 +89,7 @@ void ParkingEnv::start_episode(const Scenario& scenario, uint64_t scenario_seed,
   episode_ = Episode{};
   episode_.scenario_seed = scenario_seed;
   episode_.spec_name = scenario.spec_name;
+  level_ = scenario.spec_name;
   if (recording_) record(0.0);
   observe(observation);
 }
@@ -136,6 +137,7 @@ StepResult ParkingEnv::step(const float* action, float* observation) {
   info.episode_return = return_;
   info.episode_length = length_;
   info.scenario_seed = scenario_seed_;
+  info.level = level_;
   // 4. The observation and the record.
   observe(observation);
   if (recording_) {
@@ -175,7 +177,10 @@ VehicleControl ParkingEnv::control_from_action() {
   }
   const double a = action_[1];
   if (config_.speed_input == SpeedInput::kSpeed) {
-    speed_command_m_s_ = a >= 0.0 ? a * config_.full_max_speed_m_s : a * config_.full_max_reverse_m_s;
+    // Beyond the dead band the speed grows linearly from 0 to the maximum.
+    const double band = config_.full_stop_deadband;
+    const double mag = std::abs(a) <= band ? 0.0 : (std::abs(a) - band) / (1.0 - band);
+    speed_command_m_s_ = a >= 0.0 ? mag * config_.full_max_speed_m_s : -mag * config_.full_max_reverse_m_s;
   } else {
     speed_command_m_s_ = std::clamp(speed_command_m_s_ + a * config_.full_max_accel_m_s2 * dt,
                                     -config_.full_max_reverse_m_s, config_.full_max_speed_m_s);
@@ -196,7 +201,8 @@ void ParkingEnv::simulate(const VehicleControl& u) {
 
 double ParkingEnv::potential() const {
   const SimEvents& e = world_->events();
-  return pose_potential(config_.rewards, e.position_error_m, e.heading_error_rad, e.inside_fraction);
+  return pose_potential(config_.rewards, e.position_error_m, e.heading_error_rad, e.inside_fraction,
+                        world_->state().speed_m_s);
 }
 
 void ParkingEnv::observe(float* observation) const {

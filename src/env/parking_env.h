@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <string>
 
 #include "core/rng.h"
 #include "env/env_config.h"
@@ -30,6 +31,7 @@ struct StepInfo {
   double episode_return = 0.0;
   int episode_length = 0;
   uint64_t scenario_seed = 0;
+  std::string level;  // the scenario spec's name (the curriculum's level)
 };
 
 struct StepResult {
@@ -59,6 +61,10 @@ class ParkingEnv {
   void set_recording(bool on) { recording_ = on; }
   const Episode& episode() const { return episode_; }
 
+  // The RNG that draws the scenarios, for exact resumption of training.
+  std::array<uint64_t, 4> rng_state() const { return rng_.state(); }
+  void set_rng_state(const std::array<uint64_t, 4>& s) { rng_.set_state(s); }
+
   const World& world() const { return *world_; }
   const Scan& scan() const { return scan_; }
   const VehicleParams& vehicle() const { return vehicle_; }
@@ -79,6 +85,7 @@ class ParkingEnv {
   EnvSpec spec_;
   int physics_steps_per_decision_ = 5;
   std::unique_ptr<World> world_;
+  std::string level_;
   std::unique_ptr<RayScanner> scanner_;
   Scan scan_;
 

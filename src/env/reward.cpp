@@ -4,9 +4,10 @@
 
 namespace parkrl {
 
-double pose_potential(const RewardConfig& c, double distance_m, double heading_error_rad, double inside_fraction) {
+double pose_potential(const RewardConfig& c, double distance_m, double heading_error_rad, double inside_fraction,
+                      double speed_m_s) {
   return -distance_m - c.pose_heading_weight_per_rad * std::abs(heading_error_rad) +
-         c.pose_inside_weight * inside_fraction;
+         inside_fraction * (c.pose_inside_weight - c.pose_speed_weight_per_m_s * std::abs(speed_m_s));
 }
 
 double reward(RewardKind kind, const RewardConfig& c, const RewardInput& in) {

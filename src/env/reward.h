@@ -19,7 +19,9 @@ struct RewardInput {
 
 double reward(RewardKind kind, const RewardConfig& c, const RewardInput& in);
 
-// phi = -distance - heading weight * |heading error| + inside weight * inside fraction.
-double pose_potential(const RewardConfig& c, double distance_m, double heading_error_rad, double inside_fraction);
+// phi = -distance - heading weight * |heading error| + inside weight * inside fraction
+//       - speed weight * |speed| * inside fraction.
+double pose_potential(const RewardConfig& c, double distance_m, double heading_error_rad, double inside_fraction,
+                      double speed_m_s = 0.0);
 
 }  // namespace parkrl

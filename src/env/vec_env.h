@@ -36,6 +36,7 @@ class VecEnv {
   const float* final_observation(int i) const { return final_obs_.data() + static_cast<size_t>(i) * obs_size_; }
 
   ParkingEnv& env(int i) { return *envs_[i]; }
+  const ParkingEnv& env(int i) const { return *envs_[i]; }
   // Recording: finished episodes are kept until taken.
   void set_recording(bool on);
   std::vector<Episode> take_finished_episodes();

@@ -10,7 +10,7 @@ struct SimEvents {
   bool collision = false;
   int collision_static = -1;
   bool out_of_bounds = false;      // a footprint corner outside Scenario::bounds
-  bool milestone_reached = false;  // sticky since the last reset
+  bool milestone_reached = false;  // the footprint came within the milestone radius; sticky since reset
   bool trigger_touched = false;    // the paper's success: footprint overlaps the trigger
   bool parked = false;             // strict: inside, aligned and stopped (ParkingCriteria)
   double inside_fraction = 0.0;    // share of the footprint inside the target slot

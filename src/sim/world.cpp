@@ -315,8 +315,10 @@ void World::Impl::update_events() {
   events.heading_error_rad = pc.heading_error_rad;
   events.trigger_touched = pc.trigger_touched;
   events.parked = pc.parked;
-  const Vec2 centre = state.footprint.centre_m;
-  if ((centre - scenario.milestone_m).norm() <= scenario.milestone_radius_m) events.milestone_reached = true;
+  // The paper's milestone is a Unity trigger: it fires when the car's body
+  // overlaps it (rarlap.md), so the footprint, not the centre, must come
+  // within the radius.
+  if (state.footprint.distance_m(scenario.milestone_m) <= scenario.milestone_radius_m) events.milestone_reached = true;
   events.out_of_bounds = false;
   for (const Vec2& corner : state.footprint.corners()) {
     if (!scenario.bounds.contains(corner)) events.out_of_bounds = true;

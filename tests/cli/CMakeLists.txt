@@ -8,4 +8,6 @@ add_test(NAME cli.scan
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scan_test.sh $<TARGET_FILE:parkrl> ${PROJECT_SOURCE_DIR})
 add_test(NAME cli.drive
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/drive_test.sh $<TARGET_FILE:parkrl> ${PROJECT_SOURCE_DIR})
-set_tests_properties(cli.generate_errors cli.generate_deterministic cli.scan cli.drive PROPERTIES ENVIRONMENT "SUMO_HOME=/usr/share/sumo")
+add_test(NAME cli.train
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/train_test.sh $<TARGET_FILE:parkrl> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.generate_errors cli.generate_deterministic cli.scan cli.drive cli.train PROPERTIES ENVIRONMENT "SUMO_HOME=/usr/share/sumo")

@@ -28,8 +28,8 @@ TEST(RewardTest, GorPaysOnlyAtTheEnds) {
 TEST(RewardTest, DprFallsWithDistance) {
   const RewardConfig c;
   EXPECT_DOUBLE_EQ(reward(RewardKind::kDpr, c, at(0.0)), 0.1);
-  EXPECT_DOUBLE_EQ(reward(RewardKind::kDpr, c, at(10.0)), 0.0);
-  EXPECT_DOUBLE_EQ(reward(RewardKind::kDpr, c, at(25.0)), 0.1 - 0.25);
+  EXPECT_NEAR(reward(RewardKind::kDpr, c, at(10.0)), 0.0, 1e-12);
+  EXPECT_NEAR(reward(RewardKind::kDpr, c, at(25.0)), 0.1 - 0.25, 1e-12);
 }
 
 TEST(RewardTest, TheMilestoneSwitchesMar) {

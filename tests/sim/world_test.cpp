@@ -224,9 +224,13 @@ TEST(WorldTest, MilestoneIsStickyAndLeavingTheLotIsOutOfBounds) {
   bool seen_milestone_step = false;
   while (world.state().pose.x_m < 12.0) {
     world.step(speed(3.0));
-    if (std::abs(world.state().pose.x_m - 8.0) <= 0.5) seen_milestone_step = true;
+    // The trigger fires when the footprint comes within 0.5 m (1 cm of slack).
+    const double front_m = world.state().pose.x_m + 0.5 * car.length_m;
+    if (front_m >= 8.0 - 0.5 + 0.01) seen_milestone_step = true;
     if (seen_milestone_step) {
       EXPECT_TRUE(world.events().milestone_reached);
+    } else if (front_m < 8.0 - 0.5 - 0.01) {
+      EXPECT_FALSE(world.events().milestone_reached);
     }
   }
   EXPECT_TRUE(world.events().milestone_reached);  // still set 4 m later

@@ -1,0 +1,18 @@
+# The default run (tools/run.sh): PPO in full mode (steering and signed
+# speed, the pose reward: stop inside the slot, aligned) over the full-mode
+# curriculum.
+name: default
+algo: ppo
+hyperparameters: ../../trainer/configs/full_ppo.yaml
+curriculum: ../curriculum_full.yaml
+env:
+  control: full
+  observation: ego
+  reward: pose
+  max_steps: 300
+envs: 16
+threads: 2
+seed: 1
+total_steps: 20000000
+checkpoint_every_steps: 1000000
+log_every_steps: 81920

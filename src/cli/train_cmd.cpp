@@ -1,0 +1,124 @@
+// parkrl train: reads a run YAML, applies the flags, trains, prints
+// progress. SIGINT writes a checkpoint and exits cleanly; --resume continues
+// a run folder from its checkpoint.
+#include <CLI/CLI.hpp>
+
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include "cli/commands.h"
+#include "core/error.h"
+#include "trainer/trainer.h"
+
+namespace parkrl {
+
+namespace {
+
+std::atomic<bool> g_stop{false};
+extern "C" void on_sigint(int) { g_stop.store(true); }
+
+struct TrainFlags {
+  std::string config_file;
+  std::string algo;
+  std::string reward;
+  int64_t seed = -1;
+  int64_t steps = 0;
+  int envs = 0;
+  int threads = -1;
+  std::string out_dir;
+  bool resume = false;
+  bool overwrite = false;
+};
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw_input_error(path, 0, "cannot open the file");
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+int run_train(const TrainFlags& f) {
+  TrainConfig cfg;
+  std::string text;
+  if (f.resume) {
+    if (f.out_dir.empty()) throw InputError("--resume needs --out (the run folder to continue)");
+    cfg = checkpoint_config(f.out_dir, &text);
+  } else {
+    if (f.config_file.empty()) throw InputError("--config is required (a run YAML, e.g. scenarios/runs/rarlap_ppo.yaml)");
+    text = read_text(f.config_file);
+    // Flags become part of the saved configuration, so that --resume and
+    // eval see exactly what ran.
+    std::string extra;
+    if (!f.algo.empty()) extra += "\nalgo: " + f.algo;
+    if (f.seed >= 0) extra += "\nseed: " + std::to_string(f.seed);
+    if (f.envs > 0) extra += "\nenvs: " + std::to_string(f.envs);
+    if (f.threads >= 0) extra += "\nthreads: " + std::to_string(f.threads);
+    if (f.steps > 0) extra += "\ntotal_steps: " + std::to_string(f.steps);
+    cfg = parse_train_config(text, f.config_file);
+    if (!f.reward.empty()) cfg.env.reward = parse_reward_kind(f.reward, "--reward");
+    if (!extra.empty()) {
+      // Re-read with the overrides replacing the file's keys.
+      std::string merged;
+      std::istringstream lines(text);
+      std::string line;
+      while (std::getline(lines, line)) {
+        bool replaced = false;
+        for (const char* key : {"algo:", "seed:", "envs:", "threads:", "total_steps:"}) {
+          if (line.rfind(key, 0) == 0 && extra.find(std::string("\n") + key) != std::string::npos) replaced = true;
+        }
+        if (!replaced) merged += line + "\n";
+      }
+      text = merged + extra.substr(1) + "\n";
+      const RewardKind reward = cfg.env.reward;
+      cfg = parse_train_config(text, f.config_file);
+      cfg.env.reward = reward;
+    }
+    if (!f.reward.empty()) text += "# --reward " + f.reward + "\n";
+  }
+  if (!f.reward.empty() && f.resume) throw InputError("--reward cannot change on --resume");
+  const std::string out = f.out_dir.empty() ? "runs/" + cfg.name : f.out_dir;
+  std::printf("train: %s, %s, %s reward, %d envs on %d threads, %lld steps -> %s\n", cfg.name.c_str(),
+              to_string(cfg.algo), to_string(cfg.env.reward), cfg.envs, cfg.threads,
+              static_cast<long long>(f.steps > 0 ? f.steps : cfg.total_steps), out.c_str());
+  TrainOptions opt;
+  opt.out_dir = out;
+  opt.resume = f.resume;
+  opt.overwrite = f.overwrite;
+  opt.total_steps_override = f.resume ? f.steps : 0;
+  opt.stop = &g_stop;
+  opt.console = &std::cout;
+  opt.config_text = text;
+  std::signal(SIGINT, on_sigint);
+  const TrainResult r = train(cfg, opt);
+  std::signal(SIGINT, SIG_DFL);
+  std::printf("train: %s at step %lld after %.1f s (%.0f steps/s): success %.2f, collision %.2f, return %.1f over the last episodes; checkpoint in %s/checkpoint\n",
+              r.interrupted ? "interrupted" : "done", static_cast<long long>(r.steps), r.wall_s, r.steps_per_s,
+              r.success_rate, r.collision_rate, r.return_mean, out.c_str());
+  if (r.interrupted) std::printf("train: continue with: parkrl train --resume --out %s\n", out.c_str());
+  return 0;
+}
+
+}  // namespace
+
+CommandRun add_train_command(CLI::App& app) {
+  auto f = std::make_shared<TrainFlags>();
+  app.add_option("--config", f->config_file, "run YAML (scenarios/runs/*.yaml)");
+  app.add_option("--algo", f->algo, "ppo | sac (overrides the config)");
+  app.add_option("--reward", f->reward, "gor | dpr | mar | pose (overrides the config)");
+  app.add_option("--seed", f->seed, "run seed (overrides the config)");
+  app.add_option("--steps", f->steps, "env steps to train (overrides the config)");
+  app.add_option("--envs", f->envs, "parallel environments (overrides the config)");
+  app.add_option("--threads", f->threads, "environment threads, 0 = one per core (overrides the config)");
+  app.add_option("--out", f->out_dir, "run folder (default runs/<name>)");
+  app.add_flag("--resume", f->resume, "continue the run folder from its checkpoint");
+  app.add_flag("--overwrite", f->overwrite, "replace an existing run folder");
+  return [f] { return run_train(*f); };
+}
+
+}  // namespace parkrl

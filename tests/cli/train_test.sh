@@ -1,0 +1,63 @@
+#!/usr/bin/env bash
+# parkrl train end to end: SIGINT writes a checkpoint and exits 0; --resume
+# finishes the run; a truncated checkpoint is refused (exit 2, one line);
+# a diverging run stops with a clear error and keeps its last checkpoint;
+# eval reads the checkpoint.
+set -u
+parkrl=$1
+src=$2
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+fail=0
+cat > "$tmp/run.yaml" <<YAML
+name: tiny
+algo: ppo
+scenario: $src/scenarios/rarlap.yaml
+env: {control: rarlap, observation: rarlap, reward: mar, max_steps: 50}
+ppo: {buffer_size: 256, minibatch_size: 64, epochs: 2, hidden_units: 16}
+envs: 4
+threads: 2
+total_steps: 100000000
+checkpoint_every_steps: 1000000000
+log_every_steps: 1024
+YAML
+"$parkrl" train --config "$tmp/run.yaml" --out "$tmp/run" > "$tmp/log" 2>&1 &
+pid=$!
+sleep 4
+kill -INT $pid
+wait $pid
+code=$?
+if [[ $code -ne 0 ]]; then echo "FAIL sigint: exit $code"; cat "$tmp/log"; fail=1; fi
+if ! grep -q "interrupted at step" "$tmp/log"; then echo "FAIL sigint: no 'interrupted' line"; fail=1; fi
+if [[ ! -s "$tmp/run/checkpoint/model.safetensors" ]]; then echo "FAIL sigint: no checkpoint"; fail=1; fi
+step=$(grep -o '"step": [0-9]*' "$tmp/run/checkpoint/state.json" | grep -o '[0-9]*$')
+"$parkrl" train --resume --out "$tmp/run" --steps $((step + 512)) > "$tmp/log2" 2>&1
+code=$?
+if [[ $code -ne 0 ]] || ! grep -q "done at step" "$tmp/log2"; then echo "FAIL resume: exit $code"; cat "$tmp/log2"; fail=1; fi
+
+out=$("$parkrl" eval --checkpoint "$tmp/run" --scenario "$src/scenarios/rarlap.yaml" --episodes 2 --out "$tmp/eval")
+if [[ $? -ne 0 ]] || ! grep -q '"success_rate"' "$tmp/eval/metrics.json"; then echo "FAIL eval: $out"; fail=1; fi
+
+cp -r "$tmp/run" "$tmp/broken"
+truncate -s 100 "$tmp/broken/checkpoint/model.safetensors"
+err=$("$parkrl" train --resume --out "$tmp/broken" 2>&1 >/dev/null)
+code=$?
+want="parkrl: error: $tmp/broken/checkpoint/model.safetensors: has 100 bytes, the checkpoint says"
+if [[ $code -ne 2 || "$err" != "$want"* || $(printf '%s\n' "$err" | wc -l) -ne 1 ]]; then
+  echo "FAIL truncated: exit $code, got '$err'"; fail=1
+fi
+err=$("$parkrl" eval --checkpoint "$tmp/broken" --scenario "$src/scenarios/rarlap.yaml" 2>&1 >/dev/null)
+if [[ $? -ne 2 || "$err" != "$want"* ]]; then echo "FAIL eval truncated: got '$err'"; fail=1; fi
+
+# Divergence: a learning rate of 1e30 blows the weights up within a few updates.
+sed -e 's/hidden_units: 16}/hidden_units: 16, learning_rate: 1.0e30}/' -e 's/checkpoint_every_steps: 1000000000/checkpoint_every_steps: 256/' \
+  "$tmp/run.yaml" > "$tmp/nan.yaml"
+err=$("$parkrl" train --config "$tmp/nan.yaml" --out "$tmp/nan" --steps 20000 2>&1 >/dev/null)
+code=$?
+if [[ $code -ne 1 || "$err" != *"is not finite; training stopped, the last good checkpoint is kept in $tmp/nan/checkpoint" ]]; then
+  echo "FAIL nan: exit $code, got '$err'"; fail=1
+fi
+if ! "$parkrl" eval --checkpoint "$tmp/nan" --scenario "$src/scenarios/rarlap.yaml" --episodes 1 > /dev/null 2>&1; then
+  echo "FAIL nan: the last good checkpoint does not load"; fail=1
+fi
+exit $fail

@@ -1,0 +1,114 @@
+// safetensors, checkpoints and TensorBoard files: written, read back, and
+// refused when damaged.
+#include "trainer/checkpoint.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <cstring>
+#include <fstream>
+
+#include "test_paths.h"
+#include "trainer/crc32c.h"
+#include "trainer/tensorboard.h"
+
+namespace parkrl {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("parkrl_test_" + name);
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+TensorMap sample_tensors() {
+  const float w[6] = {1, 2, 3, 4, 5, 6};
+  const double m[2] = {0.25, -1e300};
+  return {{"layer.weight", Tensor::f32({2, 3}, w)}, {"stats.mean", Tensor::f64({2}, m)}};
+}
+
+TEST(SafetensorsTest, RoundTripsAndFollowsTheFormat) {
+  const std::string bytes = safetensors_bytes(sample_tensors());
+  uint64_t header_len = 0;
+  std::memcpy(&header_len, bytes.data(), 8);
+  EXPECT_EQ(header_len % 8, 0u);  // padded
+  EXPECT_EQ(bytes.size(), 8 + header_len + 6 * 4 + 2 * 8);
+  EXPECT_EQ(bytes[8], '{');
+  const TensorMap back = parse_safetensors(bytes, "m.safetensors");
+  EXPECT_EQ(back.at("layer.weight").shape, (std::vector<int64_t>{2, 3}));
+  EXPECT_EQ(back.at("layer.weight").as_f32()[5], 6.0f);
+  EXPECT_EQ(back.at("stats.mean").as_f64()[1], -1e300);
+}
+
+TEST(SafetensorsTest, TruncatedOrInconsistentFilesAreRefused) {
+  const std::string bytes = safetensors_bytes(sample_tensors());
+  EXPECT_EQ(test::message_of([&] { parse_safetensors(bytes.substr(0, 5), "m.safetensors"); }),
+            "m.safetensors: safetensors: shorter than its 8-byte header length (truncated?)");
+  EXPECT_EQ(test::message_of([&] { parse_safetensors(bytes.substr(0, bytes.size() - 4), "m.safetensors"); }),
+            "m.safetensors: safetensors: tensor 'stats.mean' lies outside the data (truncated?)");
+  EXPECT_EQ(test::message_of([&] { parse_safetensors(bytes.substr(0, 40), "m.safetensors"); }),
+            "m.safetensors: safetensors: header length 136 runs past the end of the file (truncated?)");
+}
+
+TEST(CheckpointTest, SavesLoadsAndRefusesDamage) {
+  const fs::path run = fresh_dir("checkpoint");
+  save_checkpoint(run, sample_tensors(), R"({"step": 42})");
+  save_checkpoint(run, sample_tensors(), R"({"step": 43})");  // replaces the first
+  const Checkpoint ck = load_checkpoint(run);
+  EXPECT_NE(ck.state_json.find("\"step\":43"), std::string::npos);
+  EXPECT_EQ(ck.tensors.at("layer.weight").as_f32()[0], 1.0f);
+  EXPECT_FALSE(fs::exists(run / "checkpoint.new"));
+  EXPECT_FALSE(fs::exists(run / "checkpoint.old"));
+  // Truncated weights.
+  const fs::path weights = run / "checkpoint" / "model.safetensors";
+  const auto size = fs::file_size(weights);
+  fs::resize_file(weights, size - 3);
+  EXPECT_EQ(test::message_of([&] { load_checkpoint(run); }),
+            weights.string() + ": has " + std::to_string(size - 3) + " bytes, the checkpoint says " + std::to_string(size) +
+                " (truncated?)");
+  // Same size, one byte changed.
+  save_checkpoint(run, sample_tensors(), R"({"step": 44})");
+  {
+    std::fstream f(weights, std::ios::in | std::ios::out | std::ios::binary);
+    f.seekp(static_cast<std::streamoff>(size) - 1);
+    f.put('\x7f');
+  }
+  EXPECT_EQ(test::message_of([&] { load_checkpoint(run); }),
+            weights.string() + ": CRC-32C does not match the checkpoint's (corrupt)");
+  // A truncated state file.
+  save_checkpoint(run, sample_tensors(), R"({"step": 45})");
+  fs::resize_file(run / "checkpoint" / "state.json", 10);
+  EXPECT_EQ(test::message_of([&] { load_checkpoint(run); }).substr(0, (run / "checkpoint/state.json").string().size() + 36),
+            (run / "checkpoint/state.json").string() + ": malformed JSON (truncated?): [json");
+  EXPECT_EQ(test::message_of([&] { load_checkpoint(fresh_dir("empty_run")); }).find("no checkpoint"),
+            (fs::temp_directory_path() / "parkrl_test_empty_run").string().size() + 2);
+  fs::remove_all(run);
+}
+
+TEST(TensorBoardTest, ScalarsReadBackWithValidCrcs) {
+  const fs::path dir = fresh_dir("tb");
+  std::string path;
+  {
+    TensorBoardWriter tb(dir.string());
+    tb.scalar("success_rate", 0.75, 1024);
+    tb.scalar("return_mean", -12.5, 2048);
+    path = tb.path();
+  }
+  const std::vector<ScalarEvent> ev = read_tensorboard_scalars(path);
+  ASSERT_EQ(ev.size(), 2u);
+  EXPECT_EQ(ev[0].tag, "success_rate");
+  EXPECT_EQ(ev[0].value, 0.75);
+  EXPECT_EQ(ev[0].step, 1024);
+  EXPECT_EQ(ev[1].value, -12.5);
+  // The CRC-32C of "123456789" is 0xE3069283 (the standard check value).
+  EXPECT_EQ(crc32c("123456789", 9), 0xE3069283u);
+  fs::resize_file(path, fs::file_size(path) - 2);
+  EXPECT_THROW(read_tensorboard_scalars(path), std::runtime_error);
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace parkrl

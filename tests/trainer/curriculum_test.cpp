@@ -1,0 +1,80 @@
+#include "trainer/curriculum.h"
+
+#include <gtest/gtest.h>
+
+#include "test_paths.h"
+
+namespace parkrl {
+namespace {
+
+const std::string kTwoLessons = R"(name: test
+lessons:
+  - name: empty
+    scenario: bay_easy.yaml
+    completion: {measure: success_rate, threshold: 0.8, min_episodes: 20, smoothing: 0.5}
+  - name: busy
+    scenario: bay.yaml
+    set: {occupancy: {probability: 0.9}, start: {distance_m: [10, 11]}}
+)";
+
+std::vector<EpisodeEnd> ends(const std::string& level, int n, bool success) {
+  return std::vector<EpisodeEnd>(n, EpisodeEnd{0.0, 10, success, !success, level});
+}
+
+TEST(CurriculumTest, LessonsReadTheirSpecAndOverrides) {
+  const CurriculumSpec c = parse_curriculum(kTwoLessons, test::source_path("scenarios/test_curriculum.yaml"));
+  ASSERT_EQ(c.lessons.size(), 2u);
+  EXPECT_EQ(c.lessons[0].spec.occupancy.probability, 0.0);
+  EXPECT_EQ(c.lessons[1].spec.occupancy.probability, 0.9);
+  EXPECT_EQ(c.lessons[1].spec.start.distance_m.lo, 10.0);
+  EXPECT_EQ(c.lessons[1].spec.start.lateral_m.lo, -0.3);  // kept from bay.yaml
+  EXPECT_EQ(c.lessons[1].spec.name, "busy");
+  EXPECT_EQ(c.lessons[0].min_episodes, 20);
+}
+
+TEST(CurriculumTest, SequentialLessonsAdvanceOnTheirOwnEpisodesAndLogWhy) {
+  Curriculum cur(parse_curriculum(kTwoLessons, test::source_path("scenarios/test_curriculum.yaml")));
+  EXPECT_EQ(cur.sample(5).spec_name, "empty");
+  EXPECT_EQ(cur.observe(ends("empty", 19, true), 0.1), "");  // fewer than min_episodes
+  EXPECT_EQ(cur.observe(ends("other", 50, true), 0.1), "");  // not this lesson's
+  EXPECT_EQ(cur.observe(ends("empty", 1, true), 0.1),
+            "lesson 'empty' -> 'busy': smoothed success_rate 1 >= 0.8 after 20 episodes");
+  EXPECT_EQ(cur.lesson(), 1);
+  EXPECT_EQ(cur.sample(5).spec_name, "busy");
+  EXPECT_EQ(cur.observe(ends("busy", 500, true), 0.5), "");  // the last lesson has no end
+  // The state round-trips.
+  Curriculum again(parse_curriculum(kTwoLessons, test::source_path("scenarios/test_curriculum.yaml")));
+  again.set_state_json(cur.state_json(), "state.json");
+  EXPECT_EQ(again.lesson(), 1);
+  EXPECT_EQ(again.state_json(), cur.state_json());
+}
+
+TEST(CurriculumTest, SampledModeFocusesOnTheLevelFurthestBelowItsTarget) {
+  std::string yaml = kTwoLessons;
+  yaml.replace(yaml.find("name: test"), 10, "name: test\nmode: sampled\nwarmup_episodes: 10\nfocus_share: 1.0");
+  Curriculum cur(parse_curriculum(yaml, test::source_path("scenarios/test_curriculum.yaml")));
+  cur.observe(ends("empty", 20, true), 0.1);
+  cur.observe(ends("busy", 20, false), 0.1);
+  EXPECT_EQ(cur.level_success(), (std::vector<double>{1.0, 0.0}));
+  for (uint64_t seed = 0; seed < 10; ++seed) EXPECT_EQ(cur.sample(seed).spec_name, "busy");
+}
+
+TEST(CurriculumTest, BadCurriculaNameTheKey) {
+  const std::string file = test::source_path("scenarios/c.yaml");
+  EXPECT_EQ(test::message_of([&] { parse_curriculum("lessons:\n  - name: a\n    scenario: bay.yaml\n    treshold: 1\n", file); }),
+            file + ":4: key 'lessons[0].treshold': is not a known key");
+  EXPECT_EQ(test::message_of([&] { parse_curriculum("lessons: []\n", file); }), file + ":1: key 'lessons': must be a non-empty list");
+  EXPECT_EQ(test::message_of([&] {
+              parse_curriculum("lessons:\n  - name: a\n    scenario: bay.yaml\n    set: {ocupancy: 1}\n", file);
+            }).find("key 'ocupancy': is not a known key") != std::string::npos,
+            true);
+  EXPECT_EQ(test::message_of([&] {
+              Curriculum c(parse_curriculum(
+                  "lessons:\n  - name: a\n    scenario: bay.yaml\n  - name: b\n    scenario: bay.yaml\n    set: {sensor: lidar64}\n",
+                  file));
+            }),
+            file + ": lesson 'b': every lesson needs the same vehicle and sensor as the first ('passenger', 'rarlap')");
+}
+
+}  // namespace
+}  // namespace parkrl

@@ -1,0 +1,103 @@
+// PPO on the probe environments (peers.md): each finishes in well under a
+// second and fails for a specific class of bug.
+#include "trainer/ppo.h"
+
+#include <gtest/gtest.h>
+
+#include "trainer/probe_envs.h"
+
+namespace parkrl {
+namespace {
+
+PpoConfig probe_config(double gamma = 0.9) {
+  PpoConfig c;
+  c.rollout_steps = 32;
+  c.minibatch_size = 64;
+  c.epochs = 4;
+  c.gamma = gamma;
+  c.gae_lambda = 0.95;
+  c.learning_rate = {Schedule::Kind::kConstant, 3e-3, 3e-3};
+  c.hidden_units = 16;
+  c.normalize_observations = false;  // the probes' observations are already O(1)
+  c.scale_rewards = false;           // so that values are in reward units
+  return c;
+}
+
+Ppo train(Probe probe, int iterations, PpoConfig cfg = probe_config(), int horizon = 10) {
+  ProbeEnv env(probe, 8, 11, horizon);
+  Ppo ppo(cfg, 1, 1, 5);
+  env.reset();
+  for (int i = 0; i < iterations; ++i) ppo.iterate(env, static_cast<double>(i) / iterations, nullptr);
+  return ppo;
+}
+
+float value_at(Ppo& ppo, float obs) {
+  float v = 0.0f;
+  ppo.values(&obs, 1, &v);
+  return v;
+}
+
+float action_at(Ppo& ppo, float obs) {
+  float a = 0.0f;
+  ppo.act_deterministic(&obs, 1, &a);
+  return a;
+}
+
+TEST(PpoProbeTest, ConstantRewardGivesValueOne) {
+  Ppo ppo = train(Probe::kConstant, 30);
+  EXPECT_NEAR(value_at(ppo, 0.0f), 1.0f, 0.05f);
+}
+
+TEST(PpoProbeTest, ValueTracksTheObservation) {
+  Ppo ppo = train(Probe::kObsReward, 40);
+  EXPECT_NEAR(value_at(ppo, 1.0f), 1.0f, 0.1f);
+  EXPECT_NEAR(value_at(ppo, -1.0f), -1.0f, 0.1f);
+}
+
+TEST(PpoProbeTest, TwoStepsDiscountTheFinalReward) {
+  Ppo ppo = train(Probe::kTwoStep, 60);
+  EXPECT_NEAR(value_at(ppo, 0.0f), 0.9f, 0.08f);  // gamma
+  EXPECT_NEAR(value_at(ppo, 1.0f), 1.0f, 0.08f);
+}
+
+TEST(PpoProbeTest, PolicyPicksTheBetterAction) {
+  Ppo ppo = train(Probe::kActionReward, 40);
+  EXPECT_GT(action_at(ppo, 0.0f), 0.3f);
+}
+
+TEST(PpoProbeTest, PolicyFollowsTheObservation) {
+  Ppo ppo = train(Probe::kObsActionReward, 60);
+  EXPECT_GT(action_at(ppo, 1.0f), 0.3f);
+  EXPECT_LT(action_at(ppo, -1.0f), -0.3f);
+}
+
+TEST(PpoProbeTest, ContinuousIdentityReachesNinetyPercentOfTheOptimum) {
+  PpoConfig cfg = probe_config();
+  cfg.init_log_std = -0.5;
+  Ppo ppo = train(Probe::kIdentity, 150, cfg);
+  // Score (R - R_random) / (R_opt - R_random), R_opt = 0, R_random = -2/3.
+  double r = 0.0;
+  for (int i = 0; i <= 100; ++i) {
+    const float x = -1.0f + 0.02f * i;
+    const float a = action_at(ppo, x);
+    r -= (a - x) * (a - x) / 101.0;
+  }
+  EXPECT_GE((r + 2.0 / 3.0) / (2.0 / 3.0), 0.9) << "mean reward " << r;
+}
+
+TEST(PpoProbeTest, TruncationIsBootstrappedInAnInfiniteHorizon) {
+  // Reward 1 forever, cut every 10 steps: V = 1 / (1 - gamma) = 10 only if
+  // the cut bootstraps V(final observation); without it V would average
+  // the partial sums (about 6).
+  Ppo ppo = train(Probe::kTimeout, 150);
+  EXPECT_NEAR(value_at(ppo, 0.0f), 10.0f, 1.0f);
+}
+
+TEST(PpoTest, SameSeedGivesIdenticalWeights) {
+  const Ppo a = train(Probe::kIdentity, 5);
+  const Ppo b = train(Probe::kIdentity, 5);
+  EXPECT_EQ(const_cast<Ppo&>(a).params(), const_cast<Ppo&>(b).params());
+}
+
+}  // namespace
+}  // namespace parkrl

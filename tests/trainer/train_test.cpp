@@ -1,0 +1,97 @@
+// The training loop end to end on the paper's scene, tiny: same seed ->
+// same weights; resume == uninterrupted; configuration errors.
+#include "trainer/trainer.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "test_paths.h"
+#include "trainer/checkpoint.h"
+#include "trainer/curriculum.h"
+
+namespace parkrl {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string tiny_run_yaml(const std::string& algo) {
+  return "name: tiny\nalgo: " + algo +
+         "\nscenario: " + test::source_path("scenarios/rarlap.yaml") +
+         "\nenv: {control: rarlap, observation: rarlap, reward: mar, max_steps: 50, ray_collision_m: 0.2}"
+         "\nppo: {buffer_size: 64, minibatch_size: 32, epochs: 2, hidden_units: 16, learning_rate: 1.0e-3,"
+         " learning_rate_schedule: linear, clip: 0.3, clip_schedule: linear}"
+         "\nsac: {batch_size: 32, buffer_size: 2000, learning_starts: 64, hidden_units: 16, steps_per_update: 2}"
+         "\nenvs: 4\nthreads: 2\nseed: 3\ntotal_steps: 512\ncheckpoint_every_steps: 256\nlog_every_steps: 128\n";
+}
+
+TrainResult run(const std::string& algo, const fs::path& dir, int64_t stop_after = 0, bool resume = false) {
+  const std::string text = tiny_run_yaml(algo);
+  TrainOptions opt;
+  opt.out_dir = dir;
+  opt.overwrite = !resume;
+  opt.resume = resume;
+  opt.stop_after_steps = stop_after;
+  opt.config_text = text;
+  return train(parse_train_config(text, test::source_path("scenarios/runs/tiny.yaml")), opt);
+}
+
+std::vector<uint8_t> weights_of(const fs::path& dir, const std::string& name) {
+  return load_checkpoint(dir).tensors.at(name).bytes;
+}
+
+fs::path temp(const std::string& name) { return fs::temp_directory_path() / ("parkrl_train_" + name); }
+
+TEST(TrainTest, SameSeedGivesIdenticalWeights) {
+  run("ppo", temp("a"));
+  run("ppo", temp("b"));
+  EXPECT_EQ(weights_of(temp("a"), "actor.2.weight"), weights_of(temp("b"), "actor.2.weight"));
+  EXPECT_EQ(weights_of(temp("a"), "critic.0.weight"), weights_of(temp("b"), "critic.0.weight"));
+  EXPECT_TRUE(fs::exists(temp("a") / "progress.csv"));
+  EXPECT_TRUE(fs::exists(temp("a") / "config.yaml"));
+}
+
+TEST(TrainTest, ResumeEqualsTheUninterruptedRun) {
+  for (const std::string algo : {"ppo", "sac"}) {
+    const TrainResult whole = run(algo, temp("whole"));
+    const TrainResult first = run(algo, temp("parts"), 256);
+    EXPECT_TRUE(first.interrupted);
+    EXPECT_EQ(first.steps, 256);
+    const TrainResult second = run(algo, temp("parts"), 0, true);
+    EXPECT_EQ(second.steps, whole.steps);
+    const std::string name = algo == "ppo" ? "actor.2.weight" : "params";
+    EXPECT_EQ(weights_of(temp("whole"), name), weights_of(temp("parts"), name)) << algo;
+  }
+}
+
+TEST(TrainTest, ARunFolderIsNotReplacedWithoutOverwrite) {
+  run("ppo", temp("keep"));
+  TrainOptions opt;
+  opt.out_dir = temp("keep");
+  const std::string text = tiny_run_yaml("ppo");
+  EXPECT_EQ(test::message_of([&] { train(parse_train_config(text, "tiny.yaml"), opt); }),
+            temp("keep").string() + ": already exists; choose another --out, pass --overwrite, or --resume it");
+  EXPECT_TRUE(fs::exists(temp("keep") / "checkpoint" / "model.safetensors"));
+}
+
+TEST(TrainConfigTest, ErrorsNameTheFileLineAndKey) {
+  EXPECT_EQ(test::message_of([] { parse_train_config("name: x\nalgo: dqn\nscenario: a.yaml\n", "run.yaml"); }),
+            "run.yaml:2: key 'algo': must be one of ppo, sac, found 'dqn'");
+  EXPECT_EQ(test::message_of([] { parse_train_config("scenario: a.yaml\nppo: {epochs: 0}\n", "run.yaml"); }),
+            "run.yaml:2: key 'ppo.epochs': must be >= 1");
+  EXPECT_EQ(test::message_of([] { parse_train_config("scenario: a.yaml\nppo: {learnig_rate: 1}\n", "run.yaml"); }),
+            "run.yaml:2: key 'ppo.learnig_rate': is not a known key");
+  EXPECT_EQ(test::message_of([] { parse_train_config("scenario: a.yaml\nenvs: 3\n", "run.yaml"); }),
+            "run.yaml:2: key 'envs': must divide ppo.buffer_size (2048)");
+  EXPECT_EQ(test::message_of([] { parse_train_config("name: x\n", "run.yaml"); }),
+            "run.yaml:1: key 'scenario': give exactly one of 'scenario' and 'curriculum'");
+  EXPECT_EQ(test::message_of([] { parse_train_config("scenario: a.yaml\nenv: {reward: win}\n", "run.yaml"); }),
+            "run.yaml:2: key 'env.reward': must be one of gor, dpr, mar, pose, found 'win'");
+  // Every shipped run and hyperparameter file reads.
+  for (const auto& f : fs::directory_iterator(test::source_path("scenarios/runs"))) {
+    EXPECT_NO_THROW(load_train_config(f.path().string())) << f.path();
+  }
+}
+
+}  // namespace
+}  // namespace parkrl

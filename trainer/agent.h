@@ -1,0 +1,39 @@
+// Agent: PPO or SAC behind one interface for the training loop, the
+// checkpoints and evaluation: one iteration of collecting and learning,
+// deterministic actions, and the state as tensors plus JSON.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "trainer/batch_env.h"
+#include "trainer/ppo.h"
+#include "trainer/safetensors.h"
+#include "trainer/sac.h"
+#include "trainer/train_config.h"
+
+namespace parkrl {
+
+using LogRow = std::vector<std::pair<std::string, double>>;
+
+class Agent {
+ public:
+  virtual ~Agent() = default;
+  // Collects and learns; returns the env steps taken (over all envs).
+  virtual int64_t iterate(BatchEnv& env, int64_t steps_done, double progress, EpisodeStats* episodes, LogRow* log) = 0;
+  virtual void act_deterministic(const float* raw_obs, int n, float* actions) = 0;
+  virtual TensorMap tensors() = 0;
+  virtual std::string state_json() = 0;  // scalars: statistics, RNG, optimiser steps
+  // Restores from a checkpoint; InputError naming `file` on a mismatch.
+  virtual void restore(const TensorMap& tensors, const std::string& state_json, const std::string& file) = 0;
+  // Called after each checkpoint, when the trainer resets the envs.
+  virtual void on_env_reset() {}
+  // All parameters finite?
+  virtual bool finite() = 0;
+};
+
+std::unique_ptr<Agent> make_agent(const TrainConfig& cfg, int observation_size, int action_size);
+
+}  // namespace parkrl

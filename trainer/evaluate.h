@@ -1,0 +1,42 @@
+// Evaluation of a trained policy on held-out scenarios: deterministic
+// actions, scenario seeds from a stream training never draws from, every
+// episode recorded for metrics and rendering.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <vector>
+
+#include "env/env_config.h"
+#include "scenario/episode.h"
+#include "scenario/scenario.h"
+#include "scenario/spec.h"
+#include "trainer/agent.h"
+
+namespace parkrl {
+
+struct EvalEpisode {
+  Episode episode;
+  Scenario scenario;
+  bool success = false;
+  bool collision = false;
+  bool out_of_bounds = false;
+  bool timeout = false;
+  int steps = 0;
+};
+
+// Runs `episodes` episodes; scenario seeds are Rng::stream(seed ^ kEvalDomain, i).
+std::vector<EvalEpisode> evaluate(Agent& agent, const EnvConfig& env, const ScenarioSpec& spec, int episodes,
+                                  uint64_t seed);
+
+// A trained agent from a run folder's checkpoint (its configuration decides
+// the networks). InputError for a missing or damaged checkpoint.
+struct LoadedPolicy {
+  TrainConfig config;
+  std::unique_ptr<Agent> agent;
+  int observation_size = 0;
+};
+LoadedPolicy load_policy(const std::filesystem::path& run_dir);
+
+}  // namespace parkrl

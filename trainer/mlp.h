@@ -1,0 +1,142 @@
+// Mlp: a multilayer perceptron on Eigen with a hand-written backward pass.
+// It does not own its parameters: it views a span of a flat parameter
+// vector (and the same span of a flat gradient vector), so an agent keeps
+// all its networks in one buffer for Adam, clipping and MPI allreduce.
+// Batches are columns (features x batch). Activation buffers are reused:
+// nothing is allocated once the batch size stops changing. Templated on the
+// scalar so that gradients can be checked in double. Not thread-safe.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/QR>
+#include <Eigen/StdVector>
+
+#include <cmath>
+#include <stdexcept>
+#include <vector>
+
+#include "core/rng.h"
+
+namespace parkrl {
+
+enum class Activation { kTanh, kRelu };
+
+// Parameter storage on 32-byte boundaries. Eigen peels unaligned heads off
+// its vector loops, and the peeled elements round differently (no FMA), so
+// a buffer's address would change the last bits of the results: aligned
+// storage keeps training bitwise reproducible.
+using AlignedFloats = std::vector<float, Eigen::aligned_allocator<float>>;
+
+template <typename S>
+class Mlp {
+ public:
+  using Matrix = Eigen::Matrix<S, Eigen::Dynamic, Eigen::Dynamic>;
+  using Vector = Eigen::Matrix<S, Eigen::Dynamic, 1>;
+
+  // sizes = {inputs, hidden..., outputs}; the last layer is linear.
+  Mlp(std::vector<int> sizes, Activation hidden) : sizes_(std::move(sizes)), act_(hidden) {
+    if (sizes_.size() < 2) throw std::invalid_argument("Mlp needs at least an input and an output size");
+    z_.resize(layers());
+    a_.resize(layers());
+    dz_.resize(layers());
+  }
+
+  int layers() const { return static_cast<int>(sizes_.size()) - 1; }
+  int inputs() const { return sizes_.front(); }
+  int outputs() const { return sizes_.back(); }
+  int num_params() const {
+    int n = 0;
+    for (int l = 0; l < layers(); ++l) n += sizes_[l + 1] * sizes_[l] + sizes_[l + 1];
+    return n;
+  }
+  const std::vector<int>& sizes() const { return sizes_; }
+
+  // Views `params` and `grads` (num_params() values each) from now on.
+  void bind(S* params, S* grads) {
+    params_ = params;
+    grads_ = grads;
+  }
+
+  // Orthogonal weights (Saxe et al. 2014) scaled by `hidden_gain` for hidden
+  // layers and `output_gain` for the last; zero biases (CleanRL's scheme).
+  void init_orthogonal(Rng& rng, double hidden_gain, double output_gain) {
+    for (int l = 0; l < layers(); ++l) {
+      const int rows = sizes_[l + 1], cols = sizes_[l];
+      const int big = std::max(rows, cols), small = std::min(rows, cols);
+      Eigen::MatrixXd g(big, small);
+      for (int i = 0; i < big; ++i)
+        for (int j = 0; j < small; ++j) g(i, j) = rng.normal();
+      Eigen::HouseholderQR<Eigen::MatrixXd> qr(g);
+      Eigen::MatrixXd q = qr.householderQ() * Eigen::MatrixXd::Identity(big, small);
+      const Eigen::MatrixXd r = qr.matrixQR();
+      for (int j = 0; j < small; ++j) q.col(j) *= r(j, j) < 0.0 ? -1.0 : 1.0;
+      const Eigen::MatrixXd w = rows >= cols ? q : Eigen::MatrixXd(q.transpose());
+      const double gain = l + 1 == layers() ? output_gain : hidden_gain;
+      weight(l) = (gain * w).template cast<S>();
+      bias(l).setZero();
+    }
+  }
+
+  // Forward pass; keeps what backward() needs. Returns outputs x batch.
+  const Matrix& forward(const Matrix& x) {
+    input_ = &x;
+    for (int l = 0; l < layers(); ++l) {
+      const Matrix& in = l == 0 ? x : a_[l - 1];
+      z_[l].noalias() = weight(l) * in;
+      z_[l].colwise() += bias(l);
+      if (l + 1 == layers()) {
+        a_[l] = z_[l];
+      } else if (act_ == Activation::kTanh) {
+        a_[l] = z_[l].array().tanh();
+      } else {
+        a_[l] = z_[l].array().max(S(0));
+      }
+    }
+    return a_.back();
+  }
+
+  // Backward pass of the last forward(): d_out is dLoss/dOutput (outputs x
+  // batch). Adds the parameter gradients to the bound gradient span; writes
+  // dLoss/dInput when d_in is given.
+  void backward(const Matrix& d_out, Matrix* d_in = nullptr) {
+    for (int l = layers() - 1; l >= 0; --l) {
+      if (l + 1 == layers()) {
+        dz_[l] = d_out;
+      } else if (act_ == Activation::kTanh) {
+        dz_[l] = da_.array() * (S(1) - a_[l].array().square());
+      } else {
+        dz_[l] = da_.array() * (z_[l].array() > S(0)).template cast<S>();
+      }
+      const Matrix& in = l == 0 ? *input_ : a_[l - 1];
+      weight_grad(l).noalias() += dz_[l] * in.transpose();
+      bias_grad(l) += dz_[l].rowwise().sum();
+      if (l > 0) {
+        da_.noalias() = weight(l).transpose() * dz_[l];
+      } else if (d_in != nullptr) {
+        d_in->noalias() = weight(0).transpose() * dz_[0];
+      }
+    }
+  }
+
+  Eigen::Map<Matrix> weight(int l) { return {params_ + offset(l), sizes_[l + 1], sizes_[l]}; }
+  Eigen::Map<Vector> bias(int l) { return {params_ + offset(l) + sizes_[l + 1] * sizes_[l], sizes_[l + 1]}; }
+  Eigen::Map<Matrix> weight_grad(int l) { return {grads_ + offset(l), sizes_[l + 1], sizes_[l]}; }
+  Eigen::Map<Vector> bias_grad(int l) { return {grads_ + offset(l) + sizes_[l + 1] * sizes_[l], sizes_[l + 1]}; }
+
+ private:
+  int offset(int l) const {
+    int n = 0;
+    for (int k = 0; k < l; ++k) n += sizes_[k + 1] * sizes_[k] + sizes_[k + 1];
+    return n;
+  }
+
+  std::vector<int> sizes_;
+  Activation act_;
+  S* params_ = nullptr;
+  S* grads_ = nullptr;
+  const Matrix* input_ = nullptr;
+  std::vector<Matrix> z_, a_, dz_;
+  Matrix da_;
+};
+
+}  // namespace parkrl

@@ -1,0 +1,224 @@
+#include "trainer/ppo.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "trainer/gae.h"
+#include "trainer/policy_math.h"
+
+namespace parkrl {
+
+namespace {
+
+std::vector<int> layer_sizes(int in, int hidden, int layers, int out) {
+  std::vector<int> s{in};
+  for (int l = 0; l < layers; ++l) s.push_back(hidden);
+  s.push_back(out);
+  return s;
+}
+
+}  // namespace
+
+Ppo::Ppo(const PpoConfig& config, int observation_size, int action_size, uint64_t seed)
+    : config_(config),
+      obs_size_(observation_size),
+      act_size_(action_size),
+      rng_(seed),
+      actor_(layer_sizes(observation_size, config.hidden_units, config.hidden_layers, action_size), config.activation),
+      critic_(layer_sizes(observation_size, config.hidden_units, config.hidden_layers, 1), config.activation),
+      obs_rms_(observation_size),
+      ret_rms_(1) {
+  const int n = actor_.num_params() + action_size + critic_.num_params();
+  params_.assign(n, 0.0f);
+  grads_.assign(n, 0.0f);
+  actor_.bind(params_.data(), grads_.data());
+  critic_.bind(params_.data() + critic_offset(), grads_.data() + critic_offset());
+  // CleanRL's gains: sqrt(2) hidden, 0.01 policy head, 1 value head (peers.md).
+  actor_.init_orthogonal(rng_, std::sqrt(2.0), 0.01);
+  critic_.init_orthogonal(rng_, std::sqrt(2.0), 1.0);
+  std::fill(params_.begin() + log_std_offset(), params_.begin() + critic_offset(),
+            static_cast<float>(config.init_log_std));
+  adam_ = Adam(n, AdamConfig{0.9, 0.999, config.adam_eps});
+}
+
+void Ppo::normalize(const float* raw, float* out, int n) {
+  if (config_.normalize_observations) {
+    obs_rms_.normalize(raw, out, n, config_.observation_clip);
+  } else {
+    std::copy(raw, raw + static_cast<size_t>(n) * obs_size_, out);
+  }
+}
+
+void Ppo::act_deterministic(const float* raw_obs, int n, float* actions) {
+  norm_buf_.resize(static_cast<size_t>(n) * obs_size_);
+  normalize(raw_obs, norm_buf_.data(), n);
+  obs_batch_ = Eigen::Map<const Matrix>(norm_buf_.data(), obs_size_, n);
+  const Matrix& mean = actor_.forward(obs_batch_);
+  for (int i = 0; i < n * act_size_; ++i) actions[i] = std::clamp(mean.data()[i], -1.0f, 1.0f);
+}
+
+void Ppo::values(const float* raw_obs, int n, float* out) {
+  norm_buf_.resize(static_cast<size_t>(n) * obs_size_);
+  normalize(raw_obs, norm_buf_.data(), n);
+  obs_batch_ = Eigen::Map<const Matrix>(norm_buf_.data(), obs_size_, n);
+  const Matrix& v = critic_.forward(obs_batch_);
+  std::copy(v.data(), v.data() + n, out);
+}
+
+PpoUpdateStats Ppo::iterate(BatchEnv& env, double progress, EpisodeStats* episodes) {
+  const int n = env.num_envs();
+  const int t_max = config_.rollout_steps;
+  rows_ = t_max * n;
+  obs_.resize(static_cast<size_t>(rows_) * obs_size_);
+  actions_.resize(static_cast<size_t>(rows_) * act_size_);
+  log_probs_.resize(rows_);
+  values_.resize(rows_);
+  rewards_.resize(rows_);
+  dones_.resize(rows_);
+  advantages_.resize(rows_);
+  returns_.resize(rows_);
+  last_values_.resize(n);
+  step_actions_.resize(static_cast<size_t>(n) * act_size_);
+  clipped_actions_.resize(step_actions_.size());
+  running_returns_.resize(n, 0.0);
+  const Eigen::Map<const Eigen::VectorXf> log_std(params_.data() + log_std_offset(), act_size_);
+  const Eigen::VectorXf std_dev = log_std.array().exp();
+  std::vector<float> final_value(1);
+
+  // 1. Roll out: observe, act, step; rewards scaled, truncations bootstrapped.
+  for (int t = 0; t < t_max; ++t) {
+    const float* raw = env.observations();
+    if (config_.normalize_observations) obs_rms_.update(raw, n);
+    float* obs_t = obs_.data() + static_cast<size_t>(t) * n * obs_size_;
+    normalize(raw, obs_t, n);
+    obs_batch_ = Eigen::Map<const Matrix>(obs_t, obs_size_, n);
+    const Matrix& mean = actor_.forward(obs_batch_);
+    const Matrix& value = critic_.forward(obs_batch_);
+    float* act_t = actions_.data() + static_cast<size_t>(t) * n * act_size_;
+    for (int i = 0; i < n; ++i) {
+      for (int k = 0; k < act_size_; ++k) {
+        const float a = mean(k, i) + std_dev(k) * static_cast<float>(rng_.normal());
+        act_t[i * act_size_ + k] = a;  // stored raw
+        clipped_actions_[i * act_size_ + k] = std::clamp(a, -1.0f, 1.0f);
+      }
+      log_probs_[t * n + i] = gaussian_log_prob(act_t + i * act_size_, &mean(0, i), log_std.data(), act_size_);
+      values_[t * n + i] = value(0, i);
+    }
+    env.step(clipped_actions_.data());
+    const float* r = env.rewards();
+    for (int i = 0; i < n; ++i) {
+      const bool terminated = env.terminated()[i], truncated = env.truncated()[i];
+      double reward = r[i];
+      if (config_.scale_rewards) {
+        running_returns_[i] = running_returns_[i] * config_.gamma + reward;
+        ret_rms_.update_one(running_returns_[i]);
+        reward = std::clamp(reward / std::sqrt(ret_rms_.var()[0] + 1e-8), -config_.reward_clip, config_.reward_clip);
+      }
+      if (truncated && !terminated) {
+        // The episode did not end, it was cut: bootstrap V(final observation).
+        values(env.final_observation(i), 1, final_value.data());
+        reward += config_.gamma * final_value[0];
+      }
+      rewards_[t * n + i] = static_cast<float>(reward);
+      dones_[t * n + i] = (terminated || truncated) ? 1.0f : 0.0f;
+      if (terminated || truncated) {
+        running_returns_[i] = 0.0;
+        if (episodes != nullptr) {
+          const EpisodeEnd e = env.episode_end(i);
+          ++episodes->episodes;
+          episodes->return_sum += e.episode_return;
+          episodes->length_sum += e.length;
+          episodes->successes += e.success;
+          episodes->collisions += e.collision;
+          episodes->ends.push_back(e);
+        }
+      }
+    }
+  }
+  values(env.observations(), n, last_values_.data());
+
+  // 2. GAE(lambda).
+  compute_gae(rewards_, values_, dones_, last_values_, t_max, n, config_.gamma, config_.gae_lambda, &advantages_,
+              &returns_);
+  // 3. Update.
+  return update(progress);
+}
+
+PpoUpdateStats Ppo::update(double progress) {
+  const int m = std::min(config_.minibatch_size, rows_);
+  const int minibatches = std::max(1, rows_ / m);
+  const float clip = static_cast<float>(config_.clip.at(progress));
+  const float ent = static_cast<float>(config_.entropy_coef.at(progress));
+  const double lr = config_.learning_rate.at(progress);
+  order_.resize(rows_);
+  PpoUpdateStats stats;
+  stats.learning_rate = lr;
+  Mat<float> mean_mb, act_mb, dmean;
+  Vec<float> old_lp(m), adv(m), ret(m), old_v(m), v(m), dv, dlog_std;
+  obs_batch_.resize(obs_size_, m);
+  act_mb.resize(act_size_, m);
+  int updates = 0;
+  for (int epoch = 0; epoch < config_.epochs; ++epoch) {
+    std::iota(order_.begin(), order_.end(), 0);
+    for (int i = rows_ - 1; i > 0; --i) std::swap(order_[i], order_[rng_.uniform_index(i + 1)]);
+    for (int b = 0; b < minibatches; ++b) {
+      for (int j = 0; j < m; ++j) {
+        const int row = order_[b * m + j];
+        obs_batch_.col(j) = Eigen::Map<const Eigen::VectorXf>(obs_.data() + static_cast<size_t>(row) * obs_size_, obs_size_);
+        act_mb.col(j) = Eigen::Map<const Eigen::VectorXf>(actions_.data() + static_cast<size_t>(row) * act_size_, act_size_);
+        old_lp(j) = log_probs_[row];
+        adv(j) = advantages_[row];
+        ret(j) = returns_[row];
+        old_v(j) = values_[row];
+      }
+      const float adv_mean = adv.mean();
+      const float adv_std = std::sqrt((adv.array() - adv_mean).square().sum() / std::max(1, m - 1));
+      adv = (adv.array() - adv_mean) / (adv_std + 1e-8f);
+
+      std::fill(grads_.begin(), grads_.end(), 0.0f);
+      const Eigen::Map<Eigen::VectorXf> log_std(params_.data() + log_std_offset(), act_size_);
+      mean_mb = actor_.forward(obs_batch_);
+      PpoPolicyStats ps;
+      const float pl = ppo_policy_loss<float>(mean_mb, log_std, act_mb, old_lp, adv, clip, ent, &dmean, &dlog_std, &ps);
+      actor_.backward(dmean);
+      Eigen::Map<Eigen::VectorXf>(grads_.data() + log_std_offset(), act_size_) += dlog_std;
+      v = critic_.forward(obs_batch_).row(0).transpose();
+      const float vl = ppo_value_loss<float>(v, ret, old_v, clip, config_.clip_value, &dv);
+      dvalue_ = (static_cast<float>(config_.value_coef) * dv).transpose();
+      critic_.backward(dvalue_);
+      stats.grad_norm += clip_grad_norm(grads_.data(), grads_.size(), config_.max_grad_norm);
+      adam_.step(params_.data(), grads_.data(), lr);
+
+      stats.policy_loss += pl;
+      stats.value_loss += vl;
+      stats.approx_kl += ps.approx_kl;
+      stats.clip_fraction += ps.clip_fraction;
+      ++updates;
+    }
+  }
+  stats.policy_loss /= updates;
+  stats.value_loss /= updates;
+  stats.approx_kl /= updates;
+  stats.clip_fraction /= updates;
+  stats.grad_norm /= updates;
+  stats.entropy = gaussian_entropy<float>(Eigen::Map<const Eigen::VectorXf>(params_.data() + log_std_offset(), act_size_));
+  // Explained variance of the values the rollout used.
+  double mr = 0.0, mres = 0.0;
+  for (int i = 0; i < rows_; ++i) {
+    mr += returns_[i];
+    mres += returns_[i] - values_[i];
+  }
+  mr /= rows_;
+  mres /= rows_;
+  double var_r = 0.0, var_res = 0.0;
+  for (int i = 0; i < rows_; ++i) {
+    var_r += (returns_[i] - mr) * (returns_[i] - mr);
+    const double res = returns_[i] - values_[i] - mres;
+    var_res += res * res;
+  }
+  stats.explained_variance = var_r > 0.0 ? 1.0 - var_res / var_r : 0.0;
+  return stats;
+}
+
+}  // namespace parkrl

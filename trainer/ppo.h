@@ -1,0 +1,119 @@
+// PPO (Schulman et al. 2017) for continuous actions, CleanRL's recipe
+// (peers.md) plus SB3's bootstrap of V(final observation) on truncation:
+// diagonal Gaussian policy with a state-independent log-std, separate actor
+// and critic MLPs in one flat parameter vector, GAE(lambda), clipped
+// surrogate, optional value clipping, entropy bonus, minibatch epochs with
+// per-minibatch advantage normalisation, global gradient clipping, Adam.
+// Not thread-safe (the environment steps on its own threads).
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "core/rng.h"
+#include "trainer/adam.h"
+#include "trainer/batch_env.h"
+#include "trainer/mlp.h"
+#include "trainer/running_stats.h"
+#include "trainer/schedule.h"
+
+namespace parkrl {
+
+struct PpoConfig {
+  int rollout_steps = 128;  // per environment and update (ML-Agents: buffer_size / envs)
+  int minibatch_size = 512;
+  int epochs = 4;
+  double gamma = 0.99;
+  double gae_lambda = 0.95;
+  Schedule learning_rate{Schedule::Kind::kLinear, 3e-4, 0.0};
+  Schedule clip{Schedule::Kind::kConstant, 0.2, 0.2};
+  Schedule entropy_coef{Schedule::Kind::kConstant, 0.0, 0.0};
+  double value_coef = 0.5;
+  bool clip_value = false;
+  double max_grad_norm = 0.5;
+  int hidden_units = 64;
+  int hidden_layers = 2;
+  Activation activation = Activation::kTanh;
+  bool normalize_observations = true;
+  double observation_clip = 10.0;
+  bool scale_rewards = true;  // divide by the std of the discounted return
+  double reward_clip = 10.0;
+  double init_log_std = 0.0;
+  double adam_eps = 1e-5;
+  bool operator==(const PpoConfig&) const = default;
+};
+
+struct EpisodeStats {
+  int episodes = 0;
+  double return_sum = 0.0;
+  double length_sum = 0.0;
+  int successes = 0;
+  int collisions = 0;
+  std::vector<EpisodeEnd> ends;  // every episode that ended
+};
+
+struct PpoUpdateStats {
+  double policy_loss = 0.0;
+  double value_loss = 0.0;
+  double entropy = 0.0;
+  double approx_kl = 0.0;
+  double clip_fraction = 0.0;
+  double explained_variance = 0.0;
+  double grad_norm = 0.0;
+  double learning_rate = 0.0;
+};
+
+class Ppo {
+ public:
+  Ppo(const PpoConfig& config, int observation_size, int action_size, uint64_t seed);
+
+  // Collects rollout_steps x num_envs transitions (the env must have been
+  // reset), then updates. `progress` in [0, 1] drives the schedules.
+  PpoUpdateStats iterate(BatchEnv& env, double progress, EpisodeStats* episodes);
+  // Deterministic actions (the mean, clipped to [-1, 1]) for raw observations.
+  void act_deterministic(const float* raw_obs, int n, float* actions);
+  // The critic's value of raw observations (in scaled-reward units).
+  void values(const float* raw_obs, int n, float* out);
+
+  const PpoConfig& config() const { return config_; }
+  int observation_size() const { return obs_size_; }
+  int action_size() const { return act_size_; }
+  // The state a checkpoint saves.
+  AlignedFloats& params() { return params_; }
+  Adam& adam() { return adam_; }
+  RunningMeanStd& obs_stats() { return obs_rms_; }
+  RunningMeanStd& return_stats() { return ret_rms_; }
+  std::vector<double>& running_returns() { return running_returns_; }
+  Rng& rng() { return rng_; }
+  // Parameter offsets: actor, log-std, critic.
+  int actor_offset() const { return 0; }
+  int log_std_offset() const { return actor_.num_params(); }
+  int critic_offset() const { return actor_.num_params() + act_size_; }
+  const Mlp<float>& actor() const { return actor_; }
+  const Mlp<float>& critic() const { return critic_; }
+
+ private:
+  using Matrix = Mlp<float>::Matrix;
+  void normalize(const float* raw, float* out, int n);
+  PpoUpdateStats update(double progress);
+
+  PpoConfig config_;
+  int obs_size_, act_size_;
+  Rng rng_;
+  Mlp<float> actor_, critic_;
+  AlignedFloats params_, grads_;
+  Adam adam_;
+  RunningMeanStd obs_rms_, ret_rms_;
+  std::vector<double> running_returns_;  // per env, for reward scaling
+
+  // Rollout storage, T x N rows.
+  int rows_ = 0;
+  std::vector<float> obs_, actions_, log_probs_, values_, rewards_, dones_, advantages_, returns_;
+  std::vector<float> last_values_;
+  // Scratch, reused every step and minibatch.
+  Matrix obs_batch_, act_batch_, dmean_, dvalue_;
+  std::vector<float> step_actions_, clipped_actions_, norm_buf_;
+  std::vector<int> order_;
+};
+
+}  // namespace parkrl

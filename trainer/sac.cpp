@@ -1,0 +1,229 @@
+#include "trainer/sac.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "trainer/policy_math.h"
+
+namespace parkrl {
+
+namespace {
+
+std::vector<int> layer_sizes(int in, int hidden, int layers, int out) {
+  std::vector<int> s{in};
+  for (int l = 0; l < layers; ++l) s.push_back(hidden);
+  s.push_back(out);
+  return s;
+}
+
+}  // namespace
+
+Sac::Sac(const SacConfig& config, int observation_size, int action_size, uint64_t seed)
+    : config_(config),
+      obs_size_(observation_size),
+      act_size_(action_size),
+      rng_(seed),
+      actor_(layer_sizes(observation_size, config.hidden_units, config.hidden_layers, 2 * action_size), Activation::kRelu),
+      q1_(layer_sizes(observation_size + action_size, config.hidden_units, config.hidden_layers, 1), Activation::kRelu),
+      q2_(q1_.sizes(), Activation::kRelu),
+      q1_target_(q1_.sizes(), Activation::kRelu),
+      q2_target_(q1_.sizes(), Activation::kRelu),
+      obs_rms_(observation_size),
+      replay_(config.buffer_size, observation_size, action_size) {
+  const int na = actor_.num_params(), nq = q1_.num_params();
+  params_.assign(na + 2 * nq, 0.0f);
+  grads_.assign(params_.size(), 0.0f);
+  target_params_.assign(2 * nq, 0.0f);
+  target_grads_.assign(2 * nq, 0.0f);
+  rebind();
+  actor_.init_orthogonal(rng_, std::sqrt(2.0), 0.01);
+  q1_.init_orthogonal(rng_, std::sqrt(2.0), 1.0);
+  q2_.init_orthogonal(rng_, std::sqrt(2.0), 1.0);
+  std::copy(params_.begin() + na, params_.end(), target_params_.begin());
+  log_alpha_ = static_cast<float>(std::log(config.init_alpha));
+  const AdamConfig adam{0.9, 0.999, 1e-8};
+  actor_adam_ = Adam(na, adam);
+  critic_adam_ = Adam(2 * nq, adam);
+  alpha_adam_ = Adam(1, adam);
+}
+
+void Sac::rebind() {
+  const int na = actor_.num_params(), nq = q1_.num_params();
+  actor_.bind(params_.data(), grads_.data());
+  q1_.bind(params_.data() + na, grads_.data() + na);
+  q2_.bind(params_.data() + na + nq, grads_.data() + na + nq);
+  q1_target_.bind(target_params_.data(), target_grads_.data());
+  q2_target_.bind(target_params_.data() + nq, target_grads_.data() + nq);
+}
+
+void Sac::normalize(const float* raw, float* out, int n) const {
+  if (config_.normalize_observations) {
+    obs_rms_.normalize(raw, out, n, config_.observation_clip);
+  } else {
+    std::copy(raw, raw + static_cast<size_t>(n) * obs_size_, out);
+  }
+}
+
+void Sac::act_deterministic(const float* raw_obs, int n, float* actions) {
+  norm_buf_.resize(static_cast<size_t>(n) * obs_size_);
+  normalize(raw_obs, norm_buf_.data(), n);
+  obs_mb_ = Eigen::Map<const Matrix>(norm_buf_.data(), obs_size_, n);
+  const Matrix& out = actor_.forward(obs_mb_);
+  for (int i = 0; i < n; ++i)
+    for (int k = 0; k < act_size_; ++k) actions[i * act_size_ + k] = std::tanh(out(k, i));
+}
+
+SacUpdateStats Sac::iterate(BatchEnv& env, int64_t env_steps, EpisodeStats* episodes) {
+  const int n = env.num_envs();
+  step_obs_.assign(env.observations(), env.observations() + static_cast<size_t>(n) * obs_size_);
+  step_actions_.resize(static_cast<size_t>(n) * act_size_);
+  if (config_.normalize_observations) obs_rms_.update(step_obs_.data(), n);
+  // 1. Act: uniform random during the warm-up, else a sample of the policy.
+  if (env_steps < config_.learning_starts) {
+    for (float& a : step_actions_) a = static_cast<float>(rng_.uniform(-1.0, 1.0));
+  } else {
+    norm_buf_.resize(step_obs_.size());
+    normalize(step_obs_.data(), norm_buf_.data(), n);
+    obs_mb_ = Eigen::Map<const Matrix>(norm_buf_.data(), obs_size_, n);
+    const Matrix& out = actor_.forward(obs_mb_);
+    Mat<float> eps(act_size_, n);
+    for (int i = 0; i < n; ++i)
+      for (int k = 0; k < act_size_; ++k) eps(k, i) = static_cast<float>(rng_.normal());
+    SquashedSample<float> s;
+    squashed_gaussian<float>(out.topRows(act_size_), out.bottomRows(act_size_), eps,
+                             static_cast<float>(config_.log_std_min), static_cast<float>(config_.log_std_max), &s);
+    std::copy(s.action.data(), s.action.data() + step_actions_.size(), step_actions_.data());
+  }
+  // 2. Step and store; a truncated episode's next observation is its true final one.
+  env.step(step_actions_.data());
+  for (int i = 0; i < n; ++i) {
+    const bool terminated = env.terminated()[i], truncated = env.truncated()[i];
+    const float* next = (terminated || truncated) ? env.final_observation(i)
+                                                  : env.observations() + static_cast<size_t>(i) * obs_size_;
+    replay_.add(step_obs_.data() + static_cast<size_t>(i) * obs_size_, step_actions_.data() + i * act_size_,
+                static_cast<float>(env.rewards()[i] * config_.reward_scale), next, terminated);
+    if ((terminated || truncated) && episodes != nullptr) {
+      const EpisodeEnd e = env.episode_end(i);
+      ++episodes->episodes;
+      episodes->return_sum += e.episode_return;
+      episodes->length_sum += e.length;
+      episodes->successes += e.success;
+      episodes->collisions += e.collision;
+      episodes->ends.push_back(e);
+    }
+  }
+  // 3. The gradient steps now due.
+  SacUpdateStats stats;
+  if (env_steps + n >= config_.learning_starts && replay_.size() >= config_.batch_size) {
+    pending_updates_ += n / config_.steps_per_update;
+    while (pending_updates_ >= 1.0) {
+      update(&stats);
+      pending_updates_ -= 1.0;
+    }
+  }
+  if (stats.updates > 0) {
+    stats.q_loss /= stats.updates;
+    stats.actor_loss /= stats.updates;
+    stats.entropy /= stats.updates;
+    stats.q_mean /= stats.updates;
+  }
+  stats.alpha = std::exp(log_alpha_);
+  return stats;
+}
+
+void Sac::update(SacUpdateStats* stats) {
+  const int b = config_.batch_size;
+  const int o = obs_size_, a = act_size_;
+  const float gamma = static_cast<float>(config_.gamma);
+  const float alpha = std::exp(log_alpha_);
+  const float ls_min = static_cast<float>(config_.log_std_min), ls_max = static_cast<float>(config_.log_std_max);
+  // 1. A minibatch, normalised with the current statistics.
+  obs_mb_.resize(o, b);
+  next_mb_.resize(o, b);
+  q_in_.resize(o + a, b);
+  q_next_in_.resize(o + a, b);
+  Vec<float> r(b), term(b);
+  norm_buf_.resize(o);
+  for (int j = 0; j < b; ++j) {
+    const int i = static_cast<int>(rng_.uniform_index(replay_.size()));
+    normalize(replay_.obs(i), obs_mb_.col(j).data(), 1);
+    normalize(replay_.next_obs(i), next_mb_.col(j).data(), 1);
+    q_in_.col(j).head(o) = obs_mb_.col(j);
+    q_in_.col(j).tail(a) = Eigen::Map<const Eigen::VectorXf>(replay_.action(i), a);
+    r(j) = replay_.reward(i);
+    term(j) = replay_.terminated(i);
+  }
+  eps_.resize(a, b);
+  auto draw_eps = [&] {
+    for (int j = 0; j < b; ++j)
+      for (int k = 0; k < a; ++k) eps_(k, j) = static_cast<float>(rng_.normal());
+  };
+  // 2. Critic targets: y = r + gamma (1 - terminated) (min Q'(s', a') - alpha log pi(a'|s')).
+  draw_eps();
+  SquashedSample<float> next;
+  {
+    const Matrix& out = actor_.forward(next_mb_);
+    squashed_gaussian<float>(out.topRows(a), out.bottomRows(a), eps_, ls_min, ls_max, &next);
+  }
+  q_next_in_.topRows(o) = next_mb_;
+  q_next_in_.bottomRows(a) = next.action;
+  const Vec<float> tq1 = q1_target_.forward(q_next_in_).row(0).transpose();
+  const Vec<float> tq2 = q2_target_.forward(q_next_in_).row(0).transpose();
+  const Vec<float> y = r.array() + gamma * (1.0f - term.array()) *
+                                       (tq1.array().min(tq2.array()) - alpha * next.log_prob.array());
+  // 3. Critic step: 0.5 mean((Q - y)^2) for each Q.
+  std::fill(grads_.begin(), grads_.end(), 0.0f);
+  const Vec<float> q1v = q1_.forward(q_in_).row(0).transpose();
+  d_out_ = ((q1v - y) / static_cast<float>(b)).transpose();
+  q1_.backward(d_out_);
+  const Vec<float> q2v = q2_.forward(q_in_).row(0).transpose();
+  Matrix d2 = ((q2v - y) / static_cast<float>(b)).transpose();
+  q2_.backward(d2);
+  critic_adam_.step(params_.data() + critic_offset(), grads_.data() + critic_offset(), config_.learning_rate);
+  stats->q_loss += 0.5 * ((q1v - y).squaredNorm() + (q2v - y).squaredNorm()) / b;
+  stats->q_mean += q1v.mean();
+  // 4. Actor step: mean(alpha log pi(a|s) - min Q(s, a)), a reparameterised.
+  draw_eps();
+  SquashedSample<float> cur;
+  const Matrix& actor_out = actor_.forward(obs_mb_);  // kept by the actor until its backward
+  squashed_gaussian<float>(actor_out.topRows(a), actor_out.bottomRows(a), eps_, ls_min, ls_max, &cur);
+  q_in_.bottomRows(a) = cur.action;
+  std::fill(grads_.begin(), grads_.end(), 0.0f);
+  const Vec<float> c1 = q1_.forward(q_in_).row(0).transpose();
+  // dL/dQ_k is -1/B for the smaller Q of each sample, 0 for the other.
+  Matrix d1(1, b), d2b(1, b);
+  Matrix dq1_in, dq2_in;
+  Vec<float> c2 = q2_.forward(q_in_).row(0).transpose();
+  for (int j = 0; j < b; ++j) {
+    const bool first = c1(j) <= c2(j);
+    d1(0, j) = first ? -1.0f / b : 0.0f;
+    d2b(0, j) = first ? 0.0f : -1.0f / b;
+  }
+  q2_.backward(d2b, &dq2_in);
+  q1_.backward(d1, &dq1_in);  // q1's activations are still those of c1
+  const Mat<float> d_action = dq1_in.bottomRows(a) + dq2_in.bottomRows(a);
+  const Vec<float> d_logp = Vec<float>::Constant(b, alpha / b);
+  Mat<float> d_mean, d_raw;
+  squashed_gaussian_backward<float>(actor_out.bottomRows(a), eps_, ls_min, ls_max, cur, d_action, d_logp, &d_mean,
+                                    &d_raw);
+  d_out_.resize(2 * a, b);
+  d_out_.topRows(a) = d_mean;
+  d_out_.bottomRows(a) = d_raw;
+  actor_.backward(d_out_);
+  actor_adam_.step(params_.data(), grads_.data(), config_.learning_rate);
+  stats->actor_loss += (alpha * cur.log_prob.array() - c1.array().min(c2.array())).mean();
+  stats->entropy += -cur.log_prob.mean();
+  // 5. Temperature: minimise -log_alpha (log pi + target entropy), target -|A|.
+  if (config_.autotune_alpha) {
+    const float target_entropy = -static_cast<float>(a);
+    const float g = -(cur.log_prob.array() + target_entropy).mean();
+    alpha_adam_.step(&log_alpha_, &g, config_.learning_rate);
+  }
+  // 6. Polyak averaging of the targets.
+  const float tau = static_cast<float>(config_.tau);
+  const float* online = params_.data() + critic_offset();
+  for (size_t i = 0; i < target_params_.size(); ++i) target_params_[i] += tau * (online[i] - target_params_[i]);
+  ++stats->updates;
+}
+
+}  // namespace parkrl

@@ -1,0 +1,102 @@
+// SAC (Haarnoja et al. 2018) for continuous actions, CleanRL's recipe
+// (peers.md): tanh-squashed Gaussian actor with the log-det correction and
+// log-std bounds, twin Q networks with Polyak-averaged targets, automatically
+// tuned temperature with target entropy -|A|, replay buffer, random warm-up
+// steps, a configurable number of env steps per gradient step, truncation
+// bootstrapped (the replay stores the true final observation). Not
+// thread-safe.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "core/rng.h"
+#include "trainer/adam.h"
+#include "trainer/batch_env.h"
+#include "trainer/mlp.h"
+#include "trainer/ppo.h"
+#include "trainer/replay_buffer.h"
+#include "trainer/running_stats.h"
+
+namespace parkrl {
+
+struct SacConfig {
+  double learning_rate = 3e-4;
+  int batch_size = 256;
+  int buffer_size = 1000000;
+  int learning_starts = 5000;   // env steps of uniform random actions first
+  double tau = 0.005;           // Polyak factor of the targets
+  double gamma = 0.99;
+  double steps_per_update = 1.0;  // env steps (over all envs) per gradient step
+  double init_alpha = 1.0;
+  bool autotune_alpha = true;
+  int hidden_units = 256;
+  int hidden_layers = 2;
+  bool normalize_observations = true;
+  double observation_clip = 10.0;
+  double reward_scale = 1.0;
+  double log_std_min = -5.0;
+  double log_std_max = 2.0;
+  bool operator==(const SacConfig&) const = default;
+};
+
+struct SacUpdateStats {
+  int updates = 0;
+  double q_loss = 0.0;
+  double actor_loss = 0.0;
+  double alpha = 0.0;
+  double entropy = 0.0;  // -mean log pi
+  double q_mean = 0.0;
+};
+
+class Sac {
+ public:
+  Sac(const SacConfig& config, int observation_size, int action_size, uint64_t seed);
+
+  // One step of every env, then the gradient steps now due. `env_steps` is
+  // the number of env steps taken before this call (for the warm-up).
+  SacUpdateStats iterate(BatchEnv& env, int64_t env_steps, EpisodeStats* episodes);
+  void act_deterministic(const float* raw_obs, int n, float* actions);
+
+  const SacConfig& config() const { return config_; }
+  int observation_size() const { return obs_size_; }
+  int action_size() const { return act_size_; }
+  // Checkpoint state: [actor | q1 | q2], targets [q1 | q2], log alpha.
+  AlignedFloats& params() { return params_; }
+  AlignedFloats& target_params() { return target_params_; }
+  float& log_alpha() { return log_alpha_; }
+  Adam& actor_adam() { return actor_adam_; }
+  Adam& critic_adam() { return critic_adam_; }
+  Adam& alpha_adam() { return alpha_adam_; }
+  RunningMeanStd& obs_stats() { return obs_rms_; }
+  Rng& rng() { return rng_; }
+  double& pending_updates() { return pending_updates_; }
+  const Mlp<float>& actor() const { return actor_; }
+  const Mlp<float>& q1() const { return q1_; }
+  int critic_offset() const { return actor_.num_params(); }
+  ReplayBuffer& replay() { return replay_; }
+  // Points the networks at params()/target_params() again (after they were replaced).
+  void rebind();
+
+ private:
+  using Matrix = Mlp<float>::Matrix;
+  void update(SacUpdateStats* stats);
+  void normalize(const float* raw, float* out, int n) const;
+
+  SacConfig config_;
+  int obs_size_, act_size_;
+  Rng rng_;
+  Mlp<float> actor_, q1_, q2_, q1_target_, q2_target_;
+  AlignedFloats params_, grads_, target_params_, target_grads_;
+  float log_alpha_ = 0.0f;
+  Adam actor_adam_, critic_adam_, alpha_adam_;
+  RunningMeanStd obs_rms_;
+  ReplayBuffer replay_;
+  double pending_updates_ = 0.0;
+  // Scratch.
+  std::vector<float> step_obs_, step_actions_, norm_buf_;
+  Matrix obs_mb_, next_mb_, q_in_, q_next_in_, eps_, d_out_, d_q_in_;
+};
+
+}  // namespace parkrl

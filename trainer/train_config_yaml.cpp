@@ -1,0 +1,222 @@
+#include "trainer/train_config.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "scenario/yaml_reader.h"
+
+namespace parkrl {
+
+const char* to_string(Algo a) { return a == Algo::kPpo ? "ppo" : "sac"; }
+const char* to_string(Schedule::Kind k) { return k == Schedule::Kind::kConstant ? "constant" : "linear"; }
+const char* to_string(Activation a) { return a == Activation::kTanh ? "tanh" : "relu"; }
+
+namespace {
+
+YAML::Node parse_root(const std::string& text, const std::string& file) {
+  try {
+    return YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw_input_error(file, e.mark.line + 1, e.msg);
+  }
+}
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw_input_error(path, 0, "cannot open the file");
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::string resolve(const std::string& file, const std::string& rel) {
+  if (rel.empty() || std::filesystem::path(rel).is_absolute()) return rel;
+  return (std::filesystem::path(file).parent_path() / rel).lexically_normal().string();
+}
+
+// A value with a schedule: `key` and `key_schedule` (constant | linear to 0).
+void scheduled(MapReader& r, const std::string& key, Schedule& s) {
+  if (r.has(key)) {
+    r.number(key, s.start);
+    s.end = s.kind == Schedule::Kind::kConstant ? s.start : 0.0;
+  }
+  r.choice(key + "_schedule", s.kind, {Schedule::Kind::kConstant, Schedule::Kind::kLinear});
+  s.end = s.kind == Schedule::Kind::kConstant ? s.start : 0.0;
+}
+
+void read_ppo(MapReader& r, TrainConfig* cfg) {
+  PpoConfig& p = cfg->ppo;
+  r.integer("buffer_size", cfg->ppo_buffer_size);
+  r.integer("minibatch_size", p.minibatch_size);
+  r.integer("epochs", p.epochs);
+  scheduled(r, "learning_rate", p.learning_rate);
+  scheduled(r, "clip", p.clip);
+  scheduled(r, "entropy_coef", p.entropy_coef);
+  r.number("gamma", p.gamma);
+  r.number("gae_lambda", p.gae_lambda);
+  r.number("value_coef", p.value_coef);
+  r.boolean("clip_value", p.clip_value);
+  r.number("max_grad_norm", p.max_grad_norm);
+  r.integer("hidden_units", p.hidden_units);
+  r.integer("hidden_layers", p.hidden_layers);
+  r.choice("activation", p.activation, {Activation::kTanh, Activation::kRelu});
+  r.boolean("normalize_observations", p.normalize_observations);
+  r.number("observation_clip", p.observation_clip);
+  r.boolean("scale_rewards", p.scale_rewards);
+  r.number("reward_clip", p.reward_clip);
+  r.number("init_log_std", p.init_log_std);
+  r.number("adam_eps", p.adam_eps);
+  check(cfg->ppo_buffer_size >= 1, r, "buffer_size", "must be >= 1");
+  check(p.minibatch_size >= 1 && p.minibatch_size <= cfg->ppo_buffer_size, r, "minibatch_size",
+        "must be in [1, buffer_size]");
+  check(p.epochs >= 1, r, "epochs", "must be >= 1");
+  check(p.gamma > 0.0 && p.gamma <= 1.0, r, "gamma", "must be in (0, 1]");
+  check(p.gae_lambda >= 0.0 && p.gae_lambda <= 1.0, r, "gae_lambda", "must be in [0, 1]");
+  check(p.learning_rate.start > 0.0, r, "learning_rate", "must be > 0");
+  check(p.hidden_units >= 1 && p.hidden_layers >= 0, r, "hidden_units", "must be >= 1 (and hidden_layers >= 0)");
+}
+
+void read_sac(MapReader& r, SacConfig& s) {
+  r.number("learning_rate", s.learning_rate);
+  r.integer("batch_size", s.batch_size);
+  r.integer("buffer_size", s.buffer_size);
+  r.integer("learning_starts", s.learning_starts);
+  r.number("tau", s.tau);
+  r.number("gamma", s.gamma);
+  r.number("steps_per_update", s.steps_per_update);
+  r.number("init_alpha", s.init_alpha);
+  r.boolean("autotune_alpha", s.autotune_alpha);
+  r.integer("hidden_units", s.hidden_units);
+  r.integer("hidden_layers", s.hidden_layers);
+  r.boolean("normalize_observations", s.normalize_observations);
+  r.number("observation_clip", s.observation_clip);
+  r.number("reward_scale", s.reward_scale);
+  r.number("log_std_min", s.log_std_min);
+  r.number("log_std_max", s.log_std_max);
+  check(s.learning_rate > 0.0, r, "learning_rate", "must be > 0");
+  check(s.batch_size >= 1 && s.batch_size <= s.buffer_size, r, "batch_size", "must be in [1, buffer_size]");
+  check(s.tau > 0.0 && s.tau <= 1.0, r, "tau", "must be in (0, 1]");
+  check(s.steps_per_update > 0.0, r, "steps_per_update", "must be > 0");
+  check(s.init_alpha > 0.0, r, "init_alpha", "must be > 0");
+  check(s.log_std_min < s.log_std_max, r, "log_std_min", "must be below log_std_max");
+}
+
+void read_env(MapReader& r, EnvConfig& e) {
+  r.choice("control", e.control, {ControlMode::kRarlap, ControlMode::kFull});
+  r.choice("observation", e.observation, {ObservationKind::kRarlap, ObservationKind::kEgo});
+  r.choice("reward", e.reward, {RewardKind::kGor, RewardKind::kDpr, RewardKind::kMar, RewardKind::kPose});
+  r.number("control_period_s", e.control_period_s);
+  r.integer("max_steps", e.max_steps);
+  r.number("rarlap_speed_m_s", e.rarlap_speed_m_s);
+  r.number("rarlap_steer_step_rad", e.rarlap_steer_step_rad);
+  r.number("ray_collision_m", e.ray_collision_m);
+  r.boolean("rarlap_observe_heading", e.rarlap_observe_heading);
+  r.choice("steer_input", e.steer_input, {SteerInput::kAngle, SteerInput::kRate});
+  r.choice("speed_input", e.speed_input, {SpeedInput::kSpeed, SpeedInput::kAccel});
+  r.number("full_max_speed_m_s", e.full_max_speed_m_s);
+  r.number("full_max_reverse_m_s", e.full_max_reverse_m_s);
+  r.number("full_max_accel_m_s2", e.full_max_accel_m_s2);
+  r.number("full_stop_deadband", e.full_stop_deadband);
+  r.number("max_target_distance_m", e.max_target_distance_m);
+  r.text("vehicle", e.vehicle);
+  r.text("sensor", e.sensor);
+  r.map("rewards", [&](MapReader& w) {
+    RewardConfig& c = e.rewards;
+    w.number("success", c.success);
+    w.number("collision", c.collision);
+    w.number("living", c.living);
+    w.number("dpr_alpha_per_m", c.dpr_alpha_per_m);
+    w.number("dpr_beta", c.dpr_beta);
+    w.number("mar_zeta", c.mar_zeta);
+    w.number("pose_success", c.pose_success);
+    w.number("pose_collision", c.pose_collision);
+    w.number("pose_time_cost", c.pose_time_cost);
+    w.number("pose_shaping_scale", c.pose_shaping_scale);
+    w.number("pose_heading_weight_per_rad", c.pose_heading_weight_per_rad);
+    w.number("pose_inside_weight", c.pose_inside_weight);
+    w.number("pose_speed_weight_per_m_s", c.pose_speed_weight_per_m_s);
+    w.number("pose_shaping_gamma", c.pose_shaping_gamma);
+  });
+  r.map("sim", [&](MapReader& s) {
+    s.number("step_s", e.sim.step_s);
+    s.integer("substeps", e.sim.substeps);
+    check(e.sim.step_s > 0.0 && e.sim.step_s <= 0.1, s, "step_s", "must be in (0, 0.1]");
+    check(e.sim.substeps >= 1, s, "substeps", "must be >= 1");
+  });
+  r.map("parking", [&](MapReader& p) {
+    p.number("min_inside_fraction", e.sim.parking.min_inside_fraction);
+    p.number("max_heading_error_deg", e.sim.parking.max_heading_error_deg);
+    p.number("max_speed_m_s", e.sim.parking.max_speed_m_s);
+    p.number("trigger_size_m", e.sim.parking.trigger_size_m);
+  });
+  check(e.max_steps >= 1, r, "max_steps", "must be >= 1");
+  check(e.control_period_s > 0.0, r, "control_period_s", "must be > 0");
+}
+
+}  // namespace
+
+RewardKind parse_reward_kind(const std::string& name, const std::string& where) {
+  for (RewardKind k : {RewardKind::kGor, RewardKind::kDpr, RewardKind::kMar, RewardKind::kPose}) {
+    if (name == to_string(k)) return k;
+  }
+  throw InputError(where + ": unknown reward '" + name + "' (known: gor, dpr, mar, pose)");
+}
+
+void read_hyperparameters(const std::string& text, const std::string& file, TrainConfig* cfg) {
+  MapReader r(parse_root(text, file), file, "");
+  r.map("ppo", [&](MapReader& p) { read_ppo(p, cfg); });
+  r.map("sac", [&](MapReader& s) { read_sac(s, cfg->sac); });
+  r.finish();
+}
+
+TrainConfig parse_train_config(const std::string& text, const std::string& file) {
+  MapReader r(parse_root(text, file), file, "");
+  TrainConfig cfg;
+  cfg.file = file;
+  r.text("name", cfg.name);
+  r.choice("algo", cfg.algo, {Algo::kPpo, Algo::kSac});
+  if (r.has("hyperparameters")) {
+    std::string rel;
+    r.text("hyperparameters", rel);
+    const std::string path = resolve(file, rel);
+    read_hyperparameters(read_text(path), path, &cfg);
+  }
+  r.map("ppo", [&](MapReader& p) { read_ppo(p, &cfg); });
+  r.map("sac", [&](MapReader& s) { read_sac(s, cfg.sac); });
+  r.map("env", [&](MapReader& e) { read_env(e, cfg.env); });
+  r.text("scenario", cfg.scenario_file);
+  r.text("curriculum", cfg.curriculum_file);
+  cfg.scenario_file = resolve(file, cfg.scenario_file);
+  cfg.curriculum_file = resolve(file, cfg.curriculum_file);
+  r.integer("envs", cfg.envs);
+  r.integer("threads", cfg.threads);
+  double seed = 1.0, total = static_cast<double>(cfg.total_steps), every = static_cast<double>(cfg.checkpoint_every_steps),
+         log = static_cast<double>(cfg.log_every_steps);
+  r.number("seed", seed);
+  r.number("total_steps", total);
+  r.number("checkpoint_every_steps", every);
+  r.number("log_every_steps", log);
+  r.integer("stats_window_episodes", cfg.stats_window_episodes);
+  cfg.seed = static_cast<uint64_t>(seed);
+  cfg.total_steps = static_cast<int64_t>(total);
+  cfg.checkpoint_every_steps = static_cast<int64_t>(every);
+  cfg.log_every_steps = static_cast<int64_t>(log);
+  check(cfg.scenario_file.empty() != cfg.curriculum_file.empty(), r, "scenario",
+        "give exactly one of 'scenario' and 'curriculum'");
+  check(cfg.envs >= 1, r, "envs", "must be >= 1");
+  check(cfg.threads >= 0, r, "threads", "must be >= 0 (0: one per core)");
+  check(cfg.total_steps >= 1, r, "total_steps", "must be >= 1");
+  check(cfg.checkpoint_every_steps >= 1, r, "checkpoint_every_steps", "must be >= 1");
+  check(cfg.algo != Algo::kPpo || cfg.ppo_buffer_size % cfg.envs == 0, r, "envs",
+        "must divide ppo.buffer_size (" + std::to_string(cfg.ppo_buffer_size) + ")");
+  cfg.ppo.rollout_steps = cfg.ppo_buffer_size / cfg.envs;
+  r.finish();
+  return cfg;
+}
+
+TrainConfig load_train_config(const std::string& path) { return parse_train_config(read_text(path), path); }
+
+}  // namespace parkrl
