@@ -52,7 +52,6 @@ S ppo_policy_loss(const Mat<S>& mean, const Vec<S>& log_std, const Mat<S>& actio
   const int m = static_cast<int>(mean.cols());
   d_mean->resize(dims, m);
   d_log_std->setZero(dims);
-  const Vec<S> inv_var = (S(-2) * log_std.array()).exp();
   S loss = 0;
   double kl = 0.0, clipped = 0.0;
   for (int j = 0; j < m; ++j) {
@@ -65,9 +64,10 @@ S ppo_policy_loss(const Mat<S>& mean, const Vec<S>& log_std, const Mat<S>& actio
     // The gradient flows through the unclipped term when it is the max.
     const S d_lp = unclipped >= clipped_term ? -adv * ratio / S(m) : S(0);
     for (int k = 0; k < dims; ++k) {
+      const S inv_var = std::exp(S(-2) * log_std(k));
       const S diff = actions(k, j) - mean(k, j);
-      (*d_mean)(k, j) = d_lp * diff * inv_var(k);
-      (*d_log_std)(k) += d_lp * (diff * diff * inv_var(k) - S(1));
+      (*d_mean)(k, j) = d_lp * diff * inv_var;
+      (*d_log_std)(k) += d_lp * (diff * diff * inv_var - S(1));
     }
     kl += static_cast<double>((ratio - S(1)) - (lp - old_log_prob(j)));
     clipped += std::abs(static_cast<double>(ratio) - 1.0) > static_cast<double>(clip) ? 1.0 : 0.0;

@@ -13,6 +13,6 @@ env:
 envs: 16
 threads: 2
 seed: 1
-total_steps: 20000000
+total_steps: 16000000
 checkpoint_every_steps: 1000000
 log_every_steps: 81920

@@ -1,5 +1,5 @@
-// parkrl bench generate|sim: scenarios per second, physics steps per second;
-// one core.
+// parkrl bench generate|sim|env|train: scenarios per second, physics steps
+// per second (one core), VecEnv steps per second, PPO training throughput.
 #include <CLI/CLI.hpp>
 
 #include <chrono>
@@ -9,11 +9,14 @@
 #include "cli/commands.h"
 #include "core/error.h"
 #include "core/rng.h"
+#include "env/vec_env.h"
 #include "scenario/generator.h"
 #include "scenario/spec_yaml.h"
 #include "scenario/vehicle_presets.h"
-#include "env/vec_env.h"
 #include "sim/bench_drive.h"
+#include "trainer/agent.h"
+#include "trainer/parking_batch_env.h"
+#include "trainer/train_config.h"
 
 namespace parkrl {
 
@@ -137,19 +140,45 @@ int bench_env(const BenchConfig& cfg) {
   return 0;
 }
 
+// End-to-end PPO throughput: env steps per second, updates included, with
+// the paper's run (scenarios/runs/rarlap_ppo.yaml unless --scenario names
+// another run YAML).
+int bench_train(const BenchConfig& cfg) {
+  const std::string run_file = cfg.scenario_file == "scenarios/bay.yaml" ? "scenarios/runs/rarlap_ppo.yaml" : cfg.scenario_file;
+  TrainConfig tc = load_train_config(run_file);
+  auto sampler = std::make_shared<GeneratorSampler>(std::make_shared<const ScenarioGenerator>(load_scenario_spec(tc.scenario_file)));
+  ParkingBatchEnv env(std::make_unique<VecEnv>(tc.env, sampler, tc.envs, tc.seed, cfg.threads));
+  auto agent = make_agent(tc, env.observation_size(), env.action_size());
+  env.reset();
+  using clock = std::chrono::steady_clock;
+  const auto t0 = clock::now();
+  int64_t steps = 0;
+  double s = 0.0;
+  LogRow log;
+  while (s < cfg.seconds) {
+    steps += agent->iterate(env, steps, 0.0, nullptr, &log);
+    s = std::chrono::duration<double>(clock::now() - t0).count();
+  }
+  std::cout << "train: " << run_file << ", " << to_string(tc.algo) << ", " << tc.envs << " envs on " << cfg.threads
+            << " threads\n";
+  std::cout << "train: " << static_cast<long>(steps / s) << " steps/s (updates included)\n";
+  return 0;
+}
+
 int run_bench(const BenchConfig& cfg) {
+  if (cfg.what == "train") return bench_train(cfg);
   if (cfg.what == "generate") return bench_generate(cfg);
   if (cfg.what == "sim") return bench_sim(cfg);
   if (cfg.what == "env") return bench_env(cfg);
-  throw InputError("bench: unknown benchmark '" + cfg.what + "' (known: generate, sim, env)");
+  throw InputError("bench: unknown benchmark '" + cfg.what + "' (known: generate, sim, env, train)");
 }
 
 }  // namespace
 
 CommandRun add_bench_command(CLI::App& app) {
   auto cfg = std::make_shared<BenchConfig>();
-  app.add_option("what", cfg->what, "benchmark: generate | sim | env")->capture_default_str();
-  app.add_option("--scenario", cfg->scenario_file, "scenario spec (YAML)")->capture_default_str();
+  app.add_option("what", cfg->what, "benchmark: generate | sim | env | train")->capture_default_str();
+  app.add_option("--scenario", cfg->scenario_file, "scenario spec (YAML); train: a run YAML")->capture_default_str();
   app.add_option("--seconds", cfg->seconds, "time per case")->capture_default_str();
   app.add_option("--parked-cars", cfg->parked_cars, "sim: parked cars in the lot")->capture_default_str();
   app.add_option("--envs", cfg->envs, "env: environments")->capture_default_str();

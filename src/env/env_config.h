@@ -46,8 +46,8 @@ struct RewardConfig {
   double pose_collision = -50.0;
   double pose_time_cost = 0.05;
   double pose_shaping_scale = 1.0;
-  double pose_heading_weight_per_rad = 1.0;
-  double pose_inside_weight = 2.0;
+  double pose_heading_weight_per_rad = 3.0;
+  double pose_inside_weight = 5.0;
   // Slowing down inside the slot: -weight * |speed| * inside fraction in phi.
   double pose_speed_weight_per_m_s = 1.0;
   // The shaping's discount. 1, not the trainer's 0.99: with 0.99 and phi ~ -d,

@@ -225,6 +225,14 @@ Attempt generate_once(const LotSpec& lot, const ScenarioSpec& spec, const Vehicl
     sc.start = noisy({p.x(), p.y(), std::atan2(dir.y(), dir.x())});
   }
 
+  if (spec.start.mode == StartMode::kSlot) {
+    const Vec2 into = heading_dir(fwd);
+    const Vec2 p = app.aisle_end_m - draw(spec.start.distance_m, rng) * into +
+                   draw(spec.start.lateral_m, rng) * Vec2(-into.y(), into.x());
+    const bool backing_in = spec.direction == ParkingDirection::kReverse && !app.parallel;
+    sc.start = noisy({p.x(), p.y(), backing_in ? rev : fwd});
+  }
+
   // 5. Milestone.
   sc.milestone_radius_m = spec.milestone.radius_m;
   switch (spec.milestone.mode) {

@@ -22,7 +22,10 @@ struct Range {
 
 enum class OccupancySource { kNone, kRandom, kPattern, kSumo };
 enum class TargetChoice { kAnyFree, kNearest, kId };
-enum class StartMode { kLane, kFixed, kMarker };
+// kSlot: in front of the target slot on its axis, facing in (or away, to
+// back in), `distance_m` out from the slot's aisle edge - the easy starts of
+// a curriculum.
+enum class StartMode { kLane, kFixed, kMarker, kSlot };
 enum class MilestoneMode { kAuto, kMarker, kFixed };
 enum class ParkingDirection { kForward, kReverse, kEither };
 
@@ -67,8 +70,8 @@ struct TargetSpec {
 
 struct StartSpec {
   StartMode mode = StartMode::kLane;
-  Range distance_m{6.0, 12.0};          // kLane: along the lane, upstream of the target
-  Range lateral_m{-0.3, 0.3};           // kLane: offset to the left of the lane centre
+  Range distance_m{6.0, 12.0};          // kLane: along the lane, upstream of the target; kSlot: out from the slot
+  Range lateral_m{-0.3, 0.3};           // kLane: left of the lane centre; kSlot: left of the slot axis
   Pose2 pose;                           // kFixed (heading in rad)
   double position_noise_m = 0.0;        // all modes
   double heading_noise_deg = 0.0;       // all modes

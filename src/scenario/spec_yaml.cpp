@@ -34,6 +34,7 @@ const char* to_string(StartMode v) {
     case StartMode::kLane: return "lane";
     case StartMode::kFixed: return "fixed";
     case StartMode::kMarker: return "marker";
+    case StartMode::kSlot: return "slot";
   }
   return "?";
 }
@@ -161,7 +162,7 @@ ScenarioSpec parse_scenario_spec(const std::string& yaml_text, const std::string
     check(spec.target.choice != TargetChoice::kId || !spec.target.id.empty(), m, "id", "is needed when choose is id");
   });
   r.map("start", [&](MapReader& m) {
-    m.choice("mode", spec.start.mode, {StartMode::kLane, StartMode::kFixed, StartMode::kMarker});
+    m.choice("mode", spec.start.mode, {StartMode::kLane, StartMode::kFixed, StartMode::kMarker, StartMode::kSlot});
     m.range("distance_m", spec.start.distance_m);
     m.range("lateral_m", spec.start.lateral_m);
     if (m.has("pose")) {

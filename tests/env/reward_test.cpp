@@ -45,11 +45,12 @@ TEST(RewardTest, TheMilestoneSwitchesMar) {
 TEST(RewardTest, PoseIsShapingPlusBonusesAndTimeCost) {
   const RewardConfig c;
   RewardInput in;
-  in.potential_before = pose_potential(c, 5.0, 0.5, 0.0);  // -5 - 0.5
-  in.potential_after = pose_potential(c, 4.0, 0.25, 0.5);  // -4 - 0.25 + 1
-  EXPECT_DOUBLE_EQ(reward(RewardKind::kPose, c, in), (-4.0 - 0.25 + 1.0) - (-5.5) - 0.05);
+  in.potential_before = pose_potential(c, 5.0, 0.5, 0.0);        // -5 - 3 * 0.5
+  in.potential_after = pose_potential(c, 4.0, 0.25, 0.5, 1.0);   // -4 - 3 * 0.25 + 0.5 * (5 - 1 * 1 m/s)
+  const double shaped = (-4.0 - 0.75 + 0.5 * 4.0) - (-5.0 - 1.5);
+  EXPECT_NEAR(reward(RewardKind::kPose, c, in), shaped - 0.05, 1e-12);
   in.success = true;
-  EXPECT_DOUBLE_EQ(reward(RewardKind::kPose, c, in), (-4.0 - 0.25 + 1.0) - (-5.5) - 0.05 + 100.0);
+  EXPECT_NEAR(reward(RewardKind::kPose, c, in), shaped - 0.05 + 100.0, 1e-12);
   in.success = false;
   in.crashed = true;
   in.potential_after = in.potential_before;

@@ -69,6 +69,27 @@ TEST(Generator, RarlapSceneIsThePapers) {
   EXPECT_NEAR(a.target.goal_headings_rad[0], -kPi / 2, 1e-9);  // forward into the slot
 }
 
+TEST(Generator, SlotStartsFaceTheTargetFromItsAxis) {
+  ScenarioSpec spec = spec_of("bay_front");
+  spec.start.heading_noise_deg = 0.0;
+  spec.start.lateral_m = {0.0, 0.0};
+  const ScenarioGenerator gen(spec);
+  for (uint64_t seed = 0; seed < 20; ++seed) {
+    const Scenario sc = gen.generate(seed);
+    const Vec2 into = heading_dir(sc.target.goal_headings_rad[0]);
+    const Vec2 offset = sc.target.aisle_end_m - sc.start.position();
+    // On the axis (1e-9 m), 3-4.5 m out, facing in (1e-9 rad).
+    EXPECT_NEAR(offset.x() * into.y() - offset.y() * into.x(), 0.0, 1e-9);
+    EXPECT_GE(offset.dot(into), 3.0 - 1e-9);
+    EXPECT_LE(offset.dot(into), 4.5 + 1e-9);
+    EXPECT_NEAR(std::abs(wrap_angle_rad(sc.start.heading_rad - sc.target.goal_headings_rad[0])), 0.0, 1e-9);
+  }
+  spec.direction = ParkingDirection::kReverse;  // backing in: the car faces away from the slot
+  const Scenario back = ScenarioGenerator(spec).generate(3);
+  EXPECT_NEAR(std::abs(wrap_angle_rad(back.start.heading_rad - back.target.goal_headings_rad[0])), 0.0, 1e-9);
+  EXPECT_LT(heading_dir(back.start.heading_rad).dot(back.target.aisle_end_m - back.start.position()), 0.0);
+}
+
 TEST(Generator, SlotVariationKeepsRowsAbutting) {
   ScenarioSpec spec = spec_of("bay");
   spec.slots.width_m = Range{3.0, 3.0};
