@@ -187,6 +187,8 @@ TrainConfig parse_train_config(const std::string& text, const std::string& file)
   r.map("ppo", [&](MapReader& p) { read_ppo(p, &cfg); });
   r.map("sac", [&](MapReader& s) { read_sac(s, cfg.sac); });
   r.map("env", [&](MapReader& e) { read_env(e, cfg.env); });
+  // `reward:` at the top overrides env.reward (what `parkrl train --reward` writes).
+  r.choice("reward", cfg.env.reward, {RewardKind::kGor, RewardKind::kDpr, RewardKind::kMar, RewardKind::kPose});
   r.text("scenario", cfg.scenario_file);
   r.text("curriculum", cfg.curriculum_file);
   cfg.scenario_file = resolve(file, cfg.scenario_file);

@@ -47,6 +47,7 @@ int run_train(const TrainFlags& f) {
   TrainConfig cfg;
   std::string text;
   if (f.resume) {
+    if (!f.reward.empty() || !f.algo.empty()) throw InputError("--reward and --algo cannot change on --resume");
     if (f.out_dir.empty()) throw InputError("--resume needs --out (the run folder to continue)");
     cfg = checkpoint_config(f.out_dir, &text);
   } else {
@@ -54,34 +55,33 @@ int run_train(const TrainFlags& f) {
     text = read_text(f.config_file);
     // Flags become part of the saved configuration, so that --resume and
     // eval see exactly what ran.
+    if (!f.reward.empty()) parse_reward_kind(f.reward, "--reward");
+    if (!f.algo.empty() && f.algo != "ppo" && f.algo != "sac") {
+      throw InputError("--algo: unknown algorithm '" + f.algo + "' (known: ppo, sac)");
+    }
     std::string extra;
     if (!f.algo.empty()) extra += "\nalgo: " + f.algo;
+    if (!f.reward.empty()) extra += "\nreward: " + f.reward;
     if (f.seed >= 0) extra += "\nseed: " + std::to_string(f.seed);
     if (f.envs > 0) extra += "\nenvs: " + std::to_string(f.envs);
     if (f.threads >= 0) extra += "\nthreads: " + std::to_string(f.threads);
     if (f.steps > 0) extra += "\ntotal_steps: " + std::to_string(f.steps);
-    cfg = parse_train_config(text, f.config_file);
-    if (!f.reward.empty()) cfg.env.reward = parse_reward_kind(f.reward, "--reward");
     if (!extra.empty()) {
-      // Re-read with the overrides replacing the file's keys.
+      // The overrides replace the file's top-level keys in the saved text.
       std::string merged;
       std::istringstream lines(text);
       std::string line;
       while (std::getline(lines, line)) {
         bool replaced = false;
-        for (const char* key : {"algo:", "seed:", "envs:", "threads:", "total_steps:"}) {
+        for (const char* key : {"algo:", "reward:", "seed:", "envs:", "threads:", "total_steps:"}) {
           if (line.rfind(key, 0) == 0 && extra.find(std::string("\n") + key) != std::string::npos) replaced = true;
         }
         if (!replaced) merged += line + "\n";
       }
-      text = merged + extra.substr(1) + "\n";
-      const RewardKind reward = cfg.env.reward;
-      cfg = parse_train_config(text, f.config_file);
-      cfg.env.reward = reward;
+      text = merged + "# parkrl train flags:" + extra + "\n";
     }
-    if (!f.reward.empty()) text += "# --reward " + f.reward + "\n";
+    cfg = parse_train_config(text, f.config_file);
   }
-  if (!f.reward.empty() && f.resume) throw InputError("--reward cannot change on --resume");
   const std::string out = f.out_dir.empty() ? "runs/" + cfg.name : f.out_dir;
   std::printf("train: %s, %s, %s reward, %d envs on %d threads, %lld steps -> %s\n", cfg.name.c_str(),
               to_string(cfg.algo), to_string(cfg.env.reward), cfg.envs, cfg.threads,

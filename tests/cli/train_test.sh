@@ -60,4 +60,11 @@ fi
 if ! "$parkrl" eval --checkpoint "$tmp/nan" --scenario "$src/scenarios/rarlap.yaml" --episodes 1 > /dev/null 2>&1; then
   echo "FAIL nan: the last good checkpoint does not load"; fail=1
 fi
+err=$("$parkrl" train --config "$tmp/run.yaml" --reward win --out "$tmp/bad" 2>&1 >/dev/null)
+if [[ $? -ne 2 || "$err" != "parkrl: error: --reward: unknown reward 'win' (known: gor, dpr, mar, pose)" || -e "$tmp/bad" ]]; then
+  echo "FAIL bad reward: got '$err'"; fail=1
+fi
+# --reward lands in the saved configuration, so a resumed run keeps it.
+"$parkrl" train --config "$tmp/run.yaml" --reward gor --steps 256 --out "$tmp/gor" > /dev/null 2>&1
+if ! grep -q '^reward: gor' "$tmp/gor/config.yaml"; then echo "FAIL reward flag not saved"; fail=1; fi
 exit $fail
