@@ -9,6 +9,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "core/text_file.h"
 #include "core/rng.h"
 #include "scenario/spec_yaml.h"
 #include "scenario/yaml_reader.h"
@@ -16,14 +17,6 @@
 namespace parkrl {
 
 namespace {
-
-std::string read_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw_input_error(path, 0, "cannot open the file");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 // Deep merge: mappings merge key by key, anything else replaces.
 YAML::Node merged(const YAML::Node& base, const YAML::Node& over) {
@@ -45,12 +38,7 @@ std::string fmt(double v) {
 }  // namespace
 
 CurriculumSpec parse_curriculum(const std::string& text, const std::string& file) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    throw_input_error(file, e.mark.line + 1, e.msg);
-  }
+  const YAML::Node root = parse_yaml(text, file);
   MapReader r(root, file, "");
   CurriculumSpec c;
   c.file = file;
@@ -75,12 +63,7 @@ CurriculumSpec parse_curriculum(const std::string& text, const std::string& file
     check(!scenario.empty(), l, "scenario", "is required (a scenario spec file)");
     const std::string spec_path =
         (std::filesystem::path(file).parent_path() / scenario).lexically_normal().string();
-    YAML::Node spec_node;
-    try {
-      spec_node = YAML::Load(read_text(spec_path));
-    } catch (const YAML::Exception& e) {
-      throw_input_error(spec_path, e.mark.line + 1, e.msg);
-    }
+    YAML::Node spec_node = parse_yaml(read_text_file(spec_path), spec_path);
     if (l.has("set")) spec_node = merged(spec_node, l.take("set"));
     spec_node["name"] = lesson.name;
     // Errors in the merged spec name the lesson; relative lot paths resolve
@@ -107,7 +90,7 @@ CurriculumSpec parse_curriculum(const std::string& text, const std::string& file
   return c;
 }
 
-CurriculumSpec load_curriculum(const std::string& path) { return parse_curriculum(read_text(path), path); }
+CurriculumSpec load_curriculum(const std::string& path) { return parse_curriculum(read_text_file(path), path); }
 
 CurriculumSpec single_lesson(const ScenarioSpec& spec) {
   CurriculumSpec c;

@@ -27,6 +27,14 @@ enum class Activation { kTanh, kRelu };
 // storage keeps training bitwise reproducible.
 using AlignedFloats = std::vector<float, Eigen::aligned_allocator<float>>;
 
+// {inputs, hidden x layers, outputs}.
+inline std::vector<int> mlp_sizes(int inputs, int hidden, int layers, int outputs) {
+  std::vector<int> s{inputs};
+  s.insert(s.end(), layers, hidden);
+  s.push_back(outputs);
+  return s;
+}
+
 template <typename S>
 class Mlp {
  public:

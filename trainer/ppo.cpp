@@ -9,24 +9,13 @@
 
 namespace parkrl {
 
-namespace {
-
-std::vector<int> layer_sizes(int in, int hidden, int layers, int out) {
-  std::vector<int> s{in};
-  for (int l = 0; l < layers; ++l) s.push_back(hidden);
-  s.push_back(out);
-  return s;
-}
-
-}  // namespace
-
 Ppo::Ppo(const PpoConfig& config, int observation_size, int action_size, uint64_t seed)
     : config_(config),
       obs_size_(observation_size),
       act_size_(action_size),
       rng_(seed),
-      actor_(layer_sizes(observation_size, config.hidden_units, config.hidden_layers, action_size), config.activation),
-      critic_(layer_sizes(observation_size, config.hidden_units, config.hidden_layers, 1), config.activation),
+      actor_(mlp_sizes(observation_size, config.hidden_units, config.hidden_layers, action_size), config.activation),
+      critic_(mlp_sizes(observation_size, config.hidden_units, config.hidden_layers, 1), config.activation),
       obs_rms_(observation_size),
       ret_rms_(1) {
   const int n = actor_.num_params() + action_size + critic_.num_params();

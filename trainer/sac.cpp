@@ -7,24 +7,13 @@
 
 namespace parkrl {
 
-namespace {
-
-std::vector<int> layer_sizes(int in, int hidden, int layers, int out) {
-  std::vector<int> s{in};
-  for (int l = 0; l < layers; ++l) s.push_back(hidden);
-  s.push_back(out);
-  return s;
-}
-
-}  // namespace
-
 Sac::Sac(const SacConfig& config, int observation_size, int action_size, uint64_t seed)
     : config_(config),
       obs_size_(observation_size),
       act_size_(action_size),
       rng_(seed),
-      actor_(layer_sizes(observation_size, config.hidden_units, config.hidden_layers, 2 * action_size), Activation::kRelu),
-      q1_(layer_sizes(observation_size + action_size, config.hidden_units, config.hidden_layers, 1), Activation::kRelu),
+      actor_(mlp_sizes(observation_size, config.hidden_units, config.hidden_layers, 2 * action_size), Activation::kRelu),
+      q1_(mlp_sizes(observation_size + action_size, config.hidden_units, config.hidden_layers, 1), Activation::kRelu),
       q2_(q1_.sizes(), Activation::kRelu),
       q1_target_(q1_.sizes(), Activation::kRelu),
       q2_target_(q1_.sizes(), Activation::kRelu),

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "core/text_file.h"
 #include "scenario/yaml_reader.h"
 
 namespace parkrl {
@@ -15,22 +16,6 @@ const char* to_string(Schedule::Kind k) { return k == Schedule::Kind::kConstant 
 const char* to_string(Activation a) { return a == Activation::kTanh ? "tanh" : "relu"; }
 
 namespace {
-
-YAML::Node parse_root(const std::string& text, const std::string& file) {
-  try {
-    return YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    throw_input_error(file, e.mark.line + 1, e.msg);
-  }
-}
-
-std::string read_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw_input_error(path, 0, "cannot open the file");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 std::string resolve(const std::string& file, const std::string& rel) {
   if (rel.empty() || std::filesystem::path(rel).is_absolute()) return rel;
@@ -166,14 +151,14 @@ RewardKind parse_reward_kind(const std::string& name, const std::string& where) 
 }
 
 void read_hyperparameters(const std::string& text, const std::string& file, TrainConfig* cfg) {
-  MapReader r(parse_root(text, file), file, "");
+  MapReader r(parse_yaml(text, file), file, "");
   r.map("ppo", [&](MapReader& p) { read_ppo(p, cfg); });
   r.map("sac", [&](MapReader& s) { read_sac(s, cfg->sac); });
   r.finish();
 }
 
 TrainConfig parse_train_config(const std::string& text, const std::string& file) {
-  MapReader r(parse_root(text, file), file, "");
+  MapReader r(parse_yaml(text, file), file, "");
   TrainConfig cfg;
   cfg.file = file;
   r.text("name", cfg.name);
@@ -182,7 +167,7 @@ TrainConfig parse_train_config(const std::string& text, const std::string& file)
     std::string rel;
     r.text("hyperparameters", rel);
     const std::string path = resolve(file, rel);
-    read_hyperparameters(read_text(path), path, &cfg);
+    read_hyperparameters(read_text_file(path), path, &cfg);
   }
   r.map("ppo", [&](MapReader& p) { read_ppo(p, &cfg); });
   r.map("sac", [&](MapReader& s) { read_sac(s, cfg.sac); });
@@ -219,6 +204,6 @@ TrainConfig parse_train_config(const std::string& text, const std::string& file)
   return cfg;
 }
 
-TrainConfig load_train_config(const std::string& path) { return parse_train_config(read_text(path), path); }
+TrainConfig load_train_config(const std::string& path) { return parse_train_config(read_text_file(path), path); }
 
 }  // namespace parkrl

@@ -11,6 +11,7 @@
 #include <memory>
 #include <sstream>
 
+#include "core/text_file.h"
 #include "cli/commands.h"
 #include "core/error.h"
 #include "trainer/trainer.h"
@@ -35,14 +36,6 @@ struct TrainFlags {
   bool overwrite = false;
 };
 
-std::string read_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw_input_error(path, 0, "cannot open the file");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 int run_train(const TrainFlags& f) {
   TrainConfig cfg;
   std::string text;
@@ -52,7 +45,7 @@ int run_train(const TrainFlags& f) {
     cfg = checkpoint_config(f.out_dir, &text);
   } else {
     if (f.config_file.empty()) throw InputError("--config is required (a run YAML, e.g. scenarios/runs/rarlap_ppo.yaml)");
-    text = read_text(f.config_file);
+    text = read_text_file(f.config_file);
     // Flags become part of the saved configuration, so that --resume and
     // eval see exactly what ran.
     if (!f.reward.empty()) parse_reward_kind(f.reward, "--reward");

@@ -91,12 +91,7 @@ void read_demand(MapReader& d, SumoDemand& demand) {
 }  // namespace
 
 ScenarioSpec parse_scenario_spec(const std::string& yaml_text, const std::string& file) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml_text);
-  } catch (const YAML::Exception& e) {
-    throw_input_error(file, e.mark.line + 1, "malformed YAML: " + e.msg);
-  }
+  const YAML::Node root = parse_yaml(yaml_text, file);
   if (!root || root.IsNull()) throw_input_error(file, 0, "empty scenario file");
   ScenarioSpec spec;
   spec.file = file;
@@ -202,7 +197,7 @@ ScenarioSpec parse_scenario_spec(const std::string& yaml_text, const std::string
 }
 
 ScenarioSpec load_scenario_spec(const std::string& path) {
-  return parse_scenario_spec(sumo_xml::read_text_file(path), path);
+  return parse_scenario_spec(read_text_file(path), path);
 }
 
 namespace {

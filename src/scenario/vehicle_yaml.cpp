@@ -5,6 +5,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "core/text_file.h"
 #include "core/geometry.h"
 #include "scenario/vehicle_presets.h"
 #include "scenario/yaml_reader.h"
@@ -13,31 +14,11 @@ namespace parkrl {
 
 namespace {
 
-YAML::Node parse_root(const std::string& text, const std::string& file) {
-  try {
-    return YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    throw_input_error(file, e.mark.line + 1, e.msg);
-  }
-}
-
-std::string read_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw_input_error(path, 0, "cannot open the file");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 std::string format_number(double v) {
   std::ostringstream s;
   s << v;
   return s.str();
 }
-
-}  // namespace
-
-namespace {
 
 // The number fields of VehicleParams in file order, once for reading,
 // checking and writing. `may_be_zero`: checked >= 0 instead of > 0.
@@ -92,7 +73,7 @@ void write_fields(YAML::Emitter& out, const VehicleParams& v, const auto& fields
 }  // namespace
 
 VehicleParams parse_vehicle_yaml(const std::string& text, const std::string& file) {
-  MapReader r(parse_root(text, file), file, "");
+  MapReader r(parse_yaml(text, file), file, "");
   std::string preset = "passenger";
   r.text("preset", preset);
   VehicleParams v = vehicle_preset(preset, file);
@@ -112,7 +93,7 @@ VehicleParams parse_vehicle_yaml(const std::string& text, const std::string& fil
   return v;
 }
 
-VehicleParams load_vehicle_yaml(const std::string& path) { return parse_vehicle_yaml(read_text(path), path); }
+VehicleParams load_vehicle_yaml(const std::string& path) { return parse_vehicle_yaml(read_text_file(path), path); }
 
 std::string vehicle_to_yaml(const VehicleParams& v) {
   YAML::Emitter out;
@@ -126,7 +107,7 @@ std::string vehicle_to_yaml(const VehicleParams& v) {
 }
 
 RayLayout parse_ray_layout_yaml(const std::string& text, const std::string& file) {
-  MapReader r(parse_root(text, file), file, "");
+  MapReader r(parse_yaml(text, file), file, "");
   RayLayout l;
   if (r.has("preset")) {
     std::string preset;
@@ -171,7 +152,7 @@ RayLayout parse_ray_layout_yaml(const std::string& text, const std::string& file
   return l;
 }
 
-RayLayout load_ray_layout_yaml(const std::string& path) { return parse_ray_layout_yaml(read_text(path), path); }
+RayLayout load_ray_layout_yaml(const std::string& path) { return parse_ray_layout_yaml(read_text_file(path), path); }
 
 std::string ray_layout_to_yaml(const RayLayout& l) {
   YAML::Emitter out;

@@ -145,6 +145,15 @@ inline void check(bool ok, MapReader& r, const std::string& key, const std::stri
   if (!ok) r.fail(r.has(key) ? r.take(key) : r.node(), key, what);
 }
 
+// Parses YAML text; a syntax error is an InputError at its line.
+inline YAML::Node parse_yaml(const std::string& text, const std::string& file) {
+  try {
+    return YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw_input_error(file, e.mark.line + 1, "malformed YAML: " + e.msg);
+  }
+}
+
 // The shortest text that reads back to the same double ("4.6", not
 // "4.5999999999999996"), for YAML writers.
 inline std::string yaml_number(double v) {

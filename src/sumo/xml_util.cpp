@@ -12,14 +12,6 @@
 
 namespace parkrl::sumo_xml {
 
-std::string read_text_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw_input_error(path, 0, std::string("cannot open file: ") + std::strerror(errno));
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  return buffer.str();
-}
-
 Document::Document(std::string text, std::string file) : text_(std::move(text)), file_(std::move(file)) {
   line_starts_.push_back(0);
   for (size_t i = 0; i < text_.size(); ++i) {

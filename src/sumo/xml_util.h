@@ -3,6 +3,8 @@
 // Internal to src/sumo.
 #pragma once
 
+#include "core/text_file.h"
+
 #include <pugixml.hpp>
 
 #include <initializer_list>
@@ -43,6 +45,6 @@ class Document {
   std::vector<size_t> line_starts_;
 };
 
-std::string read_text_file(const std::string& path);
+using ::parkrl::read_text_file;  // core/text_file.h
 
 }  // namespace parkrl::sumo_xml
