@@ -227,6 +227,11 @@ TrainResult train(TrainConfig cfg, const TrainOptions& opt) {
                  {"length_mean", len / w},
                  {"lesson", static_cast<double>(curriculum->lesson())}};
       row.insert(row.end(), agent_log.begin(), agent_log.end());
+      // Each level's recent success rate (the sampled mode decides on these).
+      if (curriculum->levels() > 1) {
+        const std::vector<double> levels = curriculum->level_success();
+        for (int i = 0; i < curriculum->levels(); ++i) row.push_back({"success_" + curriculum->lesson_name(i), levels[i]});
+      }
       csv.write(row);
       for (const auto& [key, value] : row) {
         if (key != "step") tb.scalar(key, value, steps);
