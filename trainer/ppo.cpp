@@ -32,11 +32,7 @@ Ppo::Ppo(const PpoConfig& config, int observation_size, int action_size, uint64_
 }
 
 void Ppo::normalize(const float* raw, float* out, int n) {
-  if (config_.normalize_observations) {
-    obs_rms_.normalize(raw, out, n, config_.observation_clip);
-  } else {
-    std::copy(raw, raw + static_cast<size_t>(n) * obs_size_, out);
-  }
+  obs_rms_.normalize_if(config_.normalize_observations, raw, out, n, config_.observation_clip);
 }
 
 void Ppo::act_deterministic(const float* raw_obs, int n, float* actions) {
@@ -81,9 +77,9 @@ PpoUpdateStats Ppo::iterate(BatchEnv& env, double progress, EpisodeStats* episod
     if (config_.normalize_observations) obs_rms_.update(raw, n);
     float* obs_t = obs_.data() + static_cast<size_t>(t) * n * obs_size_;
     normalize(raw, obs_t, n);
-    obs_batch_ = Eigen::Map<const Matrix>(obs_t, obs_size_, n);
-    const Matrix& mean = actor_.forward(obs_batch_);
-    const Matrix& value = critic_.forward(obs_batch_);
+    rollout_obs_ = Eigen::Map<const Matrix>(obs_t, obs_size_, n);
+    const Matrix& mean = actor_.forward(rollout_obs_);
+    const Matrix& value = critic_.forward(rollout_obs_);
     float* act_t = actions_.data() + static_cast<size_t>(t) * n * act_size_;
     for (int i = 0; i < n; ++i) {
       for (int k = 0; k < act_size_; ++k) {
@@ -113,15 +109,7 @@ PpoUpdateStats Ppo::iterate(BatchEnv& env, double progress, EpisodeStats* episod
       dones_[t * n + i] = (terminated || truncated) ? 1.0f : 0.0f;
       if (terminated || truncated) {
         running_returns_[i] = 0.0;
-        if (episodes != nullptr) {
-          const EpisodeEnd e = env.episode_end(i);
-          ++episodes->episodes;
-          episodes->return_sum += e.episode_return;
-          episodes->length_sum += e.length;
-          episodes->successes += e.success;
-          episodes->collisions += e.collision;
-          episodes->ends.push_back(e);
-        }
+        if (episodes != nullptr) episodes->add(env.episode_end(i));
       }
     }
   }
@@ -145,7 +133,7 @@ PpoUpdateStats Ppo::update(double progress) {
   stats.learning_rate = lr;
   Mat<float> mean_mb, act_mb, dmean;
   Vec<float> old_lp(m), adv(m), ret(m), old_v(m), v(m), dv, dlog_std;
-  obs_batch_.resize(obs_size_, m);
+  minibatch_obs_.resize(obs_size_, m);
   act_mb.resize(act_size_, m);
   int updates = 0;
   for (int epoch = 0; epoch < config_.epochs; ++epoch) {
@@ -154,7 +142,7 @@ PpoUpdateStats Ppo::update(double progress) {
     for (int b = 0; b < minibatches; ++b) {
       for (int j = 0; j < m; ++j) {
         const int row = order_[b * m + j];
-        obs_batch_.col(j) = Eigen::Map<const Eigen::VectorXf>(obs_.data() + static_cast<size_t>(row) * obs_size_, obs_size_);
+        minibatch_obs_.col(j) = Eigen::Map<const Eigen::VectorXf>(obs_.data() + static_cast<size_t>(row) * obs_size_, obs_size_);
         act_mb.col(j) = Eigen::Map<const Eigen::VectorXf>(actions_.data() + static_cast<size_t>(row) * act_size_, act_size_);
         old_lp(j) = log_probs_[row];
         adv(j) = advantages_[row];
@@ -167,12 +155,12 @@ PpoUpdateStats Ppo::update(double progress) {
 
       std::fill(grads_.begin(), grads_.end(), 0.0f);
       const Eigen::Map<Eigen::VectorXf> log_std(params_.data() + log_std_offset(), act_size_);
-      mean_mb = actor_.forward(obs_batch_);
+      mean_mb = actor_.forward(minibatch_obs_);
       PpoPolicyStats ps;
       const float pl = ppo_policy_loss<float>(mean_mb, log_std, act_mb, old_lp, adv, clip, ent, &dmean, &dlog_std, &ps);
       actor_.backward(dmean);
       Eigen::Map<Eigen::VectorXf>(grads_.data() + log_std_offset(), act_size_) += dlog_std;
-      v = critic_.forward(obs_batch_).row(0).transpose();
+      v = critic_.forward(minibatch_obs_).row(0).transpose();
       const float vl = ppo_value_loss<float>(v, ret, old_v, clip, config_.clip_value, &dv);
       dvalue_ = (static_cast<float>(config_.value_coef) * dv).transpose();
       critic_.backward(dvalue_);

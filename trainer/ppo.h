@@ -50,6 +50,15 @@ struct EpisodeStats {
   int successes = 0;
   int collisions = 0;
   std::vector<EpisodeEnd> ends;  // every episode that ended
+
+  void add(const EpisodeEnd& e) {
+    ++episodes;
+    return_sum += e.episode_return;
+    length_sum += e.length;
+    successes += e.success;
+    collisions += e.collision;
+    ends.push_back(e);
+  }
 };
 
 struct PpoUpdateStats {
@@ -111,7 +120,9 @@ class Ppo {
   std::vector<float> obs_, actions_, log_probs_, values_, rewards_, dones_, advantages_, returns_;
   std::vector<float> last_values_;
   // Scratch, reused every step and minibatch.
-  Matrix obs_batch_, act_batch_, dmean_, dvalue_;
+  // Separate batches for the rollout (N columns), the minibatches (M) and
+  // single queries, so that none of them is resized back and forth.
+  Matrix obs_batch_, rollout_obs_, minibatch_obs_, dvalue_;
   std::vector<float> step_actions_, clipped_actions_, norm_buf_;
   std::vector<int> order_;
 };

@@ -68,6 +68,15 @@ class RunningMeanStd {
       }
   }
 
+  // normalize() when `enabled`, else a plain copy of the n rows.
+  void normalize_if(bool enabled, const float* in, float* out, int n, double clip) const {
+    if (enabled) {
+      normalize(in, out, n, clip);
+    } else {
+      std::copy(in, in + static_cast<size_t>(n) * size(), out);
+    }
+  }
+
   void set(std::vector<double> mean, std::vector<double> var, double count) {
     mean_ = std::move(mean);
     var_ = std::move(var);

@@ -46,11 +46,7 @@ void Sac::rebind() {
 }
 
 void Sac::normalize(const float* raw, float* out, int n) const {
-  if (config_.normalize_observations) {
-    obs_rms_.normalize(raw, out, n, config_.observation_clip);
-  } else {
-    std::copy(raw, raw + static_cast<size_t>(n) * obs_size_, out);
-  }
+  obs_rms_.normalize_if(config_.normalize_observations, raw, out, n, config_.observation_clip);
 }
 
 void Sac::act_deterministic(const float* raw_obs, int n, float* actions) {
@@ -91,15 +87,7 @@ SacUpdateStats Sac::iterate(BatchEnv& env, int64_t env_steps, EpisodeStats* epis
                                                   : env.observations() + static_cast<size_t>(i) * obs_size_;
     replay_.add(step_obs_.data() + static_cast<size_t>(i) * obs_size_, step_actions_.data() + i * act_size_,
                 static_cast<float>(env.rewards()[i] * config_.reward_scale), next, terminated);
-    if ((terminated || truncated) && episodes != nullptr) {
-      const EpisodeEnd e = env.episode_end(i);
-      ++episodes->episodes;
-      episodes->return_sum += e.episode_return;
-      episodes->length_sum += e.length;
-      episodes->successes += e.success;
-      episodes->collisions += e.collision;
-      episodes->ends.push_back(e);
-    }
+    if ((terminated || truncated) && episodes != nullptr) episodes->add(env.episode_end(i));
   }
   // 3. The gradient steps now due.
   SacUpdateStats stats;

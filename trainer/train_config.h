@@ -41,6 +41,5 @@ TrainConfig parse_train_config(const std::string& yaml_text, const std::string& 
 TrainConfig load_train_config(const std::string& path);
 // Reads `ppo:` and `sac:` mappings (a hyperparameter file) into `cfg`.
 void read_hyperparameters(const std::string& yaml_text, const std::string& file, TrainConfig* cfg);
-RewardKind parse_reward_kind(const std::string& name, const std::string& where);
 
 }  // namespace parkrl

@@ -26,8 +26,7 @@ std::string resolve(const std::string& file, const std::string& rel) {
 void scheduled(MapReader& r, const std::string& key, Schedule& s) {
   if (r.has(key)) {
     r.number(key, s.start);
-    s.end = s.kind == Schedule::Kind::kConstant ? s.start : 0.0;
-  }
+    }
   r.choice(key + "_schedule", s.kind, {Schedule::Kind::kConstant, Schedule::Kind::kLinear});
   s.end = s.kind == Schedule::Kind::kConstant ? s.start : 0.0;
 }
@@ -142,13 +141,6 @@ void read_env(MapReader& r, EnvConfig& e) {
 }
 
 }  // namespace
-
-RewardKind parse_reward_kind(const std::string& name, const std::string& where) {
-  for (RewardKind k : {RewardKind::kGor, RewardKind::kDpr, RewardKind::kMar, RewardKind::kPose}) {
-    if (name == to_string(k)) return k;
-  }
-  throw InputError(where + ": unknown reward '" + name + "' (known: gor, dpr, mar, pose)");
-}
 
 void read_hyperparameters(const std::string& text, const std::string& file, TrainConfig* cfg) {
   MapReader r(parse_yaml(text, file), file, "");

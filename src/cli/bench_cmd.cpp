@@ -27,6 +27,7 @@ struct BenchConfig {
   std::string scenario_file = "scenarios/bay.yaml";
   double seconds = 2.0;
   int parked_cars = 39;  // sim: the bay lot full but for the target
+  std::string run_file = "scenarios/runs/rarlap_ppo.yaml";  // train
   int envs = 16;         // env
   int threads = 2;       // env
 };
@@ -141,10 +142,9 @@ int bench_env(const BenchConfig& cfg) {
 }
 
 // End-to-end PPO throughput: env steps per second, updates included, with
-// the paper's run (scenarios/runs/rarlap_ppo.yaml unless --scenario names
-// another run YAML).
+// a run YAML (the paper's run by default).
 int bench_train(const BenchConfig& cfg) {
-  const std::string run_file = cfg.scenario_file == "scenarios/bay.yaml" ? "scenarios/runs/rarlap_ppo.yaml" : cfg.scenario_file;
+  const std::string& run_file = cfg.run_file;
   TrainConfig tc = load_train_config(run_file);
   auto sampler = std::make_shared<GeneratorSampler>(std::make_shared<const ScenarioGenerator>(load_scenario_spec(tc.scenario_file)));
   ParkingBatchEnv env(std::make_unique<VecEnv>(tc.env, sampler, tc.envs, tc.seed, cfg.threads));
@@ -178,9 +178,10 @@ int run_bench(const BenchConfig& cfg) {
 CommandRun add_bench_command(CLI::App& app) {
   auto cfg = std::make_shared<BenchConfig>();
   app.add_option("what", cfg->what, "benchmark: generate | sim | env | train")->capture_default_str();
-  app.add_option("--scenario", cfg->scenario_file, "scenario spec (YAML); train: a run YAML")->capture_default_str();
+  app.add_option("--scenario", cfg->scenario_file, "scenario spec (YAML)")->capture_default_str();
   app.add_option("--seconds", cfg->seconds, "time per case")->capture_default_str();
   app.add_option("--parked-cars", cfg->parked_cars, "sim: parked cars in the lot")->capture_default_str();
+  app.add_option("--run", cfg->run_file, "train: run YAML")->capture_default_str();
   app.add_option("--envs", cfg->envs, "env: environments")->capture_default_str();
   app.add_option("--threads", cfg->threads, "env: threads")->capture_default_str();
   return [cfg] { return run_bench(*cfg); };

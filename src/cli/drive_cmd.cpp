@@ -5,7 +5,6 @@
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
-#include <fstream>
 #include <memory>
 
 #include "cli/atomic_dir.h"
@@ -33,13 +32,6 @@ struct DriveConfig {
   bool overwrite = false;
 };
 
-RewardKind reward_kind(const std::string& name) {
-  for (RewardKind k : {RewardKind::kGor, RewardKind::kDpr, RewardKind::kMar, RewardKind::kPose}) {
-    if (name == to_string(k)) return k;
-  }
-  throw InputError("--reward: unknown reward '" + name + "' (known: gor, dpr, mar, pose)");
-}
-
 int run_drive(const DriveConfig& cfg) {
   if (cfg.controller != "scripted" && cfg.controller != "random") {
     throw InputError("--controller: unknown controller '" + cfg.controller + "' (known: scripted, random)");
@@ -49,7 +41,7 @@ int run_drive(const DriveConfig& cfg) {
   }
   if (cfg.episodes < 1) throw InputError("--episodes must be >= 1, found " + std::to_string(cfg.episodes));
   const bool rarlap = cfg.mode == "rarlap";
-  const RewardKind reward = reward_kind(cfg.reward.empty() ? (rarlap ? "mar" : "pose") : cfg.reward);
+  const RewardKind reward = parse_reward_kind(cfg.reward.empty() ? (rarlap ? "mar" : "pose") : cfg.reward, "--reward");
   EnvConfig env_cfg;
   if (rarlap) {
     env_cfg = rarlap_env_config(reward);
@@ -60,7 +52,7 @@ int run_drive(const DriveConfig& cfg) {
       std::make_shared<const ScenarioGenerator>(load_scenario_spec(cfg.scenario_file)));
   ParkingEnv env(env_cfg, sampler, cfg.seed);
   env.set_recording(true);
-  ScriptedDriver driver(env);
+  ScriptedDriver driver;
   Rng random(cfg.seed);
   std::unique_ptr<StagedDir> out;
   if (!cfg.out_dir.empty()) out = std::make_unique<StagedDir>(cfg.out_dir, cfg.overwrite);

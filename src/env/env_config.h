@@ -26,6 +26,8 @@ const char* to_string(ObservationKind v);
 const char* to_string(RewardKind v);
 const char* to_string(SteerInput v);
 const char* to_string(SpeedInput v);
+// "gor" | "dpr" | "mar" | "pose"; InputError "<where>: unknown reward ..." otherwise.
+RewardKind parse_reward_kind(const std::string& name, const std::string& where);
 
 // The paper's constants (rarlap.md, from the shipped script) and parkrl's
 // choices where the paper gives none.

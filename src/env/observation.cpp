@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "sim/parking_check.h"
+
 namespace parkrl {
 
 namespace {
@@ -42,14 +44,8 @@ TargetInCarFrame target_in_car_frame(const Pose2& car, const ScenarioTarget& tar
   const Vec2 d = target.box.centre_m - Vec2(car.x_m, car.y_m);
   const double c = std::cos(car.heading_rad);
   const double s = std::sin(car.heading_rad);
-  TargetInCarFrame t{{c * d.x() + s * d.y(), -s * d.x() + c * d.y()}, 0.0};
-  double best = kPi + 1.0;
-  for (double goal : target.goal_headings_rad) {
-    const double e = wrap_angle_rad(goal - car.heading_rad);
-    if (std::abs(e) < std::abs(best)) best = e;
-  }
-  t.heading_error_rad = target.goal_headings_rad.empty() ? 0.0 : best;
-  return t;
+  return {{c * d.x() + s * d.y(), -s * d.x() + c * d.y()},
+          signed_heading_error_rad(car.heading_rad, target.goal_headings_rad)};
 }
 
 void build_observation(ObservationKind kind, const ObservationInput& in, float* out) {

@@ -21,6 +21,13 @@ const char* to_string(RewardKind v) {
   }
   return "?";
 }
+RewardKind parse_reward_kind(const std::string& name, const std::string& where) {
+  for (RewardKind k : {RewardKind::kGor, RewardKind::kDpr, RewardKind::kMar, RewardKind::kPose}) {
+    if (name == to_string(k)) return k;
+  }
+  throw InputError(where + ": unknown reward '" + name + "' (known: gor, dpr, mar, pose)");
+}
+
 const char* to_string(SteerInput v) { return v == SteerInput::kAngle ? "angle" : "rate"; }
 const char* to_string(SpeedInput v) { return v == SpeedInput::kSpeed ? "speed" : "accel"; }
 
@@ -107,7 +114,7 @@ StepResult ParkingEnv::step(const float* action, float* observation) {
   const SimEvents& e = world_->events();
   const bool ray_crash = config_.ray_collision_m >= 0.0 &&
                          scan_.min_range_m() - 0.5 * vehicle_.length_m <= config_.ray_collision_m;
-  const bool success = config_.control == ControlMode::kRarlap ? e.trigger_touched : e.parked;
+  const bool success = succeeded(e);
   const bool crashed = !success && (e.collision || e.out_of_bounds || ray_crash);
   RewardInput in;
   in.success = success;
@@ -194,9 +201,12 @@ void ParkingEnv::simulate(const VehicleControl& u) {
   for (int i = 0; i < physics_steps_per_decision_; ++i) {
     world_->step(u);
     const SimEvents& e = world_->events();
-    const bool success = config_.control == ControlMode::kRarlap ? e.trigger_touched : e.parked;
-    if (e.collision || e.out_of_bounds || success) break;
+    if (e.collision || e.out_of_bounds || succeeded(e)) break;
   }
+}
+
+bool ParkingEnv::succeeded(const SimEvents& e) const {
+  return config_.control == ControlMode::kRarlap ? e.trigger_touched : e.parked;
 }
 
 double ParkingEnv::potential() const {

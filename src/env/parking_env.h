@@ -75,6 +75,8 @@ class ParkingEnv {
   void simulate(const VehicleControl& u);
   void observe(float* observation) const;
   double potential() const;
+  // The mode's success: the paper's trigger (rarlap) or the parked event (full).
+  bool succeeded(const SimEvents& e) const;
   void record(double reward);
 
   EnvConfig config_;

@@ -57,8 +57,6 @@ void append_curve(std::vector<Vec2>* path, const Hermite& h) {
 
 }  // namespace
 
-ScriptedDriver::ScriptedDriver(const ParkingEnv&) {}
-
 void ScriptedDriver::plan(const ParkingEnv& env) {
   const Scenario& sc = env.world().scenario();
   const VehicleParams& car = env.vehicle();

@@ -14,7 +14,6 @@ namespace parkrl {
 
 class ScriptedDriver {
  public:
-  explicit ScriptedDriver(const ParkingEnv& env);
   // Plans the path of the env's current episode (call after each reset).
   void plan(const ParkingEnv& env);
   // The action for the env's current state (action_size values).

@@ -4,10 +4,17 @@
 
 namespace parkrl {
 
+double signed_heading_error_rad(double heading_rad, const std::vector<double>& goal_headings_rad) {
+  double best = kPi + 1.0;
+  for (double goal : goal_headings_rad) {
+    const double e = wrap_angle_rad(goal - heading_rad);
+    if (std::abs(e) < std::abs(best)) best = e;
+  }
+  return goal_headings_rad.empty() ? 0.0 : best;
+}
+
 double heading_error_rad(double heading_rad, const std::vector<double>& goal_headings_rad) {
-  double best = kPi;
-  for (double goal : goal_headings_rad) best = std::min(best, std::abs(wrap_angle_rad(heading_rad - goal)));
-  return best;
+  return goal_headings_rad.empty() ? kPi : std::abs(signed_heading_error_rad(heading_rad, goal_headings_rad));
 }
 
 ParkingCheck check_parking(const OrientedBox& footprint, double speed_m_s, const ScenarioTarget& target,

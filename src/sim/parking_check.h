@@ -20,7 +20,10 @@ struct ParkingCheck {
 ParkingCheck check_parking(const OrientedBox& footprint, double speed_m_s, const ScenarioTarget& target,
                            const ParkingCriteria& criteria);
 
-// Smallest |heading - goal| over the accepted goal headings, in [0, pi].
+// Smallest |heading - goal| over the accepted goal headings, in [0, pi]
+// (pi when there are none).
 double heading_error_rad(double heading_rad, const std::vector<double>& goal_headings_rad);
+// goal - heading, wrapped, for the nearest accepted goal heading (0 when there are none).
+double signed_heading_error_rad(double heading_rad, const std::vector<double>& goal_headings_rad);
 
 }  // namespace parkrl

@@ -15,7 +15,7 @@ int scripted_successes(const EnvConfig& cfg, const std::string& spec_file, int e
   auto sampler = std::make_shared<GeneratorSampler>(
       std::make_shared<const ScenarioGenerator>(load_scenario_spec(test::source_path(spec_file))));
   ParkingEnv env(cfg, sampler, 42);
-  ScriptedDriver driver(env);
+  ScriptedDriver driver;
   std::vector<float> obs(env.spec().observation_size);
   std::vector<float> action(env.spec().action_size);
   int successes = 0;
