@@ -24,13 +24,28 @@ add_executable(parkrl_tests
   trainer/checkpoint_test.cpp
   trainer/train_test.cpp
   trainer/curriculum_test.cpp
+  trainer/metrics_test.cpp
+  render/episode_view_test.cpp
   sim/ray_scanner_test.cpp
 )
 target_include_directories(parkrl_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(parkrl_tests PRIVATE parkrl_trainer parkrl_env parkrl_sim_pcl parkrl_sim parkrl_scenario parkrl_render parkrl_sumo SUMO::libsumocpp GTest::gtest_main)
+target_link_libraries(parkrl_tests PRIVATE parkrl_trainer parkrl_env parkrl_sim_pcl parkrl_sim parkrl_scenario parkrl_render parkrl_sumo SUMO::libsumocpp nlohmann_json::nlohmann_json GTest::gtest_main)
 target_compile_definitions(parkrl_tests PRIVATE
   PARKRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}" PARKRL_BINARY="$<TARGET_FILE:parkrl>")
 gtest_discover_tests(parkrl_tests PROPERTIES ENVIRONMENT "SUMO_HOME=/usr/share/sumo" DISCOVERY_TIMEOUT 60)
 
 add_subdirectory(cli)
 add_subdirectory(bench)
+
+# Data-parallel training: mpirun -np 2 on loopback (issue 7).
+if(TARGET MPI::MPI_CXX AND PARKRL_MPI)
+  find_program(PARKRL_MPIRUN mpirun)
+  add_executable(parkrl_mpi_check mpi/mpi_check.cpp)
+  target_include_directories(parkrl_mpi_check PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(parkrl_mpi_check PRIVATE parkrl_trainer)
+  if(PARKRL_MPIRUN)
+    add_test(NAME mpi.two_ranks
+      COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi/mpi_test.sh $<TARGET_FILE:parkrl_mpi_check> $<TARGET_FILE:parkrl> ${PROJECT_SOURCE_DIR})
+    set_tests_properties(mpi.two_ranks PROPERTIES ENVIRONMENT "SUMO_HOME=/usr/share/sumo" TIMEOUT 300)
+  endif()
+endif()

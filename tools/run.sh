@@ -1,22 +1,61 @@
 #!/usr/bin/env bash
-# The README's main job, end to end on the shipped default scenario. For now
-# (the trainer is still to come): build, generate seeded lots from the
-# default SUMO template with bird's-eye previews and SUMO exports, generate
-# the paper's scene, park the scripted driver in the paper's scene and in
-# the easy bay lots (episodes and images), and print where everything is.
+# The README's main job, end to end on the shipped default scenario: build;
+# generate seeded lots from the default SUMO template (bird's-eye previews,
+# SUMO exports) and the paper's scene; train the default full-mode policy
+# (PPO, the pose reward, the reverse curriculum) for a budget that fits a few
+# minutes on 2 cores; evaluate it on held-out seeds; render episodes, a
+# montage, animations and learning curves; write runs/default/report.md.
+#   PARKRL_RUN_STEPS=N tools/run.sh   # another training budget (default 600000)
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 "$root/tools/build.sh"
 . "$root/tools/setup.sh"
 parkrl="${PARKRL_BUILD_DIR:-$root/build}/src/cli/parkrl"
+steps=${PARKRL_RUN_STEPS:-600000}
 out="$root/runs/default"
 mkdir -p "$out"
 cd "$root"
+
+# 1. Lots.
 "$parkrl" generate --scenario scenarios/default.yaml --count 32 --seed 7 --out "$out/lots" --preview --export-sumo --overwrite
 "$parkrl" generate --scenario scenarios/rarlap.yaml --count 1 --seed 1 --out "$out/rarlap" --preview --export-sumo --overwrite
 "$parkrl" generate --scenario scenarios/bay_sumo.yaml --count 16 --seed 7 --out "$out/lots_sumo_occupancy" --preview --overwrite
-"$parkrl" drive --controller scripted --scenario scenarios/rarlap.yaml --mode rarlap --episodes 1 --out "$out/drive_rarlap_paper" --overwrite
-"$parkrl" drive --controller scripted --scenario scenarios/rarlap.yaml --mode full --episodes 1 --out "$out/drive_rarlap_full" --overwrite
-"$parkrl" drive --controller scripted --scenario scenarios/bay_easy.yaml --mode full --episodes 8 --out "$out/drive_bay_easy" --overwrite
-echo "run: scripted episodes and images in $out/drive_*"
-echo "run: scenarios, previews and montages in $out (open $out/lots/montage.png)"
+# 2. The scripted driver, for reference.
+"$parkrl" drive --controller scripted --scenario scenarios/bay_easy.yaml --mode full --episodes 8 --out "$out/drive_bay_easy" --overwrite >/dev/null
+# 3. Training (the run folder is replaced: the job is the same every time).
+"$parkrl" train --config scenarios/runs/default.yaml --steps "$steps" --out "$out/train" --overwrite
+# 4. Held-out evaluation on the first lesson's lot (the car starts in front of
+#    a free bay of the empty bay lot) and on the aisle-lane start, which needs the
+#    later lessons: the first shows what the budget learned, the second what it
+#    has not yet.
+"$parkrl" eval --checkpoint "$out/train" --scenario scenarios/bay_front.yaml --episodes 100 --seed 1000 --deterministic \
+  --out "$out/eval" --images 0 --overwrite
+"$parkrl" eval --checkpoint "$out/train" --scenario scenarios/bay_easy.yaml --episodes 50 --seed 1000 --deterministic \
+  --out "$out/eval_lane" --images 0 --overwrite
+# 5. Pictures.
+"$parkrl" render --from "$out/eval" --episodes 16 --videos 3 --out "$out/figures" --overwrite
+"$parkrl" render --curves "default=$out/train/progress.csv" --out "$out/curves" --overwrite
+# 6. The report.
+{
+  echo "# parkrl: the default run"
+  echo
+  echo "\`tools/run.sh\` on $(date -u +%F): PPO in full mode (steering and signed speed, the pose reward: stop inside the"
+  echo "slot, aligned) over \`scenarios/curriculum_full.yaml\` for $steps env steps; \`$out/train/curriculum.log\` lists the lessons passed."
+  echo
+  sed -n '3,$p' "$out/eval/metrics.md"
+  echo
+  echo "Montage of 16 held-out episodes (border: green success, red collision, yellow timeout); the path is coloured by"
+  echo "speed, white rings mark gear changes, grey outlines every 10 steps, the ray hits at the first and last step:"
+  echo
+  echo "![montage](figures/montage.png)"
+  echo
+  echo "Animations: [episode 0](figures/episode_000.mp4), [episode 1](figures/episode_001.mp4), [episode 2](figures/episode_002.mp4)."
+  echo
+  echo "![learning curves](curves/learning_curves.png)"
+  echo
+  echo "## From the aisle lane (\`scenarios/bay_easy.yaml\`, the curriculum's later lessons)"
+  echo
+  sed -n '3,$p' "$out/eval_lane/metrics.md"
+} > "$out/report.md.tmp"
+mv "$out/report.md.tmp" "$out/report.md"
+echo "run: report in $out/report.md (metrics, montage, animations, learning curves)"

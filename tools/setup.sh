@@ -7,7 +7,7 @@ PARKRL_PACKAGES=(
   build-essential cmake ninja-build ccache pkg-config git python3
   sumo sumo-tools
   libpugixml-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
-  libeigen3-dev libopencv-dev libode-dev libpcl-dev
+  libeigen3-dev libopencv-dev libode-dev libpcl-dev libboost-dev
   libopenmpi-dev openmpi-bin
   libgtest-dev libgmock-dev libbenchmark-dev
 )

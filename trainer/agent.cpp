@@ -1,5 +1,7 @@
 #include "trainer/agent.h"
 
+#include "trainer/crc32c.h"
+
 #include <nlohmann/json.hpp>
 
 #include <cmath>
@@ -113,6 +115,7 @@ class PpoAgent : public Agent {
     return static_cast<int64_t>(ppo_.config().rollout_steps) * env.num_envs();
   }
   void act_deterministic(const float* obs, int n, float* actions) override { ppo_.act_deterministic(obs, n, actions); }
+  void act_sampled(const float* obs, int n, Rng& rng, float* actions) override { ppo_.act_sampled(obs, n, rng, actions); }
   TensorMap tensors() override {
     TensorMap t;
     Mlp<float>& actor = const_cast<Mlp<float>&>(ppo_.actor());
@@ -156,6 +159,10 @@ class PpoAgent : public Agent {
   }
   void on_env_reset() override { std::fill(ppo_.running_returns().begin(), ppo_.running_returns().end(), 0.0); }
   bool finite() override { return all_finite(ppo_.params()); }
+  void set_communicator(Communicator* comm) override { ppo_.set_communicator(comm); }
+  void reseed_local(uint64_t seed) override { ppo_.rng() = Rng(seed); }
+  void broadcast_weights(Communicator& comm) override { comm.broadcast(ppo_.params().data(), ppo_.params().size(), 0); }
+  uint32_t weights_checksum() override { return crc32c(ppo_.params().data(), ppo_.params().size() * sizeof(float)); }
 
  private:
   Ppo ppo_;
@@ -182,6 +189,7 @@ class SacAgent : public Agent {
     return env.num_envs();
   }
   void act_deterministic(const float* obs, int n, float* actions) override { sac_.act_deterministic(obs, n, actions); }
+  void act_sampled(const float* obs, int n, Rng& rng, float* actions) override { sac_.act_sampled(obs, n, rng, actions); }
   TensorMap tensors() override {
     TensorMap t;
     put_mlp(&t, "actor", const_cast<Mlp<float>&>(sac_.actor()));
@@ -253,6 +261,18 @@ class SacAgent : public Agent {
     sac_.rebind();
   }
   bool finite() override { return all_finite(sac_.params()) && std::isfinite(sac_.log_alpha()); }
+  void set_communicator(Communicator* comm) override { sac_.set_communicator(comm); }
+  void reseed_local(uint64_t seed) override { sac_.rng() = Rng(seed); }
+  void broadcast_weights(Communicator& comm) override {
+    comm.broadcast(sac_.params().data(), sac_.params().size(), 0);
+    comm.broadcast(sac_.target_params().data(), sac_.target_params().size(), 0);
+    comm.broadcast(&sac_.log_alpha(), 1, 0);
+  }
+  uint32_t weights_checksum() override {
+    uint32_t c = crc32c(sac_.params().data(), sac_.params().size() * sizeof(float));
+    c ^= crc32c(sac_.target_params().data(), sac_.target_params().size() * sizeof(float)) * 31u;
+    return c ^ crc32c(&sac_.log_alpha(), sizeof(float));
+  }
 
  private:
   Sac sac_;

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "trainer/batch_env.h"
+#include "trainer/communicator.h"
 #include "trainer/ppo.h"
 #include "trainer/safetensors.h"
 #include "trainer/sac.h"
@@ -24,6 +25,7 @@ class Agent {
   // Collects and learns; returns the env steps taken (over all envs).
   virtual int64_t iterate(BatchEnv& env, int64_t steps_done, double progress, EpisodeStats* episodes, LogRow* log) = 0;
   virtual void act_deterministic(const float* raw_obs, int n, float* actions) = 0;
+  virtual void act_sampled(const float* raw_obs, int n, Rng& rng, float* actions) = 0;
   virtual TensorMap tensors() = 0;
   virtual std::string state_json() = 0;  // scalars: statistics, RNG, optimiser steps
   // Restores from a checkpoint; InputError naming `file` on a mismatch.
@@ -32,6 +34,13 @@ class Agent {
   virtual void on_env_reset() {}
   // All parameters finite?
   virtual bool finite() = 0;
+  // Data parallelism: the ranks to average gradients and statistics over;
+  // a rank's own RNG stream (action noise, minibatch order); rank 0's
+  // weights on every rank; a checksum of the weights to check agreement.
+  virtual void set_communicator(Communicator* comm) = 0;
+  virtual void reseed_local(uint64_t seed) = 0;
+  virtual void broadcast_weights(Communicator& comm) = 0;
+  virtual uint32_t weights_checksum() = 0;
 };
 
 std::unique_ptr<Agent> make_agent(const TrainConfig& cfg, int observation_size, int action_size);

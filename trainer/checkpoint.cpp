@@ -33,7 +33,8 @@ std::string read_file(const fs::path& path) {
 
 }  // namespace
 
-void save_checkpoint(const fs::path& run_dir, const TensorMap& tensors, const std::string& state_json) {
+void save_checkpoint(const fs::path& run_dir, const TensorMap& tensors, const std::string& state_json,
+                     const std::vector<RankCheckpoint>& other_ranks) {
   const fs::path final_dir = checkpoint_dir(run_dir);
   const fs::path fresh = run_dir / "checkpoint.new";
   const fs::path old = run_dir / "checkpoint.old";
@@ -45,6 +46,17 @@ void save_checkpoint(const fs::path& run_dir, const TensorMap& tensors, const st
   state["weights_bytes"] = weights.size();
   state["weights_crc32c"] = crc32c(weights.data(), weights.size());
   write_file(fresh / "model.safetensors", weights);
+  state["ranks"] = other_ranks.size() + 1;
+  nlohmann::json rank_files = nlohmann::json::array();
+  for (size_t r = 0; r < other_ranks.size(); ++r) {
+    const RankCheckpoint& rc = other_ranks[r];
+    const std::string name = "rank_" + std::to_string(r + 1);
+    write_file(fresh / (name + ".safetensors"), rc.weights_bytes);
+    write_file(fresh / (name + ".json"), rc.state_json);
+    rank_files.push_back({{"weights_bytes", rc.weights_bytes.size()},
+                          {"weights_crc32c", crc32c(rc.weights_bytes.data(), rc.weights_bytes.size())}});
+  }
+  state["rank_files"] = std::move(rank_files);
   write_file(fresh / "state.json", state.dump(1) + "\n");
   // Swap: the old checkpoint stays until the new one is in place.
   fs::remove_all(old);
@@ -52,6 +64,22 @@ void save_checkpoint(const fs::path& run_dir, const TensorMap& tensors, const st
   fs::rename(fresh, final_dir);
   fs::remove_all(old);
 }
+
+namespace {
+// A weights file whose size and CRC-32C must be those `expected` records.
+TensorMap read_checked_weights(const fs::path& path, const nlohmann::json& expected) {
+  const std::string weights = read_file(path);
+  const uint64_t bytes = expected.at("weights_bytes").get<uint64_t>();
+  if (weights.size() != bytes) {
+    throw_input_error(path.string(), 0, "has " + std::to_string(weights.size()) + " bytes, the checkpoint says " +
+                                            std::to_string(bytes) + " (truncated?)");
+  }
+  if (crc32c(weights.data(), weights.size()) != expected.at("weights_crc32c").get<uint32_t>()) {
+    throw_input_error(path.string(), 0, "CRC-32C does not match the checkpoint's (corrupt)");
+  }
+  return parse_safetensors(weights, path.string());
+}
+}  // namespace
 
 Checkpoint load_checkpoint(const fs::path& run_dir) {
   fs::path dir = checkpoint_dir(run_dir);
@@ -70,16 +98,28 @@ Checkpoint load_checkpoint(const fs::path& run_dir) {
   if (!state.is_object() || !state.contains("weights_bytes") || !state.contains("weights_crc32c")) {
     throw_input_error(state_path, 0, "not a parkrl checkpoint state (no weights_bytes / weights_crc32c)");
   }
-  const fs::path weights_path = dir / "model.safetensors";
-  const std::string weights = read_file(weights_path);
-  if (weights.size() != state["weights_bytes"].get<uint64_t>()) {
-    throw_input_error(weights_path.string(), 0, "has " + std::to_string(weights.size()) + " bytes, the checkpoint says " +
-                                                    std::to_string(state["weights_bytes"].get<uint64_t>()) + " (truncated?)");
+  return {read_checked_weights(dir / "model.safetensors", state), state.dump()};
+}
+
+Checkpoint load_rank_checkpoint(const fs::path& run_dir, int rank) {
+  const Checkpoint main = load_checkpoint(run_dir);
+  const nlohmann::json state = nlohmann::json::parse(main.state_json);
+  const int ranks = state.value("ranks", 1);
+  const fs::path dir = checkpoint_dir(run_dir);
+  if (rank < 1 || rank >= ranks) {
+    throw_input_error((dir / "state.json").string(), 0, "written by " + std::to_string(ranks) + " rank(s), it has no rank " +
+                                                            std::to_string(rank) + "; resume with as many ranks");
   }
-  if (crc32c(weights.data(), weights.size()) != state["weights_crc32c"].get<uint32_t>()) {
-    throw_input_error(weights_path.string(), 0, "CRC-32C does not match the checkpoint's (corrupt)");
+  const std::string name = "rank_" + std::to_string(rank);
+  const fs::path json_path = dir / (name + ".json");
+  Checkpoint c;
+  try {
+    c.state_json = nlohmann::json::parse(read_file(json_path)).dump();
+  } catch (const nlohmann::json::parse_error& e) {
+    throw_input_error(json_path.string(), 0, std::string("malformed JSON (truncated?): ") + e.what());
   }
-  return {parse_safetensors(weights, weights_path.string()), state.dump()};
+  c.tensors = read_checked_weights(dir / (name + ".safetensors"), state.at("rank_files").at(rank - 1));
+  return c;
 }
 
 }  // namespace parkrl

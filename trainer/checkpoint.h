@@ -8,6 +8,7 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "trainer/safetensors.h"
 
@@ -18,8 +19,20 @@ struct Checkpoint {
   std::string state_json;  // a JSON object
 };
 
-void save_checkpoint(const std::filesystem::path& run_dir, const TensorMap& tensors, const std::string& state_json);
+// A data-parallel run's other ranks (1, 2, ...): their own weights file
+// bytes (safetensors: replay, optimiser state) and state JSON (RNG states),
+// kept as rank_<r>.safetensors / rank_<r>.json beside rank 0's files.
+struct RankCheckpoint {
+  std::string weights_bytes;
+  std::string state_json;
+};
+
+void save_checkpoint(const std::filesystem::path& run_dir, const TensorMap& tensors, const std::string& state_json,
+                     const std::vector<RankCheckpoint>& other_ranks = {});
 Checkpoint load_checkpoint(const std::filesystem::path& run_dir);
+// Rank r's part (r >= 1) of a data-parallel checkpoint; InputError when the
+// checkpoint has no such rank or its files are damaged.
+Checkpoint load_rank_checkpoint(const std::filesystem::path& run_dir, int rank);
 std::filesystem::path checkpoint_dir(const std::filesystem::path& run_dir);
 
 }  // namespace parkrl

@@ -16,20 +16,31 @@ namespace {
 constexpr uint64_t kEvalDomain = 0xe7a1'5eed'0000'0000ULL;
 }  // namespace
 
-std::vector<EvalEpisode> evaluate(Agent& agent, const EnvConfig& env_cfg, const ScenarioSpec& spec, int episodes,
-                                  uint64_t seed) {
+std::vector<EvalEpisode> evaluate(LoadedPolicy& policy, const ScenarioSpec& spec, const EvalOptions& opt) {
+  const uint64_t seed = opt.seed;
   auto sampler = std::make_shared<GeneratorSampler>(std::make_shared<const ScenarioGenerator>(spec, seed));
-  ParkingEnv env(env_cfg, sampler, seed);
+  ParkingEnv env(policy.config.env, sampler, seed);
+  if (env.spec().observation_size != policy.observation_size) {
+    throw InputError("scenario '" + spec.name + "' gives " + std::to_string(env.spec().observation_size) +
+                     " observations (sensor '" + spec.sensor + "'), the checkpoint in " + policy.run_dir.string() +
+                     " expects " + std::to_string(policy.observation_size));
+  }
   env.set_recording(true);
+  Agent& agent = *policy.agent;
+  Rng action_rng = Rng::stream(seed ^ kEvalDomain, 0xac7'0000ULL);
   std::vector<float> obs(env.spec().observation_size), action(env.spec().action_size);
   std::vector<EvalEpisode> out;
-  for (int i = 0; i < episodes; ++i) {
+  for (int i = 0; i < opt.episodes; ++i) {
     const uint64_t scenario_seed = Rng::stream(seed ^ kEvalDomain, static_cast<uint64_t>(i)).next_u64();
     const Scenario sc = sampler->sample(scenario_seed);
     env.reset_to(sc, scenario_seed, obs.data());
     StepResult r;
     while (!r.terminated && !r.truncated) {
-      agent.act_deterministic(obs.data(), 1, action.data());
+      if (opt.deterministic) {
+        agent.act_deterministic(obs.data(), 1, action.data());
+      } else {
+        agent.act_sampled(obs.data(), 1, action_rng, action.data());
+      }
       r = env.step(action.data(), obs.data());
     }
     EvalEpisode e;
@@ -47,6 +58,7 @@ std::vector<EvalEpisode> evaluate(Agent& agent, const EnvConfig& env_cfg, const 
 
 LoadedPolicy load_policy(const std::filesystem::path& run_dir) {
   LoadedPolicy p;
+  p.run_dir = run_dir;
   p.config = checkpoint_config(run_dir);
   const Checkpoint ck = load_checkpoint(run_dir);
   const nlohmann::json state = nlohmann::json::parse(ck.state_json);

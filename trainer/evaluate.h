@@ -26,17 +26,26 @@ struct EvalEpisode {
   int steps = 0;
 };
 
-// Runs `episodes` episodes; scenario seeds are Rng::stream(seed ^ kEvalDomain, i).
-std::vector<EvalEpisode> evaluate(Agent& agent, const EnvConfig& env, const ScenarioSpec& spec, int episodes,
-                                  uint64_t seed);
-
 // A trained agent from a run folder's checkpoint (its configuration decides
 // the networks). InputError for a missing or damaged checkpoint.
 struct LoadedPolicy {
+  std::filesystem::path run_dir;
   TrainConfig config;
   std::unique_ptr<Agent> agent;
   int observation_size = 0;
 };
 LoadedPolicy load_policy(const std::filesystem::path& run_dir);
+
+struct EvalOptions {
+  int episodes = 100;
+  uint64_t seed = 1000;
+  bool deterministic = true;  // the mean action; else sampled from the policy (seeded)
+};
+
+// Runs the episodes in the policy's env configuration; scenario seeds are
+// Rng::stream(seed ^ kEvalDomain, i). InputError when the scenario gives
+// observations of another size than the checkpoint was trained on.
+std::vector<EvalEpisode> evaluate(LoadedPolicy& policy, const ScenarioSpec& spec, const EvalOptions& options);
+
 
 }  // namespace parkrl

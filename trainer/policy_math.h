@@ -119,6 +119,12 @@ struct SquashedSample {
   Mat<S> log_std;   // dims x M (after the squash)
 };
 
+// The actor's raw log-std output bounded to [log_std_min, log_std_max] by tanh.
+template <typename S>
+S squash_log_std(S raw, S log_std_min, S log_std_max) {
+  return log_std_min + S(0.5) * (log_std_max - log_std_min) * (std::tanh(raw) + S(1));
+}
+
 template <typename S>
 void squashed_gaussian(const Mat<S>& mean, const Mat<S>& log_std_raw, const Mat<S>& eps, S log_std_min,
                        S log_std_max, SquashedSample<S>* out) {
@@ -129,7 +135,7 @@ void squashed_gaussian(const Mat<S>& mean, const Mat<S>& log_std_raw, const Mat<
   out->log_std.resize(dims, m);
   for (int j = 0; j < m; ++j)
     for (int k = 0; k < dims; ++k) {
-      const S ls = log_std_min + S(0.5) * (log_std_max - log_std_min) * (std::tanh(log_std_raw(k, j)) + S(1));
+      const S ls = squash_log_std(log_std_raw(k, j), log_std_min, log_std_max);
       const S a = std::tanh(mean(k, j) + std::exp(ls) * eps(k, j));
       out->log_std(k, j) = ls;
       out->action(k, j) = a;

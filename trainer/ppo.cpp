@@ -5,6 +5,7 @@
 #include <numeric>
 
 #include "trainer/gae.h"
+#include "trainer/synced_stats.h"
 #include "trainer/policy_math.h"
 
 namespace parkrl {
@@ -43,6 +44,19 @@ void Ppo::act_deterministic(const float* raw_obs, int n, float* actions) {
   for (int i = 0; i < n * act_size_; ++i) actions[i] = std::clamp(mean.data()[i], -1.0f, 1.0f);
 }
 
+void Ppo::act_sampled(const float* raw_obs, int n, Rng& rng, float* actions) {
+  norm_buf_.resize(static_cast<size_t>(n) * obs_size_);
+  normalize(raw_obs, norm_buf_.data(), n);
+  obs_batch_ = Eigen::Map<const Matrix>(norm_buf_.data(), obs_size_, n);
+  const Matrix& mean = actor_.forward(obs_batch_);
+  for (int i = 0; i < n; ++i) {
+    for (int k = 0; k < act_size_; ++k) {
+      const float sd = std::exp(params_[log_std_offset() + k]);
+      actions[i * act_size_ + k] = std::clamp(mean(k, i) + sd * static_cast<float>(rng.normal()), -1.0f, 1.0f);
+    }
+  }
+}
+
 void Ppo::values(const float* raw_obs, int n, float* out) {
   norm_buf_.resize(static_cast<size_t>(n) * obs_size_);
   normalize(raw_obs, norm_buf_.data(), n);
@@ -74,7 +88,7 @@ PpoUpdateStats Ppo::iterate(BatchEnv& env, double progress, EpisodeStats* episod
   // 1. Roll out: observe, act, step; rewards scaled, truncations bootstrapped.
   for (int t = 0; t < t_max; ++t) {
     const float* raw = env.observations();
-    if (config_.normalize_observations) obs_rms_.update(raw, n);
+    if (config_.normalize_observations) update_synced(obs_rms_, raw, n, *comm_);
     float* obs_t = obs_.data() + static_cast<size_t>(t) * n * obs_size_;
     normalize(raw, obs_t, n);
     rollout_obs_ = Eigen::Map<const Matrix>(obs_t, obs_size_, n);
@@ -92,12 +106,21 @@ PpoUpdateStats Ppo::iterate(BatchEnv& env, double progress, EpisodeStats* episod
     }
     env.step(clipped_actions_.data());
     const float* r = env.rewards();
+    // Over several ranks, the return statistics take this step's returns of
+    // every rank before any reward is scaled (one process: one at a time).
+    const bool synced_scaling = config_.scale_rewards && comm_->size() > 1;
+    if (synced_scaling) {
+      for (int i = 0; i < n; ++i) running_returns_[i] = running_returns_[i] * config_.gamma + r[i];
+      update_synced(ret_rms_, running_returns_.data(), n, *comm_);
+    }
     for (int i = 0; i < n; ++i) {
       const bool terminated = env.terminated()[i], truncated = env.truncated()[i];
       double reward = r[i];
       if (config_.scale_rewards) {
-        running_returns_[i] = running_returns_[i] * config_.gamma + reward;
-        ret_rms_.update_one(running_returns_[i]);
+        if (!synced_scaling) {
+          running_returns_[i] = running_returns_[i] * config_.gamma + reward;
+          ret_rms_.update_one(running_returns_[i]);
+        }
         reward = std::clamp(reward / std::sqrt(ret_rms_.var()[0] + 1e-8), -config_.reward_clip, config_.reward_clip);
       }
       if (truncated && !terminated) {
@@ -164,6 +187,7 @@ PpoUpdateStats Ppo::update(double progress) {
       const float vl = ppo_value_loss<float>(v, ret, old_v, clip, config_.clip_value, &dv);
       dvalue_ = (static_cast<float>(config_.value_coef) * dv).transpose();
       critic_.backward(dvalue_);
+      comm_->mean(grads_.data(), grads_.size());  // data-parallel: every rank steps with the mean gradient
       stats.grad_norm += clip_grad_norm(grads_.data(), grads_.size(), config_.max_grad_norm);
       adam_.step(params_.data(), grads_.data(), lr);
 

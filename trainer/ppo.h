@@ -12,6 +12,7 @@
 
 #include "core/rng.h"
 #include "trainer/adam.h"
+#include "trainer/communicator.h"
 #include "trainer/batch_env.h"
 #include "trainer/mlp.h"
 #include "trainer/running_stats.h"
@@ -81,6 +82,8 @@ class Ppo {
   PpoUpdateStats iterate(BatchEnv& env, double progress, EpisodeStats* episodes);
   // Deterministic actions (the mean, clipped to [-1, 1]) for raw observations.
   void act_deterministic(const float* raw_obs, int n, float* actions);
+  // Actions sampled from the policy with `rng` (clipped to [-1, 1]).
+  void act_sampled(const float* raw_obs, int n, Rng& rng, float* actions);
   // The critic's value of raw observations (in scaled-reward units).
   void values(const float* raw_obs, int n, float* out);
 
@@ -94,6 +97,9 @@ class Ppo {
   RunningMeanStd& return_stats() { return ret_rms_; }
   std::vector<double>& running_returns() { return running_returns_; }
   Rng& rng() { return rng_; }
+  // Data-parallel training: gradients and statistics are averaged over its
+  // ranks (default: one process). Not owned.
+  void set_communicator(Communicator* comm) { comm_ = comm; }
   // Parameter offsets: actor, log-std, critic.
   int actor_offset() const { return 0; }
   int log_std_offset() const { return actor_.num_params(); }
@@ -109,6 +115,7 @@ class Ppo {
   PpoConfig config_;
   int obs_size_, act_size_;
   Rng rng_;
+  Communicator* comm_ = &single_process();
   Mlp<float> actor_, critic_;
   AlignedFloats params_, grads_;
   Adam adam_;

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "trainer/policy_math.h"
+#include "trainer/synced_stats.h"
 
 namespace parkrl {
 
@@ -58,11 +59,25 @@ void Sac::act_deterministic(const float* raw_obs, int n, float* actions) {
     for (int k = 0; k < act_size_; ++k) actions[i * act_size_ + k] = std::tanh(out(k, i));
 }
 
+void Sac::act_sampled(const float* raw_obs, int n, Rng& rng, float* actions) {
+  norm_buf_.resize(static_cast<size_t>(n) * obs_size_);
+  normalize(raw_obs, norm_buf_.data(), n);
+  obs_mb_ = Eigen::Map<const Matrix>(norm_buf_.data(), obs_size_, n);
+  const Matrix& out = actor_.forward(obs_mb_);
+  const float ls_min = static_cast<float>(config_.log_std_min), ls_max = static_cast<float>(config_.log_std_max);
+  for (int i = 0; i < n; ++i) {
+    for (int k = 0; k < act_size_; ++k) {
+      const float sd = std::exp(squash_log_std(out(act_size_ + k, i), ls_min, ls_max));
+      actions[i * act_size_ + k] = std::tanh(out(k, i) + sd * static_cast<float>(rng.normal()));
+    }
+  }
+}
+
 SacUpdateStats Sac::iterate(BatchEnv& env, int64_t env_steps, EpisodeStats* episodes) {
   const int n = env.num_envs();
   step_obs_.assign(env.observations(), env.observations() + static_cast<size_t>(n) * obs_size_);
   step_actions_.resize(static_cast<size_t>(n) * act_size_);
-  if (config_.normalize_observations) obs_rms_.update(step_obs_.data(), n);
+  if (config_.normalize_observations) update_synced(obs_rms_, step_obs_.data(), n, *comm_);
   // 1. Act: uniform random during the warm-up, else a sample of the policy.
   if (env_steps < config_.learning_starts) {
     for (float& a : step_actions_) a = static_cast<float>(rng_.uniform(-1.0, 1.0));
@@ -156,6 +171,7 @@ void Sac::update(SacUpdateStats* stats) {
   const Vec<float> q2v = q2_.forward(q_in_).row(0).transpose();
   Matrix d2 = ((q2v - y) / static_cast<float>(b)).transpose();
   q2_.backward(d2);
+  comm_->mean(grads_.data() + critic_offset(), grads_.size() - critic_offset());  // data-parallel mean
   critic_adam_.step(params_.data() + critic_offset(), grads_.data() + critic_offset(), config_.learning_rate);
   stats->q_loss += 0.5 * ((q1v - y).squaredNorm() + (q2v - y).squaredNorm()) / b;
   stats->q_mean += q1v.mean();
@@ -187,13 +203,15 @@ void Sac::update(SacUpdateStats* stats) {
   d_out_.topRows(a) = d_mean;
   d_out_.bottomRows(a) = d_raw;
   actor_.backward(d_out_);
+  comm_->mean(grads_.data(), static_cast<size_t>(critic_offset()));
   actor_adam_.step(params_.data(), grads_.data(), config_.learning_rate);
   stats->actor_loss += (alpha * cur.log_prob.array() - c1.array().min(c2.array())).mean();
   stats->entropy += -cur.log_prob.mean();
   // 5. Temperature: minimise -log_alpha (log pi + target entropy), target -|A|.
   if (config_.autotune_alpha) {
     const float target_entropy = -static_cast<float>(a);
-    const float g = -(cur.log_prob.array() + target_entropy).mean();
+    float g = -(cur.log_prob.array() + target_entropy).mean();
+    comm_->mean(&g, 1);
     alpha_adam_.step(&log_alpha_, &g, config_.learning_rate);
   }
   // 6. Polyak averaging of the targets.

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "core/rng.h"
+#include "trainer/communicator.h"
 #include "trainer/adam.h"
 #include "trainer/batch_env.h"
 #include "trainer/mlp.h"
@@ -58,6 +59,8 @@ class Sac {
   // the number of env steps taken before this call (for the warm-up).
   SacUpdateStats iterate(BatchEnv& env, int64_t env_steps, EpisodeStats* episodes);
   void act_deterministic(const float* raw_obs, int n, float* actions);
+  // Actions sampled from the squashed Gaussian with `rng`.
+  void act_sampled(const float* raw_obs, int n, Rng& rng, float* actions);
 
   const SacConfig& config() const { return config_; }
   int observation_size() const { return obs_size_; }
@@ -71,6 +74,9 @@ class Sac {
   Adam& alpha_adam() { return alpha_adam_; }
   RunningMeanStd& obs_stats() { return obs_rms_; }
   Rng& rng() { return rng_; }
+  // Data-parallel training: gradients and statistics are averaged over its
+  // ranks (default: one process). Not owned.
+  void set_communicator(Communicator* comm) { comm_ = comm; }
   double& pending_updates() { return pending_updates_; }
   const Mlp<float>& actor() const { return actor_; }
   const Mlp<float>& q1() const { return q1_; }
@@ -87,6 +93,7 @@ class Sac {
   SacConfig config_;
   int obs_size_, act_size_;
   Rng rng_;
+  Communicator* comm_ = &single_process();
   Mlp<float> actor_, q1_, q2_, q1_target_, q2_target_;
   AlignedFloats params_, grads_, target_params_, target_grads_;
   float log_alpha_ = 0.0f;

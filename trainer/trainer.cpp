@@ -4,15 +4,18 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <cstdio>
 #include <deque>
 #include <fstream>
 #include <sstream>
 
 #include "core/error.h"
+#include "core/rng.h"
 #include "scenario/spec_yaml.h"
 #include "trainer/agent.h"
 #include "trainer/checkpoint.h"
+#include "trainer/communicator.h"
 #include "trainer/curriculum.h"
 #include "trainer/parking_batch_env.h"
 #include "trainer/tensorboard.h"
@@ -80,6 +83,44 @@ std::shared_ptr<Curriculum> make_curriculum(const TrainConfig& cfg) {
   return std::make_shared<Curriculum>(std::move(spec), cfg.seed);
 }
 
+// Episode ends as bytes, to gather them from every rank: per end the return
+// (double), length (int32), success and collision flags, the level's length
+// and name.
+std::string encode_ends(const std::vector<EpisodeEnd>& ends) {
+  std::string out;
+  for (const EpisodeEnd& e : ends) {
+    const int32_t len = e.length, name = static_cast<int32_t>(e.level.size());
+    const char flags[2] = {static_cast<char>(e.success), static_cast<char>(e.collision)};
+    out.append(reinterpret_cast<const char*>(&e.episode_return), sizeof(double));
+    out.append(reinterpret_cast<const char*>(&len), sizeof(len));
+    out.append(flags, 2);
+    out.append(reinterpret_cast<const char*>(&name), sizeof(name));
+    out.append(e.level);
+  }
+  return out;
+}
+
+std::vector<EpisodeEnd> decode_ends(const std::vector<std::string>& parts) {
+  std::vector<EpisodeEnd> ends;
+  for (const std::string& p : parts) {
+    size_t at = 0;
+    while (at < p.size()) {
+      EpisodeEnd e;
+      int32_t len = 0, name = 0;
+      std::memcpy(&e.episode_return, p.data() + at, sizeof(double));
+      std::memcpy(&len, p.data() + at + 8, sizeof(len));
+      e.length = len;
+      e.success = p[at + 12] != 0;
+      e.collision = p[at + 13] != 0;
+      std::memcpy(&name, p.data() + at + 14, sizeof(name));
+      e.level = p.substr(at + 18, static_cast<size_t>(name));
+      at += 18 + static_cast<size_t>(name);
+      ends.push_back(std::move(e));
+    }
+  }
+  return ends;
+}
+
 std::vector<std::string> rng_strings(const std::vector<uint64_t>& s) {
   std::vector<std::string> out;
   for (uint64_t w : s) out.push_back(std::to_string(w));
@@ -100,29 +141,60 @@ TrainConfig checkpoint_config(const fs::path& run_dir, std::string* config_text)
 
 TrainResult train(TrainConfig cfg, const TrainOptions& opt) {
   using clock = std::chrono::steady_clock;
-  std::ostream* con = opt.console;
+  Communicator& comm = opt.comm != nullptr ? *opt.comm : single_process();
+  const bool root = comm.root();
+  const int ranks = comm.size();
+  std::ostream* con = root ? opt.console : nullptr;
   const fs::path run = opt.out_dir;
-  // 1. The run folder: new, replaced, or resumed from its checkpoint.
+  // 1. The run folder: new, replaced, or resumed from its checkpoint. Rank 0
+  // prepares it; an input error there is every rank's error.
   Checkpoint resume_from;
   Json resume_state;
-  if (opt.resume) {
-    resume_from = load_checkpoint(run);
-    resume_state = Json::parse(resume_from.state_json);
-  } else {
-    if (fs::exists(run) && !opt.overwrite) {
-      throw InputError(run.string() + ": already exists; choose another --out, pass --overwrite, or --resume it");
+  std::string folder_error;
+  if (root) {
+    try {
+      if (opt.resume) {
+        resume_from = load_checkpoint(run);
+        resume_state = Json::parse(resume_from.state_json);
+        const int saved_ranks = resume_state.value("ranks", 1);
+        if (saved_ranks != ranks) {
+          throw InputError((checkpoint_dir(run) / "state.json").string() + ": written by " + std::to_string(saved_ranks) +
+                           " rank(s); resume it with as many (started with " + std::to_string(ranks) + ")");
+        }
+      } else {
+        if (fs::exists(run) && !opt.overwrite) {
+          throw InputError(run.string() + ": already exists; choose another --out, pass --overwrite, or --resume it");
+        }
+        fs::remove_all(run);
+        fs::create_directories(run);
+        std::ofstream(run / "config.yaml") << opt.config_text;
+      }
+    } catch (const InputError& e) {
+      folder_error = e.what();
     }
-    fs::remove_all(run);
-    fs::create_directories(run);
-    std::ofstream(run / "config.yaml") << opt.config_text;
+  }
+  comm.broadcast(&folder_error, 0);
+  if (!folder_error.empty()) throw SharedInputError(folder_error);
+  if (opt.resume && !root) {
+    // The other ranks' own state (a shared file system holds the run folder).
+    resume_from = load_rank_checkpoint(run, comm.rank());
+    resume_state = Json::parse(load_checkpoint(run).state_json);
+    const Json mine = Json::parse(resume_from.state_json);
+    resume_state["agent"] = mine.at("agent");
+    resume_state["env_rng"] = mine.at("env_rng");
   }
   if (opt.total_steps_override > 0) cfg.total_steps = opt.total_steps_override;
 
-  // 2. Environments, curriculum and agent.
+  // 2. Environments, curriculum and agent. Rank r > 0 draws its scenarios and
+  // its action noise from streams of (seed, rank); rank 0 from the seed, as
+  // one process does.
   auto curriculum = make_curriculum(cfg);
-  auto vec = std::make_unique<VecEnv>(cfg.env, curriculum, cfg.envs, cfg.seed, cfg.threads);
+  const uint64_t rank_seed = root ? cfg.seed : Rng::stream(cfg.seed, 0x7a9c'0000ULL + comm.rank()).next_u64();
+  auto vec = std::make_unique<VecEnv>(cfg.env, curriculum, cfg.envs, rank_seed, cfg.threads);
   ParkingBatchEnv env(std::move(vec));
   auto agent = make_agent(cfg, env.observation_size(), env.action_size());
+  agent->set_communicator(&comm);
+  if (!root) agent->reseed_local(Rng::stream(rank_seed, 0xa9e7ULL).next_u64());
   int64_t steps = 0;
   int64_t episodes_total = 0;
   if (opt.resume) {
@@ -136,27 +208,49 @@ TrainResult train(TrainConfig cfg, const TrainOptions& opt) {
     steps = resume_state.at("step").get<int64_t>();
     episodes_total = resume_state.at("episodes").get<int64_t>();
   }
+  agent->broadcast_weights(comm);  // identical weights on every rank from the start
   env.reset();
-  CsvLog csv(run / "progress.csv", opt.resume, steps);
-  TensorBoardWriter tb(run.string());
-  std::ofstream lessons_log(run / "curriculum.log", std::ios::app);
+  // Logs: rank 0 only.
+  std::unique_ptr<CsvLog> csv;
+  std::unique_ptr<TensorBoardWriter> tb;
+  std::ofstream lessons_log;
+  if (root) {
+    csv = std::make_unique<CsvLog>(run / "progress.csv", opt.resume, steps);
+    tb = std::make_unique<TensorBoardWriter>(run.string());
+    lessons_log.open(run / "curriculum.log", std::ios::app);
+  }
 
-  auto save = [&] {
+  auto agent_state = [&] {
     Json state;
-    state["format"] = "parkrl.checkpoint.v1";
-    state["algo"] = to_string(cfg.algo);
-    state["step"] = steps;
-    state["total_steps"] = cfg.total_steps;
-    state["episodes"] = episodes_total;
-    state["config_file"] = fs::absolute(cfg.file).string();
-    state["config_yaml"] = opt.config_text;
-    state["observation_size"] = env.observation_size();
-    state["action_size"] = env.action_size();
     state["agent"] = Json::parse(agent->state_json());
     state["env_rng"] = rng_strings(env.rng_state());
-    state["curriculum"] = Json::parse(curriculum->state_json());
-    state["lesson"] = curriculum->lesson_name(curriculum->lesson());
-    save_checkpoint(run, agent->tensors(), state.dump());
+    return state;
+  };
+  auto save = [&] {
+    // Every rank's own part goes to rank 0, which writes the checkpoint.
+    std::string mine;
+    if (!root) mine = safetensors_bytes(agent->tensors()) + std::string(1, '\0') + agent_state().dump();
+    const std::vector<std::string> parts = ranks > 1 ? comm.gather(mine, 0) : std::vector<std::string>{};
+    if (root) {
+      Json state = agent_state();
+      state["format"] = "parkrl.checkpoint.v1";
+      state["algo"] = to_string(cfg.algo);
+      state["step"] = steps;
+      state["total_steps"] = cfg.total_steps;
+      state["episodes"] = episodes_total;
+      state["config_file"] = fs::absolute(cfg.file).string();
+      state["config_yaml"] = opt.config_text;
+      state["observation_size"] = env.observation_size();
+      state["action_size"] = env.action_size();
+      state["curriculum"] = Json::parse(curriculum->state_json());
+      state["lesson"] = curriculum->lesson_name(curriculum->lesson());
+      std::vector<RankCheckpoint> others;
+      for (size_t r = 1; r < parts.size(); ++r) {
+        const size_t cut = parts[r].rfind('\0');
+        others.push_back({parts[r].substr(0, cut), parts[r].substr(cut + 1)});
+      }
+      save_checkpoint(run, agent->tensors(), state.dump(), others);
+    }
     // Exact resumption: every checkpoint starts fresh episodes.
     env.reset();
     agent->on_env_reset();
@@ -177,28 +271,49 @@ TrainResult train(TrainConfig cfg, const TrainOptions& opt) {
   while (steps < cfg.total_steps) {
     const double progress = static_cast<double>(steps) / cfg.total_steps;
     EpisodeStats eps;
-    steps += agent->iterate(env, steps, progress, &eps, &agent_log);
-    episodes_total += eps.episodes;
+    steps += ranks * agent->iterate(env, steps, progress, &eps, &agent_log);
+    // Every rank's finished episodes, in rank order, on every rank.
+    if (ranks > 1) eps.ends = decode_ends(comm.all_gather(encode_ends(eps.ends)));
+    episodes_total += static_cast<int64_t>(eps.ends.size());
     for (const EpisodeEnd& e : eps.ends) {
       window.push_back(e);
       if (static_cast<int>(window.size()) > cfg.stats_window_episodes) window.pop_front();
     }
-    const std::string change = curriculum->observe(eps.ends, progress);
+    // The curriculum decides on rank 0 and the others take its state.
+    std::string change = root ? curriculum->observe(eps.ends, progress) : "";
+    if (ranks > 1) {
+      std::string cstate = root ? curriculum->state_json() : "";
+      comm.broadcast(&cstate, 0);
+      if (!root) curriculum->set_state_json(cstate, "rank 0's curriculum");
+    }
     if (!change.empty()) {
       const std::string line = "step " + std::to_string(steps) + ": " + change;
       lessons_log << line << "\n" << std::flush;
       if (con) *con << "curriculum: " << line << "\n";
     }
-    // Divergence: stop before anything non-finite reaches a checkpoint.
+    // Divergence: stop before anything non-finite reaches a checkpoint (all
+    // ranks together, whichever saw it).
+    std::string bad;
     for (const auto& [key, value] : agent_log) {
-      if (!std::isfinite(value)) {
-        throw std::runtime_error("step " + std::to_string(steps) + ": " + key + " is not finite; training stopped, the last good checkpoint is kept in " +
-                                 checkpoint_dir(run).string());
+      if (!std::isfinite(value) && bad.empty()) bad = key + " is not finite";
+    }
+    if (bad.empty() && !agent->finite()) bad = "a parameter is not finite";
+    double flags[3] = {bad.empty() ? 0.0 : 1.0, (opt.stop != nullptr && opt.stop->load()) ? 1.0 : 0.0, 0.0};
+    if (ranks > 1) {
+      // Agreement of the weights: the checksum's max and min over the ranks.
+      const double c = agent->weights_checksum();
+      flags[2] = c;
+      double lo = -c;
+      comm.max(flags, 3);
+      comm.max(&lo, 1);
+      if (flags[2] != -lo) {
+        throw std::runtime_error("step " + std::to_string(steps) + ": the ranks' weights differ (checksums " +
+                                 std::to_string(-lo) + " - " + std::to_string(flags[2]) + ")");
       }
     }
-    if (!agent->finite()) {
-      throw std::runtime_error("step " + std::to_string(steps) + ": a parameter is not finite; training stopped, the last good checkpoint is kept in " +
-                               checkpoint_dir(run).string());
+    if (flags[0] != 0.0) {
+      throw std::runtime_error("step " + std::to_string(steps) + ": " + (bad.empty() ? "another rank's values are not finite" : bad) +
+                               "; training stopped, the last good checkpoint is kept in " + checkpoint_dir(run).string());
     }
     double ret = 0.0, succ = 0.0, coll = 0.0, len = 0.0;
     for (const EpisodeEnd& e : window) {
@@ -213,7 +328,7 @@ TrainResult train(TrainConfig cfg, const TrainOptions& opt) {
     result.collision_rate = coll / w;
     const double wall = std::chrono::duration<double>(clock::now() - t0).count();
     const double rate = (steps - start_steps) / std::max(wall, 1e-9);
-    const bool stop = (opt.stop != nullptr && opt.stop->load()) ||
+    const bool stop = flags[1] != 0.0 ||
                       (opt.stop_after_steps > 0 && steps >= opt.stop_after_steps && steps < cfg.total_steps);
     if (steps >= next_log || steps >= cfg.total_steps || stop) {
       next_log += cfg.log_every_steps;
@@ -232,9 +347,11 @@ TrainResult train(TrainConfig cfg, const TrainOptions& opt) {
         const std::vector<double> levels = curriculum->level_success();
         for (int i = 0; i < curriculum->levels(); ++i) row.push_back({"success_" + curriculum->lesson_name(i), levels[i]});
       }
-      csv.write(row);
-      for (const auto& [key, value] : row) {
-        if (key != "step") tb.scalar(key, value, steps);
+      if (root) {
+        csv->write(row);
+        for (const auto& [key, value] : row) {
+          if (key != "step") tb->scalar(key, value, steps);
+        }
       }
       if (con) {
         char line[256];

@@ -11,6 +11,7 @@
 #include <ostream>
 #include <string>
 
+#include "trainer/communicator.h"
 #include "trainer/train_config.h"
 
 namespace parkrl {
@@ -24,6 +25,10 @@ struct TrainOptions {
   const std::atomic<bool>* stop = nullptr;  // set by SIGINT: checkpoint and return
   std::ostream* console = nullptr;
   std::string config_text;  // the run YAML, kept in the run folder and checkpoints
+  // Data-parallel training over the ranks of an MPI job (not owned; null:
+  // one process). Every rank runs `envs` environments of its own; steps count
+  // over all ranks; rank 0 writes the logs and checkpoints.
+  Communicator* comm = nullptr;
 };
 
 struct TrainResult {

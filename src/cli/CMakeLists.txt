@@ -6,6 +6,8 @@ add_library(parkrl_cli_lib
   drive_cmd.cpp
   train_cmd.cpp
   eval_cmd.cpp
+  render_cmd.cpp
+  compare_cmd.cpp
 )
 target_link_libraries(parkrl_cli_lib PUBLIC parkrl_trainer parkrl_env parkrl_sim_pcl parkrl_sim parkrl_scenario parkrl_render parkrl_sumo
   PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json)

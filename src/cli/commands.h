@@ -18,5 +18,7 @@ CommandRun add_scan_command(CLI::App& app);
 CommandRun add_drive_command(CLI::App& app);
 CommandRun add_train_command(CLI::App& app);
 CommandRun add_eval_command(CLI::App& app);
+CommandRun add_render_command(CLI::App& app);
+CommandRun add_compare_command(CLI::App& app);
 
 }  // namespace parkrl

@@ -9,12 +9,14 @@
 
 #include "cli/atomic_dir.h"
 #include "cli/commands.h"
+#include "cli/episode_caption.h"
 #include "core/error.h"
 #include "core/rng.h"
 #include "env/parking_env.h"
 #include "env/scripted_driver.h"
 #include "render/episode_view.h"
 #include "scenario/episode_json.h"
+#include "scenario/scenario_json.h"
 #include "scenario/spec_yaml.h"
 
 namespace parkrl {
@@ -84,10 +86,10 @@ int run_drive(const DriveConfig& cfg) {
       std::snprintf(name, sizeof(name), "episode_%03d", ep);
       write_text(out->path() / (std::string(name) + ".json"), episode_to_json(e));
       write_text(out->path() / (std::string(name) + ".csv"), episode_to_csv(e));
-      char caption[160];
-      std::snprintf(caption, sizeof(caption), "%s  %s  %d steps  err %.2f m %.1f deg", cfg.controller.c_str(),
-                    to_string(e.outcome), r.info.episode_length, e.final_position_error_m, e.final_heading_error_deg);
-      write_png(draw_episode(env.world().scenario(), e, BirdseyeStyle{}, caption),
+      char scenario_name[32];
+      std::snprintf(scenario_name, sizeof(scenario_name), "scenario_%03d.json", ep);
+      write_text(out->path() / scenario_name, scenario_to_json(env.world().scenario()));
+      write_png(draw_episode(env.world().scenario(), e, EpisodeStyle{}, episode_caption(e, cfg.controller + "  ")),
                 (out->path() / (std::string(name) + ".png")).string());
     }
   }

@@ -1,6 +1,6 @@
-// parkrl eval: a trained policy on held-out scenarios (deterministic
-// actions); prints the rates and errors, writes DIR/metrics.json and the
-// episodes (JSON and bird's-eye PNGs).
+// parkrl eval: a trained policy on held-out scenarios; prints the rates with
+// their 95 % bootstrap intervals, writes DIR/metrics.json, DIR/metrics.md,
+// every episode (JSON, CSV, its scenario) and bird's-eye PNGs.
 #include <CLI/CLI.hpp>
 
 #include <nlohmann/json.hpp>
@@ -11,10 +11,15 @@
 #include "cli/atomic_dir.h"
 #include "cli/commands.h"
 #include "core/error.h"
+#include "cli/episode_caption.h"
 #include "render/episode_view.h"
 #include "scenario/episode_json.h"
+#include "scenario/scenario_json.h"
 #include "scenario/spec_yaml.h"
 #include "trainer/evaluate.h"
+#include "trainer/metrics.h"
+#include "trainer/metrics_report.h"
+#include "trainer/progress_log.h"
 
 namespace parkrl {
 
@@ -25,65 +30,70 @@ struct EvalFlags {
   std::string scenario_file;
   int episodes = 100;
   uint64_t seed = 1000;
+  bool deterministic = false;
   std::string out_dir;
   int images = 16;
   bool overwrite = false;
 };
 
+std::string print_estimate(const Estimate& e, double scale) {
+  char b[64];
+  std::snprintf(b, sizeof(b), "%.2f [%.2f, %.2f]", e.value * scale, e.lo * scale, e.hi * scale);
+  return b;
+}
+
 int run_eval(const EvalFlags& f) {
   if (f.episodes < 1) throw InputError("--episodes must be >= 1, found " + std::to_string(f.episodes));
+  if (f.images < 0) throw InputError("--images must be >= 0, found " + std::to_string(f.images));
   LoadedPolicy policy = load_policy(f.run_dir);
   const ScenarioSpec spec = load_scenario_spec(f.scenario_file);
   std::unique_ptr<StagedDir> out;
   if (!f.out_dir.empty()) out = std::make_unique<StagedDir>(f.out_dir, f.overwrite);
-  const std::vector<EvalEpisode> eps = evaluate(*policy.agent, policy.config.env, spec, f.episodes, f.seed);
-  int success = 0, collision = 0, oob = 0, timeout = 0;
-  double pos = 0.0, head = 0.0, steps = 0.0, ret = 0.0;
-  for (const EvalEpisode& e : eps) {
-    success += e.success;
-    collision += e.collision;
-    oob += e.out_of_bounds;
-    timeout += e.timeout;
-    pos += e.episode.final_position_error_m;
-    head += e.episode.final_heading_error_deg;
-    steps += e.steps;
-    ret += e.episode.episode_return;
+  const std::vector<EvalEpisode> eps = evaluate(policy, spec, {f.episodes, f.seed, f.deterministic});
+  std::vector<EpisodeSummary> summaries;
+  for (const EvalEpisode& e : eps) summaries.push_back(summarize(e.episode));
+  const EvalMetrics m = compute_metrics(summaries, f.seed);
+  MetricsContext ctx;
+  ctx.run = f.run_dir;
+  ctx.scenario_file = f.scenario_file;
+  ctx.seed = f.seed;
+  ctx.deterministic = f.deterministic;
+  ctx.control = policy.config.env.control == ControlMode::kRarlap ? "rarlap" : "full";
+  const std::filesystem::path log = std::filesystem::path(f.run_dir) / "progress.csv";
+  if (std::filesystem::exists(log)) {
+    // The training time is a courtesy: a log without rows yet (a run that
+    // stopped before its first log line) leaves it unknown.
+    try {
+      const TrainingTime t = training_time(read_progress_log(log));
+      ctx.training_steps = t.steps;
+      ctx.training_wall_s = t.wall_s;
+    } catch (const InputError&) {
+    }
   }
-  const double n = static_cast<double>(eps.size());
-  std::printf("eval: %s on %s, %d held-out episodes (seed %llu): success %.3f, collision %.3f, out of bounds %.3f, timeout %.3f; "
-              "final distance %.2f m, heading error %.1f deg, %.0f steps, return %.1f\n",
-              f.run_dir.c_str(), spec.name.c_str(), f.episodes, static_cast<unsigned long long>(f.seed), success / n,
-              collision / n, oob / n, timeout / n, pos / n, head / n, steps / n, ret / n);
+  std::printf("eval: %s on %s, %d held-out episodes (seed %llu, %s actions): success %s %%, collision %s %%, "
+              "out of bounds %.1f %%, timeout %.1f %%; final distance %.2f m, heading error %.1f deg, %.0f steps, return %.1f\n",
+              f.run_dir.c_str(), spec.name.c_str(), f.episodes, static_cast<unsigned long long>(f.seed),
+              f.deterministic ? "deterministic" : "sampled", print_estimate(m.success_rate, 100).c_str(),
+              print_estimate(m.collision_rate, 100).c_str(), 100 * m.out_of_bounds_rate.value, 100 * m.timeout_rate.value,
+              m.final_distance_m.value, m.final_heading_error_deg.value, m.steps.value, m.episode_return.value);
   if (out) {
-    nlohmann::ordered_json m;
-    m["format"] = "parkrl.metrics.v1";
-    m["run"] = f.run_dir;
-    m["scenario_file"] = f.scenario_file;
-    m["episodes"] = f.episodes;
-    m["seed"] = f.seed;
-    m["success_rate"] = success / n;
-    m["collision_rate"] = collision / n;
-    m["out_of_bounds_rate"] = oob / n;
-    m["timeout_rate"] = timeout / n;
-    m["final_distance_m"] = pos / n;
-    m["final_heading_error_deg"] = head / n;
-    m["steps_per_episode"] = steps / n;
-    m["return_mean"] = ret / n;
-    write_text(out->path() / "metrics.json", m.dump(1) + "\n");
+    write_text(out->path() / "metrics.json", metrics_to_json(m, summaries, ctx));
+    write_text(out->path() / "metrics.md", metrics_to_markdown(m, ctx));
+    std::filesystem::create_directories(out->path() / "episodes");
     for (size_t i = 0; i < eps.size(); ++i) {
       char name[32];
-      std::snprintf(name, sizeof(name), "episode_%03zu", i);
-      write_text(out->path() / (std::string(name) + ".json"), episode_to_json(eps[i].episode));
+      std::snprintf(name, sizeof(name), "%03zu", i);
+      const std::filesystem::path dir = out->path() / "episodes";
+      write_text(dir / ("episode_" + std::string(name) + ".json"), episode_to_json(eps[i].episode));
+      write_text(dir / ("episode_" + std::string(name) + ".csv"), episode_to_csv(eps[i].episode));
+      write_text(dir / ("scenario_" + std::string(name) + ".json"), scenario_to_json(eps[i].scenario));
       if (static_cast<int>(i) < f.images) {
-        char caption[160];
-        std::snprintf(caption, sizeof(caption), "%s  %d steps  err %.2f m %.1f deg", to_string(eps[i].episode.outcome),
-                      eps[i].steps, eps[i].episode.final_position_error_m, eps[i].episode.final_heading_error_deg);
-        write_png(draw_episode(eps[i].scenario, eps[i].episode, BirdseyeStyle{}, caption),
-                  (out->path() / (std::string(name) + ".png")).string());
+        write_png(draw_episode(eps[i].scenario, eps[i].episode, EpisodeStyle{}, episode_caption(eps[i].episode)),
+                  (out->path() / ("episode_" + std::string(name) + ".png")).string());
       }
     }
     out->commit();
-    std::printf("wrote %s\n", f.out_dir.c_str());
+    std::printf("wrote %s (metrics.md, metrics.json, episodes/)\n", f.out_dir.c_str());
   }
   return 0;
 }
@@ -96,7 +106,8 @@ CommandRun add_eval_command(CLI::App& app) {
   app.add_option("--scenario", f->scenario_file, "scenario spec to evaluate on")->required();
   app.add_option("--episodes", f->episodes, "held-out episodes")->capture_default_str();
   app.add_option("--seed", f->seed, "evaluation seed (its scenario stream is never used in training)")->capture_default_str();
-  app.add_option("--out", f->out_dir, "write metrics.json, episodes and images here");
+  app.add_flag("--deterministic", f->deterministic, "the policy's mean action (default: sampled, seeded)");
+  app.add_option("--out", f->out_dir, "write metrics.json, metrics.md, episodes/ and images here");
   app.add_option("--images", f->images, "bird's-eye PNGs of the first N episodes")->capture_default_str();
   app.add_flag("--overwrite", f->overwrite, "replace an existing --out folder");
   return [f] { return run_eval(*f); };

@@ -7,6 +7,7 @@
 
 #include "cli/commands.h"
 #include "core/error.h"
+#include "trainer/communicator.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"parkrl: learn to park a car in SUMO-defined lots"};
@@ -20,6 +21,8 @@ int main(int argc, char** argv) {
   add("bench", "measure speed: generate (scenarios/s), sim (physics steps/s)", parkrl::add_bench_command);
   add("train", "train a policy (PPO or SAC) from a run YAML", parkrl::add_train_command);
   add("eval", "evaluate a trained policy on held-out scenarios", parkrl::add_eval_command);
+  add("render", "bird's-eye images, montages, overlays, videos and learning curves", parkrl::add_render_command);
+  add("compare", "compare runs: Welch's t, Cohen's d, success differences, IQM", parkrl::add_compare_command);
   add("drive", "drive a built-in controller (scripted, random) in the environment", parkrl::add_drive_command);
   add("scan", "one range scan of a generated scenario, printed and saved as PCD", parkrl::add_scan_command);
   try {
@@ -32,11 +35,17 @@ int main(int argc, char** argv) {
     for (auto& [sub, run] : commands) {
       if (sub->parsed()) return run();
     }
+  } catch (const parkrl::SharedInputError& e) {
+    // Every rank of an MPI job has it; rank 0 says it.
+    if (parkrl::process_communicator().root()) std::cerr << "parkrl: error: " << e.what() << "\n";
+    return 2;
   } catch (const parkrl::InputError& e) {
     std::cerr << "parkrl: error: " << e.what() << "\n";
+    parkrl::abort_job(2);  // under MPI: this rank alone may have it
     return 2;
   } catch (const std::exception& e) {
     std::cerr << "parkrl: internal error: " << e.what() << "\n";
+    parkrl::abort_job(1);  // the other ranks would wait for this one forever
     return 1;
   }
   return 1;

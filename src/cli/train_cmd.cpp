@@ -14,6 +14,7 @@
 #include "core/text_file.h"
 #include "cli/commands.h"
 #include "core/error.h"
+#include "trainer/communicator.h"
 #include "trainer/trainer.h"
 
 namespace parkrl {
@@ -76,9 +77,15 @@ int run_train(const TrainFlags& f) {
     cfg = parse_train_config(text, f.config_file);
   }
   const std::string out = f.out_dir.empty() ? "runs/" + cfg.name : f.out_dir;
-  std::printf("train: %s, %s, %s reward, %d envs on %d threads, %lld steps -> %s\n", cfg.name.c_str(),
-              to_string(cfg.algo), to_string(cfg.env.reward), cfg.envs, cfg.threads,
-              static_cast<long long>(f.steps > 0 ? f.steps : cfg.total_steps), out.c_str());
+  // Under mpirun every rank runs this; rank 0 speaks and writes.
+  Communicator& comm = process_communicator();
+  const bool root = comm.root();
+  if (root) {
+    std::printf("train: %s, %s, %s reward, %d envs on %d threads%s, %lld steps -> %s\n", cfg.name.c_str(),
+                to_string(cfg.algo), to_string(cfg.env.reward), cfg.envs, cfg.threads,
+                comm.size() > 1 ? (" per rank, " + std::to_string(comm.size()) + " MPI ranks").c_str() : "",
+                static_cast<long long>(f.steps > 0 ? f.steps : cfg.total_steps), out.c_str());
+  }
   TrainOptions opt;
   opt.out_dir = out;
   opt.resume = f.resume;
@@ -87,9 +94,11 @@ int run_train(const TrainFlags& f) {
   opt.stop = &g_stop;
   opt.console = &std::cout;
   opt.config_text = text;
+  opt.comm = &comm;
   std::signal(SIGINT, on_sigint);
   const TrainResult r = train(cfg, opt);
   std::signal(SIGINT, SIG_DFL);
+  if (!root) return 0;
   std::printf("train: %s at step %lld after %.1f s (%.0f steps/s): success %.2f, collision %.2f, return %.1f over the last episodes; checkpoint in %s/checkpoint\n",
               r.interrupted ? "interrupted" : "done", static_cast<long long>(r.steps), r.wall_s, r.steps_per_s,
               r.success_rate, r.collision_rate, r.return_mean, out.c_str());

@@ -43,6 +43,14 @@ double projected_radius(const OrientedBox& b, const Vec2& axis) {
 }
 }  // namespace
 
+double box_distance_m(const OrientedBox& a, const OrientedBox& b) {
+  if (overlaps(a, b)) return 0.0;
+  double d = std::numeric_limits<double>::infinity();
+  for (const Vec2& c : a.corners()) d = std::min(d, b.distance_m(c));
+  for (const Vec2& c : b.corners()) d = std::min(d, a.distance_m(c));
+  return d;
+}
+
 bool overlaps(const OrientedBox& a, const OrientedBox& b) {
   // Separating axes of two rectangles: the two edge normals of each.
   const Vec2 ua = heading_dir(a.heading_rad);

@@ -58,6 +58,10 @@ struct OrientedBox {
 // touching edges do not count.
 bool overlaps(const OrientedBox& a, const OrientedBox& b);
 
+// Distance between two boxes; 0 when they overlap or touch. For two disjoint
+// convex polygons the nearest points include a corner of one of them.
+double box_distance_m(const OrientedBox& a, const OrientedBox& b);
+
 // Area shared by two boxes (convex clipping, allocation-free: the parking
 // check runs every step).
 double intersection_area_m2(const OrientedBox& a, const OrientedBox& b);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "core/error.h"
 #include "env/observation.h"
@@ -96,6 +97,7 @@ void ParkingEnv::start_episode(const Scenario& scenario, uint64_t scenario_seed,
   episode_ = Episode{};
   episode_.scenario_seed = scenario_seed;
   episode_.spec_name = scenario.spec_name;
+  if (recording_) episode_.rays = layout_;
   level_ = scenario.spec_name;
   if (recording_) record(0.0);
   observe(observation);
@@ -232,6 +234,11 @@ void ParkingEnv::record(double reward) {
   step.action = length_ == 0 ? std::vector<double>(spec_.action_size, 0.0) : action_;
   step.reward = reward;
   step.min_range_m = scan_.min_range_m();
+  step.ranges_m = scan_.range_m;
+  // Clearance only when recording: O(statics) per step is fine for evaluation.
+  const OrientedBox car{s.pose.position(), s.pose.heading_rad, vehicle_.length_m, vehicle_.width_m};
+  step.clearance_m = 1000.0;  // finite for JSON when nothing is there; more than any lot
+  for (const StaticBox& b : world_->scenario().statics) step.clearance_m = std::min(step.clearance_m, box_distance_m(car, b.box));
   episode_.steps.push_back(std::move(step));
 }
 

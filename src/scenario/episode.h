@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/geometry.h"
+#include "scenario/ray_layout.h"
 
 namespace parkrl {
 
@@ -19,6 +20,8 @@ struct EpisodeStep {
   std::vector<double> action;
   double reward = 0.0;
   double min_range_m = 0.0; // the nearest ray reading
+  double clearance_m = 0.0; // car footprint to the nearest static (0 on contact)
+  std::vector<double> ranges_m;  // every ray's reading (Episode::rays says where they point)
 };
 
 enum class EpisodeOutcome { kRunning, kSuccess, kCollision, kOutOfBounds, kTimeout };
@@ -34,6 +37,7 @@ struct Episode {
   bool parked = false;           // the strict criterion at the end
   bool trigger_touched = false;  // the paper's criterion at the end
   bool milestone_reached = false;
+  RayLayout rays;                  // the sensor that produced EpisodeStep::ranges_m
   std::vector<EpisodeStep> steps;  // steps[0] is the start pose (no action, reward 0)
 };
 

@@ -54,14 +54,20 @@ std::string episode_to_json(const Episode& e) {
                      {"gear", s.gear},
                      {"action", s.action},
                      {"reward", s.reward},
-                     {"min_range", s.min_range_m}});
+                     {"min_range", s.min_range_m},
+                     {"clearance", s.clearance_m},
+                     {"ranges", s.ranges_m}});
   }
+  Json rays = Json::array();
+  for (const RaySpec& r : e.rays.rays) rays.push_back({r.x_m, r.y_m, r.angle_rad});
+  j["rays"] = {{"name", e.rays.name}, {"max_range_m", e.rays.max_range_m}, {"origin_x_y_angle_rad", rays}};
   j["steps"] = std::move(steps);
   return j.dump(1) + "\n";
 }
 
 Episode episode_from_json(const std::string& text, const std::string& file) {
   Json j;
+  if (text.find_first_not_of(" \t\r\n") == std::string::npos) throw_input_error(file, 0, "empty file");
   try {
     j = Json::parse(text);
   } catch (const Json::parse_error& err) {
@@ -81,6 +87,16 @@ Episode episode_from_json(const std::string& text, const std::string& file) {
     e.parked = j.at("parked").get<bool>();
     e.trigger_touched = j.at("trigger_touched").get<bool>();
     e.milestone_reached = j.at("milestone_reached").get<bool>();
+    // "rays", "clearance" and "ranges" came after the first episodes were
+    // written; files without them still read.
+    if (j.contains("rays")) {
+      const Json& r = j.at("rays");
+      e.rays.name = r.at("name").get<std::string>();
+      e.rays.max_range_m = r.at("max_range_m").get<double>();
+      for (const Json& ray : r.at("origin_x_y_angle_rad")) {
+        e.rays.rays.push_back({ray.at(0).get<double>(), ray.at(1).get<double>(), ray.at(2).get<double>()});
+      }
+    }
     for (const Json& s : j.at("steps")) {
       EpisodeStep step;
       step.time_s = s.at("t").get<double>();
@@ -91,6 +107,8 @@ Episode episode_from_json(const std::string& text, const std::string& file) {
       step.action = s.at("action").get<std::vector<double>>();
       step.reward = s.at("reward").get<double>();
       step.min_range_m = s.at("min_range").get<double>();
+      step.clearance_m = s.value("clearance", 0.0);
+      if (s.contains("ranges")) step.ranges_m = s.at("ranges").get<std::vector<double>>();
       e.steps.push_back(std::move(step));
     }
     if (e.steps.empty()) throw_input_error(file, 0, "the episode has no steps");
@@ -104,12 +122,13 @@ std::string episode_to_csv(const Episode& e) {
   std::ostringstream out;
   out.precision(9);
   const size_t actions = e.steps.empty() ? 0 : e.steps.back().action.size();
-  out << "time_s,x_m,y_m,heading_rad,speed_m_s,steer_rad,gear,reward,min_range_m";
+  out << "time_s,x_m,y_m,heading_rad,speed_m_s,steer_rad,gear,reward,min_range_m,clearance_m";
   for (size_t a = 0; a < actions; ++a) out << ",a" << a;
   out << "\n";
   for (const EpisodeStep& s : e.steps) {
     out << s.time_s << ',' << s.pose.x_m << ',' << s.pose.y_m << ',' << s.pose.heading_rad << ',' << s.speed_m_s
-        << ',' << s.steer_rad << ',' << s.gear << ',' << s.reward << ',' << s.min_range_m;
+        << ',' << s.steer_rad << ',' << s.gear << ',' << s.reward << ',' << s.min_range_m
+        << ',' << s.clearance_m;
     for (size_t a = 0; a < actions; ++a) out << ',' << (a < s.action.size() ? s.action[a] : 0.0);
     out << "\n";
   }

@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <numbers>
+
 namespace parkrl {
 namespace {
 
@@ -56,6 +59,24 @@ TEST(Geometry, PolylineWalkAndOffset) {
   const Polyline sub = polyline_subpart(line, 5.0, 15.0);
   ASSERT_EQ(sub.size(), 3u);
   EXPECT_TRUE(sub[1].isApprox(Vec2(10, 0)));
+}
+
+}  // namespace
+}  // namespace parkrl
+
+namespace parkrl {
+namespace {
+
+TEST(Geometry, BoxDistance) {
+  const OrientedBox a{{0.0, 0.0}, 0.0, 4.0, 2.0};
+  // Side by side, 1 m gap between facing edges.
+  EXPECT_NEAR(box_distance_m(a, {{0.0, 3.0}, 0.0, 4.0, 2.0}), 1.0, 1e-12);
+  // Corner to corner on the diagonal: gap (1, 1).
+  EXPECT_NEAR(box_distance_m(a, {{5.0, 3.0}, 0.0, 4.0, 2.0}), std::sqrt(2.0), 1e-12);
+  // A box turned 45 deg whose corner points at a's right edge, 0.5 m away.
+  const double half_diag = std::sqrt(2.0) / 2.0;
+  EXPECT_NEAR(box_distance_m(a, {{2.0 + 0.5 + half_diag, 0.0}, std::numbers::pi / 4, 1.0, 1.0}), 0.5, 1e-12);
+  EXPECT_EQ(box_distance_m(a, {{1.0, 0.5}, 0.3, 2.0, 2.0}), 0.0);  // overlapping
 }
 
 }  // namespace

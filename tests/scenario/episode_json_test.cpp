@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
 #include "test_paths.h"
 
 namespace parkrl {
@@ -17,7 +19,10 @@ Episode two_step_episode() {
   e.final_heading_error_deg = 12.0;
   e.milestone_reached = true;
   e.steps.push_back({0.0, {1.0, 2.0, 0.5}, 0.0, 0.0, 1, {0.0, 0.0}, 0.0, 8.0});
-  e.steps.push_back({0.1, {1.2, 2.0, 0.5}, -1.5, 0.1, -1, {0.25, -0.75}, -0.1, 2.5});
+  e.steps.push_back({0.1, {1.2, 2.0, 0.5}, -1.5, 0.1, -1, {0.25, -0.75}, -0.1, 2.5, 0.75, {2.5, 8.0}});
+  e.rays.name = "two";
+  e.rays.max_range_m = 8.0;
+  e.rays.rays = {{0.5, 0.0, 0.0}, {0.0, 0.25, 1.5}};
   return e;
 }
 
@@ -33,13 +38,31 @@ TEST(EpisodeJsonTest, RoundTripsEveryField) {
   EXPECT_EQ(back.steps[1].action, (std::vector<double>{0.25, -0.75}));
   EXPECT_EQ(back.steps[1].pose.x_m, 1.2);
   EXPECT_EQ(back.steps[1].min_range_m, 2.5);
+  EXPECT_EQ(back.steps[1].clearance_m, 0.75);
+  EXPECT_EQ(back.steps[1].ranges_m, (std::vector<double>{2.5, 8.0}));
+  EXPECT_EQ(back.rays, e.rays);
+}
+
+TEST(EpisodeJsonTest, FilesWithoutRaysAndClearanceStillRead) {
+  // The first episode files had neither; they read with empty ranges.
+  std::string text = episode_to_json(two_step_episode());
+  nlohmann::json j = nlohmann::json::parse(text);
+  j.erase("rays");
+  for (auto& s : j["steps"]) {
+    s.erase("ranges");
+    s.erase("clearance");
+  }
+  const Episode back = episode_from_json(j.dump(), "old.json");
+  EXPECT_TRUE(back.rays.rays.empty());
+  EXPECT_TRUE(back.steps[1].ranges_m.empty());
+  EXPECT_EQ(back.steps[1].clearance_m, 0.0);
 }
 
 TEST(EpisodeJsonTest, CsvHasAHeaderAndOneRowPerStep) {
   const std::string csv = episode_to_csv(two_step_episode());
-  EXPECT_EQ(csv.substr(0, csv.find('\n')), "time_s,x_m,y_m,heading_rad,speed_m_s,steer_rad,gear,reward,min_range_m,a0,a1");
+  EXPECT_EQ(csv.substr(0, csv.find('\n')), "time_s,x_m,y_m,heading_rad,speed_m_s,steer_rad,gear,reward,min_range_m,clearance_m,a0,a1");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 3);
-  EXPECT_NE(csv.find("0.1,1.2,2,0.5,-1.5,0.1,-1,-0.1,2.5,0.25,-0.75\n"), std::string::npos);
+  EXPECT_NE(csv.find("0.1,1.2,2,0.5,-1.5,0.1,-1,-0.1,2.5,0.75,0.25,-0.75\n"), std::string::npos);
 }
 
 TEST(EpisodeJsonTest, BadFilesAreClearErrors) {
