@@ -25,6 +25,7 @@ add_executable(parkrl_tests
   trainer/train_test.cpp
   trainer/curriculum_test.cpp
   trainer/metrics_test.cpp
+  trainer/synced_stats_test.cpp
   render/episode_view_test.cpp
   sim/ray_scanner_test.cpp
 )

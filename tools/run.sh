@@ -40,7 +40,7 @@ cd "$root"
   echo "# parkrl: the default run"
   echo
   echo "\`tools/run.sh\` on $(date -u +%F): PPO in full mode (steering and signed speed, the pose reward: stop inside the"
-  echo "slot, aligned) over \`scenarios/curriculum_full.yaml\` for $steps env steps; \`$out/train/curriculum.log\` lists the lessons passed."
+  echo "slot, aligned) over \`scenarios/curriculum_full.yaml\` for $steps env steps; \`train/curriculum.log\` lists the lessons passed."
   echo
   sed -n '3,$p' "$out/eval/metrics.md"
   echo

@@ -1,12 +1,11 @@
 #include "trainer/agent.h"
 
-#include "trainer/crc32c.h"
-
 #include <nlohmann/json.hpp>
 
 #include <cmath>
 
 #include "core/error.h"
+#include "trainer/crc32c.h"
 
 namespace parkrl {
 

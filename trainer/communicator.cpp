@@ -2,6 +2,8 @@
 
 #include <cstdlib>
 
+#include "core/rng.h"
+
 #ifdef PARKRL_HAVE_MPI
 #include "trainer/mpi_communicator.h"
 #endif
@@ -11,6 +13,10 @@ namespace parkrl {
 Communicator& single_process() {
   static SingleProcess one;
   return one;
+}
+
+uint64_t rank_seed(uint64_t run_seed, int rank) {
+  return rank == 0 ? run_seed : Rng::stream(run_seed, 0x7a9c'0000ULL + static_cast<uint64_t>(rank)).next_u64();
 }
 
 namespace {

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -62,6 +63,10 @@ class SingleProcess final : public Communicator {
 };
 
 Communicator& single_process();
+
+// The seed of rank `rank`'s environments and action noise: rank 0 keeps the
+// run seed (so one process is rank 0 of 1), the others take streams of it.
+uint64_t rank_seed(uint64_t run_seed, int rank);
 
 // The communicator of this process: MPI's world when parkrl was built with
 // MPI and started by mpirun (or srun), else single_process(). The first call

@@ -97,7 +97,7 @@ std::string metrics_to_markdown(const EvalMetrics& m, const MetricsContext& c) {
   }
   out += "\n\n| metric | value | 95 % CI (bootstrap) | episodes |\n|---|---|---|---|\n";
   for (const Row& r : rows(m)) {
-    const std::string unit = r.unit[0] ? std::string(" ") + r.unit : "";
+    const std::string unit = r.unit[0] && std::isfinite(r.est->value) ? std::string(" ") + r.unit : "";
     out += std::string("| ") + r.label + " | " + fmt(r.est->value, r.scale) + unit + " | " + fmt(r.est->lo, r.scale) +
            " - " + fmt(r.est->hi, r.scale) + " | " + std::to_string(r.est->n) + " |\n";
   }

@@ -94,6 +94,11 @@ Communicator& mpi_world() {
 }
 
 void mpi_abort(int status) {
+  // A rank that failed before it started MPI is in no collective: it just exits.
+  int initialized = 0, finalized = 0;
+  MPI_Initialized(&initialized);
+  MPI_Finalized(&finalized);
+  if (!initialized || finalized) return;
   MPI_Abort(MPI_COMM_WORLD, status);
   std::_Exit(status);
 }

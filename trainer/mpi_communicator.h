@@ -9,6 +9,7 @@ namespace parkrl {
 // MPI_Init on the first call (threads: MPI_THREAD_FUNNELED - only the main
 // thread calls MPI; OpenMP env threads never do), MPI_Finalize at exit.
 Communicator& mpi_world();
-[[noreturn]] void mpi_abort(int status);
+// MPI_Abort when MPI is running; returns otherwise.
+void mpi_abort(int status);
 
 }  // namespace parkrl

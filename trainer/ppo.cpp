@@ -5,8 +5,8 @@
 #include <numeric>
 
 #include "trainer/gae.h"
-#include "trainer/synced_stats.h"
 #include "trainer/policy_math.h"
+#include "trainer/synced_stats.h"
 
 namespace parkrl {
 
@@ -36,19 +36,20 @@ void Ppo::normalize(const float* raw, float* out, int n) {
   obs_rms_.normalize_if(config_.normalize_observations, raw, out, n, config_.observation_clip);
 }
 
-void Ppo::act_deterministic(const float* raw_obs, int n, float* actions) {
+const Ppo::Matrix& Ppo::actor_mean(const float* raw_obs, int n) {
   norm_buf_.resize(static_cast<size_t>(n) * obs_size_);
   normalize(raw_obs, norm_buf_.data(), n);
   obs_batch_ = Eigen::Map<const Matrix>(norm_buf_.data(), obs_size_, n);
-  const Matrix& mean = actor_.forward(obs_batch_);
+  return actor_.forward(obs_batch_);
+}
+
+void Ppo::act_deterministic(const float* raw_obs, int n, float* actions) {
+  const Matrix& mean = actor_mean(raw_obs, n);
   for (int i = 0; i < n * act_size_; ++i) actions[i] = std::clamp(mean.data()[i], -1.0f, 1.0f);
 }
 
 void Ppo::act_sampled(const float* raw_obs, int n, Rng& rng, float* actions) {
-  norm_buf_.resize(static_cast<size_t>(n) * obs_size_);
-  normalize(raw_obs, norm_buf_.data(), n);
-  obs_batch_ = Eigen::Map<const Matrix>(norm_buf_.data(), obs_size_, n);
-  const Matrix& mean = actor_.forward(obs_batch_);
+  const Matrix& mean = actor_mean(raw_obs, n);
   for (int i = 0; i < n; ++i) {
     for (int k = 0; k < act_size_; ++k) {
       const float sd = std::exp(params_[log_std_offset() + k]);

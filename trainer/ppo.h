@@ -110,6 +110,8 @@ class Ppo {
  private:
   using Matrix = Mlp<float>::Matrix;
   void normalize(const float* raw, float* out, int n);
+  // The actor's mean for raw observations (normalised first).
+  const Matrix& actor_mean(const float* raw_obs, int n);
   PpoUpdateStats update(double progress);
 
   PpoConfig config_;

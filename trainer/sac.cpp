@@ -50,20 +50,21 @@ void Sac::normalize(const float* raw, float* out, int n) const {
   obs_rms_.normalize_if(config_.normalize_observations, raw, out, n, config_.observation_clip);
 }
 
-void Sac::act_deterministic(const float* raw_obs, int n, float* actions) {
+const Sac::Matrix& Sac::actor_output(const float* raw_obs, int n) {
   norm_buf_.resize(static_cast<size_t>(n) * obs_size_);
   normalize(raw_obs, norm_buf_.data(), n);
   obs_mb_ = Eigen::Map<const Matrix>(norm_buf_.data(), obs_size_, n);
-  const Matrix& out = actor_.forward(obs_mb_);
+  return actor_.forward(obs_mb_);
+}
+
+void Sac::act_deterministic(const float* raw_obs, int n, float* actions) {
+  const Matrix& out = actor_output(raw_obs, n);
   for (int i = 0; i < n; ++i)
     for (int k = 0; k < act_size_; ++k) actions[i * act_size_ + k] = std::tanh(out(k, i));
 }
 
 void Sac::act_sampled(const float* raw_obs, int n, Rng& rng, float* actions) {
-  norm_buf_.resize(static_cast<size_t>(n) * obs_size_);
-  normalize(raw_obs, norm_buf_.data(), n);
-  obs_mb_ = Eigen::Map<const Matrix>(norm_buf_.data(), obs_size_, n);
-  const Matrix& out = actor_.forward(obs_mb_);
+  const Matrix& out = actor_output(raw_obs, n);
   const float ls_min = static_cast<float>(config_.log_std_min), ls_max = static_cast<float>(config_.log_std_max);
   for (int i = 0; i < n; ++i) {
     for (int k = 0; k < act_size_; ++k) {

@@ -89,6 +89,8 @@ class Sac {
   using Matrix = Mlp<float>::Matrix;
   void update(SacUpdateStats* stats);
   void normalize(const float* raw, float* out, int n) const;
+  // The actor's output (means, raw log-stds) for raw observations.
+  const Matrix& actor_output(const float* raw_obs, int n);
 
   SacConfig config_;
   int obs_size_, act_size_;

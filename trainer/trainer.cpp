@@ -189,12 +189,12 @@ TrainResult train(TrainConfig cfg, const TrainOptions& opt) {
   // its action noise from streams of (seed, rank); rank 0 from the seed, as
   // one process does.
   auto curriculum = make_curriculum(cfg);
-  const uint64_t rank_seed = root ? cfg.seed : Rng::stream(cfg.seed, 0x7a9c'0000ULL + comm.rank()).next_u64();
-  auto vec = std::make_unique<VecEnv>(cfg.env, curriculum, cfg.envs, rank_seed, cfg.threads);
+  const uint64_t seed = rank_seed(cfg.seed, comm.rank());
+  auto vec = std::make_unique<VecEnv>(cfg.env, curriculum, cfg.envs, seed, cfg.threads);
   ParkingBatchEnv env(std::move(vec));
   auto agent = make_agent(cfg, env.observation_size(), env.action_size());
   agent->set_communicator(&comm);
-  if (!root) agent->reseed_local(Rng::stream(rank_seed, 0xa9e7ULL).next_u64());
+  if (!root) agent->reseed_local(Rng::stream(seed, 0xa9e7ULL).next_u64());
   int64_t steps = 0;
   int64_t episodes_total = 0;
   if (opt.resume) {

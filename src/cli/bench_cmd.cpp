@@ -15,6 +15,7 @@
 #include "scenario/vehicle_presets.h"
 #include "sim/bench_drive.h"
 #include "trainer/agent.h"
+#include "trainer/communicator.h"
 #include "trainer/parking_batch_env.h"
 #include "trainer/train_config.h"
 
@@ -29,6 +30,7 @@ struct BenchConfig {
   int parked_cars = 39;  // sim: the bay lot full but for the target
   std::string run_file = "scenarios/runs/rarlap_ppo.yaml";  // train
   int envs = 16;         // env
+  bool envs_set = false; // train: --envs given
   int threads = 2;       // env
 };
 
@@ -141,27 +143,37 @@ int bench_env(const BenchConfig& cfg) {
   return 0;
 }
 
-// End-to-end PPO throughput: env steps per second, updates included, with
-// a run YAML (the paper's run by default).
+// End-to-end training throughput: env steps per second over all ranks,
+// updates included, with a run YAML (the paper's PPO run by default). Under
+// mpirun every rank runs its own envs and the gradients are averaged, as in
+// parkrl train.
 int bench_train(const BenchConfig& cfg) {
   const std::string& run_file = cfg.run_file;
   TrainConfig tc = load_train_config(run_file);
+  if (cfg.envs_set) tc.envs = cfg.envs;
+  Communicator& comm = process_communicator();
+  const uint64_t seed = rank_seed(tc.seed, comm.rank());
   auto sampler = std::make_shared<GeneratorSampler>(std::make_shared<const ScenarioGenerator>(load_scenario_spec(tc.scenario_file)));
-  ParkingBatchEnv env(std::make_unique<VecEnv>(tc.env, sampler, tc.envs, tc.seed, cfg.threads));
+  ParkingBatchEnv env(std::make_unique<VecEnv>(tc.env, sampler, tc.envs, seed, cfg.threads));
   auto agent = make_agent(tc, env.observation_size(), env.action_size());
+  agent->set_communicator(&comm);
+  agent->broadcast_weights(comm);
   env.reset();
   using clock = std::chrono::steady_clock;
   const auto t0 = clock::now();
   int64_t steps = 0;
   double s = 0.0;
   LogRow log;
-  while (s < cfg.seconds) {
-    steps += agent->iterate(env, steps, 0.0, nullptr, &log);
+  for (double done = 0.0; done == 0.0;) {
+    steps += comm.size() * agent->iterate(env, steps, 0.0, nullptr, &log);
     s = std::chrono::duration<double>(clock::now() - t0).count();
+    done = s >= cfg.seconds ? 1.0 : 0.0;
+    comm.max(&done, 1);  // every rank stops after the same iteration
   }
-  std::cout << "train: " << run_file << ", " << to_string(tc.algo) << ", " << tc.envs << " envs on " << cfg.threads
-            << " threads\n";
-  std::cout << "train: " << static_cast<long>(steps / s) << " steps/s (updates included)\n";
+  if (!comm.root()) return 0;
+  std::cout << "train: " << run_file << ", " << to_string(tc.algo) << ", " << comm.size() << " rank(s) x " << tc.envs
+            << " envs on " << cfg.threads << " thread(s) each\n";
+  std::cout << "train: " << static_cast<long>(steps / s) << " env steps/s over all ranks (updates included)\n";
   return 0;
 }
 
@@ -182,7 +194,9 @@ CommandRun add_bench_command(CLI::App& app) {
   app.add_option("--seconds", cfg->seconds, "time per case")->capture_default_str();
   app.add_option("--parked-cars", cfg->parked_cars, "sim: parked cars in the lot")->capture_default_str();
   app.add_option("--run", cfg->run_file, "train: run YAML")->capture_default_str();
-  app.add_option("--envs", cfg->envs, "env: environments")->capture_default_str();
+  app.add_option("--envs", cfg->envs, "env: environments; train: per rank (default: the run's)")
+      ->capture_default_str()
+      ->each([cfg](const std::string&) { cfg->envs_set = true; });
   app.add_option("--threads", cfg->threads, "env: threads")->capture_default_str();
   return [cfg] { return run_bench(*cfg); };
 }

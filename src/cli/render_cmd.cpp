@@ -42,6 +42,7 @@ struct RenderFlags {
   std::string out_dir;
   std::string colour = "speed";
   int footprint_every = 10;
+  double zoom_margin_m = 6.0;
   std::vector<int> ray_steps{0, -1};
   bool overlay = false;
   int videos = 0;
@@ -141,11 +142,13 @@ int run_render(const RenderFlags& f) {
   for (size_t i = 0; i < drawn.size(); ++i) {
     char name[32];
     std::snprintf(name, sizeof(name), "episode_%03zu", i);
-    images.push_back(draw_episode(drawn[i].scenario, drawn[i].episode, style, episode_caption(drawn[i].episode)));
+    EpisodeStyle one = style;
+    if (f.zoom_margin_m > 0) one.view.window_m = episode_window(drawn[i].scenario, drawn[i].episode, f.zoom_margin_m);
+    images.push_back(draw_episode(drawn[i].scenario, drawn[i].episode, one, episode_caption(drawn[i].episode)));
     write_png(images.back(), (out.path() / (std::string(name) + ".png")).string());
     successes += drawn[i].episode.outcome == EpisodeOutcome::kSuccess;
     if (static_cast<int>(i) < f.videos) {
-      const int frames = write_episode_video(drawn[i].scenario, drawn[i].episode, style, episode_caption(drawn[i].episode),
+      const int frames = write_episode_video(drawn[i].scenario, drawn[i].episode, one, episode_caption(drawn[i].episode),
                                              (out.path() / (std::string(name) + ".mp4")).string(), f.fps);
       std::printf("render: %s.mp4, %d frames\n", name, frames);
     }
@@ -181,6 +184,8 @@ CommandRun add_render_command(CLI::App& app) {
   app.add_option("--colour", f->colour, "path colour: speed | gear")->capture_default_str();
   app.add_option("--footprint-every", f->footprint_every, "car outline every K steps (0: none)")->capture_default_str();
   app.add_option("--ray-steps", f->ray_steps, "steps whose ray hits are drawn (negative: from the end)")->delimiter(',');
+  app.add_option("--zoom", f->zoom_margin_m, "draw the path, start and target with this margin (m); 0: the whole lot")
+      ->capture_default_str();
   app.add_flag("--overlay", f->overlay, "also every trajectory on one lot (overlay.png)");
   app.add_option("--videos", f->videos, "MP4 animations of the first N episodes")->capture_default_str();
   app.add_option("--fps", f->fps, "frames per second of the animations")->capture_default_str();

@@ -25,7 +25,9 @@ Vec2 PixelFrame::to_px(const Vec2& p_m) const {
           style.caption_px + style.margin_px + (bounds.max_m.y() - p_m.y()) * style.px_per_m};
 }
 
-PixelFrame pixel_frame(const Scenario& scenario, const BirdseyeStyle& style) { return {scenario.bounds, style}; }
+PixelFrame pixel_frame(const Scenario& scenario, const BirdseyeStyle& style) {
+  return {style.window_m.value_or(scenario.bounds), style};
+}
 
 namespace {
 
@@ -70,10 +72,7 @@ Image draw_scenario(const Scenario& sc, const BirdseyeStyle& style, const std::s
   }
   draw_car(img, f, {sc.start.position(), sc.start.heading_rad, sc.vehicle.length_m, sc.vehicle.width_m}, palette::kStart);
   draw_metre_bar(img, f);
-  if (style.caption_px > 0 && !caption.empty()) {
-    cv::putText(img, caption, {style.margin_px, style.caption_px - 8}, cv::FONT_HERSHEY_SIMPLEX, 0.5,
-                cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
-  }
+  caption_band(img, style, caption);
   return from_mat(img);
 }
 

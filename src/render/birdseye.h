@@ -3,6 +3,7 @@
 // start pose. Pure function of its inputs; thread-safe.
 #pragma once
 
+#include <optional>
 #include <string>
 
 #include "core/geometry.h"
@@ -15,6 +16,7 @@ struct BirdseyeStyle {
   double px_per_m = 16.0;
   int margin_px = 12;
   int caption_px = 28;  // band for the caption at the top; 0 for none
+  std::optional<Bounds2> window_m;  // the part of the lot to draw (default: all of it)
 };
 
 // The drawing colours (BGR), public so tests can look for them.

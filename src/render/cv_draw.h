@@ -6,6 +6,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include <cmath>
+#include <string>
 #include <vector>
 
 #include "render/birdseye.h"
@@ -44,6 +45,17 @@ inline void draw_car(cv::Mat& img, const PixelFrame& f, const OrientedBox& b, co
   const std::vector<cv::Point> wedge{fixed(f.to_px(nose)), fixed(f.to_px(nose - 0.3 * b.length_m * h + 0.3 * b.width_m * l)),
                                      fixed(f.to_px(nose - 0.3 * b.length_m * h - 0.3 * b.width_m * l))};
   cv::fillConvexPoly(img, wedge, cv::Scalar(240, 240, 240), cv::LINE_AA, kShift);
+}
+
+// The caption band at the top, drawn last so that nothing of a windowed
+// view (which reaches past the window) covers it.
+inline void caption_band(cv::Mat& img, const BirdseyeStyle& style, const std::string& caption) {
+  if (style.caption_px <= 0) return;
+  cv::rectangle(img, cv::Rect(0, 0, img.cols, style.caption_px), colour(palette::kGround), cv::FILLED);
+  if (!caption.empty()) {
+    cv::putText(img, caption, {style.margin_px, style.caption_px - 8}, cv::FONT_HERSHEY_SIMPLEX, 0.5,
+                cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
+  }
 }
 
 }  // namespace parkrl

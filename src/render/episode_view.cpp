@@ -33,6 +33,21 @@ Image::Bgr speed_colour(double speed_m_s, double scale_m_s) {
   return {c[0], c[1], c[2]};
 }
 
+Bounds2 episode_window(const Scenario& sc, const Episode& e, double margin_m) {
+  Vec2 lo = sc.target.box.centre_m, hi = lo;
+  auto add = [&](const Vec2& p) {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  };
+  for (const Vec2& c : sc.target.box.corners()) add(c);
+  add(sc.start.position());
+  for (const EpisodeStep& s : e.steps) add(s.pose.position());
+  // At least 30 x 18 m, so that the caption and the scale bars fit.
+  const Vec2 centre = 0.5 * (lo + hi);
+  const Vec2 half = (0.5 * (hi - lo) + Vec2(margin_m, margin_m)).cwiseMax(Vec2(15.0, 9.0));
+  return {(centre - half).cwiseMax(sc.bounds.min_m), (centre + half).cwiseMin(sc.bounds.max_m)};
+}
+
 namespace {
 
 OrientedBox footprint(const Scenario& sc, const Pose2& p) {
@@ -109,6 +124,7 @@ Image draw_episode(const Scenario& sc, const Episode& e, const EpisodeStyle& st,
   draw_path(img, f, e, steps.size() - 1, st, nullptr);
   outline_box(img, f, footprint(sc, steps.back().pose), palette::kFinalCar, 2);
   if (st.colour == PathColour::kSpeed) draw_speed_bar(img, st);
+  caption_band(img, st.view, caption);
   return from_mat(img);
 }
 
@@ -122,6 +138,7 @@ Image draw_overlay(const Scenario& sc, const std::vector<const Episode*>& eps, c
     draw_path(img, f, *e, e->steps.size() - 1, st, &c);
     outline_box(img, f, footprint(sc, e->steps.back().pose), c, 1);
   }
+  caption_band(img, st.view, caption);
   return from_mat(img);
 }
 
@@ -134,11 +151,10 @@ Image draw_episode_frame(const Scenario& sc, const Episode& e, int step, const E
   draw_path(img, f, e, now, st, nullptr);
   draw_rays(img, f, e, now);
   draw_car(img, f, footprint(sc, e.steps[now].pose), palette::kFinalCar);
-  char clock[48];
-  std::snprintf(clock, sizeof(clock), "t = %.1f s  v = %+.2f m/s", e.steps[now].time_s, e.steps[now].speed_m_s);
-  cv::putText(img, clock, {img.cols - 220, st.view.caption_px > 0 ? st.view.caption_px - 8 : 16},
-              cv::FONT_HERSHEY_SIMPLEX, 0.45, cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
   if (st.colour == PathColour::kSpeed) draw_speed_bar(img, st);
+  char clock[48];
+  std::snprintf(clock, sizeof(clock), "   t = %.1f s  v = %+.2f m/s", e.steps[now].time_s, e.steps[now].speed_m_s);
+  caption_band(img, st.view, caption + clock);
   return from_mat(img);
 }
 

@@ -39,6 +39,10 @@ struct EpisodeStyle {
   std::vector<int> ray_steps;     // steps whose ray hits are drawn (negative: from the end)
 };
 
+// The part of the lot around an episode: its path, start and target slot
+// with `margin_m` around them (at least 30 x 18 m), inside the lot's bounds.
+Bounds2 episode_window(const Scenario& scenario, const Episode& episode, double margin_m);
+
 // The path colour at `speed_m_s` on the speed scale (a turbo colour map).
 Image::Bgr speed_colour(double speed_m_s, double speed_scale_m_s);
 
