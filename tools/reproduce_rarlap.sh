@@ -107,7 +107,8 @@ rule='|---|---|---|---|---|---|---|---|---|---|---|'
   echo "steering-only control at 2 m/s, success = the 0.4 m trigger, and parkrl's one change: the heading in eq. 1's third slot."
   echo "PPO trains $ppo_steps env steps (the paper's budget), SAC $sac_steps (the paper: 2,000,000). $seeds seeds each."
   echo "Each run is evaluated on $episodes episodes; success, collision and final distance are averaged over the seeds' runs,"
-  echo "the interval is a 95 % bootstrap over all their episodes, IQM is across seeds (rliable)."
+  echo "the interval is a 95 % bootstrap over all their episodes, IQM is across seeds (rliable; with 3 seeds it is their mean)."
+  echo "Training time is wall time on this machine ($(nproc) cores) and grows with anything else running on it."
   echo
   echo "## Deployment metrics: the paper's scene, sampled actions (as ML-Agents deploys)"
   echo

@@ -5,13 +5,13 @@
 # (PPO, the pose reward, the reverse curriculum) for a budget that fits a few
 # minutes on 2 cores; evaluate it on held-out seeds; render episodes, a
 # montage, animations and learning curves; write runs/default/report.md.
-#   PARKRL_RUN_STEPS=N tools/run.sh   # another training budget (default 600000)
+#   PARKRL_RUN_STEPS=N tools/run.sh   # another training budget (default 1500000)
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 "$root/tools/build.sh"
 . "$root/tools/setup.sh"
 parkrl="${PARKRL_BUILD_DIR:-$root/build}/src/cli/parkrl"
-steps=${PARKRL_RUN_STEPS:-600000}
+steps=${PARKRL_RUN_STEPS:-1500000}
 out="$root/runs/default"
 mkdir -p "$out"
 cd "$root"

@@ -83,7 +83,7 @@ void draw_panel(cv::Mat& img, const cv::Rect& area, const PlotPanel& p, const Pl
   cv::putText(img, p.title, {area.x + left, area.y + 18}, cv::FONT_HERSHEY_SIMPLEX, 0.5, ink, 1, cv::LINE_AA);
   cv::putText(img, st.x_label, {plot.x + plot.width / 2 - 30, area.y + area.height - 8}, cv::FONT_HERSHEY_SIMPLEX, 0.4, ink,
               1, cv::LINE_AA);
-  // Lines clipped to the plot; a legend at the top right.
+  // Lines clipped to the plot; a legend at the top right on a light box.
   cv::Mat roi = img(plot);
   for (size_t k = 0; k < p.series.size(); ++k) {
     const Series& s = p.series[k];
@@ -94,8 +94,16 @@ void draw_panel(cv::Mat& img, const cv::Rect& area, const PlotPanel& p, const Pl
       cv::line(roi, cv::Point(std::lround(a.x * 16), std::lround(a.y * 16)), cv::Point(std::lround(b.x * 16), std::lround(b.y * 16)),
                bgr(series_colour(static_cast<int>(k))), 2, cv::LINE_AA, 4);
     }
+  }
+  const int lx = area.x + area.width - 150;
+  if (!p.series.empty()) {
+    const cv::Rect box(lx - 4, area.y + 4, 146, 14 * static_cast<int>(p.series.size()) + 4);
+    cv::Mat under = img(box & cv::Rect(0, 0, img.cols, img.rows));
+    cv::addWeighted(under, 0.25, cv::Mat(under.size(), under.type(), cv::Scalar(255, 255, 255)), 0.75, 0.0, under);
+  }
+  for (size_t k = 0; k < p.series.size(); ++k) {
+    const Series& s = p.series[k];
     const int ly = area.y + 14 + 14 * static_cast<int>(k);
-    const int lx = area.x + area.width - 150;
     cv::line(img, {lx, ly - 4}, {lx + 16, ly - 4}, bgr(series_colour(static_cast<int>(k))), 2);
     cv::putText(img, s.label.substr(0, 22), {lx + 20, ly}, cv::FONT_HERSHEY_SIMPLEX, 0.35, ink, 1, cv::LINE_AA);
   }
