@@ -88,7 +88,9 @@ int run_eval(const EvalFlags& f) {
       write_text(dir / ("episode_" + std::string(name) + ".csv"), episode_to_csv(eps[i].episode));
       write_text(dir / ("scenario_" + std::string(name) + ".json"), scenario_to_json(eps[i].scenario));
       if (static_cast<int>(i) < f.images) {
-        write_png(draw_episode(eps[i].scenario, eps[i].episode, EpisodeStyle{}, episode_caption(eps[i].episode)),
+        EpisodeStyle style;
+        style.view.window_m = episode_window(eps[i].scenario, eps[i].episode, 6.0);
+        write_png(draw_episode(eps[i].scenario, eps[i].episode, style, episode_caption(eps[i].episode)),
                   (out->path() / ("episode_" + std::string(name) + ".png")).string());
       }
     }

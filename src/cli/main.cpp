@@ -18,7 +18,7 @@ int main(int argc, char** argv) {
     commands[sub] = make(*sub);
   };
   add("generate", "generate seeded scenarios from a scenario spec", parkrl::add_generate_command);
-  add("bench", "measure speed: generate (scenarios/s), sim (physics steps/s)", parkrl::add_bench_command);
+  add("bench", "measure speed: generate, sim, env, train (train also under mpirun)", parkrl::add_bench_command);
   add("train", "train a policy (PPO or SAC) from a run YAML", parkrl::add_train_command);
   add("eval", "evaluate a trained policy on held-out scenarios", parkrl::add_eval_command);
   add("render", "bird's-eye images, montages, overlays, videos and learning curves", parkrl::add_render_command);

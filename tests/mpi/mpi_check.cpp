@@ -111,11 +111,12 @@ std::vector<uint32_t> everyone(Communicator& comm, uint32_t mine) {
   return out;
 }
 
-std::string tiny_run(const std::string& scenario) {
-  return "name: tiny\nalgo: ppo\nscenario: " + scenario +
+std::string tiny_run(const std::string& algo, const std::string& scenario) {
+  return "name: tiny\nalgo: " + algo + "\nscenario: " + scenario +
          "\nenv: {control: rarlap, observation: rarlap, reward: mar, max_steps: 50, ray_collision_m: 0.2}"
          "\nppo: {buffer_size: 64, minibatch_size: 32, epochs: 2, hidden_units: 16, learning_rate: 1.0e-3,"
          " learning_rate_schedule: linear}"
+         "\nsac: {batch_size: 32, buffer_size: 2000, learning_starts: 64, hidden_units: 16, steps_per_update: 2}"
          "\nenvs: 4\nthreads: 1\nseed: 3\ntotal_steps: 1024\ncheckpoint_every_steps: 512\nlog_every_steps: 256\n";
 }
 
@@ -186,17 +187,21 @@ int main_impl(int argc, char** argv) {
   const std::vector<uint32_t> sac_sums = everyone(comm, sac_identity(comm, 300));
   expect(sac_sums[0] == sac_sums[1], "SAC weights differ between the ranks");
 
-  // 3. train(): resume == uninterrupted with 2 ranks, both ranks' files.
-  const std::string text = tiny_run(source + "/scenarios/rarlap.yaml");
-  run(comm, text, tmp / "whole", 0, false);
-  const TrainResult first = run(comm, text, tmp / "parts", 512, false);
-  expect(first.interrupted && first.steps == 512, "the first part did not stop at step 512");
-  const TrainResult second = run(comm, text, tmp / "parts", 0, true);
-  expect(second.steps == 1024, "the resumed run did not finish at step 1024");
-  if (root) {
-    for (const char* f : {"model.safetensors", "rank_1.safetensors", "rank_1.json"}) {
-      const std::string a = file_bytes(tmp / "whole" / "checkpoint" / f), b = file_bytes(tmp / "parts" / "checkpoint" / f);
-      expect(!a.empty() && a == b, std::string("resumed checkpoint file ") + f + " differs from the uninterrupted run's");
+  // 3. train(): resume == uninterrupted with 2 ranks, both ranks' files
+  // (for SAC they hold each rank's own replay buffer).
+  for (const std::string algo : {"ppo", "sac"}) {
+    const std::string text = tiny_run(algo, source + "/scenarios/rarlap.yaml");
+    run(comm, text, tmp / (algo + "_whole"), 0, false);
+    const TrainResult first = run(comm, text, tmp / (algo + "_parts"), 512, false);
+    expect(first.interrupted && first.steps == 512, algo + ": the first part did not stop at step 512");
+    const TrainResult second = run(comm, text, tmp / (algo + "_parts"), 0, true);
+    expect(second.steps == 1024, algo + ": the resumed run did not finish at step 1024");
+    if (root) {
+      for (const char* f : {"model.safetensors", "rank_1.safetensors", "rank_1.json"}) {
+        const std::string a = file_bytes(tmp / (algo + "_whole") / "checkpoint" / f);
+        const std::string b = file_bytes(tmp / (algo + "_parts") / "checkpoint" / f);
+        expect(!a.empty() && a == b, algo + ": resumed checkpoint file " + f + " differs from the uninterrupted run's");
+      }
     }
   }
   double total = failures;

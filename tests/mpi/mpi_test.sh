@@ -17,4 +17,10 @@ fi
 err=$("${mpi[@]}" "$parkrl" train --config "$src/scenarios/runs/rarlap_ppo.yaml" --steps 4096 --out "$tmp/cli" 2>&1 >/dev/null)
 code=$?
 if [[ $code -ne 2 || $(grep -c "already exists" <<<"$err") -ne 1 ]]; then echo "FAIL: existing folder: exit $code, '$err'"; exit 1; fi
+# A 2-rank checkpoint resumed by one process: refused, one line, status 2.
+err=$("$parkrl" train --resume --out "$tmp/cli" 2>&1 >/dev/null)
+code=$?
+if [[ $code -ne 2 || "$err" != *"written by 2 rank(s); resume it with as many (started with 1)" || $(wc -l <<<"$err") -ne 1 ]]; then
+  echo "FAIL: resume with another rank count: exit $code, '$err'"; exit 1
+fi
 echo "ok"
