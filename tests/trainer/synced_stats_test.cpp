@@ -4,15 +4,27 @@
 
 #include <gtest/gtest.h>
 
+#include "trainer/ppo.h"
+#include "trainer/probe_envs.h"
+
 namespace parkrl {
 namespace {
 
 class Twin final : public Communicator {
  public:
+  int sums = 0;          // allreduce calls
+  size_t floats = 0;     // float values in them (gradients)
   int rank() const override { return 0; }
   int size() const override { return 2; }
-  void sum(float* d, size_t n) override { for (size_t i = 0; i < n; ++i) d[i] *= 2; }
-  void sum(double* d, size_t n) override { for (size_t i = 0; i < n; ++i) d[i] *= 2; }
+  void sum(float* d, size_t n) override {
+    ++sums;
+    floats += n;
+    for (size_t i = 0; i < n; ++i) d[i] *= 2;
+  }
+  void sum(double* d, size_t n) override {
+    ++sums;
+    for (size_t i = 0; i < n; ++i) d[i] *= 2;
+  }
   void max(double*, size_t) override {}
   void broadcast(float*, size_t, int) override {}
   void broadcast(std::string*, int) override {}
@@ -39,6 +51,26 @@ TEST(SyncedStats, TwoRanksEqualOneProcessWithBothBatches) {
   std::vector<float> g = {0.5f, -2.0f};
   twin.mean(g.data(), g.size());
   EXPECT_EQ(g, (std::vector<float>{0.5f, -2.0f}));
+}
+
+TEST(SyncedStats, PpoCommunicatesWhatTheReadmeSays) {
+  // README (MPI): per update, epochs x minibatches gradient allreduces of
+  // every parameter, and per rollout step two small ones (observation and
+  // return statistics).
+  PpoConfig c;
+  c.rollout_steps = 64;
+  c.minibatch_size = 512;
+  c.epochs = 3;
+  c.hidden_units = 128;
+  ProbeEnv env(Probe::kIdentity, 16, 1);
+  Ppo ppo(c, 1, 1, 1);
+  Twin twin;
+  ppo.set_communicator(&twin);
+  env.reset();
+  ppo.iterate(env, 0.0, nullptr);
+  const int gradient_allreduces = 3 * (64 * 16 / 512);
+  EXPECT_EQ(twin.sums, gradient_allreduces + 2 * 64);
+  EXPECT_EQ(twin.floats, static_cast<size_t>(gradient_allreduces) * ppo.params().size());
 }
 
 }  // namespace
