@@ -11,8 +11,9 @@ env:
   max_steps: 400
   ray_collision_m: 0.2
   # parkrl's one change to the paper's observation: the heading in the third
-  # position slot (the paper's is Unity's constant height). Without it PPO
-  # reached 51 % in 2,000,000 steps (seed 1), with it 100 % (README).
+  # position slot (the paper's is Unity's constant height). PPO, 3 seeds x
+  # 200 episodes: 30.5 % with it, 25.7 % without (the difference's 95 %
+  # interval -0.3 to 9.7 points; README, docs/rarlap/table.md).
   rarlap_observe_heading: true
 envs: 16
 threads: 2
