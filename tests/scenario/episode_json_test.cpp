@@ -18,7 +18,7 @@ Episode two_step_episode() {
   e.final_position_error_m = 3.25;
   e.final_heading_error_deg = 12.0;
   e.milestone_reached = true;
-  e.steps.push_back({0.0, {1.0, 2.0, 0.5}, 0.0, 0.0, 1, {0.0, 0.0}, 0.0, 8.0});
+  e.steps.push_back({0.0, {1.0, 2.0, 0.5}, 0.0, 0.0, 1, {0.0, 0.0}, 0.0, 8.0, 1.0, {8.0, 8.0}});
   e.steps.push_back({0.1, {1.2, 2.0, 0.5}, -1.5, 0.1, -1, {0.25, -0.75}, -0.1, 2.5, 0.75, {2.5, 8.0}});
   e.rays.name = "two";
   e.rays.max_range_m = 8.0;
