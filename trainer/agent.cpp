@@ -269,8 +269,8 @@ class SacAgent : public Agent {
   }
   uint32_t weights_checksum() override {
     uint32_t c = crc32c(sac_.params().data(), sac_.params().size() * sizeof(float));
-    c ^= crc32c(sac_.target_params().data(), sac_.target_params().size() * sizeof(float)) * 31u;
-    return c ^ crc32c(&sac_.log_alpha(), sizeof(float));
+    c = crc32c(sac_.target_params().data(), sac_.target_params().size() * sizeof(float), c);
+    return crc32c(&sac_.log_alpha(), sizeof(float), c);
   }
 
  private:

@@ -42,22 +42,26 @@ MetricsFile load_run_file(const std::string& path) {
   return f;
 }
 
+LabelledPath parse_labelled_path(const std::string& arg) {
+  const size_t eq = arg.find('=');
+  LabelledPath r{eq == std::string::npos ? "" : arg.substr(0, eq), eq == std::string::npos ? arg : arg.substr(eq + 1)};
+  if (r.label.empty()) {
+    // runs/NAME/eval/metrics.json -> NAME; runs/NAME/progress.csv -> NAME
+    std::filesystem::path p = std::filesystem::path(r.path).parent_path();
+    if (p.filename() != "" && std::filesystem::path(r.path).extension() != ".csv") p = p.parent_path();
+    r.label = p.filename().string().empty() ? r.path : p.filename().string();
+  }
+  return r;
+}
+
 std::vector<RunGroup> group_run_files(const std::vector<std::string>& args) {
   std::vector<RunGroup> groups;
   for (const std::string& arg : args) {
-    const size_t eq = arg.find('=');
-    const std::string path = eq == std::string::npos ? arg : arg.substr(eq + 1);
-    MetricsFile f = load_run_file(path);
-    std::string label = eq == std::string::npos ? "" : arg.substr(0, eq);
-    if (label.empty()) {
-      // runs/NAME/eval/metrics.json -> NAME; runs/NAME/progress.csv -> NAME
-      std::filesystem::path p = std::filesystem::path(path).parent_path();
-      if (p.filename() != "" && std::filesystem::path(path).extension() != ".csv") p = p.parent_path();
-      label = p.filename().string().empty() ? path : p.filename().string();
-    }
-    auto it = std::find_if(groups.begin(), groups.end(), [&](const RunGroup& g) { return g.label == label; });
+    const LabelledPath run = parse_labelled_path(arg);
+    MetricsFile f = load_run_file(run.path);
+    auto it = std::find_if(groups.begin(), groups.end(), [&](const RunGroup& g) { return g.label == run.label; });
     if (it == groups.end()) {
-      groups.push_back({label, {}});
+      groups.push_back({run.label, {}});
       it = groups.end() - 1;
     }
     it->runs.push_back(std::move(f));

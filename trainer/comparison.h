@@ -24,8 +24,15 @@ struct RunGroup {
 // return_mean and success_rate. InputError naming the file otherwise.
 MetricsFile load_run_file(const std::string& path);
 
-// "label=path" or "path" (the label is then the run's folder name) arguments
-// into groups, in the order the labels first appear.
+// "label=path", or "path" with the run's folder name as the label
+// (RUN/eval/metrics.json -> RUN, RUN/progress.csv -> RUN).
+struct LabelledPath {
+  std::string label;
+  std::string path;
+};
+LabelledPath parse_labelled_path(const std::string& arg);
+
+// Such arguments into groups, in the order the labels first appear.
 std::vector<RunGroup> group_run_files(const std::vector<std::string>& args);
 
 struct PairComparison {

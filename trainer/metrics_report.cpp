@@ -7,6 +7,7 @@
 
 #include "core/error.h"
 #include "core/text_file.h"
+#include "scenario/json_text.h"
 
 namespace parkrl {
 
@@ -108,13 +109,7 @@ MetricsFile load_metrics_file(const std::string& path) {
   const std::string text = read_text_file(path);
   MetricsFile f;
   f.path = path;
-  Json j;
-  if (text.find_first_not_of(" \t\r\n") == std::string::npos) throw_input_error(path, 0, "empty file");
-  try {
-    j = Json::parse(text);
-  } catch (const Json::parse_error& e) {
-    throw_input_error(path, 0, std::string("malformed JSON: ") + e.what());
-  }
+  const Json j = parse_json_text(text, path);
   try {
     if (j.value("format", "") != "parkrl.metrics.v1") throw_input_error(path, 0, "not a parkrl.metrics.v1 file");
     f.run = j.at("run").get<std::string>();

@@ -298,17 +298,15 @@ TrainResult train(TrainConfig cfg, const TrainOptions& opt) {
       if (!std::isfinite(value) && bad.empty()) bad = key + " is not finite";
     }
     if (bad.empty() && !agent->finite()) bad = "a parameter is not finite";
-    double flags[3] = {bad.empty() ? 0.0 : 1.0, (opt.stop != nullptr && opt.stop->load()) ? 1.0 : 0.0, 0.0};
+    // One max-allreduce: the divergence and stop flags, and the weights'
+    // checksum with its negation (max and min over the ranks must agree).
+    const double checksum = ranks > 1 ? agent->weights_checksum() : 0.0;
+    double flags[4] = {bad.empty() ? 0.0 : 1.0, (opt.stop != nullptr && opt.stop->load()) ? 1.0 : 0.0, checksum, -checksum};
     if (ranks > 1) {
-      // Agreement of the weights: the checksum's max and min over the ranks.
-      const double c = agent->weights_checksum();
-      flags[2] = c;
-      double lo = -c;
-      comm.max(flags, 3);
-      comm.max(&lo, 1);
-      if (flags[2] != -lo) {
+      comm.max(flags, 4);
+      if (flags[2] != -flags[3]) {
         throw std::runtime_error("step " + std::to_string(steps) + ": the ranks' weights differ (checksums " +
-                                 std::to_string(-lo) + " - " + std::to_string(flags[2]) + ")");
+                                 std::to_string(-flags[3]) + " - " + std::to_string(flags[2]) + ")");
       }
     }
     if (flags[0] != 0.0) {

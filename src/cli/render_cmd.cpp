@@ -22,6 +22,7 @@
 #include "scenario/episode_json.h"
 #include "scenario/scenario_json.h"
 #include "scenario/spec_yaml.h"
+#include "trainer/comparison.h"
 #include "trainer/evaluate.h"
 #include "trainer/progress_log.h"
 
@@ -84,23 +85,25 @@ Series curve(const ProgressLog& log, const std::string& label, const std::string
   return {label, log.column("step"), log.has(column) ? log.column(column) : std::vector<double>{}};
 }
 
-int render_curves(const RenderFlags& f, StagedDir& out) {
+// Learning curves of training logs, every log read (and checked) before the
+// output folder is created.
+int render_curves(const RenderFlags& f) {
   std::vector<PlotPanel> panels{{"episode return (training)", {}},
                                 {"success rate (training)", {}, true, 0.0, 1.0},
                                 {"collision rate (training)", {}, true, 0.0, 1.0},
                                 {"curriculum lesson", {}}};
   for (const std::string& arg : f.curves) {
-    const size_t eq = arg.find('=');
-    const fs::path path = eq == std::string::npos ? arg : arg.substr(eq + 1);
-    const std::string label = eq != std::string::npos ? arg.substr(0, eq) : path.parent_path().filename().string();
-    const ProgressLog log = read_progress_log(path);
-    panels[0].series.push_back(curve(log, label, "return_mean"));
-    panels[1].series.push_back(curve(log, label, "success_rate"));
-    panels[2].series.push_back(curve(log, label, "collision_rate"));
-    panels[3].series.push_back(curve(log, label, "lesson"));
+    const LabelledPath run = parse_labelled_path(arg);
+    const ProgressLog log = read_progress_log(run.path);
+    panels[0].series.push_back(curve(log, run.label, "return_mean"));
+    panels[1].series.push_back(curve(log, run.label, "success_rate"));
+    panels[2].series.push_back(curve(log, run.label, "collision_rate"));
+    panels[3].series.push_back(curve(log, run.label, "lesson"));
   }
+  StagedDir out(f.out_dir, f.overwrite);
   write_png(plot_panels(panels, PlotStyle{}), (out.path() / "learning_curves.png").string());
-  std::printf("render: learning curves of %zu runs\n", f.curves.size());
+  out.commit();
+  std::printf("render: learning curves of %zu runs\nwrote %s/learning_curves.png\n", f.curves.size(), f.out_dir.c_str());
   return 0;
 }
 
@@ -110,17 +113,7 @@ int run_render(const RenderFlags& f) {
   if (f.colour != "speed" && f.colour != "gear") throw InputError("--colour must be speed or gear, found '" + f.colour + "'");
   if (f.episodes < 1) throw InputError("--episodes must be >= 1, found " + std::to_string(f.episodes));
   if (f.out_dir.empty()) throw InputError("--out DIR is required");
-  if (!f.curves.empty()) {
-    for (const std::string& c : f.curves) {  // read them all before creating anything
-      const size_t eq = c.find('=');
-      read_progress_log(eq == std::string::npos ? c : c.substr(eq + 1));
-    }
-    StagedDir out(f.out_dir, f.overwrite);
-    render_curves(f, out);
-    out.commit();
-    std::printf("wrote %s/learning_curves.png\n", f.out_dir.c_str());
-    return 0;
-  }
+  if (!f.curves.empty()) return render_curves(f);
   std::vector<Drawn> drawn;
   if (!f.from_dir.empty()) {
     drawn = read_episode_folder(f.from_dir, f.episodes);

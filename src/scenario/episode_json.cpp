@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "scenario/json_text.h"
 
 namespace parkrl {
 
@@ -66,13 +67,7 @@ std::string episode_to_json(const Episode& e) {
 }
 
 Episode episode_from_json(const std::string& text, const std::string& file) {
-  Json j;
-  if (text.find_first_not_of(" \t\r\n") == std::string::npos) throw_input_error(file, 0, "empty file");
-  try {
-    j = Json::parse(text);
-  } catch (const Json::parse_error& err) {
-    throw_input_error(file, 0, std::string("malformed JSON: ") + err.what());
-  }
+  const Json j = parse_json_text(text, file);
   try {
     if (j.at("format").get<std::string>() != "parkrl.episode.v1") {
       throw_input_error(file, 0, "not a parkrl.episode.v1 file (format '" + j.at("format").get<std::string>() + "')");

@@ -10,12 +10,14 @@
 //      at a checkpoint and resumed equals the uninterrupted run, on both
 //      ranks' checkpoint files.
 #include <cmath>
+#include <cstring>
 #include <cstdio>
 #include <filesystem>
 #include <string>
 #include <vector>
 
 #include "core/rng.h"
+#include "core/text_file.h"
 #include "trainer/checkpoint.h"
 #include "trainer/communicator.h"
 #include "trainer/crc32c.h"
@@ -96,8 +98,8 @@ uint32_t sac_identity(Communicator& comm, int iterations) {
     sac.iterate(env, steps, nullptr);
     steps += 4 * comm.size();
   }
-  uint32_t c = crc32c(sac.params().data(), sac.params().size() * sizeof(float));
-  return c ^ crc32c(&sac.log_alpha(), sizeof(float));
+  const uint32_t c = crc32c(sac.params().data(), sac.params().size() * sizeof(float));
+  return crc32c(&sac.log_alpha(), sizeof(float), c);
 }
 
 // Every rank's value, on every rank.
@@ -130,17 +132,6 @@ TrainResult run(Communicator& comm, const std::string& text, const std::filesyst
   opt.config_text = text;
   opt.comm = &comm;
   return train(parse_train_config(text, "tiny.yaml"), opt);
-}
-
-std::string file_bytes(const std::filesystem::path& p) {
-  std::FILE* f = std::fopen(p.c_str(), "rb");
-  if (f == nullptr) return "";
-  std::string s;
-  char buf[65536];
-  size_t n = 0;
-  while ((n = std::fread(buf, 1, sizeof(buf), f)) > 0) s.append(buf, n);
-  std::fclose(f);
-  return s;
 }
 
 int main_impl(int argc, char** argv) {
@@ -198,8 +189,8 @@ int main_impl(int argc, char** argv) {
     expect(second.steps == 1024, algo + ": the resumed run did not finish at step 1024");
     if (root) {
       for (const char* f : {"model.safetensors", "rank_1.safetensors", "rank_1.json"}) {
-        const std::string a = file_bytes(tmp / (algo + "_whole") / "checkpoint" / f);
-        const std::string b = file_bytes(tmp / (algo + "_parts") / "checkpoint" / f);
+        const std::string a = read_text_file((tmp / (algo + "_whole") / "checkpoint" / f).string());
+        const std::string b = read_text_file((tmp / (algo + "_parts") / "checkpoint" / f).string());
         expect(!a.empty() && a == b, algo + ": resumed checkpoint file " + f + " differs from the uninterrupted run's");
       }
     }
