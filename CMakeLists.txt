@@ -44,12 +44,14 @@ find_package(OpenMP REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
 find_package(PCL 1.13 REQUIRED COMPONENTS common io)  # name components (toolchain.md)
+find_package(ompl 1.5 REQUIRED)  # Reeds-Shepp curves (src/plan); no imported target, only OMPL_* variables
 
 # Every folder is a library whose link line states what it may use (DESIGN.md).
 add_subdirectory(src/core)
 add_subdirectory(src/sumo)
 add_subdirectory(src/scenario)
 add_subdirectory(src/sim)
+add_subdirectory(src/plan)
 add_subdirectory(src/env)
 add_subdirectory(src/render)
 add_subdirectory(trainer)

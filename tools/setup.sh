@@ -9,6 +9,7 @@ PARKRL_PACKAGES=(
   libpugixml-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
   libeigen3-dev libopencv-dev libode-dev libpcl-dev libboost-dev
   libopenmpi-dev openmpi-bin
+  libompl-dev
   libgtest-dev libgmock-dev libbenchmark-dev
 )
 

@@ -8,8 +8,9 @@ add_library(parkrl_cli_lib
   eval_cmd.cpp
   render_cmd.cpp
   compare_cmd.cpp
+  plan_cmd.cpp
 )
-target_link_libraries(parkrl_cli_lib PUBLIC parkrl_trainer parkrl_env parkrl_sim_pcl parkrl_sim parkrl_scenario parkrl_render parkrl_sumo
+target_link_libraries(parkrl_cli_lib PUBLIC parkrl_trainer parkrl_env parkrl_plan parkrl_sim_pcl parkrl_sim parkrl_scenario parkrl_render parkrl_sumo
   PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json)
 add_executable(parkrl main.cpp)
 target_link_libraries(parkrl PRIVATE parkrl_cli_lib CLI11::CLI11)

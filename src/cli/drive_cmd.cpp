@@ -1,5 +1,6 @@
 // parkrl drive: runs a built-in controller in the environment - `scripted`
-// (pure pursuit into the slot: the task is solvable) or `random` - prints
+// (Stanley into the slot), `planner` (Hybrid A* and a path tracker) or
+// `random` - prints
 // each episode and the success rate, and optionally writes the episodes
 // (JSON, CSV) and bird's-eye images into a folder that appears whole.
 #include <CLI/CLI.hpp>
@@ -13,6 +14,7 @@
 #include "core/error.h"
 #include "core/rng.h"
 #include "env/parking_env.h"
+#include "env/planner_driver.h"
 #include "env/scripted_driver.h"
 #include "render/episode_view.h"
 #include "scenario/episode_json.h"
@@ -29,19 +31,23 @@ struct DriveConfig {
   std::string mode = "full";
   std::string reward;  // default: mar for rarlap, pose for full
   int episodes = 10;
+  int max_steps = 0;  // 0: the env's default
   uint64_t seed = 1;
   std::string out_dir;
   bool overwrite = false;
 };
 
 int run_drive(const DriveConfig& cfg) {
-  if (cfg.controller != "scripted" && cfg.controller != "random") {
-    throw InputError("--controller: unknown controller '" + cfg.controller + "' (known: scripted, random)");
+  if (cfg.controller != "scripted" && cfg.controller != "random" && cfg.controller != "planner") {
+    throw InputError("--controller: unknown controller '" + cfg.controller + "' (known: scripted, planner, random)");
   }
   if (cfg.mode != "rarlap" && cfg.mode != "full") {
     throw InputError("--mode: unknown mode '" + cfg.mode + "' (known: rarlap, full)");
   }
   if (cfg.episodes < 1) throw InputError("--episodes must be >= 1, found " + std::to_string(cfg.episodes));
+  if (cfg.controller == "planner" && cfg.mode != "full") {
+    throw InputError("--controller planner drives the full mode (steering and signed speed), not --mode " + cfg.mode);
+  }
   const bool rarlap = cfg.mode == "rarlap";
   const RewardKind reward = parse_reward_kind(cfg.reward.empty() ? (rarlap ? "mar" : "pose") : cfg.reward, "--reward");
   EnvConfig env_cfg;
@@ -50,11 +56,14 @@ int run_drive(const DriveConfig& cfg) {
   } else {
     env_cfg.reward = reward;
   }
+  if (cfg.max_steps < 0) throw InputError("--max-steps must be >= 0, found " + std::to_string(cfg.max_steps));
+  if (cfg.max_steps > 0) env_cfg.max_steps = cfg.max_steps;
   auto sampler = std::make_shared<GeneratorSampler>(
       std::make_shared<const ScenarioGenerator>(load_scenario_spec(cfg.scenario_file)));
   ParkingEnv env(env_cfg, sampler, cfg.seed);
   env.set_recording(true);
   ScriptedDriver driver;
+  PlannerDriver planner;
   Rng random(cfg.seed);
   std::unique_ptr<StagedDir> out;
   if (!cfg.out_dir.empty()) out = std::make_unique<StagedDir>(cfg.out_dir, cfg.overwrite);
@@ -63,12 +72,22 @@ int run_drive(const DriveConfig& cfg) {
   std::vector<float> action(env.spec().action_size);
   int successes = 0;
   double total_steps = 0.0;
+  double planning_s = 0.0;  // the planner's search time, replans included
   for (int ep = 0; ep < cfg.episodes; ++ep) {
+    int replans_seen = 0;
     env.reset(obs.data());
-    driver.plan(env);
+    if (cfg.controller == "planner") {
+      planner.plan(env);
+      planning_s += planner.planning_time_s();
+    } else {
+      driver.plan(env);
+    }
     StepResult r;
     while (!r.terminated && !r.truncated) {
-      if (cfg.controller == "scripted") {
+      if (cfg.controller == "planner") {
+        planner.act(env, action.data());
+        if (planner.replans() > replans_seen) planning_s += planner.last_plan().time_s, replans_seen = planner.replans();
+      } else if (cfg.controller == "scripted") {
         driver.act(env, action.data());
       } else {
         for (float& a : action) a = static_cast<float>(random.uniform(-1.0, 1.0));
@@ -81,6 +100,12 @@ int run_drive(const DriveConfig& cfg) {
     std::printf("episode %3d  seed %20llu  %-13s  %4d steps  return %9.2f  position error %5.2f m  heading error %5.1f deg%s\n",
                 ep, static_cast<unsigned long long>(e.scenario_seed), to_string(e.outcome), r.info.episode_length,
                 e.episode_return, e.final_position_error_m, e.final_heading_error_deg, e.parked ? "  parked" : "");
+    if (cfg.controller == "planner") {
+      const PlanResult& p = planner.last_plan();
+      std::printf("             plan: %s, %.1f m, %d cusps, %d expansions, %.1f ms in all, %d replans%s%s\n",
+                  p.found ? "found" : "no path", p.path.length_m, p.path.cusps, p.expansions,
+                  1e3 * planner.planning_time_s(), planner.replans(), p.found ? "" : ": ", p.why_not.c_str());
+    }
     if (out) {
       char name[32];
       std::snprintf(name, sizeof(name), "episode_%03d", ep);
@@ -96,6 +121,7 @@ int run_drive(const DriveConfig& cfg) {
   std::printf("drive: %s controller, %s mode, %s reward: %d/%d successes (%.0f %%), %.1f steps per episode\n",
               cfg.controller.c_str(), cfg.mode.c_str(), to_string(reward), successes, cfg.episodes,
               100.0 * successes / cfg.episodes, total_steps / cfg.episodes);
+  if (cfg.controller == "planner") std::printf("drive: planning %.1f ms per episode\n", 1e3 * planning_s / cfg.episodes);
   if (out) {
     out->commit();
     std::printf("wrote %s\n", cfg.out_dir.c_str());
@@ -107,12 +133,14 @@ int run_drive(const DriveConfig& cfg) {
 
 CommandRun add_drive_command(CLI::App& app) {
   auto cfg = std::make_shared<DriveConfig>();
-  app.add_option("--controller", cfg->controller, "scripted | random")->capture_default_str();
+  app.add_option("--controller", cfg->controller, "scripted | planner (Hybrid A* + tracker) | random")->capture_default_str();
   app.add_option("--scenario", cfg->scenario_file, "scenario spec (YAML)")->capture_default_str();
   app.add_option("--mode", cfg->mode, "control mode: rarlap | full")->capture_default_str();
   app.add_option("--reward", cfg->reward, "gor | dpr | mar | pose (default: mar for rarlap, pose for full)");
   app.add_option("--episodes", cfg->episodes, "episodes to drive")->capture_default_str();
   app.add_option("--seed", cfg->seed, "seed of the episodes' scenarios")->capture_default_str();
+  app.add_option("--max-steps", cfg->max_steps, "decisions per episode before a timeout (0: the env's 300, 400 in rarlap mode)")
+      ->capture_default_str();
   app.add_option("--out", cfg->out_dir, "write episodes (JSON, CSV) and images here");
   app.add_flag("--overwrite", cfg->overwrite, "replace an existing --out folder");
   return [cfg] { return run_drive(*cfg); };

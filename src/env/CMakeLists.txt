@@ -5,5 +5,6 @@ add_library(parkrl_env
   parking_env.cpp
   vec_env.cpp
   scripted_driver.cpp
+  planner_driver.cpp
 )
-target_link_libraries(parkrl_env PUBLIC parkrl_sim parkrl_scenario PRIVATE OpenMP::OpenMP_CXX)
+target_link_libraries(parkrl_env PUBLIC parkrl_sim parkrl_plan parkrl_scenario PRIVATE OpenMP::OpenMP_CXX)

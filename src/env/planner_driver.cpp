@@ -1,0 +1,63 @@
+#include "env/planner_driver.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/error.h"
+
+namespace parkrl {
+
+void command_to_full_action(const EnvConfig& config, const VehicleParams& vehicle, double steer_rad,
+                            double speed_m_s, float* action) {
+  action[0] = static_cast<float>(std::clamp(steer_rad / vehicle.max_steer_rad, -1.0, 1.0));
+  // Beyond the dead band the env's speed grows linearly: invert that.
+  const double band = config.full_stop_deadband;
+  if (speed_m_s == 0.0) {
+    action[1] = 0.0f;
+  } else if (speed_m_s > 0.0) {
+    action[1] = static_cast<float>(std::clamp(band + (1.0 - band) * speed_m_s / config.full_max_speed_m_s, 0.0, 1.0));
+  } else {
+    action[1] = static_cast<float>(std::clamp(-band + (1.0 - band) * speed_m_s / config.full_max_reverse_m_s, -1.0, 0.0));
+  }
+}
+
+PlannerDriver::PlannerDriver(const PlannerDriverConfig& config) : config_(config) {}
+PlannerDriver::~PlannerDriver() = default;
+
+bool PlannerDriver::plan(const ParkingEnv& env) {
+  if (env.config().control != ControlMode::kFull) {
+    throw InputError("the planner controller drives the full control mode (steering and signed speed), not '" +
+                     std::string(to_string(env.config().control)) + "'");
+  }
+  planner_ = std::make_unique<HybridAStar>(env.world().scenario(), env.vehicle(), config_.planner);
+  tracker_ = std::make_unique<PathTracker>(env.vehicle(), config_.tracker);
+  planning_time_s_ = 0.0;
+  replans_ = 0;
+  return replan(env);
+}
+
+bool PlannerDriver::replan(const ParkingEnv& env) {
+  last_ = planner_->plan(env.world().state().pose);
+  planning_time_s_ += last_.time_s;
+  if (last_.found) tracker_->set_path(last_.path.poses);
+  return last_.found;
+}
+
+void PlannerDriver::act(const ParkingEnv& env, float* action) {
+  const VehicleState& s = env.world().state();
+  const double dt = env.config().control_period_s;
+  if (!last_.found) {
+    command_to_full_action(env.config(), env.vehicle(), 0.0, 0.0, action);
+    return;
+  }
+  TrackerCommand cmd = tracker_->command(s.pose, s.speed_m_s, s.steer_rad, dt);
+  if (cmd.off_track && replans_ < config_.max_replans && std::abs(s.speed_m_s) < 0.3) {
+    ++replans_;
+    if (replan(env)) cmd = tracker_->command(s.pose, s.speed_m_s, s.steer_rad, dt);
+  } else if (cmd.off_track && replans_ < config_.max_replans) {
+    cmd.speed_m_s = 0.0;  // stop first, then plan from a standing car
+  }
+  command_to_full_action(env.config(), env.vehicle(), cmd.steer_rad, cmd.speed_m_s, action);
+}
+
+}  // namespace parkrl

@@ -1,0 +1,403 @@
+#include "plan/hybrid_astar.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <queue>
+#include <unordered_map>
+#include <unordered_set>
+
+namespace parkrl {
+
+namespace {
+
+// The rear axle after driving `d_m` (signed) on curvature `kappa_per_m`
+// (signed, left positive, relative to the car's heading).
+Pose2 arc_advance(const Pose2& p, double kappa_per_m, double d_m) {
+  Pose2 q = p;
+  const double dphi = kappa_per_m * d_m;
+  if (std::abs(dphi) < 1e-9) {
+    q.x_m += d_m * std::cos(p.heading_rad);
+    q.y_m += d_m * std::sin(p.heading_rad);
+    return q;
+  }
+  const double r = 1.0 / kappa_per_m;
+  q.x_m += r * (std::sin(p.heading_rad + dphi) - std::sin(p.heading_rad));
+  q.y_m += r * (std::cos(p.heading_rad) - std::cos(p.heading_rad + dphi));
+  q.heading_rad = wrap_angle_rad(p.heading_rad + dphi);
+  return q;
+}
+
+// The share of the search budget spent without funnel goals first.
+constexpr double kPlainBudgetShare = 0.4;
+// A funnel move shorter than this ends the funnel.
+constexpr double kMinFunnelMoveM = 0.2;
+// Shifted goals keep this much of the slot's spare length at each end.
+constexpr double kGoalShiftSpareM = 0.1;
+// The smaller slot margin applies while the car's centre is within this of the target slot.
+constexpr double kSlotZoneM = 1.0;
+
+}  // namespace
+
+int count_cusps(const std::vector<GearPose>& poses) {
+  int n = 0;
+  for (size_t i = 1; i < poses.size(); ++i) n += poses[i].gear != poses[i - 1].gear ? 1 : 0;
+  return n;
+}
+
+double path_length_m(const std::vector<GearPose>& poses) {
+  double len = 0.0;
+  for (size_t i = 1; i < poses.size(); ++i) len += (poses[i].pose.position() - poses[i - 1].pose.position()).norm();
+  return len;
+}
+
+// One search's scratch state: nodes, the open heap and the lattice table.
+struct HybridAStar::Search {
+  struct Node {
+    Pose2 rear;
+    double g = 0.0;
+    int parent = -1;
+    int gear = 1;         // of the primitive that reached it
+    int steer = -1;       // index of its steering sample; -1 for the start
+  };
+  std::vector<Node> nodes;
+  using Entry = std::pair<double, int>;  // f, node
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
+  std::unordered_map<uint64_t, int> best;  // lattice cell -> its cheapest node so far
+  std::unordered_set<uint64_t> closed;
+};
+
+// A candidate analytic expansion: the Reeds-Shepp path (with its final
+// straight) from a node, the goal it reaches and the solution's total cost.
+struct HybridAStar::Shot {
+  RsPath path;
+  int goal = -1;
+  double cost = 0.0;
+};
+
+HybridAStar::HybridAStar(const Scenario& scenario, const VehicleParams& vehicle, const PlannerConfig& config)
+    : scenario_(scenario), vehicle_(vehicle), config_(config),
+      max_steer_rad_(config.steer_limit_fraction * vehicle.max_steer_rad),
+      radius_m_(vehicle.wheelbase_m / std::tan(max_steer_rad_)),
+      checker_(scenario, vehicle.length_m, vehicle.width_m, config.margin_m) {
+  near_slot_ = scenario.target.box;
+  near_slot_.length_m += 2.0 * kSlotZoneM;
+  near_slot_.width_m += 2.0 * kSlotZoneM;
+  // The disc about the rear axle that the footprint always covers: a rear
+  // axle whose grid cell lies nearer a static than that (less the cell's
+  // half diagonal) is certainly in collision, so the grid distance never
+  // overestimates.
+  const double rear_overhang_m = 0.5 * (vehicle.length_m - vehicle.wheelbase_m);
+  const double disc_m = std::min(0.5 * vehicle.width_m, rear_overhang_m);
+  const double clearance_m = std::max(0.0, disc_m - std::sqrt(0.5) * config.grid_resolution_m);
+  // Goals: the slot centre at each accepted heading, and shifted along the
+  // slot's length as far as the footprint stays inside it; the grid
+  // heuristic of the centre serves the shifted goals too.
+  const OrientedBox& slot = scenario.target.box;
+  const double shift_m = std::max(0.0, 0.5 * (slot.length_m - vehicle.length_m) - kGoalShiftSpareM);
+  const Vec2 along = heading_dir(slot.heading_rad);
+  for (size_t hi = 0; hi < scenario.target.goal_headings_rad.size(); ++hi) {
+    const double h = scenario.target.goal_headings_rad[hi];
+    const Pose2 centre_rear = rear_of({slot.centre_m.x(), slot.centre_m.y(), h});
+    auto grid = std::make_shared<const GridHeuristic>(scenario, centre_rear.position(), clearance_m,
+                                                      config.grid_resolution_m);
+    for (double shift : {0.0, shift_m, -shift_m}) {
+      const Vec2 c = slot.centre_m + shift * along;
+      goals_.push_back({rear_of({c.x(), c.y(), h}), static_cast<int>(hi), shift != 0.0, grid});
+      if (shift_m <= 0.0) break;
+    }
+  }
+  const size_t base_goals = goals_.size();
+  for (size_t i = 0; i < base_goals; ++i) {
+    if (!goals_[i].shifted) add_funnels(Goal(goals_[i]));
+  }
+  rs_ = std::make_unique<ReedsShepp>(radius_m_);
+}
+
+void HybridAStar::add_funnels(const Goal& goal) {
+  const double step = config_.path_step_m;
+  // Full lock: the moves are short and slow, and the slot is where every
+  // centimetre of turning counts.
+  const double lock_kappa = std::tan(vehicle_.max_steer_rad) / vehicle_.wheelbase_m;
+  for (int first_gear : {1, -1}) {
+    for (int side : {1, -1}) {
+      for (bool straight_first : {false, true}) {
+        // The way out: poses with the gear of the move that reaches them.
+        std::vector<GearPose> out{{goal.rear, 0}};
+        const int moves = config_.funnel_moves + (straight_first ? 1 : 0);
+        for (int move = 0; move < moves; ++move) {
+          // A straight first move backs up to the room behind, then the turning starts the other way.
+          const bool straight = straight_first && move == 0;
+          const int gear = ((move + (straight_first ? 1 : 0)) % 2 == 0) ? first_gear : -first_gear;
+          // Steering that keeps the heading turning towards `side` in either gear.
+          const double kappa = straight ? 0.0 : side * gear * lock_kappa;
+          const Pose2 from = out.back().pose;
+          const size_t before = out.size();
+          for (double d = step; d <= config_.funnel_move_m + 1e-9; d += step) {
+            const Pose2 q = arc_advance(from, kappa, gear * d);
+            if (!pose_free(centre_of(q))) break;
+            out.push_back({q, gear});
+          }
+          if (out.size() - before < static_cast<size_t>(kMinFunnelMoveM / step)) {
+            out.resize(before);
+            if (straight) continue;  // no room behind: start turning at once
+            break;
+          }
+          if (straight) continue;  // a funnel goal only once the turning has begun
+          // A funnel goal at the end of this move: the way back in is `out` reversed.
+          Goal g = goal;
+          g.shifted = true;
+          g.rear = out.back().pose;
+          g.tail.clear();
+          g.tail_cost_m = 0.0;
+          for (size_t k = out.size() - 1; k-- > 0;) {
+            const int park_gear = -out[k + 1].gear;
+            g.tail.push_back({out[k].pose, park_gear});
+            g.tail_cost_m += step * (park_gear < 0 ? config_.reverse_cost_factor : 1.0);
+          }
+          g.tail_cost_m += config_.gear_change_cost_m * count_cusps(g.tail);
+          goals_.push_back(std::move(g));
+        }
+      }
+    }
+  }
+}
+
+HybridAStar::~HybridAStar() = default;
+
+Pose2 HybridAStar::rear_of(const Pose2& c) const {
+  const double h = 0.5 * vehicle_.wheelbase_m;
+  return {c.x_m - h * std::cos(c.heading_rad), c.y_m - h * std::sin(c.heading_rad), c.heading_rad};
+}
+
+Pose2 HybridAStar::centre_of(const Pose2& r) const {
+  const double h = 0.5 * vehicle_.wheelbase_m;
+  return {r.x_m + h * std::cos(r.heading_rad), r.y_m + h * std::sin(r.heading_rad), r.heading_rad};
+}
+
+bool HybridAStar::pose_free(const Pose2& centre) const {
+  const bool near = near_slot_.contains(centre.position());
+  return checker_.free_with_margin(centre, near ? std::min(config_.slot_margin_m, config_.margin_m) : config_.margin_m);
+}
+
+double HybridAStar::heuristic_m(const Pose2& rear) const {
+  double h = GridHeuristic::kUnreached;
+  for (const Goal& g : goals_) {
+    if (!g.shifted) h = std::min(h, std::max(rs_->distance_m(rear, g.rear), g.grid->distance_m(rear.position())));
+  }
+  return h;
+}
+
+PlanResult HybridAStar::plan(const Pose2& start) const {
+  // Funnel goals end in full-lock wiggles: the tracker has no steering left
+  // to correct there, so they are the fallback when plain shots fail.
+  const bool has_funnels = std::any_of(goals_.begin(), goals_.end(), [](const Goal& g) { return !g.tail.empty(); });
+  const double plain_share = has_funnels ? kPlainBudgetShare : 1.0;
+  PlanResult plain = search(start, false, plain_share);
+  if (plain.found || !has_funnels) return plain;
+  PlanResult funnel = search(start, true, 1.0 - plain_share);
+  funnel.expansions += plain.expansions;
+  funnel.time_s += plain.time_s;
+  return funnel;
+}
+
+PlanResult HybridAStar::search(const Pose2& start, bool funnels, double budget_share) const {
+  using Clock = std::chrono::steady_clock;
+  const auto t0 = Clock::now();
+  PlanResult result;
+  auto finish = [&](const std::string& why) {
+    result.time_s = std::chrono::duration<double>(Clock::now() - t0).count();
+    result.why_not = why;
+    return result;
+  };
+  if (goals_.empty()) return finish("the target has no goal heading");
+  if (std::none_of(goals_.begin(), goals_.end(), [&](const Goal& g) { return pose_free(centre_of(g.rear)); })) {
+    return finish("the goal pose itself is blocked");
+  }
+  const Pose2 start_rear = rear_of(start);
+  const double h0 = heuristic_m(start_rear);
+  if (!std::isfinite(h0)) return finish("the goal cannot be reached from the start (the grid search finds no way)");
+
+  const double res_xy = config_.xy_resolution_m;
+  const double res_th = deg_to_rad(config_.heading_resolution_deg);
+  const int heading_bins = std::max(1, static_cast<int>(std::lround(2.0 * kPi / res_th)));
+  const Vec2 origin = scenario_.bounds.min_m;
+  auto cell_of = [&](const Pose2& r) {
+    const uint64_t ix = static_cast<uint64_t>(std::max(0.0, std::floor((r.x_m - origin.x()) / res_xy)));
+    const uint64_t iy = static_cast<uint64_t>(std::max(0.0, std::floor((r.y_m - origin.y()) / res_xy)));
+    const double th = r.heading_rad < 0.0 ? r.heading_rad + 2.0 * kPi : r.heading_rad;
+    const uint64_t it = static_cast<uint64_t>(std::lround(th / res_th)) % static_cast<uint64_t>(heading_bins);
+    return (ix << 40) | (iy << 16) | it;
+  };
+
+  // The primitives: curvatures of the steering samples.
+  const int n_steer = std::max(1, config_.steer_samples);
+  std::vector<double> steer_rad(static_cast<size_t>(n_steer));
+  for (int k = 0; k < n_steer; ++k) steer_rad[k] = n_steer == 1 ? 0.0 : max_steer_rad_ * (-1.0 + 2.0 * k / (n_steer - 1));
+  const double step = config_.primitive_length_m;
+  const int sub = std::max(1, static_cast<int>(std::ceil(step / config_.check_step_m)));
+
+  Search s;
+  s.nodes.reserve(4096);
+  s.nodes.push_back({start_rear, 0.0, -1, 1, -1});
+  s.open.push({config_.heuristic_weight * h0, 0});
+  s.best[cell_of(start_rear)] = 0;
+
+  // Collision-free shots from a node to a goal: a Reeds-Shepp path to a
+  // pose short of the goal, then a straight into it. Checked from the end
+  // backwards, where the obstacles are.
+  std::vector<GearPose> shot;
+  auto shot_clear = [&](const Pose2& from, const Shot& c) {
+    shot.clear();
+    rs_sample(from, c.path, radius_m_, config_.check_step_m, &shot);
+    for (auto it = shot.rbegin(); it != shot.rend(); ++it) {
+      if (!pose_free(centre_of(it->pose))) return false;
+    }
+    return true;
+  };
+  auto shot_cost = [&](const Search::Node& node, const Shot& c) {
+    double cost = 0.0;
+    int gear = node.steer >= 0 ? node.gear : 0;
+    for (const RsSegment& seg : c.path.segments) {
+      const int g = seg.length_m < 0.0 ? -1 : 1;
+      cost += std::abs(seg.length_m) * (g < 0 ? config_.reverse_cost_factor : 1.0);
+      if (gear != 0 && g != gear) cost += config_.gear_change_cost_m;
+      gear = g;
+    }
+    const Goal& goal = goals_[static_cast<size_t>(c.goal)];
+    if (!goal.tail.empty()) {
+      cost += goal.tail_cost_m;
+      if (gear != 0 && goal.tail.front().gear != gear) cost += config_.gear_change_cost_m;
+    }
+    return node.g + cost;
+  };
+  auto try_shot = [&](const Search::Node& node, Shot* out) {
+    bool any = false;
+    for (size_t gi = 0; gi < goals_.size(); ++gi) {
+      if (!funnels && !goals_[gi].tail.empty()) continue;
+      const Pose2& goal = goals_[gi].rear;
+      bool this_goal = false;
+      const bool funnel = !goals_[gi].tail.empty();
+      for (double straight : {config_.final_straight_m, 0.5 * config_.final_straight_m, 0.0}) {
+        if (funnel && straight > 0.0) continue;
+        for (int gear : {1, -1}) {
+          if (straight <= 0.0 && gear < 0) continue;
+          const Pose2 pre{goal.x_m - gear * straight * std::cos(goal.heading_rad),
+                          goal.y_m - gear * straight * std::sin(goal.heading_rad), goal.heading_rad};
+          Shot c;
+          c.path = rs_->path(node.rear, pre);
+          if (straight > 0.0) {
+            c.path.segments.push_back({RsSegmentKind::kStraight, gear * straight});
+            c.path.length_m += straight;
+          }
+          c.goal = static_cast<int>(gi);
+          c.cost = shot_cost(node, c);
+          if (any && c.cost >= out->cost) continue;
+          if (!shot_clear(node.rear, c)) continue;
+          *out = std::move(c);
+          any = this_goal = true;
+        }
+        if (this_goal) break;  // the longest straight that fits
+      }
+    }
+    return any;
+  };
+
+  int found_node = -1;
+  Shot found;
+  int expansions = 0;
+  int refine_left = -1;  // expansions left to look for a cheaper solution once one is found
+  while (!s.open.empty()) {
+    const auto [f, ni] = s.open.top();
+    s.open.pop();
+    const uint64_t key = cell_of(s.nodes[ni].rear);
+    if (s.closed.count(key)) continue;
+    s.closed.insert(key);
+    const Search::Node node = s.nodes[ni];
+    ++expansions;
+    const bool out_of_time = (expansions & 255) == 0 &&
+                             std::chrono::duration<double>(Clock::now() - t0).count() > budget_share * config_.max_time_s;
+    if (out_of_time || expansions > budget_share * config_.max_expansions) {
+      if (found_node >= 0) break;  // the best solution so far
+      result.expansions = expansions;
+      return finish(out_of_time ? "time limit reached" : "expansion limit reached");
+    }
+    // Analytic expansion.
+    double grid_m = GridHeuristic::kUnreached;
+    for (const Goal& g : goals_) grid_m = std::min(grid_m, g.grid->distance_m(node.rear.position()));
+    const int every = grid_m < config_.shot_near_within_m ? config_.shot_every_near : config_.shot_every;
+    if (expansions % std::max(1, every) == 1 || every == 1) {
+      Shot c;
+      if (try_shot(node, &c) && (found_node < 0 || c.cost < found.cost)) {
+        found_node = ni;
+        found = std::move(c);
+        if (refine_left < 0) refine_left = config_.refine_expansions;
+      }
+    }
+    if (refine_left >= 0 && refine_left-- == 0) break;
+    if (found_node >= 0 && f >= found.cost) break;  // nothing left in the heap can be cheaper
+    // Successors.
+    for (int gear : {1, -1}) {
+      for (int k = 0; k < n_steer; ++k) {
+        const double kappa = std::tan(steer_rad[k]) / vehicle_.wheelbase_m;
+        Pose2 q = node.rear;
+        bool clear = true;
+        for (int j = 1; j <= sub && clear; ++j) {
+          q = arc_advance(node.rear, kappa, gear * step * j / sub);
+          clear = pose_free(centre_of(q));
+        }
+        if (!clear) continue;
+        const uint64_t ck = cell_of(q);
+        if (s.closed.count(ck)) continue;
+        double g = node.g + step * (gear < 0 ? config_.reverse_cost_factor : 1.0) +
+                   config_.steer_cost_m_per_m * step * std::abs(steer_rad[k]) / max_steer_rad_;
+        if (node.steer >= 0) {
+          if (gear != node.gear) g += config_.gear_change_cost_m;
+          g += config_.steer_change_cost_m * std::abs(steer_rad[k] - steer_rad[node.steer]) / max_steer_rad_;
+        }
+        auto it = s.best.find(ck);
+        if (it != s.best.end() && s.nodes[it->second].g <= g) continue;
+        const double h = heuristic_m(q);
+        if (!std::isfinite(h)) continue;
+        s.nodes.push_back({q, g, ni, gear, k});
+        const int idx = static_cast<int>(s.nodes.size()) - 1;
+        s.best[ck] = idx;
+        s.open.push({g + config_.heuristic_weight * h, idx});
+      }
+    }
+  }
+  result.expansions = expansions;
+  if (found_node < 0) return finish("the search space is exhausted: no collision-free path");
+
+  // The path: the primitives from the start to the shot's node, then the shot.
+  std::vector<int> chain;
+  for (int i = found_node; i >= 0; i = s.nodes[i].parent) chain.push_back(i);
+  std::reverse(chain.begin(), chain.end());
+  std::vector<GearPose> rear;
+  rear.push_back({start_rear, chain.size() > 1 ? s.nodes[chain[1]].gear : 1});
+  const double out_step = config_.path_step_m;
+  const int out_sub = std::max(1, static_cast<int>(std::ceil(step / out_step)));
+  for (size_t c = 1; c < chain.size(); ++c) {
+    const Search::Node& from = s.nodes[chain[c - 1]];
+    const Search::Node& to = s.nodes[chain[c]];
+    const double kappa = std::tan(steer_rad[to.steer]) / vehicle_.wheelbase_m;
+    for (int j = 1; j <= out_sub; ++j) rear.push_back({arc_advance(from.rear, kappa, to.gear * step * j / out_sub), to.gear});
+  }
+  rs_sample(s.nodes[found_node].rear, found.path, radius_m_, out_step, &rear);
+  const Goal& reached = goals_[static_cast<size_t>(found.goal)];
+  rear.insert(rear.end(), reached.tail.begin(), reached.tail.end());
+  if (rear.size() > 1 && chain.size() == 1) rear[0].gear = rear[1].gear;
+  result.found = true;
+  result.shot_length_m = found.path.length_m;
+  result.path.goal = goals_[static_cast<size_t>(found.goal)].heading;
+  result.path.poses.reserve(rear.size());
+  for (const GearPose& r : rear) {
+    const Pose2 c = centre_of(r.pose);
+    result.path.poses.push_back({c, r.gear, !checker_.free(c)});
+  }
+  result.path.length_m = path_length_m(result.path.poses);
+  result.path.cusps = count_cusps(result.path.poses);
+  return finish("");
+}
+
+}  // namespace parkrl

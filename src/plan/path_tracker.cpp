@@ -1,0 +1,130 @@
+#include "plan/path_tracker.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace parkrl {
+
+PathTracker::PathTracker(const VehicleParams& vehicle, const TrackerConfig& config)
+    : vehicle_(vehicle), config_(config) {}
+
+Pose2 PathTracker::rear_of(const Pose2& c) const {
+  const double h = 0.5 * vehicle_.wheelbase_m;
+  return {c.x_m - h * std::cos(c.heading_rad), c.y_m - h * std::sin(c.heading_rad), c.heading_rad};
+}
+
+void PathTracker::set_path(const std::vector<GearPose>& path) {
+  segments_.clear();
+  current_ = 0;
+  progress_ = 0;
+  waited_s_ = 0.0;
+  for (size_t i = 1; i < path.size(); ++i) {
+    if (segments_.empty() || path[i].gear != segments_.back().gear) {
+      Segment seg;
+      seg.gear = path[i].gear;
+      seg.rear.push_back(rear_of(path[i - 1].pose));
+      seg.s_m.push_back(0.0);
+      seg.tight.push_back(path[i - 1].tight);
+      segments_.push_back(std::move(seg));
+    }
+    Segment& seg = segments_.back();
+    const Pose2 r = rear_of(path[i].pose);
+    seg.s_m.push_back(seg.s_m.back() + (r.position() - seg.rear.back().position()).norm());
+    seg.rear.push_back(r);
+    seg.tight.push_back(path[i].tight);
+  }
+  // Heading-frame curvature dtheta / ds, s signed along the heading.
+  for (Segment& seg : segments_) {
+    const size_t n = seg.rear.size();
+    seg.kappa.assign(n, 0.0);
+    for (size_t i = 0; i + 1 < n; ++i) {
+      const double ds = seg.s_m[i + 1] - seg.s_m[i];
+      if (ds > 1e-6) seg.kappa[i] = wrap_angle_rad(seg.rear[i + 1].heading_rad - seg.rear[i].heading_rad) / (seg.gear * ds);
+    }
+    if (n >= 2) seg.kappa[n - 1] = seg.kappa[n - 2];
+  }
+}
+
+TrackerCommand PathTracker::command(const Pose2& pose_centre, double speed_m_s, double steer_rad, double dt_s) {
+  TrackerCommand cmd;
+  if (finished()) {
+    cmd.done = true;
+    cmd.steer_rad = steer_rad;
+    cmd.segment = current_;
+    return cmd;
+  }
+  const Segment& seg = segments_[static_cast<size_t>(current_)];
+  const int n = static_cast<int>(seg.rear.size());
+  const Pose2 rear = rear_of(pose_centre);
+  // Progress: the nearest path pose, searched forwards within a few metres.
+  int best = progress_;
+  double best_d = (seg.rear[static_cast<size_t>(best)].position() - rear.position()).squaredNorm();
+  for (int i = progress_ + 1; i < std::min(n, progress_ + 120); ++i) {
+    const double d = (seg.rear[static_cast<size_t>(i)].position() - rear.position()).squaredNorm();
+    if (d < best_d) best_d = d, best = i;
+  }
+  progress_ = best;
+  const Pose2& p = seg.rear[static_cast<size_t>(best)];
+  const Vec2 t = heading_dir(p.heading_rad);
+  const Vec2 d = rear.position() - p.position();
+  const double e = t.x() * d.y() - t.y() * d.x();  // left of the path's heading: > 0
+  const double psi = wrap_angle_rad(rear.heading_rad - p.heading_rad);
+  const double along_m = seg.gear * t.dot(d);      // beyond pose `best` in the direction of travel
+  const double driven_m = seg.s_m[static_cast<size_t>(best)] + along_m;
+  const double remaining_m = seg.s_m.back() - driven_m;
+  cmd.lateral_error_m = e;
+  cmd.heading_error_rad = psi;
+  cmd.segment = current_;
+  cmd.off_track = std::abs(e) > config_.off_track_lateral_m ||
+                  std::abs(psi) > deg_to_rad(config_.off_track_heading_deg);
+
+  // Steering: feed-forward curvature ahead plus the error feedback.
+  const double preview_s_m = driven_m + config_.preview_m + std::abs(speed_m_s) * config_.preview_s;
+  const int j = static_cast<int>(std::lower_bound(seg.s_m.begin(), seg.s_m.end(), preview_s_m) - seg.s_m.begin());
+  const double kappa_path = seg.kappa[static_cast<size_t>(std::min(j, n - 1))];
+  const double kappa = kappa_path - config_.k_lateral_per_m2 * e - config_.k_heading_per_m * seg.gear * psi;
+  cmd.steer_rad = std::clamp(std::atan(vehicle_.wheelbase_m * kappa), -vehicle_.max_steer_rad, vehicle_.max_steer_rad);
+
+  // Speed.
+  const bool last = current_ + 1 == static_cast<int>(segments_.size());
+  if (remaining_m <= config_.stop_tolerance_m) {
+    cmd.speed_m_s = 0.0;
+    if (std::abs(speed_m_s) < config_.standstill_m_s) {
+      if (last) {
+        cmd.done = true;
+      }
+      ++current_;
+      progress_ = 0;
+      waited_s_ = 0.0;
+    }
+    return cmd;
+  }
+  double cruise = seg.gear > 0 ? config_.cruise_forward_m_s : config_.cruise_reverse_m_s;
+  if (last && remaining_m < config_.final_approach_within_m) cruise = std::min(cruise, config_.final_approach_m_s);
+  for (int i = best; i < n && seg.s_m[static_cast<size_t>(i)] <= driven_m + config_.tight_lookahead_m; ++i) {
+    if (seg.tight[static_cast<size_t>(i)]) {
+      cruise = std::min(cruise, config_.tight_m_s);
+      break;
+    }
+  }
+  // Slow enough that the rate-limited steering reaches each coming angle in time.
+  for (int i = best; i < n && seg.s_m[static_cast<size_t>(i)] <= driven_m + config_.steer_lookahead_m; i += 2) {
+    const double want = std::atan(vehicle_.wheelbase_m * seg.kappa[static_cast<size_t>(i)]);
+    const double change = std::abs(want - steer_rad);
+    if (change < 1e-3) continue;
+    const double room_m = seg.s_m[static_cast<size_t>(i)] - driven_m + config_.preview_m;
+    cruise = std::min(cruise, std::max(config_.creep_m_s, vehicle_.steer_rate_rad_s * room_m / change));
+  }
+  const double v = std::min(cruise, std::max(config_.creep_m_s, std::sqrt(2.0 * config_.decel_m_s2 * remaining_m)));
+  // At a segment's start, turn the wheels before rolling (the arcs after a cusp start at full lock).
+  const bool at_start = driven_m < 0.2 && std::abs(speed_m_s) < config_.standstill_m_s;
+  if (at_start && std::abs(cmd.steer_rad - steer_rad) > config_.steer_ready_rad && waited_s_ < config_.max_steer_wait_s) {
+    waited_s_ += dt_s;
+    cmd.speed_m_s = 0.0;
+    return cmd;
+  }
+  cmd.speed_m_s = seg.gear * v;
+  return cmd;
+}
+
+}  // namespace parkrl

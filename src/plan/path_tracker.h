@@ -1,0 +1,83 @@
+// PathTracker: follows a planned path with the car, segment by segment
+// between cusps. Steering: the path's curvature a little ahead (the steering
+// actuator lags), plus feedback on the rear axle's lateral and heading error
+// in the frame of the path: kappa = kappa_path - k_lat * e - k_head * gear *
+// psi, which makes e'' + k_head e' + k_lat e = 0 along the driven distance
+// in either gear. (An integral of e, tried against the simulated car's small
+// steady heading offsets on tight arcs, made parallel parking worse.) Speed: cruise, then brake evenly to stop at each cusp and at
+// the goal; at a cusp it waits until the car stands and the wheels point
+// where the next segment needs them. Pure computation, no simulator; one
+// tracker per car (it keeps its progress).
+#pragma once
+
+#include <vector>
+
+#include "plan/reeds_shepp.h"
+#include "scenario/vehicle_params.h"
+
+namespace parkrl {
+
+struct TrackerConfig {
+  double cruise_forward_m_s = 1.5;
+  double cruise_reverse_m_s = 1.0;
+  double final_approach_m_s = 0.6;      // on the last metres into the slot
+  double tight_m_s = 0.5;               // where the path is clear only with the slot margin
+  double tight_lookahead_m = 1.5;       // ... within this distance ahead
+  double steer_lookahead_m = 2.0;       // slow down for steering changes this far ahead
+  double final_approach_within_m = 2.0;
+  double decel_m_s2 = 0.6;
+  double creep_m_s = 0.15;              // the least speed while still short of a stop
+  double stop_tolerance_m = 0.03;       // a segment ends this close to its end
+  double standstill_m_s = 0.05;
+  double k_lateral_per_m2 = 0.6;        // k_lat
+  double k_heading_per_m = 1.5;         // k_head
+  double preview_m = 0.3;               // curvature feed-forward this far ahead, plus
+  double preview_s = 0.3;               // this many seconds at the current speed
+  double max_steer_wait_s = 1.5;        // at a cusp: steer in place at most this long
+  double steer_ready_rad = 0.12;        // ... until within this of the wanted angle
+  double off_track_lateral_m = 0.5;     // beyond these the tracker asks for a new plan
+  double off_track_heading_deg = 25.0;
+};
+
+struct TrackerCommand {
+  double steer_rad = 0.0;   // single-track angle
+  double speed_m_s = 0.0;   // signed: negative drives backwards
+  bool done = false;        // stopped at the end of the path
+  bool off_track = false;   // the error passed the bounds: replan
+  double lateral_error_m = 0.0;
+  double heading_error_rad = 0.0;
+  int segment = 0;
+};
+
+class PathTracker {
+ public:
+  PathTracker(const VehicleParams& vehicle, const TrackerConfig& config = {});
+
+  // Body-centre poses with gears (PlannedPath::poses); restarts the tracking.
+  void set_path(const std::vector<GearPose>& path_centre);
+  // One decision: the car's body-centre pose, signed speed, actual steering
+  // angle, and the decision period.
+  TrackerCommand command(const Pose2& pose_centre, double speed_m_s, double steer_rad, double dt_s);
+
+  int segments() const { return static_cast<int>(segments_.size()); }
+  bool finished() const { return current_ >= static_cast<int>(segments_.size()); }
+
+ private:
+  struct Segment {
+    std::vector<Pose2> rear;    // rear-axle poses
+    std::vector<double> s_m;    // driven distance from the segment's start
+    std::vector<double> kappa;  // path curvature in the heading frame, per pose
+    std::vector<bool> tight;    // GearPose::tight
+    int gear = 1;
+  };
+  Pose2 rear_of(const Pose2& centre) const;
+
+  VehicleParams vehicle_;
+  TrackerConfig config_;
+  std::vector<Segment> segments_;
+  int current_ = 0;
+  int progress_ = 0;
+  double waited_s_ = 0.0;
+};
+
+}  // namespace parkrl
