@@ -28,9 +28,14 @@ add_executable(parkrl_tests
   trainer/synced_stats_test.cpp
   render/episode_view_test.cpp
   sim/ray_scanner_test.cpp
+  plan/reeds_shepp_test.cpp
+  plan/footprint_checker_test.cpp
+  plan/hybrid_astar_test.cpp
+  plan/path_tracker_test.cpp
+  env/planner_driver_test.cpp
 )
 target_include_directories(parkrl_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(parkrl_tests PRIVATE parkrl_trainer parkrl_env parkrl_sim_pcl parkrl_sim parkrl_scenario parkrl_render parkrl_sumo SUMO::libsumocpp nlohmann_json::nlohmann_json GTest::gtest_main)
+target_link_libraries(parkrl_tests PRIVATE parkrl_trainer parkrl_env parkrl_plan parkrl_sim_pcl parkrl_sim parkrl_scenario parkrl_render parkrl_sumo SUMO::libsumocpp nlohmann_json::nlohmann_json GTest::gtest_main)
 target_compile_definitions(parkrl_tests PRIVATE
   PARKRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}" PARKRL_BINARY="$<TARGET_FILE:parkrl>")
 gtest_discover_tests(parkrl_tests PROPERTIES ENVIRONMENT "SUMO_HOME=/usr/share/sumo" DISCOVERY_TIMEOUT 60)

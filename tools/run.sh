@@ -4,7 +4,8 @@
 # SUMO exports) and the paper's scene; train the default full-mode policy
 # (PPO, the pose reward, the reverse curriculum) for a budget that fits a few
 # minutes on 2 cores; evaluate it on held-out seeds; render episodes, a
-# montage, animations and learning curves; write runs/default/report.md.
+# montage, animations and learning curves; drive the Hybrid A* planner from
+# the aisle lane for comparison; write runs/default/report.md.
 #   PARKRL_RUN_STEPS=N tools/run.sh   # another training budget (default 1500000)
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -22,6 +23,11 @@ cd "$root"
 "$parkrl" generate --scenario scenarios/bay_sumo.yaml --count 16 --seed 7 --out "$out/lots_sumo_occupancy" --preview --overwrite
 # 2. The scripted driver, for reference.
 "$parkrl" drive --controller scripted --scenario scenarios/bay_easy.yaml --mode full --episodes 8 --out "$out/drive_bay_easy" --overwrite >/dev/null
+# 2b. The classical parker (Hybrid A* + tracker) from the aisle lane of the
+#     default lot with parked cars, on the held-out seeds the policy meets.
+"$parkrl" drive --controller planner --scenario scenarios/default.yaml --episodes 50 --seed 1000 \
+  --out "$out/planner" --overwrite >/dev/null
+"$parkrl" render --from "$out/planner" --episodes 16 --colour gear --out "$out/figures_planner" --overwrite
 # 3. Training (the run folder is replaced: the job is the same every time).
 "$parkrl" train --config scenarios/runs/default.yaml --steps "$steps" --out "$out/train" --overwrite
 # 4. Held-out evaluation on the first lesson's lot (the car starts in front of
@@ -38,6 +44,17 @@ cd "$root"
 # 6. The report.
 {
   echo "# parkrl: the default run"
+  echo
+  echo "## The planner parks from the aisle lane (\`scenarios/default.yaml\`: the bay lot half full)"
+  echo
+  echo "\`parkrl drive --controller planner\`: Hybrid A* over Reeds-Shepp curves, driven by the ODE car through the env's"
+  echo "actions (docs/planner.md); 50 held-out scenarios (seed 1000), the strict criterion."
+  echo
+  sed -n '3,$p' "$out/planner/metrics.md"
+  echo
+  echo "![planner montage](figures_planner/montage.png)"
+  echo
+  echo "## The learned policy"
   echo
   echo "\`tools/run.sh\` on $(date -u +%F): PPO in full mode (steering and signed speed, the pose reward: stop inside the"
   echo "slot, aligned) over \`scenarios/curriculum_full.yaml\` for $steps env steps; \`train/curriculum.log\` lists the lessons passed."

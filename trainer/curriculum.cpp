@@ -11,6 +11,7 @@
 
 #include "core/text_file.h"
 #include "core/rng.h"
+#include "env/checked_generator.h"
 #include "scenario/spec_yaml.h"
 #include "scenario/yaml_reader.h"
 
@@ -106,7 +107,7 @@ CurriculumSpec single_lesson(const ScenarioSpec& spec) {
 
 Curriculum::Curriculum(CurriculumSpec spec, uint64_t occupancy_seed) : spec_(std::move(spec)) {
   for (const LessonSpec& l : spec_.lessons) {
-    generators_.push_back(std::make_shared<const ScenarioGenerator>(l.spec, occupancy_seed));
+    generators_.push_back(make_generator(l.spec, occupancy_seed));
     if (l.spec.sensor != spec_.lessons.front().spec.sensor || l.spec.vehicle != spec_.lessons.front().spec.vehicle) {
       throw_input_error(spec_.file, 0, "lesson '" + l.name + "': every lesson needs the same vehicle and sensor as the first ('" +
                                            spec_.lessons.front().spec.vehicle + "', '" + spec_.lessons.front().spec.sensor + "')");

@@ -4,6 +4,7 @@
 
 #include "core/error.h"
 #include "core/rng.h"
+#include "env/checked_generator.h"
 #include "env/parking_env.h"
 #include "trainer/checkpoint.h"
 #include "trainer/trainer.h"
@@ -18,7 +19,7 @@ constexpr uint64_t kEvalDomain = 0xe7a1'5eed'0000'0000ULL;
 
 std::vector<EvalEpisode> evaluate(LoadedPolicy& policy, const ScenarioSpec& spec, const EvalOptions& opt) {
   const uint64_t seed = opt.seed;
-  auto sampler = std::make_shared<GeneratorSampler>(std::make_shared<const ScenarioGenerator>(spec, seed));
+  auto sampler = std::make_shared<GeneratorSampler>(make_generator(spec, seed));
   ParkingEnv env(policy.config.env, sampler, seed);
   if (env.spec().observation_size != policy.observation_size) {
     throw InputError("scenario '" + spec.name + "' gives " + std::to_string(env.spec().observation_size) +
@@ -31,7 +32,7 @@ std::vector<EvalEpisode> evaluate(LoadedPolicy& policy, const ScenarioSpec& spec
   std::vector<float> obs(env.spec().observation_size), action(env.spec().action_size);
   std::vector<EvalEpisode> out;
   for (int i = 0; i < opt.episodes; ++i) {
-    const uint64_t scenario_seed = Rng::stream(seed ^ kEvalDomain, static_cast<uint64_t>(i)).next_u64();
+    const uint64_t scenario_seed = eval_scenario_seed(seed, i);
     const Scenario sc = sampler->sample(scenario_seed);
     env.reset_to(sc, scenario_seed, obs.data());
     StepResult r;
@@ -54,6 +55,10 @@ std::vector<EvalEpisode> evaluate(LoadedPolicy& policy, const ScenarioSpec& spec
     out.push_back(std::move(e));
   }
   return out;
+}
+
+uint64_t eval_scenario_seed(uint64_t seed, int i) {
+  return Rng::stream(seed ^ kEvalDomain, static_cast<uint64_t>(i)).next_u64();
 }
 
 LoadedPolicy load_policy(const std::filesystem::path& run_dir) {

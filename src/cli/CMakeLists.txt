@@ -2,6 +2,7 @@ add_library(parkrl_cli_lib
   atomic_dir.cpp
   generate_cmd.cpp
   bench_cmd.cpp
+  bench_plan.cpp
   scan_cmd.cpp
   drive_cmd.cpp
   train_cmd.cpp

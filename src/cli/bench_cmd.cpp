@@ -1,14 +1,19 @@
-// parkrl bench generate|sim|env|train: scenarios per second, physics steps
-// per second (one core), VecEnv steps per second, PPO training throughput.
+// parkrl bench generate|sim|env|train|plan: scenarios per second, physics
+// steps per second (one core), VecEnv steps per second, PPO training
+// throughput, planning times per tier.
 #include <CLI/CLI.hpp>
 
 #include <chrono>
 #include <iostream>
+#include <algorithm>
 #include <memory>
+#include <vector>
 
+#include "cli/bench_plan.h"
 #include "cli/commands.h"
 #include "core/error.h"
 #include "core/rng.h"
+#include "env/checked_generator.h"
 #include "env/vec_env.h"
 #include "scenario/generator.h"
 #include "scenario/spec_yaml.h"
@@ -32,6 +37,11 @@ struct BenchConfig {
   int envs = 16;         // env
   bool envs_set = false; // train: --envs given
   int threads = 2;       // env
+  std::vector<std::string> tiers = {"scenarios/bay_easy.yaml", "scenarios/bay_normal.yaml", "scenarios/bay_complex.yaml",
+                                    "scenarios/angled.yaml", "scenarios/parallel_normal.yaml",
+                                    "scenarios/parallel_complex.yaml", "scenarios/parallel_extreme.yaml"};  // plan
+  bool scenario_set = false;
+  int episodes = 50;  // plan
 };
 
 // Generates for about `seconds` and returns scenarios per second.
@@ -68,7 +78,7 @@ int bench_sim(const BenchConfig& cfg) {
   ScenarioSpec spec = load_scenario_spec(cfg.scenario_file);
   spec.occupancy.source = OccupancySource::kRandom;
   spec.occupancy.count = Range{static_cast<double>(cfg.parked_cars), static_cast<double>(cfg.parked_cars)};
-  const Scenario sc = ScenarioGenerator(spec).generate(1);
+  const Scenario sc = make_generator(spec)->generate(1);
   const VehicleParams car = vehicle_preset(sc.vehicle.preset, spec.file);
   int parked = 0;
   for (const StaticBox& s : sc.statics) parked += s.kind == StaticKind::kParkedCar ? 1 : 0;
@@ -114,7 +124,7 @@ int bench_sim(const BenchConfig& cfg) {
 // full control mode at the default control period, the scenario's sensor.
 int bench_env(const BenchConfig& cfg) {
   auto sampler = std::make_shared<GeneratorSampler>(
-      std::make_shared<const ScenarioGenerator>(load_scenario_spec(cfg.scenario_file)));
+      make_generator(load_scenario_spec(cfg.scenario_file)));
   EnvConfig env_cfg;
   VecEnv vec(env_cfg, sampler, cfg.envs, 1, cfg.threads);
   const int n = vec.num_envs() * vec.spec().action_size;
@@ -153,7 +163,7 @@ int bench_train(const BenchConfig& cfg) {
   if (cfg.envs_set) tc.envs = cfg.envs;
   Communicator& comm = process_communicator();
   const uint64_t seed = rank_seed(tc.seed, comm.rank());
-  auto sampler = std::make_shared<GeneratorSampler>(std::make_shared<const ScenarioGenerator>(load_scenario_spec(tc.scenario_file)));
+  auto sampler = std::make_shared<GeneratorSampler>(make_generator(load_scenario_spec(tc.scenario_file)));
   ParkingBatchEnv env(std::make_unique<VecEnv>(tc.env, sampler, tc.envs, seed, cfg.threads));
   auto agent = make_agent(tc, env.observation_size(), env.action_size());
   agent->set_communicator(&comm);
@@ -182,15 +192,22 @@ int run_bench(const BenchConfig& cfg) {
   if (cfg.what == "generate") return bench_generate(cfg);
   if (cfg.what == "sim") return bench_sim(cfg);
   if (cfg.what == "env") return bench_env(cfg);
-  throw InputError("bench: unknown benchmark '" + cfg.what + "' (known: generate, sim, env, train)");
+  if (cfg.what == "plan") {
+    return bench_plan(cfg.scenario_set ? std::vector<std::string>{cfg.scenario_file} : cfg.tiers, cfg.episodes,
+                      std::min(cfg.seconds, 0.5));
+  }
+  throw InputError("bench: unknown benchmark '" + cfg.what + "' (known: generate, sim, env, train, plan)");
 }
 
 }  // namespace
 
 CommandRun add_bench_command(CLI::App& app) {
   auto cfg = std::make_shared<BenchConfig>();
-  app.add_option("what", cfg->what, "benchmark: generate | sim | env | train")->capture_default_str();
-  app.add_option("--scenario", cfg->scenario_file, "scenario spec (YAML)")->capture_default_str();
+  app.add_option("what", cfg->what, "benchmark: generate | sim | env | train | plan")->capture_default_str();
+  app.add_option("--scenario", cfg->scenario_file, "scenario spec (YAML); plan: one tier instead of the normal, complex and extreme tiers")
+      ->capture_default_str()
+      ->each([cfg](const std::string&) { cfg->scenario_set = true; });
+  app.add_option("--episodes", cfg->episodes, "plan: scenarios per tier")->capture_default_str();
   app.add_option("--seconds", cfg->seconds, "time per case")->capture_default_str();
   app.add_option("--parked-cars", cfg->parked_cars, "sim: parked cars in the lot")->capture_default_str();
   app.add_option("--run", cfg->run_file, "train: run YAML")->capture_default_str();

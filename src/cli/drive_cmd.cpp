@@ -2,7 +2,8 @@
 // (Stanley into the slot), `planner` (Hybrid A* and a path tracker) or
 // `random` - prints
 // each episode and the success rate, and optionally writes the episodes
-// (JSON, CSV) and bird's-eye images into a folder that appears whole.
+// (JSON, CSV), bird's-eye images and metrics.json/md (parkrl eval's format)
+// into a folder that appears whole.
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
@@ -13,6 +14,7 @@
 #include "cli/episode_caption.h"
 #include "core/error.h"
 #include "core/rng.h"
+#include "env/checked_generator.h"
 #include "env/parking_env.h"
 #include "env/planner_driver.h"
 #include "env/scripted_driver.h"
@@ -20,6 +22,9 @@
 #include "scenario/episode_json.h"
 #include "scenario/scenario_json.h"
 #include "scenario/spec_yaml.h"
+#include "trainer/evaluate.h"
+#include "trainer/metrics.h"
+#include "trainer/metrics_report.h"
 
 namespace parkrl {
 
@@ -59,7 +64,7 @@ int run_drive(const DriveConfig& cfg) {
   if (cfg.max_steps < 0) throw InputError("--max-steps must be >= 0, found " + std::to_string(cfg.max_steps));
   if (cfg.max_steps > 0) env_cfg.max_steps = cfg.max_steps;
   auto sampler = std::make_shared<GeneratorSampler>(
-      std::make_shared<const ScenarioGenerator>(load_scenario_spec(cfg.scenario_file)));
+      make_generator(load_scenario_spec(cfg.scenario_file)));
   ParkingEnv env(env_cfg, sampler, cfg.seed);
   env.set_recording(true);
   ScriptedDriver driver;
@@ -73,9 +78,12 @@ int run_drive(const DriveConfig& cfg) {
   int successes = 0;
   double total_steps = 0.0;
   double planning_s = 0.0;  // the planner's search time, replans included
+  std::vector<EpisodeSummary> summaries;
   for (int ep = 0; ep < cfg.episodes; ++ep) {
     int replans_seen = 0;
-    env.reset(obs.data());
+    // Held-out scenarios, the same that `parkrl eval --seed` draws.
+    const uint64_t scenario_seed = eval_scenario_seed(cfg.seed, ep);
+    env.reset_to(sampler->sample(scenario_seed), scenario_seed, obs.data());
     if (cfg.controller == "planner") {
       planner.plan(env);
       planning_s += planner.planning_time_s();
@@ -95,6 +103,7 @@ int run_drive(const DriveConfig& cfg) {
       r = env.step(action.data(), obs.data());
     }
     const Episode& e = env.episode();
+    summaries.push_back(summarize(e));
     successes += r.info.success ? 1 : 0;
     total_steps += r.info.episode_length;
     std::printf("episode %3d  seed %20llu  %-13s  %4d steps  return %9.2f  position error %5.2f m  heading error %5.1f deg%s\n",
@@ -123,6 +132,18 @@ int run_drive(const DriveConfig& cfg) {
               100.0 * successes / cfg.episodes, total_steps / cfg.episodes);
   if (cfg.controller == "planner") std::printf("drive: planning %.1f ms per episode\n", 1e3 * planning_s / cfg.episodes);
   if (out) {
+    const EvalMetrics m = compute_metrics(summaries, cfg.seed);
+    MetricsContext ctx;
+    ctx.run = cfg.controller + " controller";
+    ctx.scenario_file = cfg.scenario_file;
+    ctx.seed = cfg.seed;
+    ctx.control = cfg.mode;
+    write_text(out->path() / "metrics.json", metrics_to_json(m, summaries, ctx));
+    write_text(out->path() / "metrics.md", metrics_to_markdown(m, ctx));
+    if (cfg.controller == "planner") {
+      write_text(out->path() / "planner.json", "{\"format\": \"parkrl.planner_stats.v1\", \"planning_time_ms_per_episode\": " +
+                                                   std::to_string(1e3 * planning_s / cfg.episodes) + "}\n");
+    }
     out->commit();
     std::printf("wrote %s\n", cfg.out_dir.c_str());
   }
@@ -138,7 +159,7 @@ CommandRun add_drive_command(CLI::App& app) {
   app.add_option("--mode", cfg->mode, "control mode: rarlap | full")->capture_default_str();
   app.add_option("--reward", cfg->reward, "gor | dpr | mar | pose (default: mar for rarlap, pose for full)");
   app.add_option("--episodes", cfg->episodes, "episodes to drive")->capture_default_str();
-  app.add_option("--seed", cfg->seed, "seed of the episodes' scenarios")->capture_default_str();
+  app.add_option("--seed", cfg->seed, "held-out scenario seed (the same scenarios as parkrl eval --seed)")->capture_default_str();
   app.add_option("--max-steps", cfg->max_steps, "decisions per episode before a timeout (0: the env's 300, 400 in rarlap mode)")
       ->capture_default_str();
   app.add_option("--out", cfg->out_dir, "write episodes (JSON, CSV) and images here");

@@ -13,6 +13,7 @@
 #include "cli/commands.h"
 #include "core/error.h"
 #include "core/rng.h"
+#include "env/checked_generator.h"
 #include "render/birdseye.h"
 #include "render/montage.h"
 #include "scenario/generator.h"
@@ -41,7 +42,8 @@ int run_generate(const GenerateConfig& cfg) {
   namespace fs = std::filesystem;
   const ScenarioSpec spec = load_scenario_spec(cfg.scenario_file);
   if (cfg.count < 1) throw InputError("--count must be >= 1, found " + std::to_string(cfg.count));
-  const ScenarioGenerator generator(spec, cfg.seed);
+  const auto generator_ptr = make_generator(spec, cfg.seed);
+  const ScenarioGenerator& generator = *generator_ptr;
   StagedDir out(cfg.out_dir, cfg.overwrite);
   nlohmann::ordered_json manifest;
   manifest["format"] = "parkrl.manifest.v1";
@@ -90,6 +92,11 @@ int run_generate(const GenerateConfig& cfg) {
   }
   write_text(out.path() / "manifest.json", manifest.dump(1) + "\n");
   out.commit();
+  if (spec.feasibility.require_path) {
+    const long rejected = generator.rejected_by_check();
+    std::cout << "generate: the planner rejected " << rejected << " of " << rejected + generator.accepted()
+              << " drawn scenarios as unsolvable\n";
+  }
   std::cout << "generate: wrote " << cfg.count << " scenarios of lot '" << generator.lot().name << "' to " << cfg.out_dir << "\n";
   return 0;
 }

@@ -13,6 +13,7 @@
 #include "cli/atomic_dir.h"
 #include "cli/commands.h"
 #include "core/error.h"
+#include "env/checked_generator.h"
 #include "plan/hybrid_astar.h"
 #include "render/episode_view.h"
 #include "scenario/generator.h"
@@ -82,12 +83,12 @@ Episode path_as_episode(const Scenario& sc, const PlanResult& r) {
 
 int run_plan(const PlanCmdConfig& cfg) {
   if (cfg.count < 1) throw InputError("--count must be >= 1, found " + std::to_string(cfg.count));
-  const ScenarioGenerator generator(load_scenario_spec(cfg.scenario_file));
+  const auto generator = make_generator(load_scenario_spec(cfg.scenario_file));
   std::unique_ptr<StagedDir> out;
   if (!cfg.out_dir.empty()) out = std::make_unique<StagedDir>(cfg.out_dir, cfg.overwrite);
   int found = 0;
   for (int i = 0; i < cfg.count; ++i) {
-    const Scenario sc = generator.generate(cfg.seed + static_cast<uint64_t>(i));
+    const Scenario sc = generator->generate(cfg.seed + static_cast<uint64_t>(i));
     const VehicleParams vehicle = vehicle_preset(sc.vehicle.preset, cfg.scenario_file);
     const HybridAStar planner(sc, vehicle, cfg.planner);
     const PlanResult r = planner.plan(sc.start);
@@ -138,6 +139,8 @@ CommandRun add_plan_command(CLI::App& app) {
   app.add_option("--reverse-cost", cfg->planner.reverse_cost_factor, "cost factor of reversing")->capture_default_str();
   app.add_option("--cusp-cost", cfg->planner.gear_change_cost_m, "cost of a gear change (m)")->capture_default_str();
   app.add_option("--weight", cfg->planner.heuristic_weight, "heuristic weight")->capture_default_str();
+  app.add_option("--steer-fraction", cfg->planner.steer_limit_fraction, "share of the steering limit planned with")
+      ->capture_default_str();
   return [cfg] { return run_plan(*cfg); };
 }
 

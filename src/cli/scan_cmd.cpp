@@ -9,6 +9,7 @@
 
 #include "cli/commands.h"
 #include "core/error.h"
+#include "env/checked_generator.h"
 #include "scenario/generator.h"
 #include "scenario/spec_yaml.h"
 #include "scenario/vehicle_presets.h"
@@ -36,7 +37,7 @@ bool is_yaml_path(const std::string& s) { return s.ends_with(".yaml") || s.ends_
 
 int run_scan(const ScanConfig& cfg) {
   const ScenarioSpec spec = load_scenario_spec(cfg.scenario_file);
-  const Scenario sc = ScenarioGenerator(spec).generate(cfg.seed);
+  const Scenario sc = make_generator(spec)->generate(cfg.seed);
   const std::string vehicle = cfg.vehicle.empty() ? sc.vehicle.preset : cfg.vehicle;
   const std::string sensor = cfg.sensor.empty() ? sc.sensor : cfg.sensor;
   const VehicleParams car = is_yaml_path(vehicle) ? load_vehicle_yaml(vehicle) : vehicle_preset(vehicle, "--vehicle");

@@ -6,5 +6,6 @@ add_library(parkrl_env
   vec_env.cpp
   scripted_driver.cpp
   planner_driver.cpp
+  checked_generator.cpp
 )
 target_link_libraries(parkrl_env PUBLIC parkrl_sim parkrl_plan parkrl_scenario PRIVATE OpenMP::OpenMP_CXX)

@@ -28,8 +28,13 @@ class FootprintChecker {
   const Bounds2& bounds() const { return bounds_; }
 
  private:
+  // A box as the separating-axis test wants it: no trigonometry per query.
   struct Obstacle {
-    OrientedBox box;
+    Vec2 centre_m;
+    Vec2 axis_u;  // along the length
+    Vec2 axis_v;  // across
+    double half_length_m;
+    double half_width_m;
     double radius_m;  // circumscribed circle
   };
   int bucket_of(int ix, int iy) const { return iy * nx_ + ix; }

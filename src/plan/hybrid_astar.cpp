@@ -28,8 +28,10 @@ Pose2 arc_advance(const Pose2& p, double kappa_per_m, double d_m) {
   return q;
 }
 
-// The share of the search budget spent without funnel goals first.
-constexpr double kPlainBudgetShare = 0.4;
+// A start nearer a static than the margin keeps its own clearance within this distance.
+constexpr double kStartZoneM = 1.5;
+// Shots are checked at this spacing before the fine check_step_m pass.
+constexpr double kCoarseCheckM = 0.25;
 // A funnel move shorter than this ends the funnel.
 constexpr double kMinFunnelMoveM = 0.2;
 // Shifted goals keep this much of the slot's spare length at each end.
@@ -103,7 +105,12 @@ HybridAStar::HybridAStar(const Scenario& scenario, const VehicleParams& vehicle,
                                                       config.grid_resolution_m);
     for (double shift : {0.0, shift_m, -shift_m}) {
       const Vec2 c = slot.centre_m + shift * along;
-      goals_.push_back({rear_of({c.x(), c.y(), h}), static_cast<int>(hi), shift != 0.0, grid});
+      Goal g;
+      g.rear = rear_of({c.x(), c.y(), h});
+      g.heading = static_cast<int>(hi);
+      g.shifted = shift != 0.0;
+      g.grid = grid;
+      goals_.push_back(std::move(g));
       if (shift_m <= 0.0) break;
     }
   }
@@ -176,8 +183,12 @@ Pose2 HybridAStar::centre_of(const Pose2& r) const {
 }
 
 bool HybridAStar::pose_free(const Pose2& centre) const {
+  return pose_free(centre, std::min(config_.slot_margin_m, config_.margin_m));
+}
+
+bool HybridAStar::pose_free(const Pose2& centre, double slot_margin_m) const {
   const bool near = near_slot_.contains(centre.position());
-  return checker_.free_with_margin(centre, near ? std::min(config_.slot_margin_m, config_.margin_m) : config_.margin_m);
+  return checker_.free_with_margin(centre, near ? slot_margin_m : config_.margin_m);
 }
 
 double HybridAStar::heuristic_m(const Pose2& rear) const {
@@ -189,19 +200,40 @@ double HybridAStar::heuristic_m(const Pose2& rear) const {
 }
 
 PlanResult HybridAStar::plan(const Pose2& start) const {
-  // Funnel goals end in full-lock wiggles: the tracker has no steering left
-  // to correct there, so they are the fallback when plain shots fail.
+  // Stages, each with a share of the limits: plain shots first; then funnel
+  // goals, whose full-lock wiggles leave the tracker no steering to correct
+  // with; last, both with the smaller last-resort slot clearance.
+  struct Stage {
+    bool funnels;
+    double slot_margin_m;
+    double share;
+  };
   const bool has_funnels = std::any_of(goals_.begin(), goals_.end(), [](const Goal& g) { return !g.tail.empty(); });
-  const double plain_share = has_funnels ? kPlainBudgetShare : 1.0;
-  PlanResult plain = search(start, false, plain_share);
-  if (plain.found || !has_funnels) return plain;
-  PlanResult funnel = search(start, true, 1.0 - plain_share);
-  funnel.expansions += plain.expansions;
-  funnel.time_s += plain.time_s;
-  return funnel;
+  const double slot = std::min(config_.slot_margin_m, config_.margin_m);
+  const double last = std::min(config_.last_resort_slot_margin_m, slot);
+  std::vector<Stage> stages;
+  if (!has_funnels) {
+    stages = {{false, slot, 1.0}};
+  } else if (last < slot) {
+    stages = {{false, slot, 0.3}, {true, slot, 0.4}, {true, last, 0.3}};
+  } else {
+    stages = {{false, slot, 0.4}, {true, slot, 0.6}};
+  }
+  PlanResult result;
+  int expansions = 0;
+  double time_s = 0.0;
+  for (const Stage& st : stages) {
+    result = search(start, st.funnels, st.share, st.slot_margin_m);
+    expansions += result.expansions;
+    time_s += result.time_s;
+    if (result.found) break;
+  }
+  result.expansions = expansions;
+  result.time_s = time_s;
+  return result;
 }
 
-PlanResult HybridAStar::search(const Pose2& start, bool funnels, double budget_share) const {
+PlanResult HybridAStar::search(const Pose2& start, bool funnels, double budget_share, double slot_margin_m) const {
   using Clock = std::chrono::steady_clock;
   const auto t0 = Clock::now();
   PlanResult result;
@@ -211,7 +243,7 @@ PlanResult HybridAStar::search(const Pose2& start, bool funnels, double budget_s
     return result;
   };
   if (goals_.empty()) return finish("the target has no goal heading");
-  if (std::none_of(goals_.begin(), goals_.end(), [&](const Goal& g) { return pose_free(centre_of(g.rear)); })) {
+  if (std::none_of(goals_.begin(), goals_.end(), [&](const Goal& g) { return pose_free(centre_of(g.rear), slot_margin_m); })) {
     return finish("the goal pose itself is blocked");
   }
   const Pose2 start_rear = rear_of(start);
@@ -235,9 +267,36 @@ PlanResult HybridAStar::search(const Pose2& start, bool funnels, double budget_s
   std::vector<double> steer_rad(static_cast<size_t>(n_steer));
   for (int k = 0; k < n_steer; ++k) steer_rad[k] = n_steer == 1 ? 0.0 : max_steer_rad_ * (-1.0 + 2.0 * k / (n_steer - 1));
   const double step = config_.primitive_length_m;
-  const int sub = std::max(1, static_cast<int>(std::ceil(step / config_.check_step_m)));
+  // Children are checked coarsely when generated; the few that are expanded
+  // are checked finely first (lazy checking: most children never are).
+  const int sub = std::max(1, static_cast<int>(std::ceil(step / kCoarseCheckM)));
+  const int fine_sub = std::max(1, static_cast<int>(std::ceil(step / config_.check_step_m)));
+
+  // A start already closer to a static than the margin (a car put down by
+  // hand, or stopped after a tracking error) gets the clearance it has
+  // while it is still near where it stands, so that it can drive away.
+  double start_margin_m = config_.margin_m;
+  while (start_margin_m > 0.0 && !checker_.free_with_margin(start, start_margin_m)) {
+    start_margin_m = start_margin_m > 0.02 ? 0.5 * start_margin_m : 0.0;
+  }
+  const Vec2 start_centre = start.position();
+  auto clear = [&](const Pose2& centre) {
+    if (start_margin_m < config_.margin_m && (centre.position() - start_centre).norm() < kStartZoneM) {
+      return checker_.free_with_margin(centre, start_margin_m);
+    }
+    return pose_free(centre, slot_margin_m);
+  };
 
   Search s;
+  auto arc_clear = [&](const Search::Node& n) {
+    if (n.parent < 0) return true;
+    const Pose2& from = s.nodes[n.parent].rear;
+    const double kappa = std::tan(steer_rad[n.steer]) / vehicle_.wheelbase_m;
+    for (int j = 1; j < fine_sub; ++j) {
+      if (!clear(centre_of(arc_advance(from, kappa, n.gear * step * j / fine_sub)))) return false;
+    }
+    return true;
+  };
   s.nodes.reserve(4096);
   s.nodes.push_back({start_rear, 0.0, -1, 1, -1});
   s.open.push({config_.heuristic_weight * h0, 0});
@@ -248,10 +307,13 @@ PlanResult HybridAStar::search(const Pose2& start, bool funnels, double budget_s
   // backwards, where the obstacles are.
   std::vector<GearPose> shot;
   auto shot_clear = [&](const Pose2& from, const Shot& c) {
-    shot.clear();
-    rs_sample(from, c.path, radius_m_, config_.check_step_m, &shot);
-    for (auto it = shot.rbegin(); it != shot.rend(); ++it) {
-      if (!pose_free(centre_of(it->pose))) return false;
+    // A coarse pass first: most shots fail, and fail fast.
+    for (double step_m : {kCoarseCheckM, config_.check_step_m}) {
+      shot.clear();
+      rs_sample(from, c.path, radius_m_, step_m, &shot);
+      for (auto it = shot.rbegin(); it != shot.rend(); ++it) {
+        if (!clear(centre_of(it->pose))) return false;
+      }
     }
     return true;
   };
@@ -312,6 +374,11 @@ PlanResult HybridAStar::search(const Pose2& start, bool funnels, double budget_s
     s.open.pop();
     const uint64_t key = cell_of(s.nodes[ni].rear);
     if (s.closed.count(key)) continue;
+    if (!arc_clear(s.nodes[ni])) {
+      // The cell stays open for another way in.
+      if (auto it = s.best.find(key); it != s.best.end() && it->second == ni) s.best.erase(it);
+      continue;
+    }
     s.closed.insert(key);
     const Search::Node node = s.nodes[ni];
     ++expansions;
@@ -341,12 +408,12 @@ PlanResult HybridAStar::search(const Pose2& start, bool funnels, double budget_s
       for (int k = 0; k < n_steer; ++k) {
         const double kappa = std::tan(steer_rad[k]) / vehicle_.wheelbase_m;
         Pose2 q = node.rear;
-        bool clear = true;
-        for (int j = 1; j <= sub && clear; ++j) {
+        bool free = true;
+        for (int j = 1; j <= sub && free; ++j) {
           q = arc_advance(node.rear, kappa, gear * step * j / sub);
-          clear = pose_free(centre_of(q));
+          free = clear(centre_of(q));
         }
-        if (!clear) continue;
+        if (!free) continue;
         const uint64_t ck = cell_of(q);
         if (s.closed.count(ck)) continue;
         double g = node.g + step * (gear < 0 ? config_.reverse_cost_factor : 1.0) +

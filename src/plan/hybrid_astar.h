@@ -60,8 +60,10 @@ class HybridAStar {
   struct Search;
   struct Shot;
   double heuristic_m(const Pose2& rear) const;
-  // One search with or without the funnel goals, within a share of the limits.
-  PlanResult search(const Pose2& start, bool funnels, double budget_share) const;
+  // One search with or without the funnel goals, within a share of the
+  // limits, with the given clearance near the slot.
+  PlanResult search(const Pose2& start, bool funnels, double budget_share, double slot_margin_m) const;
+  bool pose_free(const Pose2& centre, double slot_margin_m) const;
 
   Scenario scenario_;
   VehicleParams vehicle_;

@@ -16,24 +16,29 @@ struct PlannerConfig {
   // The car plans within this share of its steering limit, so that the
   // tracker keeps steering authority to correct errors on the tightest arcs.
   double steer_limit_fraction = 0.92;
-  // Collision checks along arcs and shots: at most this far apart.
-  double check_step_m = 0.2;
+  // Collision checks along arcs and shots: at most this far apart. Not more
+  // than the slot margin: a corner can slip between checks spaced wider
+  // than the clearance they keep (seen at 0.2 m with a 0.05 m margin).
+  double check_step_m = 0.05;
   // Clearance kept to every static (the footprint is grown by it). The last
   // approach into the slot uses `slot_margin_m` (tight parallel slots).
   double margin_m = 0.1;
   double slot_margin_m = 0.05;
+  // When nothing is found with that, a last search with this near the slot
+  // (the tightest parallel slots; the ODE car then touches now and then).
+  double last_resort_slot_margin_m = 0.03;
   // Costs, in metres of forward driving.
   double reverse_cost_factor = 1.5;   // per metre driven backwards
   double gear_change_cost_m = 3.0;    // per cusp
   double steer_change_cost_m = 1.0;   // per full-scale change of steering between primitives   // per full-scale change of steering between primitives
   double steer_cost_m_per_m = 0.05;   // per metre at full steering
   // Heuristic weight (1: A*; > 1 trades optimality for speed).
-  double heuristic_weight = 1.3;
+  double heuristic_weight = 1.6;
   // Analytic expansion: a Reeds-Shepp shot to the goal every this many
   // expansions, and every `shot_every_near` once the grid distance is below
   // `shot_near_within_m` (the shots cost more than the rest of an expansion).
   int shot_every = 8;
-  int shot_every_near = 2;
+  int shot_every_near = 4;
   double shot_near_within_m = 8.0;
   // Shots end with a straight of this length into the goal, in either gear
   // (then half of it, then none), so that the car arrives aligned.

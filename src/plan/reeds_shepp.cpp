@@ -49,6 +49,7 @@ RsPath ReedsShepp::path(const Pose2& from, const Pose2& to) const {
   ompl_->set(from, to);
   const ob::ReedsSheppStateSpace::ReedsSheppPath p = ompl_->space.reedsShepp(ompl_->from, ompl_->to);
   RsPath out;
+  out.word = static_cast<int>((p.type_ - ob::ReedsSheppStateSpace::reedsSheppPathType[0]) / 5);
   for (int i = 0; i < 5; ++i) {
     // OMPL gives lengths in turning radii.
     const double len_m = p.length_[i] * radius_m_;

@@ -24,6 +24,7 @@ struct RsSegment {
 struct RsPath {
   std::vector<RsSegment> segments;  // at most five, none of length 0
   double length_m = 0.0;            // sum of |segment lengths|
+  int word = -1;                    // OMPL's path type, 0..17 (reedsSheppPathType's row)
   // Gear changes along the path (a sign change between segments).
   int cusps() const;
 };

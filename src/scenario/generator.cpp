@@ -316,11 +316,14 @@ Attempt generate_once(const LotSpec& lot, const ScenarioSpec& spec, const Vehicl
 
 }  // namespace
 
-ScenarioGenerator::ScenarioGenerator(ScenarioSpec spec, uint64_t occupancy_seed)
-    : ScenarioGenerator(load_spec_lot(spec), ScenarioSpec(spec), occupancy_seed) {}  // copy: argument order is unspecified
+ScenarioGenerator::ScenarioGenerator(ScenarioSpec spec, uint64_t occupancy_seed, ScenarioCheck check)
+    : ScenarioGenerator(load_spec_lot(spec), ScenarioSpec(spec), occupancy_seed, std::move(check)) {}  // copy: argument order is unspecified
 
-ScenarioGenerator::ScenarioGenerator(LotSpec lot, ScenarioSpec spec, uint64_t occupancy_seed)
-    : lot_(std::move(lot)), spec_(std::move(spec)) {
+ScenarioGenerator::ScenarioGenerator(LotSpec lot, ScenarioSpec spec, uint64_t occupancy_seed, ScenarioCheck check)
+    : lot_(std::move(lot)), spec_(std::move(spec)), check_(std::move(check)) {
+  if (spec_.feasibility.require_path && !check_) {
+    throw InputError(spec_.file + ": key 'feasibility.require_path' needs the planner's check, which this command does not install");
+  }
   vehicle_ = vehicle_dims(spec_.vehicle, spec_.file);
   check_sensor_preset(spec_.sensor, spec_.file);
   check_spec();
@@ -377,6 +380,15 @@ Scenario ScenarioGenerator::generate(uint64_t seed) const {
     if (a.scenario) {
       a.scenario->seed = seed;
       a.scenario->attempt = attempt;
+      if (spec_.feasibility.require_path) {
+        const std::string no = check_(*a.scenario);
+        if (!no.empty()) {
+          ++rejected_;
+          why = "the planner finds no path (" + no + ")";
+          continue;
+        }
+      }
+      ++accepted_;
       return std::move(*a.scenario);
     }
     why = a.why_not;

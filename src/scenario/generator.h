@@ -4,7 +4,10 @@
 // thread-safe, and the same seed gives the same Scenario.
 #pragma once
 
+#include <atomic>
 #include <cstdint>
+#include <functional>
+#include <string>
 #include <vector>
 
 #include "scenario/scenario.h"
@@ -14,16 +17,25 @@
 
 namespace parkrl {
 
+// A check of a finished scenario: "" accepts it, anything else is the reason
+// to redraw (the planner oracle of spec.feasibility; thread-safe).
+using ScenarioCheck = std::function<std::string(const Scenario&)>;
+
 class ScenarioGenerator {
  public:
   // Loads the spec's lot. `occupancy_seed` seeds the SUMO run when the spec
   // asks for SUMO occupancy. Throws InputError for a spec the lot cannot meet.
-  explicit ScenarioGenerator(ScenarioSpec spec, uint64_t occupancy_seed = 1);
-  ScenarioGenerator(LotSpec lot, ScenarioSpec spec, uint64_t occupancy_seed = 1);
+  // `check` is the feasibility oracle that spec.feasibility.require_path needs.
+  explicit ScenarioGenerator(ScenarioSpec spec, uint64_t occupancy_seed = 1, ScenarioCheck check = {});
+  ScenarioGenerator(LotSpec lot, ScenarioSpec spec, uint64_t occupancy_seed = 1, ScenarioCheck check = {});
 
   // Redraws up to spec.max_attempts times until the scenario is feasible
-  // (free target, start clear of obstacles); else InputError with the reason.
+  // (free target, start clear of obstacles, and the check's approval when
+  // the spec requires a path); else InputError with the reason.
   Scenario generate(uint64_t seed) const;
+  // Scenarios the check rejected so far (for the share of impossible problems).
+  long rejected_by_check() const { return rejected_.load(); }
+  long accepted() const { return accepted_.load(); }
 
   const LotSpec& lot() const { return lot_; }
   const ScenarioSpec& spec() const { return spec_; }
@@ -36,6 +48,9 @@ class ScenarioGenerator {
   ScenarioSpec spec_;
   VehicleDims vehicle_;
   std::vector<OccupancySnapshot> snapshots_;
+  ScenarioCheck check_;
+  mutable std::atomic<long> rejected_{0};
+  mutable std::atomic<long> accepted_{0};
 };
 
 // Loads a lot as a spec names it.

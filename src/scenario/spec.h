@@ -83,6 +83,17 @@ struct MilestoneSpec {
   double radius_m = 1.0;
 };
 
+// Reject scenarios the planner cannot solve (the oracle: Hybrid A* with
+// `margin_m` clearance and at most `max_expansions` per scenario - a count,
+// not a time, so that the same seed gives the same scenario on any machine;
+// installed by env/checked_generator.h), so that a success rate counts
+// solvable problems.
+struct FeasibilitySpec {
+  bool require_path = false;
+  double margin_m = 0.0;
+  int max_expansions = 100000;
+};
+
 struct ScenarioSpec {
   std::string name;
   std::string file;                     // where it was read from (messages)
@@ -98,6 +109,7 @@ struct ScenarioSpec {
   std::string sensor = "rarlap";        // sensor preset
   ParkingDirection direction = ParkingDirection::kForward;
   int max_attempts = 100;               // redraws before "infeasible"
+  FeasibilitySpec feasibility;
 };
 
 const char* to_string(OccupancySource v);

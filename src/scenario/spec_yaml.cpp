@@ -192,6 +192,13 @@ ScenarioSpec parse_scenario_spec(const std::string& yaml_text, const std::string
   r.choice("direction", spec.direction, {ParkingDirection::kForward, ParkingDirection::kReverse, ParkingDirection::kEither});
   r.integer("max_attempts", spec.max_attempts);
   check(spec.max_attempts >= 1, r, "max_attempts", "must be >= 1");
+  r.map("feasibility", [&](MapReader& m) {
+    m.boolean("require_path", spec.feasibility.require_path);
+    m.number("margin_m", spec.feasibility.margin_m);
+    m.integer("max_expansions", spec.feasibility.max_expansions);
+    check(spec.feasibility.margin_m >= 0.0 && spec.feasibility.margin_m <= 0.5, m, "margin_m", "must be in [0, 0.5]");
+    check(spec.feasibility.max_expansions >= 1, m, "max_expansions", "must be >= 1");
+  });
   r.finish();
   return spec;
 }
@@ -279,6 +286,11 @@ std::string scenario_spec_to_yaml(const ScenarioSpec& spec) {
   out << YAML::Key << "sensor" << YAML::Value << spec.sensor;
   out << YAML::Key << "direction" << YAML::Value << to_string(spec.direction);
   out << YAML::Key << "max_attempts" << YAML::Value << spec.max_attempts;
+  out << YAML::Key << "feasibility" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "require_path" << YAML::Value << spec.feasibility.require_path;
+  out << YAML::Key << "margin_m" << YAML::Value << spec.feasibility.margin_m;
+  out << YAML::Key << "max_expansions" << YAML::Value << spec.feasibility.max_expansions;
+  out << YAML::EndMap;
   out << YAML::EndMap;
   return std::string(out.c_str()) + "\n";
 }

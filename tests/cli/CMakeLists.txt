@@ -10,7 +10,9 @@ add_test(NAME cli.drive
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/drive_test.sh $<TARGET_FILE:parkrl> ${PROJECT_SOURCE_DIR})
 add_test(NAME cli.train
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/train_test.sh $<TARGET_FILE:parkrl> ${PROJECT_SOURCE_DIR})
-set_tests_properties(cli.generate_errors cli.generate_deterministic cli.scan cli.drive cli.train PROPERTIES ENVIRONMENT "SUMO_HOME=/usr/share/sumo")
+add_test(NAME cli.plan
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/plan_test.sh $<TARGET_FILE:parkrl> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.generate_errors cli.generate_deterministic cli.scan cli.drive cli.train cli.plan PROPERTIES ENVIRONMENT "SUMO_HOME=/usr/share/sumo")
 add_test(NAME cli.eval_render
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/eval_render_test.sh $<TARGET_FILE:parkrl> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.eval_render PROPERTIES ENVIRONMENT "SUMO_HOME=/usr/share/sumo")

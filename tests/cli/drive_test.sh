@@ -1,12 +1,7 @@
 #!/usr/bin/env bash
 # parkrl drive: the scripted controller parks in the paper's scene and writes
 # its episodes; bad flags fail with one line, exit status 2, and no folder.
-set -u
-parkrl=$1
-src=$2
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-fail=0
+. "$(dirname "${BASH_SOURCE[0]}")/common.sh" "$@"
 cd "$src"
 out=$("$parkrl" drive --controller scripted --scenario scenarios/rarlap.yaml --mode full --episodes 2 --out "$tmp/d")
 code=$?
@@ -15,18 +10,9 @@ if ! printf '%s\n' "$out" | grep -q '2/2 successes'; then echo "FAIL drive: not 
 for f in episode_000.json episode_000.csv episode_000.png episode_001.png; do
   if [[ ! -s "$tmp/d/$f" ]]; then echo "FAIL drive: $f missing"; fail=1; fi
 done
-expect() {  # expect <name> <expected error line> <parkrl drive args...>
-  local name=$1 want=$2
-  shift 2
-  local err
-  err=$("$parkrl" drive "$@" --out "$tmp/out_$name" 2>&1 >/dev/null)
-  local code=$?
-  if [[ $code -ne 2 || "$err" != "$want" ]]; then echo "FAIL $name: exit $code, got '$err' want '$want'"; fail=1; fi
-  if [[ -e "$tmp/out_$name" ]]; then echo "FAIL $name: output left"; fail=1; fi
-}
-expect controller "parkrl: error: --controller: unknown controller 'human' (known: scripted, random)" --controller human
-expect mode "parkrl: error: --mode: unknown mode 'fast' (known: rarlap, full)" --mode fast
-expect reward "parkrl: error: --reward: unknown reward 'win' (known: gor, dpr, mar, pose)" --reward win
+expect_error controller "parkrl: error: --controller: unknown controller 'human' (known: scripted, planner, random)" drive --controller human
+expect_error mode "parkrl: error: --mode: unknown mode 'fast' (known: rarlap, full)" drive --mode fast
+expect_error reward "parkrl: error: --reward: unknown reward 'win' (known: gor, dpr, mar, pose)" drive --reward win
 before=$(stat -c %Y "$tmp/d/episode_000.json")
 err=$("$parkrl" drive --scenario scenarios/rarlap.yaml --episodes 1 --out "$tmp/d" 2>&1 >/dev/null)
 code=$?

@@ -4,12 +4,7 @@
 # checkpoint, a scenario whose observations do not fit the checkpoint, an
 # empty episode file, an empty metrics file or training log, an existing
 # output folder) -> exit status 2 with one line, nothing written.
-set -u
-parkrl=$1
-src=$2
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-fail=0
+. "$(dirname "${BASH_SOURCE[0]}")/common.sh" "$@"
 check() { if ! eval "$1"; then echo "FAIL: $2"; fail=1; fi; }
 # expect_error CMD... : exit 2 and exactly one line on stderr, printed back.
 expect_error() {

@@ -1,12 +1,7 @@
 #!/usr/bin/env bash
 # Each bad input: exit status 2, a one-line error naming file and line/key,
 # and no output folder (nor a staging folder) left behind.
-set -u
-parkrl=$1
-src=$2
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-fail=0
+. "$(dirname "${BASH_SOURCE[0]}")/common.sh" "$@"
 expect() {  # expect <name> <expected error line> <parkrl args...>
   local name=$1 want=$2
   shift 2

@@ -1,12 +1,7 @@
 #!/usr/bin/env bash
 # parkrl scan: writes a PCD file whose point count matches the printed hits;
 # a bad vehicle YAML fails with one line, exit status 2, and writes nothing.
-set -u
-parkrl=$1
-src=$2
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-fail=0
+. "$(dirname "${BASH_SOURCE[0]}")/common.sh" "$@"
 cd "$src"
 out=$("$parkrl" scan --scenario scenarios/bay.yaml --seed 3 --sensor lidar64 --drive-steps 50 --pcd "$tmp/s.pcd")
 code=$?

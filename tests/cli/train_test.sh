@@ -3,12 +3,7 @@
 # finishes the run; a truncated checkpoint is refused (exit 2, one line);
 # a diverging run stops with a clear error and keeps its last checkpoint;
 # eval reads the checkpoint.
-set -u
-parkrl=$1
-src=$2
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-fail=0
+. "$(dirname "${BASH_SOURCE[0]}")/common.sh" "$@"
 cat > "$tmp/run.yaml" <<YAML
 name: tiny
 algo: ppo

@@ -1,0 +1,88 @@
+// The classical parker in the ODE environment: planned paths driven through
+// the env's own actions end parked (strict criterion) in a bay tier and a
+// parallel tier; the action mapping inverts the env's speed dead band; the
+// feasibility oracle rejects a walled-in target.
+#include "env/planner_driver.h"
+
+#include <gtest/gtest.h>
+
+#include "env/checked_generator.h"
+#include "scenario/spec_yaml.h"
+#include "test_paths.h"
+
+namespace parkrl {
+namespace {
+
+int planner_parks(const std::string& spec_file, int episodes) {
+  EnvConfig cfg;
+  cfg.max_steps = 600;
+  auto sampler = std::make_shared<GeneratorSampler>(make_generator(load_scenario_spec(test::source_path(spec_file))));
+  ParkingEnv env(cfg, sampler, 5);
+  PlannerDriver driver;
+  std::vector<float> obs(env.spec().observation_size), action(env.spec().action_size);
+  int parked = 0;
+  for (int ep = 0; ep < episodes; ++ep) {
+    env.reset(obs.data());
+    EXPECT_TRUE(driver.plan(env)) << spec_file << " episode " << ep << ": " << driver.last_plan().why_not;
+    StepResult r;
+    while (!r.terminated && !r.truncated) {
+      driver.act(env, action.data());
+      r = env.step(action.data(), obs.data());
+    }
+    EXPECT_TRUE(r.info.parked) << spec_file << " episode " << ep << " collision " << r.info.collision;
+    parked += r.info.parked;
+  }
+  return parked;
+}
+
+TEST(PlannerDriver, ParksInABayTierWithTheOdeCar) { EXPECT_EQ(planner_parks("scenarios/bay_normal.yaml", 2), 2); }
+
+TEST(PlannerDriver, ParksInAParallelTierWithTheOdeCar) { EXPECT_EQ(planner_parks("scenarios/parallel_normal.yaml", 1), 1); }
+
+TEST(PlannerDriver, ActionsInvertTheEnvsSpeedMapping) {
+  EnvConfig cfg;
+  VehicleParams car;
+  float a[2];
+  for (double v : {-2.0, -0.3, 0.0, 0.2, 1.5, 2.5}) {
+    command_to_full_action(cfg, car, 0.3, v, a);
+    EXPECT_NEAR(a[0], 0.3 / car.max_steer_rad, 1e-6);
+    // The env's mapping (parking_env.cpp): dead band, then linear to the maximum.
+    const double band = cfg.full_stop_deadband;
+    const double mag = std::abs(a[1]) <= band ? 0.0 : (std::abs(a[1]) - band) / (1.0 - band);
+    const double back = a[1] >= 0 ? mag * cfg.full_max_speed_m_s : -mag * cfg.full_max_reverse_m_s;
+    EXPECT_NEAR(back, v, 1e-5) << v;
+  }
+}
+
+TEST(PlannerDriver, RefusesTheRarlapControlMode) {
+  auto sampler = std::make_shared<GeneratorSampler>(make_generator(load_scenario_spec(test::source_path("scenarios/rarlap.yaml"))));
+  ParkingEnv env(rarlap_env_config(RewardKind::kMar), sampler, 1);
+  std::vector<float> obs(env.spec().observation_size);
+  env.reset(obs.data());
+  PlannerDriver driver;
+  EXPECT_EQ(test::message_of([&] { driver.plan(env); }),
+            "the planner controller drives the full control mode (steering and signed speed), not 'rarlap'");
+}
+
+TEST(CheckedGenerator, TheOracleRejectsAnUnreachableTargetAndTheGeneratorRedraws) {
+  ScenarioSpec spec = load_scenario_spec(test::source_path("scenarios/bay.yaml"));
+  spec.feasibility.require_path = true;
+  spec.feasibility.max_expansions = 3000;
+  const auto generator = make_generator(spec);
+  const Scenario sc = generator->generate(4);
+  EXPECT_EQ(planner_check(spec.feasibility)(sc), "");
+  // The same scenario with its slot walled in: rejected with the reason.
+  Scenario walled = sc;
+  OrientedBox ring = sc.target.box;
+  for (int side = 0; side < 4; ++side) {
+    const Vec2 n = heading_dir(ring.heading_rad + side * kPi / 2);
+    const double reach = (side % 2 == 0 ? ring.length_m : ring.width_m) / 2 + 0.3;
+    walled.statics.push_back({"w", StaticKind::kWall, {ring.centre_m + reach * n, ring.heading_rad + side * kPi / 2 + kPi / 2, 7.0, 0.2}});
+  }
+  EXPECT_NE(planner_check(spec.feasibility)(walled), "");
+  // A spec that needs the oracle cannot be generated without one.
+  EXPECT_NE(test::message_of([&] { ScenarioGenerator g(spec); }).find("feasibility.require_path"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace parkrl

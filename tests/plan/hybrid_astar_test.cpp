@@ -1,0 +1,145 @@
+// Hybrid A*: paths in an empty lot and into a parallel slot 1.3 car lengths
+// long, "no path" quickly for a walled-in target, and never a path that
+// collides (1000 generated scenarios, every pose re-checked against every
+// static without the acceleration structure).
+#include "plan/hybrid_astar.h"
+
+#include <gtest/gtest.h>
+
+#include "env/checked_generator.h"
+#include "scenario/spec_yaml.h"
+#include "scenario/vehicle_presets.h"
+#include "test_paths.h"
+
+namespace parkrl {
+namespace {
+
+const VehicleParams kCar = vehicle_preset("passenger", "test");
+
+// A street along +x: curb and wall, two parked cars `gap_m` apart on the
+// south side, the target slot between them, the car on the lane behind.
+Scenario parallel_street(double gap_m) {
+  Scenario sc;
+  sc.bounds.min_m = {-25.0, -3.6};
+  sc.bounds.max_m = {25.0, 6.0};
+  sc.statics.push_back({"curb", StaticKind::kCurb, {{0.0, -3.35}, 0.0, 50.0, 0.3}});
+  sc.statics.push_back({"wall", StaticKind::kWall, {{0.0, 5.85}, 0.0, 50.0, 0.3}});
+  const double car_x = 0.5 * gap_m + 2.3;
+  sc.statics.push_back({"rear car", StaticKind::kParkedCar, {{-car_x, -2.1}, 0.0, 4.6, 1.8}});
+  sc.statics.push_back({"front car", StaticKind::kParkedCar, {{car_x, -2.1}, 0.0, 4.6, 1.8}});
+  ScenarioSlot slot{"street/0", "street", "lane", {{0.0, -2.1}, 0.0, gap_m - 0.05, 2.2}, false};
+  sc.slots.push_back(slot);
+  sc.target.slot = 0;
+  sc.target.box = slot.box;
+  sc.target.goal_headings_rad = {0.0};
+  sc.target.aisle_end_m = {0.0, -1.0};
+  sc.start = {-12.0, 0.6, 0.0};
+  sc.vehicle = {"passenger", kCar.length_m, kCar.width_m};
+  return sc;
+}
+
+// Every pose of the path clear of every static (no margin) and inside the bounds.
+void expect_collision_free(const Scenario& sc, const PlanResult& r, const std::string& what) {
+  ASSERT_GE(r.path.poses.size(), 2u);
+  for (size_t i = 0; i < r.path.poses.size(); ++i) {
+    const Pose2& p = r.path.poses[i].pose;
+    const OrientedBox car{p.position(), p.heading_rad, kCar.length_m, kCar.width_m};
+    for (const Vec2& c : car.corners()) ASSERT_TRUE(sc.bounds.contains(c)) << what << " pose " << i << " leaves the lot";
+    for (const StaticBox& s : sc.statics) {
+      ASSERT_FALSE(overlaps(car, s.box)) << what << " pose " << i << " hits " << s.id;
+    }
+    if (i > 0) {
+      ASSERT_LT((p.position() - r.path.poses[i - 1].pose.position()).norm(), 0.06) << what << " pose " << i;
+    }
+  }
+}
+
+// The path ends at the goal: the slot centre region, an accepted heading.
+void expect_reaches_target(const Scenario& sc, const PlanResult& r) {
+  const Pose2& end = r.path.poses.back().pose;
+  const OrientedBox car{end.position(), end.heading_rad, kCar.length_m, kCar.width_m};
+  EXPECT_GE(intersection_area_m2(car, sc.target.box) / car.area_m2(), 0.95);
+  double best = 10.0;
+  for (double h : sc.target.goal_headings_rad) best = std::min(best, std::abs(wrap_angle_rad(end.heading_rad - h)));
+  EXPECT_LT(best, deg_to_rad(1.0));
+}
+
+TEST(HybridAStar, FindsAPathInAnEmptyLot) {
+  const ScenarioSpec spec = load_scenario_spec(test::source_path("scenarios/bay_easy.yaml"));
+  const auto generator = make_generator(spec);
+  for (uint64_t seed : {1, 2, 3}) {
+    const Scenario sc = generator->generate(seed);
+    const PlanResult r = HybridAStar(sc, kCar).plan(sc.start);
+    ASSERT_TRUE(r.found) << "seed " << seed << ": " << r.why_not;
+    expect_collision_free(sc, r, "bay_easy");
+    expect_reaches_target(sc, r);
+    EXPECT_GT(r.expansions, 0);
+    EXPECT_NEAR(r.path.length_m, path_length_m(r.path.poses), 1e-9);
+  }
+}
+
+// 1.3 car lengths (5.98 m) with the curb 0.15 m from the car is the limit of
+// this car (minimum turning radius 3.93 m, rear overhang 0.93 m): a way in
+// exists at full lock without clearance, which is what the feasibility
+// oracle plans with. With the default 5 cm slot clearance, 1.35 lengths.
+TEST(HybridAStar, ParksBetweenCarsOnePointThreeCarLengthsApart) {
+  const Scenario sc = parallel_street(1.3 * kCar.length_m);
+  PlannerConfig oracle;
+  oracle.margin_m = oracle.slot_margin_m = 0.0;
+  oracle.steer_limit_fraction = 1.0;
+  oracle.max_time_s = 30.0;
+  const PlanResult r = HybridAStar(sc, kCar, oracle).plan(sc.start);
+  ASSERT_TRUE(r.found) << r.why_not;
+  expect_collision_free(sc, r, "parallel 1.3 L");
+  expect_reaches_target(sc, r);
+  EXPECT_GE(r.path.cusps, 2) << "a gap of 1.3 car lengths needs back and forth";
+}
+
+TEST(HybridAStar, ParksBetweenCarsOnePointThreeFiveCarLengthsApartWithClearance) {
+  const Scenario sc = parallel_street(1.35 * kCar.length_m);
+  PlannerConfig config;
+  config.max_time_s = 30.0;  // the expansion limit decides, not the machine's speed
+  const PlanResult r = HybridAStar(sc, kCar, config).plan(sc.start);
+  ASSERT_TRUE(r.found) << r.why_not;
+  expect_collision_free(sc, r, "parallel 1.35 L");
+  expect_reaches_target(sc, r);
+  EXPECT_GE(r.path.cusps, 1);
+}
+
+TEST(HybridAStar, AWalledInTargetHasNoPathAndSaysSoQuickly) {
+  Scenario sc = parallel_street(8.0);
+  const OrientedBox& slot = sc.target.box;
+  // Walls on all four sides of the slot, clear of the slot itself.
+  sc.statics.push_back({"w n", StaticKind::kWall, {{0.0, slot.centre_m.y() + 1.3}, 0.0, 9.0, 0.2}});
+  sc.statics.push_back({"w s", StaticKind::kWall, {{0.0, slot.centre_m.y() - 1.3}, 0.0, 9.0, 0.2}});
+  sc.statics.push_back({"w e", StaticKind::kWall, {{4.4, slot.centre_m.y()}, 0.0, 0.2, 2.8}});
+  sc.statics.push_back({"w w", StaticKind::kWall, {{-4.4, slot.centre_m.y()}, 0.0, 0.2, 2.8}});
+  const PlanResult r = HybridAStar(sc, kCar).plan(sc.start);
+  EXPECT_FALSE(r.found);
+  EXPECT_LT(r.time_s, 0.1);
+  EXPECT_NE(r.why_not.find("cannot be reached"), std::string::npos) << r.why_not;
+}
+
+TEST(HybridAStar, NeverReturnsACollidingPath) {
+  PlannerConfig cfg;
+  cfg.max_expansions = 1500;  // keeps the test fast; "no path" is fine here
+  int found = 0, planned = 0;
+  for (const char* tier : {"bay", "bay_complex", "angled", "parallel_normal", "parallel_extreme"}) {
+    const auto generator = make_generator(load_scenario_spec(test::source_path(std::string("scenarios/") + tier + ".yaml")));
+    for (uint64_t seed = 0; seed < 200; ++seed) {
+      const Scenario sc = generator->generate(seed);
+      const PlanResult r = HybridAStar(sc, kCar, cfg).plan(sc.start);
+      ++planned;
+      if (!r.found) continue;
+      ++found;
+      expect_collision_free(sc, r, std::string(tier) + " seed " + std::to_string(seed));
+      expect_reaches_target(sc, r);
+      if (HasFatalFailure()) return;
+    }
+  }
+  EXPECT_EQ(planned, 1000);
+  EXPECT_GT(found, 700);
+}
+
+}  // namespace
+}  // namespace parkrl

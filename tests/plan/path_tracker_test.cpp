@@ -1,0 +1,88 @@
+// The tracker on a kinematic car with a rate-limited steering actuator: it
+// follows a Reeds-Shepp path with cusps to its end, stops there, and flags
+// a car pushed off the path.
+#include "plan/path_tracker.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "plan/planned_path.h"
+#include "scenario/vehicle_presets.h"
+
+namespace parkrl {
+namespace {
+
+const VehicleParams kCar = vehicle_preset("passenger", "test");
+
+// Body-centre poses of the Reeds-Shepp path between two body-centre poses.
+std::vector<GearPose> centre_path(const Pose2& from, const Pose2& to, double radius_m) {
+  const double h = 0.5 * kCar.wheelbase_m;
+  auto rear = [&](const Pose2& c) { return Pose2{c.x_m - h * std::cos(c.heading_rad), c.y_m - h * std::sin(c.heading_rad), c.heading_rad}; };
+  auto centre = [&](const Pose2& r) { return Pose2{r.x_m + h * std::cos(r.heading_rad), r.y_m + h * std::sin(r.heading_rad), r.heading_rad}; };
+  ReedsShepp rs(radius_m);
+  std::vector<GearPose> poses;
+  rs_sample(rear(from), rs.path(rear(from), rear(to)), radius_m, 0.05, &poses);
+  std::vector<GearPose> out{{from, poses.front().gear}};
+  for (const GearPose& g : poses) out.push_back({centre(g.pose), g.gear});
+  return out;
+}
+
+// Kinematic bicycle about the rear axle, body-centre pose, first-order speed response.
+struct KinematicCar {
+  Pose2 centre;
+  double speed_m_s = 0.0;
+  double steer_rad = 0.0;
+  void step(double steer_cmd, double speed_cmd, double dt) {
+    const double ds = std::clamp(steer_cmd - steer_rad, -kCar.steer_rate_rad_s * dt, kCar.steer_rate_rad_s * dt);
+    steer_rad += ds;
+    speed_m_s += std::clamp(speed_cmd - speed_m_s, -1.0 * dt, 1.0 * dt);  // 1 m/s^2
+    const int n = 10;
+    for (int i = 0; i < n; ++i) {
+      const double h = 0.5 * kCar.wheelbase_m;
+      double rx = centre.x_m - h * std::cos(centre.heading_rad), ry = centre.y_m - h * std::sin(centre.heading_rad);
+      double th = centre.heading_rad;
+      const double d = speed_m_s * dt / n;
+      rx += d * std::cos(th);
+      ry += d * std::sin(th);
+      th += d * std::tan(steer_rad) / kCar.wheelbase_m;
+      centre = {rx + h * std::cos(th), ry + h * std::sin(th), wrap_angle_rad(th)};
+    }
+  }
+};
+
+TEST(PathTracker, FollowsAPathWithCuspsToItsEnd) {
+  const double radius_m = kCar.wheelbase_m / std::tan(0.9 * kCar.max_steer_rad);
+  const Pose2 start{0, 0, 0}, goal{2.0, -4.0, kPi / 2};  // needs reversing
+  const std::vector<GearPose> path = centre_path(start, goal, radius_m);
+  ASSERT_GE(count_cusps(path), 1);
+  PathTracker tracker(kCar);
+  tracker.set_path(path);
+  EXPECT_GE(tracker.segments(), 2);
+  KinematicCar car{start};
+  double worst_lateral_m = 0.0;
+  bool done = false;
+  for (int t = 0; t < 600 && !done; ++t) {
+    const TrackerCommand c = tracker.command(car.centre, car.speed_m_s, car.steer_rad, 0.1);
+    done = c.done;
+    if (!done) worst_lateral_m = std::max(worst_lateral_m, std::abs(c.lateral_error_m));
+    EXPECT_FALSE(c.off_track);
+    car.step(c.steer_rad, c.speed_m_s, 0.1);
+  }
+  ASSERT_TRUE(done);
+  EXPECT_LT((car.centre.position() - goal.position()).norm(), 0.1);
+  EXPECT_LT(std::abs(wrap_angle_rad(car.centre.heading_rad - goal.heading_rad)), deg_to_rad(3.0));
+  EXPECT_LT(worst_lateral_m, 0.2);
+}
+
+TEST(PathTracker, FlagsACarFarOffThePath) {
+  const std::vector<GearPose> path = centre_path({0, 0, 0}, {10, 0, 0}, 5.0);
+  PathTracker tracker(kCar);
+  tracker.set_path(path);
+  EXPECT_FALSE(tracker.command({0.5, 0.1, 0.0}, 0.0, 0.0, 0.1).off_track);
+  EXPECT_TRUE(tracker.command({1.0, 1.0, 0.0}, 0.0, 0.0, 0.1).off_track);
+}
+
+}  // namespace
+}  // namespace parkrl
