@@ -6,6 +6,7 @@
 #include "core/rng.h"
 #include "env/checked_generator.h"
 #include "env/parking_env.h"
+#include "env/shot_assist.h"
 #include "trainer/checkpoint.h"
 #include "trainer/trainer.h"
 
@@ -30,14 +31,22 @@ std::vector<EvalEpisode> evaluate(LoadedPolicy& policy, const ScenarioSpec& spec
   Agent& agent = *policy.agent;
   Rng action_rng = Rng::stream(seed ^ kEvalDomain, 0xac7'0000ULL);
   std::vector<float> obs(env.spec().observation_size), action(env.spec().action_size);
+  if (opt.shot_assist && policy.config.env.control != ControlMode::kFull) {
+    throw InputError("--shot-assist drives the full control mode; the checkpoint in " + policy.run_dir.string() +
+                     " was trained in rarlap mode");
+  }
+  ShotAssist assist;
   std::vector<EvalEpisode> out;
   for (int i = 0; i < opt.episodes; ++i) {
     const uint64_t scenario_seed = eval_scenario_seed(seed, i);
     const Scenario sc = sampler->sample(scenario_seed);
     env.reset_to(sc, scenario_seed, obs.data());
+    if (opt.shot_assist) assist.reset(env);
     StepResult r;
     while (!r.terminated && !r.truncated) {
-      if (opt.deterministic) {
+      if (opt.shot_assist && assist.act(env, action.data())) {
+        // the shot drives
+      } else if (opt.deterministic) {
         agent.act_deterministic(obs.data(), 1, action.data());
       } else {
         agent.act_sampled(obs.data(), 1, action_rng, action.data());
@@ -52,6 +61,7 @@ std::vector<EvalEpisode> evaluate(LoadedPolicy& policy, const ScenarioSpec& spec
     e.out_of_bounds = r.info.out_of_bounds && !r.info.success;
     e.timeout = r.truncated;
     e.steps = r.info.episode_length;
+    e.shot_from_step = opt.shot_assist ? assist.took_over_at_step() : -1;
     out.push_back(std::move(e));
   }
   return out;

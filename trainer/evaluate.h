@@ -24,6 +24,7 @@ struct EvalEpisode {
   bool out_of_bounds = false;
   bool timeout = false;
   int steps = 0;
+  int shot_from_step = -1;  // shot_assist: the decision at which the shot took over; -1: never
 };
 
 // A trained agent from a run folder's checkpoint (its configuration decides
@@ -40,6 +41,9 @@ struct EvalOptions {
   int episodes = 100;
   uint64_t seed = 1000;
   bool deterministic = true;  // the mean action; else sampled from the policy (seeded)
+  // HOPE's hybrid (env/shot_assist.h): a Reeds-Shepp shot, once one is
+  // collision-free, drives the rest (full control mode only).
+  bool shot_assist = false;
 };
 
 // The scenario seed of held-out episode i for evaluation seed `seed`: the

@@ -34,6 +34,7 @@ struct EvalFlags {
   std::string out_dir;
   int images = 16;
   bool overwrite = false;
+  bool shot_assist = false;
 };
 
 std::string print_estimate(const Estimate& e, double scale) {
@@ -49,7 +50,7 @@ int run_eval(const EvalFlags& f) {
   const ScenarioSpec spec = load_scenario_spec(f.scenario_file);
   std::unique_ptr<StagedDir> out;
   if (!f.out_dir.empty()) out = std::make_unique<StagedDir>(f.out_dir, f.overwrite);
-  const std::vector<EvalEpisode> eps = evaluate(policy, spec, {f.episodes, f.seed, f.deterministic});
+  const std::vector<EvalEpisode> eps = evaluate(policy, spec, {f.episodes, f.seed, f.deterministic, f.shot_assist});
   std::vector<EpisodeSummary> summaries;
   for (const EvalEpisode& e : eps) summaries.push_back(summarize(e.episode));
   const EvalMetrics m = compute_metrics(summaries, f.seed);
@@ -76,6 +77,22 @@ int run_eval(const EvalFlags& f) {
               f.deterministic ? "deterministic" : "sampled", print_estimate(m.success_rate, 100).c_str(),
               print_estimate(m.collision_rate, 100).c_str(), 100 * m.out_of_bounds_rate.value, 100 * m.timeout_rate.value,
               m.final_distance_m.value, m.final_heading_error_deg.value, m.steps.value, m.episode_return.value);
+  if (f.shot_assist) {
+    int shots = 0, shot_successes = 0, successes = 0;
+    for (const EvalEpisode& e : eps) {
+      shots += e.shot_from_step >= 0 ? 1 : 0;
+      shot_successes += e.shot_from_step >= 0 && e.success ? 1 : 0;
+      successes += e.success ? 1 : 0;
+    }
+    std::printf("eval: the shot took over in %d of %d episodes and finished %d of the %d successes\n", shots, f.episodes,
+                shot_successes, successes);
+    if (out) {
+      write_text(out->path() / "shot_assist.json",
+                 "{\"format\": \"parkrl.shot_assist.v1\", \"episodes\": " + std::to_string(f.episodes) +
+                     ", \"shot_took_over\": " + std::to_string(shots) + ", \"successes\": " + std::to_string(successes) +
+                     ", \"successes_finished_by_shot\": " + std::to_string(shot_successes) + "}\n");
+    }
+  }
   if (out) {
     write_text(out->path() / "metrics.json", metrics_to_json(m, summaries, ctx));
     write_text(out->path() / "metrics.md", metrics_to_markdown(m, ctx));
@@ -112,6 +129,8 @@ CommandRun add_eval_command(CLI::App& app) {
   app.add_option("--out", f->out_dir, "write metrics.json, metrics.md, episodes/ and images here");
   app.add_option("--images", f->images, "bird's-eye PNGs of the first N episodes")->capture_default_str();
   app.add_flag("--overwrite", f->overwrite, "replace an existing --out folder");
+  app.add_flag("--shot-assist", f->shot_assist,
+               "HOPE's hybrid: a collision-free Reeds-Shepp shot to the target, once there is one, drives the rest");
   return [f] { return run_eval(*f); };
 }
 

@@ -7,5 +7,6 @@ add_library(parkrl_env
   scripted_driver.cpp
   planner_driver.cpp
   checked_generator.cpp
+  shot_assist.cpp
 )
 target_link_libraries(parkrl_env PUBLIC parkrl_sim parkrl_plan parkrl_scenario PRIVATE OpenMP::OpenMP_CXX)

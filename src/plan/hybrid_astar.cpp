@@ -223,7 +223,7 @@ PlanResult HybridAStar::plan(const Pose2& start) const {
   int expansions = 0;
   double time_s = 0.0;
   for (const Stage& st : stages) {
-    result = search(start, st.funnels, st.share, st.slot_margin_m);
+    result = search(start, st.funnels, st.share, st.slot_margin_m, false);
     expansions += result.expansions;
     time_s += result.time_s;
     if (result.found) break;
@@ -233,7 +233,13 @@ PlanResult HybridAStar::plan(const Pose2& start) const {
   return result;
 }
 
-PlanResult HybridAStar::search(const Pose2& start, bool funnels, double budget_share, double slot_margin_m) const {
+PlanResult HybridAStar::shot(const Pose2& start) const {
+  // The start node's own shot decides; nothing is expanded.
+  return search(start, true, 1.0, std::min(config_.slot_margin_m, config_.margin_m), true);
+}
+
+PlanResult HybridAStar::search(const Pose2& start, bool funnels, double budget_share, double slot_margin_m,
+                               bool shot_only) const {
   using Clock = std::chrono::steady_clock;
   const auto t0 = Clock::now();
   PlanResult result;
@@ -393,7 +399,7 @@ PlanResult HybridAStar::search(const Pose2& start, bool funnels, double budget_s
     double grid_m = GridHeuristic::kUnreached;
     for (const Goal& g : goals_) grid_m = std::min(grid_m, g.grid->distance_m(node.rear.position()));
     const int every = grid_m < config_.shot_near_within_m ? config_.shot_every_near : config_.shot_every;
-    if (expansions % std::max(1, every) == 1 || every == 1) {
+    if (shot_only || expansions % std::max(1, every) == 1 || every == 1) {
       Shot c;
       if (try_shot(node, &c) && (found_node < 0 || c.cost < found.cost)) {
         found_node = ni;
@@ -401,6 +407,7 @@ PlanResult HybridAStar::search(const Pose2& start, bool funnels, double budget_s
         if (refine_left < 0) refine_left = config_.refine_expansions;
       }
     }
+    if (shot_only) break;
     if (refine_left >= 0 && refine_left-- == 0) break;
     if (found_node >= 0 && f >= found.cost) break;  // nothing left in the heap can be cheaper
     // Successors.
@@ -434,7 +441,7 @@ PlanResult HybridAStar::search(const Pose2& start, bool funnels, double budget_s
     }
   }
   result.expansions = expansions;
-  if (found_node < 0) return finish("the search space is exhausted: no collision-free path");
+  if (found_node < 0) return finish(shot_only ? "no collision-free shot from here" : "the search space is exhausted: no collision-free path");
 
   // The path: the primitives from the start to the shot's node, then the shot.
   std::vector<int> chain;

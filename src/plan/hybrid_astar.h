@@ -35,6 +35,10 @@ class HybridAStar {
   // A path from the body-centre pose `start` to the target. "No path" is a
   // result (found = false, with the reason), not an error.
   PlanResult plan(const Pose2& start) const;
+  // The analytic expansion alone: a collision-free Reeds-Shepp shot (plain
+  // or into a funnel) from `start` to the target, or "no path". No search:
+  // HOPE's test of whether the rest can be driven on a curve.
+  PlanResult shot(const Pose2& start) const;
 
   // The rear-axle pose of a body-centre pose, and back.
   Pose2 rear_of(const Pose2& centre) const;
@@ -62,7 +66,8 @@ class HybridAStar {
   double heuristic_m(const Pose2& rear) const;
   // One search with or without the funnel goals, within a share of the
   // limits, with the given clearance near the slot.
-  PlanResult search(const Pose2& start, bool funnels, double budget_share, double slot_margin_m) const;
+  // `shot_only`: the start node's shot, no expansion.
+  PlanResult search(const Pose2& start, bool funnels, double budget_share, double slot_margin_m, bool shot_only) const;
   bool pose_free(const Pose2& centre, double slot_margin_m) const;
 
   Scenario scenario_;

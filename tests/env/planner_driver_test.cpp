@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "env/checked_generator.h"
+#include "env/shot_assist.h"
 #include "scenario/spec_yaml.h"
 #include "test_paths.h"
 
@@ -82,6 +83,46 @@ TEST(CheckedGenerator, TheOracleRejectsAnUnreachableTargetAndTheGeneratorRedraws
   EXPECT_NE(planner_check(spec.feasibility)(walled), "");
   // A spec that needs the oracle cannot be generated without one.
   EXPECT_NE(test::message_of([&] { ScenarioGenerator g(spec); }).find("feasibility.require_path"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace parkrl
+
+namespace parkrl {
+namespace {
+
+// HOPE's hybrid switch: in the empty lot a shot exists from the lane start
+// and parks the ODE car alone; with the target walled in there is none and
+// the policy keeps the wheel.
+TEST(ShotAssist, TakesOverWhenAShotIsClearAndParks) {
+  EnvConfig cfg;
+  cfg.max_steps = 600;
+  auto sampler = std::make_shared<GeneratorSampler>(make_generator(load_scenario_spec(test::source_path("scenarios/bay_easy.yaml"))));
+  ParkingEnv env(cfg, sampler, 3);
+  std::vector<float> obs(env.spec().observation_size), action(env.spec().action_size);
+  env.reset(obs.data());
+  ShotAssist assist;
+  assist.reset(env);
+  StepResult r;
+  while (!r.terminated && !r.truncated) {
+    if (!assist.act(env, action.data())) std::fill(action.begin(), action.end(), 0.0f);  // a policy that stands still
+    r = env.step(action.data(), obs.data());
+  }
+  EXPECT_EQ(assist.took_over_at_step(), 0);
+  EXPECT_TRUE(r.info.parked);
+}
+
+TEST(ShotAssist, NoShotIntoAWalledInSlot) {
+  const Scenario open = make_generator(load_scenario_spec(test::source_path("scenarios/bay_easy.yaml")))->generate(2);
+  const VehicleParams car;
+  EXPECT_TRUE(HybridAStar(open, car).shot(open.start).found);
+  Scenario walled = open;
+  const OrientedBox& slot = open.target.box;
+  const Vec2 out = (open.target.aisle_end_m - slot.centre_m).normalized();
+  walled.statics.push_back({"gate", StaticKind::kWall, {open.target.aisle_end_m + 0.2 * out, slot.heading_rad + kPi / 2, 3.5, 0.2}});
+  const PlanResult r = HybridAStar(walled, car).shot(walled.start);
+  EXPECT_FALSE(r.found);
+  EXPECT_EQ(r.expansions, 1);
 }
 
 }  // namespace

@@ -1,0 +1,44 @@
+// ShotAssist: HOPE's hybrid of a policy and Reeds-Shepp curves. Every few
+// decisions it asks the planner for a collision-free Reeds-Shepp shot (plain
+// or into a funnel) from the car's pose to the target; once one exists the
+// PathTracker drives it to the end and the policy no longer acts. One per
+// env; not thread-safe.
+#pragma once
+
+#include <memory>
+
+#include "env/parking_env.h"
+#include "plan/hybrid_astar.h"
+#include "plan/path_tracker.h"
+
+namespace parkrl {
+
+struct ShotAssistConfig {
+  int check_every_steps = 5;  // 0.5 s at the env's 0.1 s decisions
+  PlannerConfig planner;
+  TrackerConfig tracker;
+};
+
+class ShotAssist {
+ public:
+  explicit ShotAssist(const ShotAssistConfig& config = {});
+  ~ShotAssist();
+
+  // A new episode of `env` (after its reset).
+  void reset(const ParkingEnv& env);
+  // Writes the assist's action and returns true once a shot drives the car;
+  // false: the policy acts.
+  bool act(const ParkingEnv& env, float* action);
+  bool driving() const { return driving_; }
+  int took_over_at_step() const { return took_over_at_; }
+
+ private:
+  ShotAssistConfig config_;
+  std::unique_ptr<HybridAStar> planner_;
+  std::unique_ptr<PathTracker> tracker_;
+  bool driving_ = false;
+  int step_ = 0;
+  int took_over_at_ = -1;
+};
+
+}  // namespace parkrl
