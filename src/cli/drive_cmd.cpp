@@ -80,13 +80,11 @@ int run_drive(const DriveConfig& cfg) {
   double planning_s = 0.0;  // the planner's search time, replans included
   std::vector<EpisodeSummary> summaries;
   for (int ep = 0; ep < cfg.episodes; ++ep) {
-    int replans_seen = 0;
     // Held-out scenarios, the same that `parkrl eval --seed` draws.
     const uint64_t scenario_seed = eval_scenario_seed(cfg.seed, ep);
     env.reset_to(sampler->sample(scenario_seed), scenario_seed, obs.data());
     if (cfg.controller == "planner") {
       planner.plan(env);
-      planning_s += planner.planning_time_s();
     } else {
       driver.plan(env);
     }
@@ -94,7 +92,6 @@ int run_drive(const DriveConfig& cfg) {
     while (!r.terminated && !r.truncated) {
       if (cfg.controller == "planner") {
         planner.act(env, action.data());
-        if (planner.replans() > replans_seen) planning_s += planner.last_plan().time_s, replans_seen = planner.replans();
       } else if (cfg.controller == "scripted") {
         driver.act(env, action.data());
       } else {
@@ -110,6 +107,7 @@ int run_drive(const DriveConfig& cfg) {
                 ep, static_cast<unsigned long long>(e.scenario_seed), to_string(e.outcome), r.info.episode_length,
                 e.episode_return, e.final_position_error_m, e.final_heading_error_deg, e.parked ? "  parked" : "");
     if (cfg.controller == "planner") {
+      planning_s += planner.planning_time_s();
       const PlanResult& p = planner.last_plan();
       std::printf("             plan: %s, %.1f m, %d cusps, %d expansions, %.1f ms in all, %d replans%s%s\n",
                   p.found ? "found" : "no path", p.path.length_m, p.path.cusps, p.expansions,

@@ -7,6 +7,11 @@
 
 namespace parkrl {
 
+namespace {
+// A replan starts from a car slower than this (it is braked to it first).
+constexpr double kReplanBelowSpeedMS = 0.3;
+}  // namespace
+
 void command_to_full_action(const EnvConfig& config, const VehicleParams& vehicle, double steer_rad,
                             double speed_m_s, float* action) {
   action[0] = static_cast<float>(std::clamp(steer_rad / vehicle.max_steer_rad, -1.0, 1.0));
@@ -51,7 +56,7 @@ void PlannerDriver::act(const ParkingEnv& env, float* action) {
     return;
   }
   TrackerCommand cmd = tracker_->command(s.pose, s.speed_m_s, s.steer_rad, dt);
-  if (cmd.off_track && replans_ < config_.max_replans && std::abs(s.speed_m_s) < 0.3) {
+  if (cmd.off_track && replans_ < config_.max_replans && std::abs(s.speed_m_s) < kReplanBelowSpeedMS) {
     ++replans_;
     if (replan(env)) cmd = tracker_->command(s.pose, s.speed_m_s, s.steer_rad, dt);
   } else if (cmd.off_track && replans_ < config_.max_replans) {

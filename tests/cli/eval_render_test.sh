@@ -63,6 +63,9 @@ check '[[ "$err" == *"gives 71 observations"*"expects 17"* && ! -e $tmp/eval_lid
 mkdir -p "$tmp/empty_eps/episodes"
 : > "$tmp/empty_eps/episodes/episode_000.json"
 cp "$tmp/eval/episodes/scenario_000.json" "$tmp/empty_eps/episodes/"
+err=$(expect_error "$parkrl" eval --checkpoint "$tmp/run" --scenario "$src/scenarios/rarlap.yaml" --shot-assist --out "$tmp/eval_shot")
+check '[[ "$err" == "parkrl: error: --shot-assist drives the full control mode; the checkpoint in $tmp/run was trained in rarlap mode" ]]' "shot assist in rarlap mode: $err"
+check '[[ ! -e "$tmp/eval_shot" ]]' "shot assist error left a folder"
 err=$(expect_error "$parkrl" render --from "$tmp/empty_eps" --out "$tmp/render_empty")
 check '[[ "$err" == *"episode_000.json: empty file" && ! -e $tmp/render_empty ]]' "empty episode file: '$err'"
 : > "$tmp/empty_metrics.json"
