@@ -223,4 +223,41 @@ PpoUpdateStats Ppo::update(double progress) {
   return stats;
 }
 
+double Ppo::behaviour_clone(const float* raw_obs, const float* expert_actions, int n, int epochs,
+                            double learning_rate) {
+  if (n <= 0 || epochs <= 0) return 0.0;
+  if (config_.normalize_observations) update_synced(obs_rms_, raw_obs, n, *comm_);
+  std::vector<float> norm(static_cast<size_t>(n) * obs_size_);
+  normalize(raw_obs, norm.data(), n);
+  const int m = std::min(config_.minibatch_size, n);
+  const int minibatches = std::max(1, n / m);
+  std::vector<int> order(n);
+  Matrix obs_mb(obs_size_, m), act_mb(act_size_, m), dmean(act_size_, m);
+  double loss = 0.0;
+  for (int epoch = 0; epoch < epochs; ++epoch) {
+    std::iota(order.begin(), order.end(), 0);
+    for (int i = n - 1; i > 0; --i) std::swap(order[i], order[rng_.uniform_index(i + 1)]);
+    loss = 0.0;
+    for (int b = 0; b < minibatches; ++b) {
+      for (int j = 0; j < m; ++j) {
+        const int row = order[b * m + j];
+        obs_mb.col(j) = Eigen::Map<const Eigen::VectorXf>(norm.data() + static_cast<size_t>(row) * obs_size_, obs_size_);
+        act_mb.col(j) = Eigen::Map<const Eigen::VectorXf>(expert_actions + static_cast<size_t>(row) * act_size_, act_size_);
+      }
+      std::fill(grads_.begin(), grads_.end(), 0.0f);
+      const Matrix& mean = actor_.forward(obs_mb);
+      dmean = mean - act_mb;
+      loss += dmean.squaredNorm() / (static_cast<double>(m) * act_size_);
+      dmean *= 2.0f / (static_cast<float>(m) * act_size_);
+      actor_.backward(dmean);
+      comm_->mean(grads_.data(), grads_.size());
+      clip_grad_norm(grads_.data(), grads_.size(), config_.max_grad_norm);
+      adam_.step(params_.data(), grads_.data(), learning_rate);
+    }
+    loss /= minibatches;
+  }
+  adam_ = Adam(static_cast<int>(params_.size()), AdamConfig{0.9, 0.999, config_.adam_eps});
+  return loss;
+}
+
 }  // namespace parkrl

@@ -86,6 +86,12 @@ class Ppo {
   void act_sampled(const float* raw_obs, int n, Rng& rng, float* actions);
   // The critic's value of raw observations (in scaled-reward units).
   void values(const float* raw_obs, int n, float* out);
+  // Behaviour cloning, a warm start from demonstrations (a planner's): the
+  // observations update the normaliser, then `epochs` passes of Adam on the
+  // mean squared error between the policy's mean and the expert's actions
+  // (row-major, n rows each). The optimiser is reset afterwards, so that
+  // PPO starts with fresh moments. Returns the last epoch's mean loss.
+  double behaviour_clone(const float* raw_obs, const float* expert_actions, int n, int epochs, double learning_rate);
 
   const PpoConfig& config() const { return config_; }
   int observation_size() const { return obs_size_; }

@@ -1,6 +1,6 @@
-// parkrl bench generate|sim|env|train|plan: scenarios per second, physics
+// parkrl bench generate|sim|env|train|plan|clone: scenarios per second, physics
 // steps per second (one core), VecEnv steps per second, PPO training
-// throughput, planning times per tier.
+// throughput, planning times per tier, imitation of the planner.
 #include <CLI/CLI.hpp>
 
 #include <chrono>
@@ -9,6 +9,7 @@
 #include <memory>
 #include <vector>
 
+#include "cli/bench_clone.h"
 #include "cli/bench_plan.h"
 #include "cli/commands.h"
 #include "core/error.h"
@@ -42,6 +43,7 @@ struct BenchConfig {
                                     "scenarios/parallel_complex.yaml", "scenarios/parallel_extreme.yaml"};  // plan
   bool scenario_set = false;
   int episodes = 50;  // plan
+  CloneBenchConfig clone;
 };
 
 // Generates for about `seconds` and returns scenarios per second.
@@ -196,18 +198,26 @@ int run_bench(const BenchConfig& cfg) {
     return bench_plan(cfg.scenario_set ? std::vector<std::string>{cfg.scenario_file} : cfg.tiers, cfg.episodes,
                       std::min(cfg.seconds, 0.5));
   }
-  throw InputError("bench: unknown benchmark '" + cfg.what + "' (known: generate, sim, env, train, plan)");
+  if (cfg.what == "clone") {
+    CloneBenchConfig c = cfg.clone;
+    if (cfg.scenario_set) c.scenario_file = cfg.scenario_file;
+    return bench_clone(c);
+  }
+  throw InputError("bench: unknown benchmark '" + cfg.what + "' (known: generate, sim, env, train, plan, clone)");
 }
 
 }  // namespace
 
 CommandRun add_bench_command(CLI::App& app) {
   auto cfg = std::make_shared<BenchConfig>();
-  app.add_option("what", cfg->what, "benchmark: generate | sim | env | train | plan")->capture_default_str();
+  app.add_option("what", cfg->what, "benchmark: generate | sim | env | train | plan | clone")->capture_default_str();
   app.add_option("--scenario", cfg->scenario_file, "scenario spec (YAML); plan: one tier instead of the normal, complex and extreme tiers")
       ->capture_default_str()
       ->each([cfg](const std::string&) { cfg->scenario_set = true; });
   app.add_option("--episodes", cfg->episodes, "plan: scenarios per tier")->capture_default_str();
+  app.add_option("--demos", cfg->clone.demo_episodes, "clone: planner demonstrations (episodes)")->capture_default_str();
+  app.add_option("--epochs", cfg->clone.epochs, "clone: behaviour-cloning epochs")->capture_default_str();
+  app.add_option("--dagger", cfg->clone.dagger_rounds, "clone: DAgger rounds after cloning")->capture_default_str();
   app.add_option("--seconds", cfg->seconds, "time per case")->capture_default_str();
   app.add_option("--parked-cars", cfg->parked_cars, "sim: parked cars in the lot")->capture_default_str();
   app.add_option("--run", cfg->run_file, "train: run YAML")->capture_default_str();

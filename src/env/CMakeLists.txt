@@ -8,5 +8,6 @@ add_library(parkrl_env
   planner_driver.cpp
   checked_generator.cpp
   shot_assist.cpp
+  demonstrations.cpp
 )
 target_link_libraries(parkrl_env PUBLIC parkrl_sim parkrl_plan parkrl_scenario PRIVATE OpenMP::OpenMP_CXX)

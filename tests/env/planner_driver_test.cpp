@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "env/checked_generator.h"
+#include "env/demonstrations.h"
 #include "env/shot_assist.h"
 #include "scenario/spec_yaml.h"
 #include "test_paths.h"
@@ -14,11 +15,17 @@
 namespace parkrl {
 namespace {
 
-int planner_parks(const std::string& spec_file, int episodes) {
+// A full-mode env on a shipped spec with a step limit.
+std::unique_ptr<ParkingEnv> full_env(const std::string& spec_file, int max_steps, uint64_t seed) {
   EnvConfig cfg;
-  cfg.max_steps = 600;
+  cfg.max_steps = max_steps;
   auto sampler = std::make_shared<GeneratorSampler>(make_generator(load_scenario_spec(test::source_path(spec_file))));
-  ParkingEnv env(cfg, sampler, 5);
+  return std::make_unique<ParkingEnv>(cfg, sampler, seed);
+}
+
+int planner_parks(const std::string& spec_file, int episodes) {
+  auto owned = full_env(spec_file, 600, 5);
+  ParkingEnv& env = *owned;
   PlannerDriver driver;
   std::vector<float> obs(env.spec().observation_size), action(env.spec().action_size);
   int parked = 0;
@@ -85,20 +92,12 @@ TEST(CheckedGenerator, TheOracleRejectsAnUnreachableTargetAndTheGeneratorRedraws
   EXPECT_NE(test::message_of([&] { ScenarioGenerator g(spec); }).find("feasibility.require_path"), std::string::npos);
 }
 
-}  // namespace
-}  // namespace parkrl
-
-namespace parkrl {
-namespace {
-
 // HOPE's hybrid switch: in the empty lot a shot exists from the lane start
 // and parks the ODE car alone; with the target walled in there is none and
 // the policy keeps the wheel.
 TEST(ShotAssist, TakesOverWhenAShotIsClearAndParks) {
-  EnvConfig cfg;
-  cfg.max_steps = 600;
-  auto sampler = std::make_shared<GeneratorSampler>(make_generator(load_scenario_spec(test::source_path("scenarios/bay_easy.yaml"))));
-  ParkingEnv env(cfg, sampler, 3);
+  auto owned = full_env("scenarios/bay_easy.yaml", 600, 3);
+  ParkingEnv& env = *owned;
   std::vector<float> obs(env.spec().observation_size), action(env.spec().action_size);
   env.reset(obs.data());
   ShotAssist assist;
@@ -123,6 +122,42 @@ TEST(ShotAssist, NoShotIntoAWalledInSlot) {
   const PlanResult r = HybridAStar(walled, car).shot(walled.start);
   EXPECT_FALSE(r.found);
   EXPECT_EQ(r.expansions, 1);
+}
+
+TEST(Demonstrations, KeepTheParkedEpisodesStepByStep) {
+  auto owned = full_env("scenarios/bay_normal.yaml", 600, 8);
+  ParkingEnv& env = *owned;
+  PlannerDriver expert;
+  Demonstrations d;
+  collect_planner_demonstrations(env, expert, 2, &d);
+  EXPECT_EQ(d.episodes, 2);
+  EXPECT_EQ(d.kept, 2);
+  EXPECT_EQ(d.observation_size, env.spec().observation_size);
+  ASSERT_GT(d.rows(), 100);
+  EXPECT_EQ(d.actions.size(), static_cast<size_t>(d.rows() * d.action_size));
+  for (float a : d.actions) EXPECT_TRUE(a >= -1.0f && a <= 1.0f);
+  for (size_t i = 0; i < d.observations.size(); ++i) {
+    const int k = static_cast<int>(i % d.observation_size);
+    EXPECT_GE(d.observations[i], env.spec().observation_low[k] - 1e-5f);
+    EXPECT_LE(d.observations[i], env.spec().observation_high[k] + 1e-5f);
+  }
+}
+
+// DAgger labels every state the learner visits with the expert's action:
+// a learner that stands still times out, and the teacher's labels say "go".
+TEST(Demonstrations, DaggerLabelsTheLearnersStates) {
+  auto owned = full_env("scenarios/bay_easy.yaml", 20, 4);
+  ParkingEnv& env = *owned;
+  Demonstrations d;
+  Rng rng(1);
+  const int parked = collect_dagger_labels(env, PlannerDriverConfig{}, [](const float*, float* a) { a[0] = a[1] = 0.0f; }, 3,
+                                           0.0, rng, &d);
+  EXPECT_EQ(parked, 0);
+  EXPECT_EQ(d.episodes, 3);
+  EXPECT_EQ(d.rows(), 3 * 20);
+  int go = 0;
+  for (int i = 0; i < d.rows(); ++i) go += std::abs(d.actions[i * 2 + 1]) > env.config().full_stop_deadband ? 1 : 0;
+  EXPECT_GT(go, 0) << "the teacher would drive where the learner stood";
 }
 
 }  // namespace

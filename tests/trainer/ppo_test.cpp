@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "trainer/probe_envs.h"
 
 namespace parkrl {
@@ -97,6 +99,46 @@ TEST(PpoTest, SameSeedGivesIdenticalWeights) {
   const Ppo a = train(Probe::kIdentity, 5);
   const Ppo b = train(Probe::kIdentity, 5);
   EXPECT_EQ(const_cast<Ppo&>(a).params(), const_cast<Ppo&>(b).params());
+}
+
+}  // namespace
+}  // namespace parkrl
+
+namespace parkrl {
+namespace {
+
+// Behaviour cloning fits an expert: a fixed nonlinear map of 4 observations
+// to 2 actions in [-1, 1], learned from 4096 samples to a small error on
+// fresh samples; the optimiser starts afresh afterwards.
+TEST(PpoBehaviourCloning, FitsAScriptedExpert) {
+  PpoConfig cfg;
+  cfg.hidden_units = 32;
+  cfg.minibatch_size = 256;
+  Ppo ppo(cfg, 4, 2, 9);
+  Rng rng(3);
+  auto expert = [](const float* o, float* a) {
+    a[0] = std::tanh(1.5f * o[0] - 0.5f * o[2]);
+    a[1] = std::tanh(o[1] * o[3] + 0.3f);
+  };
+  const int n = 4096;
+  std::vector<float> obs(n * 4), act(n * 2);
+  for (int i = 0; i < n; ++i) {
+    for (int k = 0; k < 4; ++k) obs[i * 4 + k] = static_cast<float>(rng.uniform(-2.0, 2.0)) + (k == 2 ? 5.0f : 0.0f);
+    expert(&obs[i * 4], &act[i * 2]);
+  }
+  const double first = ppo.behaviour_clone(obs.data(), act.data(), n, 1, 3e-3);
+  const double last = ppo.behaviour_clone(obs.data(), act.data(), n, 60, 3e-3);
+  EXPECT_LT(last, 0.2 * first);
+  // Held-out samples: the deterministic action is the clipped mean.
+  double sq = 0.0;
+  for (int i = 0; i < 256; ++i) {
+    float o[4], want[2], got[2];
+    for (int k = 0; k < 4; ++k) o[k] = static_cast<float>(rng.uniform(-2.0, 2.0)) + (k == 2 ? 5.0f : 0.0f);
+    expert(o, want);
+    ppo.act_deterministic(o, 1, got);
+    sq += (got[0] - want[0]) * (got[0] - want[0]) + (got[1] - want[1]) * (got[1] - want[1]);
+  }
+  EXPECT_LT(sq / 512, 0.01) << "held-out mean squared error";
 }
 
 }  // namespace
