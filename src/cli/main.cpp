@@ -10,7 +10,7 @@
 #include "trainer/communicator.h"
 
 int main(int argc, char** argv) {
-  CLI::App app{"parkrl: learn to park a car in SUMO-defined lots"};
+  CLI::App app{"parkrl: learn to park a car in SUMO-defined lots", "parkrl"};
   app.require_subcommand(1);
   std::map<CLI::App*, parkrl::CommandRun> commands;
   auto add = [&](const char* name, const char* help, parkrl::CommandRun (*make)(CLI::App&)) {
@@ -18,7 +18,7 @@ int main(int argc, char** argv) {
     commands[sub] = make(*sub);
   };
   add("generate", "generate seeded scenarios from a scenario spec", parkrl::add_generate_command);
-  add("bench", "measure speed: generate, sim, env, train (train also under mpirun)", parkrl::add_bench_command);
+  add("bench", "measure: generate, sim, env, train (also under mpirun), plan, clone", parkrl::add_bench_command);
   add("train", "train a policy (PPO or SAC) from a run YAML", parkrl::add_train_command);
   add("eval", "evaluate a trained policy on held-out scenarios", parkrl::add_eval_command);
   add("render", "bird's-eye images, montages, overlays, videos and learning curves", parkrl::add_render_command);
@@ -26,6 +26,10 @@ int main(int argc, char** argv) {
   add("drive", "drive a built-in controller (scripted, planner, random) in the environment", parkrl::add_drive_command);
   add("plan", "Hybrid A* paths for generated scenarios (path.json and a bird's-eye PNG)", parkrl::add_plan_command);
   add("scan", "one range scan of a generated scenario, printed and saved as PCD", parkrl::add_scan_command);
+  if (argc == 1) {  // no subcommand: say which there are
+    std::cerr << app.help();
+    return 2;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -7,6 +7,7 @@
 
 #include <charconv>
 #include <functional>
+#include <map>
 #include <set>
 #include <string>
 #include <vector>
@@ -23,6 +24,15 @@ class MapReader {
   MapReader(const YAML::Node& node, const std::string& file, std::string path)
       : node_(node), file_(file), path_(std::move(path)) {
     if (!node_.IsMap()) fail(node_, "", "must be a mapping");
+    // yaml-cpp keeps both entries of a repeated key and node[key] finds the
+    // first: a strict reader refuses the mapping instead.
+    std::map<std::string, int> first_line;
+    for (const auto& kv : node_) {
+      if (!kv.first.IsScalar()) continue;
+      const int line = kv.first.Mark().line + 1;
+      const auto [it, fresh] = first_line.emplace(kv.first.Scalar(), line);
+      if (!fresh) fail(kv.first, kv.first.Scalar(), "given twice, first on line " + std::to_string(it->second));
+    }
   }
 
   [[noreturn]] void fail(const YAML::Node& at, const std::string& key, const std::string& what) const {

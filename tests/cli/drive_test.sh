@@ -13,6 +13,12 @@ done
 expect_error controller "parkrl: error: --controller: unknown controller 'human' (known: scripted, planner, random)" drive --controller human
 expect_error mode "parkrl: error: --mode: unknown mode 'fast' (known: rarlap, full)" drive --mode fast
 expect_error reward "parkrl: error: --reward: unknown reward 'win' (known: gor, dpr, mar, pose)" drive --reward win
+# parkrl alone lists its subcommands (and exits 2: nothing to do).
+usage=$("$parkrl" 2>&1)
+code=$?
+if [[ $code -ne 2 ]] || ! printf '%s\n' "$usage" | grep -q '^  plan ' || ! printf '%s\n' "$usage" | grep -q '^  drive '; then
+  echo "FAIL no arguments: exit $code, '$usage'"; fail=1
+fi
 before=$(stat -c %Y "$tmp/d/episode_000.json")
 err=$("$parkrl" drive --scenario scenarios/rarlap.yaml --episodes 1 --out "$tmp/d" 2>&1 >/dev/null)
 code=$?

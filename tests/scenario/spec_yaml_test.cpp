@@ -40,6 +40,22 @@ TEST(SpecYaml, UnknownKeyNamesFileLineAndKey) {
             "s.yaml:4: key 'occupancy.probabilty': is not a known key");
 }
 
+TEST(SpecYaml, DuplicateKeyNamesBothLines) {
+  EXPECT_EQ(message_of("lot: {dir: x}\nname: a\ndirection: forward\nname: b\n"),
+            "s.yaml:4: key 'name': given twice, first on line 2");
+  EXPECT_EQ(message_of("lot: {dir: x}\nstart:\n  mode: lane\n  mode: fixed\n"),
+            "s.yaml:4: key 'start.mode': given twice, first on line 3");
+}
+
+TEST(SpecYaml, FeasibilityKeys) {
+  const ScenarioSpec s = parse_scenario_spec("lot: {dir: x}\nfeasibility: {require_path: true, margin_m: 0.05, max_expansions: 500}\n", "s.yaml");
+  EXPECT_TRUE(s.feasibility.require_path);
+  EXPECT_DOUBLE_EQ(s.feasibility.margin_m, 0.05);
+  EXPECT_EQ(s.feasibility.max_expansions, 500);
+  EXPECT_EQ(message_of("lot: {dir: x}\nfeasibility: {max_expansions: 0}\n"),
+            "s.yaml:2: key 'feasibility.max_expansions': must be >= 1");
+}
+
 TEST(SpecYaml, WrongTypeNamesValue) {
   EXPECT_EQ(message_of("lot: {dir: x}\nobstacles:\n  count: many\n"),
             "s.yaml:3: key 'obstacles.count': must be a number, found 'many'");
