@@ -81,8 +81,29 @@ Episode path_as_episode(const Scenario& sc, const PlanResult& r) {
   return e;
 }
 
+// The planner flags within the ranges the planner supports.
+void check_planner_flags(const PlannerConfig& p) {
+  auto need = [](bool ok, const std::string& flag, double v, const std::string& range) {
+    if (!ok) throw InputError(flag + " must be " + range + ", found " + std::to_string(v));
+  };
+  need(p.margin_m >= 0.0 && p.margin_m <= 0.5, "--margin", p.margin_m, "in [0, 0.5]");
+  need(p.slot_margin_m >= 0.0 && p.slot_margin_m <= 0.5, "--slot-margin", p.slot_margin_m, "in [0, 0.5]");
+  need(p.xy_resolution_m >= 0.05, "--xy-resolution", p.xy_resolution_m, ">= 0.05");
+  need(p.heading_resolution_deg >= 0.5 && p.heading_resolution_deg <= 90.0, "--heading-resolution",
+       p.heading_resolution_deg, "in [0.5, 90]");
+  need(p.primitive_length_m >= 0.1, "--primitive", p.primitive_length_m, ">= 0.1");
+  need(p.steer_samples >= 1, "--steer-samples", p.steer_samples, ">= 1");
+  need(p.steer_limit_fraction > 0.0 && p.steer_limit_fraction <= 1.0, "--steer-fraction", p.steer_limit_fraction, "in (0, 1]");
+  need(p.reverse_cost_factor >= 1.0, "--reverse-cost", p.reverse_cost_factor, ">= 1");
+  need(p.gear_change_cost_m >= 0.0, "--cusp-cost", p.gear_change_cost_m, ">= 0");
+  need(p.heuristic_weight >= 1.0, "--weight", p.heuristic_weight, ">= 1");
+  need(p.max_expansions >= 1, "--max-expansions", p.max_expansions, ">= 1");
+  need(p.max_time_s > 0.0, "--max-time", p.max_time_s, "> 0");
+}
+
 int run_plan(const PlanCmdConfig& cfg) {
   if (cfg.count < 1) throw InputError("--count must be >= 1, found " + std::to_string(cfg.count));
+  check_planner_flags(cfg.planner);
   const auto generator = make_generator(load_scenario_spec(cfg.scenario_file));
   std::unique_ptr<StagedDir> out;
   if (!cfg.out_dir.empty()) out = std::make_unique<StagedDir>(cfg.out_dir, cfg.overwrite);

@@ -34,6 +34,7 @@ fi
 expect_error mode "parkrl: error: --controller planner drives the full mode (steering and signed speed), not --mode rarlap" \
   drive --controller planner --mode rarlap
 expect_error count "parkrl: error: --count must be >= 1, found 0" plan --count 0
+expect_error resolution "parkrl: error: --xy-resolution must be >= 0.05, found 0.000000" plan --xy-resolution 0
 sed 's/^direction: forward/direction: forward\nfeasibility: {margin_m: 2}/' scenarios/bay.yaml >"$tmp/bad.yaml"
 line=$(grep -n '^feasibility' "$tmp/bad.yaml" | cut -d: -f1)
 expect_error margin "parkrl: error: $tmp/bad.yaml:$line: key 'feasibility.margin_m': must be in [0, 0.5]" plan --scenario "$tmp/bad.yaml"
