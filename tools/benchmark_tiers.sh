@@ -40,8 +40,7 @@ for t in "${tiers[@]}"; do
     echo "$(date +%s.%N) $start $episodes" | awk '{printf "{\"wall_ms_per_episode\": %.3f}\n", 1000 * ($1 - $2) / $3}' >"$out/$t/policy_time.json"
   fi
   if ((feasibility > 0)); then
-    "$parkrl" plan --scenario "scenarios/$t.yaml" --seed 500000 --count "$feasibility" --margin 0 --slot-margin 0 --steer-fraction 1 \
-      --max-expansions 100000 --max-time 1000 >"$out/$t/oracle.log"
+    "$parkrl" plan --scenario "scenarios/$t.yaml" --seed 500000 --count "$feasibility" --oracle >"$out/$t/oracle.log"
   fi
 done
 python3 - "$out" "$episodes" "$seed" "$checkpoint" "$max_steps" "${tiers[@]}" <<'PY'

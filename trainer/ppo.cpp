@@ -29,7 +29,15 @@ Ppo::Ppo(const PpoConfig& config, int observation_size, int action_size, uint64_
   critic_.init_orthogonal(rng_, std::sqrt(2.0), 1.0);
   std::fill(params_.begin() + log_std_offset(), params_.begin() + critic_offset(),
             static_cast<float>(config.init_log_std));
-  adam_ = Adam(n, AdamConfig{0.9, 0.999, config.adam_eps});
+  reset_adam();
+}
+
+void Ppo::reset_adam() { adam_ = Adam(static_cast<int>(params_.size()), AdamConfig{0.9, 0.999, config_.adam_eps}); }
+
+void Ppo::shuffle_order(int n, std::vector<int>* order) {
+  order->resize(n);
+  std::iota(order->begin(), order->end(), 0);
+  for (int i = n - 1; i > 0; --i) std::swap((*order)[i], (*order)[rng_.uniform_index(i + 1)]);
 }
 
 void Ppo::normalize(const float* raw, float* out, int n) {
@@ -152,7 +160,6 @@ PpoUpdateStats Ppo::update(double progress) {
   const float clip = static_cast<float>(config_.clip.at(progress));
   const float ent = static_cast<float>(config_.entropy_coef.at(progress));
   const double lr = config_.learning_rate.at(progress);
-  order_.resize(rows_);
   PpoUpdateStats stats;
   stats.learning_rate = lr;
   Mat<float> mean_mb, act_mb, dmean;
@@ -161,8 +168,7 @@ PpoUpdateStats Ppo::update(double progress) {
   act_mb.resize(act_size_, m);
   int updates = 0;
   for (int epoch = 0; epoch < config_.epochs; ++epoch) {
-    std::iota(order_.begin(), order_.end(), 0);
-    for (int i = rows_ - 1; i > 0; --i) std::swap(order_[i], order_[rng_.uniform_index(i + 1)]);
+    shuffle_order(rows_, &order_);
     for (int b = 0; b < minibatches; ++b) {
       for (int j = 0; j < m; ++j) {
         const int row = order_[b * m + j];
@@ -231,12 +237,11 @@ double Ppo::behaviour_clone(const float* raw_obs, const float* expert_actions, i
   normalize(raw_obs, norm.data(), n);
   const int m = std::min(config_.minibatch_size, n);
   const int minibatches = std::max(1, n / m);
-  std::vector<int> order(n);
+  std::vector<int> order;
   Matrix obs_mb(obs_size_, m), act_mb(act_size_, m), dmean(act_size_, m);
   double loss = 0.0;
   for (int epoch = 0; epoch < epochs; ++epoch) {
-    std::iota(order.begin(), order.end(), 0);
-    for (int i = n - 1; i > 0; --i) std::swap(order[i], order[rng_.uniform_index(i + 1)]);
+    shuffle_order(n, &order);
     loss = 0.0;
     for (int b = 0; b < minibatches; ++b) {
       for (int j = 0; j < m; ++j) {
@@ -256,7 +261,7 @@ double Ppo::behaviour_clone(const float* raw_obs, const float* expert_actions, i
     }
     loss /= minibatches;
   }
-  adam_ = Adam(static_cast<int>(params_.size()), AdamConfig{0.9, 0.999, config_.adam_eps});
+  reset_adam();
   return loss;
 }
 

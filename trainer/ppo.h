@@ -119,6 +119,10 @@ class Ppo {
   // The actor's mean for raw observations (normalised first).
   const Matrix& actor_mean(const float* raw_obs, int n);
   PpoUpdateStats update(double progress);
+  // A fresh optimiser for every parameter (construction, and after cloning).
+  void reset_adam();
+  // 0 .. n-1 in an order drawn from the agent's RNG (minibatches).
+  void shuffle_order(int n, std::vector<int>* order);
 
   PpoConfig config_;
   int obs_size_, act_size_;

@@ -6,6 +6,8 @@
 // into a folder that appears whole.
 #include <CLI/CLI.hpp>
 
+#include <nlohmann/json.hpp>
+
 #include <cstdio>
 #include <memory>
 
@@ -139,8 +141,9 @@ int run_drive(const DriveConfig& cfg) {
     write_text(out->path() / "metrics.json", metrics_to_json(m, summaries, ctx));
     write_text(out->path() / "metrics.md", metrics_to_markdown(m, ctx));
     if (cfg.controller == "planner") {
-      write_text(out->path() / "planner.json", "{\"format\": \"parkrl.planner_stats.v1\", \"planning_time_ms_per_episode\": " +
-                                                   std::to_string(1e3 * planning_s / cfg.episodes) + "}\n");
+      const nlohmann::ordered_json stats{{"format", "parkrl.planner_stats.v1"},
+                                         {"planning_time_ms_per_episode", 1e3 * planning_s / cfg.episodes}};
+      write_text(out->path() / "planner.json", stats.dump() + "\n");
     }
     out->commit();
     std::printf("wrote %s\n", cfg.out_dir.c_str());

@@ -87,10 +87,12 @@ int run_eval(const EvalFlags& f) {
     std::printf("eval: the shot took over in %d of %d episodes and finished %d of the %d successes\n", shots, f.episodes,
                 shot_successes, successes);
     if (out) {
-      write_text(out->path() / "shot_assist.json",
-                 "{\"format\": \"parkrl.shot_assist.v1\", \"episodes\": " + std::to_string(f.episodes) +
-                     ", \"shot_took_over\": " + std::to_string(shots) + ", \"successes\": " + std::to_string(successes) +
-                     ", \"successes_finished_by_shot\": " + std::to_string(shot_successes) + "}\n");
+      const nlohmann::ordered_json stats{{"format", "parkrl.shot_assist.v1"},
+                                         {"episodes", f.episodes},
+                                         {"shot_took_over", shots},
+                                         {"successes", successes},
+                                         {"successes_finished_by_shot", shot_successes}};
+      write_text(out->path() / "shot_assist.json", stats.dump() + "\n");
     }
   }
   if (out) {

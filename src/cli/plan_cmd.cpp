@@ -31,6 +31,7 @@ struct PlanCmdConfig {
   int count = 1;
   std::string out_dir;
   bool overwrite = false;
+  bool oracle = false;
   PlannerConfig planner;
 };
 
@@ -103,7 +104,9 @@ void check_planner_flags(const PlannerConfig& p) {
 
 int run_plan(const PlanCmdConfig& cfg) {
   if (cfg.count < 1) throw InputError("--count must be >= 1, found " + std::to_string(cfg.count));
-  check_planner_flags(cfg.planner);
+  // The feasibility oracle's settings (specs' `feasibility:`) replace the planner flags.
+  const PlannerConfig planner = cfg.oracle ? oracle_planner_config(FeasibilitySpec{}) : cfg.planner;
+  check_planner_flags(planner);
   const auto generator = make_generator(load_scenario_spec(cfg.scenario_file));
   std::unique_ptr<StagedDir> out;
   if (!cfg.out_dir.empty()) out = std::make_unique<StagedDir>(cfg.out_dir, cfg.overwrite);
@@ -111,8 +114,7 @@ int run_plan(const PlanCmdConfig& cfg) {
   for (int i = 0; i < cfg.count; ++i) {
     const Scenario sc = generator->generate(cfg.seed + static_cast<uint64_t>(i));
     const VehicleParams vehicle = vehicle_preset(sc.vehicle.preset, cfg.scenario_file);
-    const HybridAStar planner(sc, vehicle, cfg.planner);
-    const PlanResult r = planner.plan(sc.start);
+    const PlanResult r = HybridAStar(sc, vehicle, planner).plan(sc.start);
     found += r.found ? 1 : 0;
     std::printf("seed %llu  %s  %s  %.1f m  %d cusps  %d expansions  %.1f ms%s%s\n",
                 static_cast<unsigned long long>(sc.seed), sc.slots[static_cast<size_t>(sc.target.slot)].id.c_str(),
@@ -149,6 +151,8 @@ CommandRun add_plan_command(CLI::App& app) {
   app.add_option("--count", cfg->count, "plan this many scenarios, seeds seed .. seed + count - 1")->capture_default_str();
   app.add_option("--out", cfg->out_dir, "write path.json and path.png (path_<i>.* for several) here");
   app.add_flag("--overwrite", cfg->overwrite, "replace an existing --out folder");
+  app.add_flag("--oracle", cfg->oracle,
+               "plan as the feasibility oracle does (no clearance, full lock, 100000 expansions, no time limit)");
   app.add_option("--margin", cfg->planner.margin_m, "clearance kept to statics (m)")->capture_default_str();
   app.add_option("--max-expansions", cfg->planner.max_expansions, "search limit")->capture_default_str();
   app.add_option("--max-time", cfg->planner.max_time_s, "search time limit (s)")->capture_default_str();

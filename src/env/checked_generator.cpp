@@ -7,13 +7,18 @@
 
 namespace parkrl {
 
-ScenarioCheck planner_check(const FeasibilitySpec& feasibility) {
+PlannerConfig oracle_planner_config(const FeasibilitySpec& feasibility) {
   PlannerConfig config;
   config.margin_m = feasibility.margin_m;
   config.slot_margin_m = feasibility.margin_m;
   config.steer_limit_fraction = 1.0;  // the car's whole steering range: is there any way at all?
   config.max_expansions = feasibility.max_expansions;
-  config.max_time_s = std::numeric_limits<double>::infinity();  // the count decides: same seed, same answer
+  config.max_time_s = std::numeric_limits<double>::infinity();
+  return config;
+}
+
+ScenarioCheck planner_check(const FeasibilitySpec& feasibility) {
+  const PlannerConfig config = oracle_planner_config(feasibility);
   return [config](const Scenario& sc) -> std::string {
     const HybridAStar planner(sc, vehicle_preset(sc.vehicle.preset, sc.spec_name), config);
     const PlanResult r = planner.plan(sc.start);

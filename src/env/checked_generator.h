@@ -7,12 +7,18 @@
 #include <cstdint>
 #include <memory>
 
+#include "plan/planner_config.h"
 #include "scenario/generator.h"
 
 namespace parkrl {
 
-// "" when Hybrid A* (with the spec's margin and expansion limit) finds a path
-// from the start to the target, else its reason.
+// The oracle's planner: the spec's clearance everywhere, the car's whole
+// steering range, the spec's expansion limit and no time limit (the count
+// decides: same seed, same answer).
+PlannerConfig oracle_planner_config(const FeasibilitySpec& feasibility);
+
+// "" when the oracle's planner finds a path from the start to the target,
+// else its reason.
 ScenarioCheck planner_check(const FeasibilitySpec& feasibility);
 
 // A generator for `spec`, with the planner check installed when the spec asks for it.

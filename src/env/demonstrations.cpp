@@ -4,27 +4,47 @@
 
 namespace parkrl {
 
-void collect_planner_demonstrations(ParkingEnv& env, PlannerDriver& expert, int episodes, Demonstrations* out) {
+namespace {
+
+// One episode from a reset of `env`: every decision is labelled with the
+// teacher's action (clipped to the bounds) and appended to `obs_out` and
+// `act_out`; the teacher drives, unless there is a learner, which then
+// drives but where a draw below `beta` hands the decision to the teacher.
+// Returns whether the episode ended parked.
+bool labelled_episode(ParkingEnv& env, PlannerDriver& teacher, const LearnerAct* learner, double beta, Rng* rng,
+                      std::vector<float>* obs_out, std::vector<float>* act_out) {
   const EnvSpec& spec = env.spec();
-  out->observation_size = spec.observation_size;
-  out->action_size = spec.action_size;
-  std::vector<float> obs(spec.observation_size), action(spec.action_size);
+  std::vector<float> obs(spec.observation_size), label(spec.action_size), action(spec.action_size);
+  env.reset(obs.data());
+  teacher.plan(env);
+  StepResult r;
+  while (!r.terminated && !r.truncated) {
+    teacher.act(env, label.data());
+    for (int a = 0; a < spec.action_size; ++a) label[a] = std::clamp(label[a], spec.action_low[a], spec.action_high[a]);
+    obs_out->insert(obs_out->end(), obs.begin(), obs.end());
+    act_out->insert(act_out->end(), label.begin(), label.end());
+    if (learner == nullptr || rng->uniform(0.0, 1.0) < beta) {
+      action = label;
+    } else {
+      (*learner)(obs.data(), action.data());
+    }
+    r = env.step(action.data(), obs.data());
+  }
+  return r.info.parked;
+}
+
+}  // namespace
+
+void collect_planner_demonstrations(ParkingEnv& env, PlannerDriver& expert, int episodes, Demonstrations* out) {
+  out->observation_size = env.spec().observation_size;
+  out->action_size = env.spec().action_size;
   std::vector<float> ep_obs, ep_act;
   for (int e = 0; e < episodes; ++e) {
-    env.reset(obs.data());
-    expert.plan(env);
     ep_obs.clear();
     ep_act.clear();
-    StepResult r;
-    while (!r.terminated && !r.truncated) {
-      expert.act(env, action.data());
-      for (int a = 0; a < spec.action_size; ++a) action[a] = std::clamp(action[a], spec.action_low[a], spec.action_high[a]);
-      ep_obs.insert(ep_obs.end(), obs.begin(), obs.end());
-      ep_act.insert(ep_act.end(), action.begin(), action.end());
-      r = env.step(action.data(), obs.data());
-    }
+    const bool parked = labelled_episode(env, expert, nullptr, 1.0, nullptr, &ep_obs, &ep_act);
     ++out->episodes;
-    if (!r.info.parked) continue;
+    if (!parked) continue;
     ++out->kept;
     out->observations.insert(out->observations.end(), ep_obs.begin(), ep_obs.end());
     out->actions.insert(out->actions.end(), ep_act.begin(), ep_act.end());
@@ -33,31 +53,14 @@ void collect_planner_demonstrations(ParkingEnv& env, PlannerDriver& expert, int 
 
 int collect_dagger_labels(ParkingEnv& env, const PlannerDriverConfig& expert, const LearnerAct& learner, int episodes,
                           double beta, Rng& rng, Demonstrations* out) {
-  const EnvSpec& spec = env.spec();
-  out->observation_size = spec.observation_size;
-  out->action_size = spec.action_size;
-  std::vector<float> obs(spec.observation_size), label(spec.action_size), action(spec.action_size);
+  out->observation_size = env.spec().observation_size;
+  out->action_size = env.spec().action_size;
   int parked = 0;
   for (int e = 0; e < episodes; ++e) {
-    env.reset(obs.data());
     PlannerDriver teacher(expert);
-    teacher.plan(env);
-    StepResult r;
-    while (!r.terminated && !r.truncated) {
-      teacher.act(env, label.data());
-      for (int a = 0; a < spec.action_size; ++a) label[a] = std::clamp(label[a], spec.action_low[a], spec.action_high[a]);
-      out->observations.insert(out->observations.end(), obs.begin(), obs.end());
-      out->actions.insert(out->actions.end(), label.begin(), label.end());
-      if (rng.uniform(0.0, 1.0) < beta) {
-        action = label;
-      } else {
-        learner(obs.data(), action.data());
-      }
-      r = env.step(action.data(), obs.data());
-    }
+    parked += labelled_episode(env, teacher, &learner, beta, &rng, &out->observations, &out->actions) ? 1 : 0;
     ++out->episodes;
     ++out->kept;
-    parked += r.info.parked ? 1 : 0;
   }
   return parked;
 }

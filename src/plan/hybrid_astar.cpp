@@ -7,26 +7,11 @@
 #include <unordered_map>
 #include <unordered_set>
 
+#include "plan/rear_axle.h"
+
 namespace parkrl {
 
 namespace {
-
-// The rear axle after driving `d_m` (signed) on curvature `kappa_per_m`
-// (signed, left positive, relative to the car's heading).
-Pose2 arc_advance(const Pose2& p, double kappa_per_m, double d_m) {
-  Pose2 q = p;
-  const double dphi = kappa_per_m * d_m;
-  if (std::abs(dphi) < 1e-9) {
-    q.x_m += d_m * std::cos(p.heading_rad);
-    q.y_m += d_m * std::sin(p.heading_rad);
-    return q;
-  }
-  const double r = 1.0 / kappa_per_m;
-  q.x_m += r * (std::sin(p.heading_rad + dphi) - std::sin(p.heading_rad));
-  q.y_m += r * (std::cos(p.heading_rad) - std::cos(p.heading_rad + dphi));
-  q.heading_rad = wrap_angle_rad(p.heading_rad + dphi);
-  return q;
-}
 
 // A start nearer a static than the margin keeps its own clearance within this distance.
 constexpr double kStartZoneM = 1.5;
@@ -172,15 +157,9 @@ void HybridAStar::add_funnels(const Goal& goal) {
 
 HybridAStar::~HybridAStar() = default;
 
-Pose2 HybridAStar::rear_of(const Pose2& c) const {
-  const double h = 0.5 * vehicle_.wheelbase_m;
-  return {c.x_m - h * std::cos(c.heading_rad), c.y_m - h * std::sin(c.heading_rad), c.heading_rad};
-}
+Pose2 HybridAStar::rear_of(const Pose2& centre) const { return rear_axle_pose(centre, vehicle_.wheelbase_m); }
 
-Pose2 HybridAStar::centre_of(const Pose2& r) const {
-  const double h = 0.5 * vehicle_.wheelbase_m;
-  return {r.x_m + h * std::cos(r.heading_rad), r.y_m + h * std::sin(r.heading_rad), r.heading_rad};
-}
+Pose2 HybridAStar::centre_of(const Pose2& rear) const { return body_centre_pose(rear, vehicle_.wheelbase_m); }
 
 bool HybridAStar::pose_free(const Pose2& centre) const {
   return pose_free(centre, std::min(config_.slot_margin_m, config_.margin_m));

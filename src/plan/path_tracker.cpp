@@ -3,15 +3,14 @@
 #include <algorithm>
 #include <cmath>
 
+#include "plan/rear_axle.h"
+
 namespace parkrl {
 
 PathTracker::PathTracker(const VehicleParams& vehicle, const TrackerConfig& config)
     : vehicle_(vehicle), config_(config) {}
 
-Pose2 PathTracker::rear_of(const Pose2& c) const {
-  const double h = 0.5 * vehicle_.wheelbase_m;
-  return {c.x_m - h * std::cos(c.heading_rad), c.y_m - h * std::sin(c.heading_rad), c.heading_rad};
-}
+Pose2 PathTracker::rear_of(const Pose2& centre) const { return rear_axle_pose(centre, vehicle_.wheelbase_m); }
 
 void PathTracker::set_path(const std::vector<GearPose>& path) {
   segments_.clear();

@@ -63,22 +63,27 @@ RsPath ReedsShepp::path(const Pose2& from, const Pose2& to) const {
   return out;
 }
 
-Pose2 rs_advance(const Pose2& from, const RsSegment& seg, double s_m, double radius_m) {
-  const double d = seg.length_m < 0.0 ? -s_m : s_m;  // signed travel along the heading
-  Pose2 p = from;
-  if (seg.kind == RsSegmentKind::kStraight) {
-    p.x_m += d * std::cos(from.heading_rad);
-    p.y_m += d * std::sin(from.heading_rad);
-    return p;
+Pose2 arc_advance(const Pose2& p, double kappa_per_m, double d_m) {
+  Pose2 q = p;
+  const double dphi = kappa_per_m * d_m;
+  if (std::abs(dphi) < 1e-9) {
+    q.x_m += d_m * std::cos(p.heading_rad);
+    q.y_m += d_m * std::sin(p.heading_rad);
+    return q;
   }
-  // An arc about the turning centre, to the left or right of the car.
-  const double side = seg.kind == RsSegmentKind::kLeft ? 1.0 : -1.0;
-  const double dphi = side * d / radius_m;
-  const double th = from.heading_rad;
-  p.x_m += side * radius_m * (std::sin(th + dphi) - std::sin(th));
-  p.y_m += side * radius_m * (std::cos(th) - std::cos(th + dphi));
-  p.heading_rad = wrap_angle_rad(th + dphi);
-  return p;
+  const double r = 1.0 / kappa_per_m;
+  q.x_m += r * (std::sin(p.heading_rad + dphi) - std::sin(p.heading_rad));
+  q.y_m += r * (std::cos(p.heading_rad) - std::cos(p.heading_rad + dphi));
+  q.heading_rad = wrap_angle_rad(p.heading_rad + dphi);
+  return q;
+}
+
+Pose2 rs_advance(const Pose2& from, const RsSegment& seg, double s_m, double radius_m) {
+  // Left and right arcs turn the heading either way, in either gear.
+  const double kappa = seg.kind == RsSegmentKind::kStraight ? 0.0
+                       : seg.kind == RsSegmentKind::kLeft   ? 1.0 / radius_m
+                                                            : -1.0 / radius_m;
+  return arc_advance(from, kappa, seg.length_m < 0.0 ? -s_m : s_m);
 }
 
 void rs_sample(const Pose2& from, const RsPath& path, double radius_m, double step_m, std::vector<GearPose>* out) {

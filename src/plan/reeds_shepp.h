@@ -54,6 +54,11 @@ class ReedsShepp {
   std::unique_ptr<Ompl> ompl_;
 };
 
+// The pose after driving `d_m` (signed: negative backwards) on the circle of
+// curvature `kappa_per_m` (signed, left positive, in the car's heading frame;
+// 0 is straight): the motion of a car's rear axle at a fixed steering angle.
+Pose2 arc_advance(const Pose2& from, double kappa_per_m, double d_m);
+
 // The pose reached after driving `s_m` (>= 0, along |length|) of segment `seg` from `from`.
 Pose2 rs_advance(const Pose2& from, const RsSegment& seg, double s_m, double radius_m);
 // Poses along the path from `from`, at most `step_m` apart, the end pose

@@ -9,6 +9,7 @@
 #include <cmath>
 
 #include "plan/planned_path.h"
+#include "plan/rear_axle.h"
 #include "scenario/vehicle_presets.h"
 
 namespace parkrl {
@@ -18,9 +19,8 @@ const VehicleParams kCar = vehicle_preset("passenger", "test");
 
 // Body-centre poses of the Reeds-Shepp path between two body-centre poses.
 std::vector<GearPose> centre_path(const Pose2& from, const Pose2& to, double radius_m) {
-  const double h = 0.5 * kCar.wheelbase_m;
-  auto rear = [&](const Pose2& c) { return Pose2{c.x_m - h * std::cos(c.heading_rad), c.y_m - h * std::sin(c.heading_rad), c.heading_rad}; };
-  auto centre = [&](const Pose2& r) { return Pose2{r.x_m + h * std::cos(r.heading_rad), r.y_m + h * std::sin(r.heading_rad), r.heading_rad}; };
+  auto rear = [&](const Pose2& c) { return rear_axle_pose(c, kCar.wheelbase_m); };
+  auto centre = [&](const Pose2& r) { return body_centre_pose(r, kCar.wheelbase_m); };
   ReedsShepp rs(radius_m);
   std::vector<GearPose> poses;
   rs_sample(rear(from), rs.path(rear(from), rear(to)), radius_m, 0.05, &poses);
