@@ -33,6 +33,8 @@ add_executable(parkrl_tests
   plan/hybrid_astar_test.cpp
   plan/path_tracker_test.cpp
   env/planner_driver_test.cpp
+  env/route_guide_test.cpp
+  trainer/imitation_test.cpp
 )
 target_include_directories(parkrl_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(parkrl_tests PRIVATE parkrl_trainer parkrl_env parkrl_plan parkrl_sim_pcl parkrl_sim parkrl_scenario parkrl_render parkrl_sumo SUMO::libsumocpp nlohmann_json::nlohmann_json GTest::gtest_main)

@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
-# The tiers table: the scripted driver, the Hybrid A* planner and (given
-# --checkpoint RUN) a trained policy on every difficulty tier, on the same
+# The tiers table: the scripted driver, the Hybrid A* planner, the guide (the
+# guided observation's route and tracker: the expert the learned parker
+# imitates) and (given --checkpoint RUN) a trained policy on every
+# difficulty tier and the held-out lots (sumo_heldout/), on the same
 # held-out scenarios (drive and eval --seed draw the same ones), with the
 # strict parked criterion; plus the share of each tier's scenarios that the
 # planner oracle (no margin, full lock, 100,000 expansions) finds no path for.
@@ -23,13 +25,13 @@ done
 "$root/tools/build.sh" >/dev/null
 . "$root/tools/setup.sh"
 parkrl="${PARKRL_BUILD_DIR:-$root/build}/src/cli/parkrl"
-tiers=(bay_easy bay bay_normal bay_complex angled parallel_normal parallel_complex parallel_extreme rarlap bay_sumo)
+tiers=(bay_easy bay bay_normal bay_complex angled parallel_normal parallel_complex parallel_extreme rarlap bay_sumo heldout_street heldout_curb)
 cd "$root"
 mkdir -p "$out"
 for t in "${tiers[@]}"; do
   echo "tiers: $t" >&2
   mkdir -p "$out/$t"
-  for c in scripted planner; do
+  for c in scripted planner guide; do
     "$parkrl" drive --controller "$c" --scenario "scenarios/$t.yaml" --episodes "$episodes" --seed "$seed" \
       --max-steps "$max_steps" --out "$out/$t/$c" --overwrite >"$out/$t/$c.log"
   done
@@ -55,14 +57,14 @@ rows = ["| tier | controller | success % (95 % CI) | collision % | timeout % | p
         "|---|---|---|---|---|---|---|---|---|"]
 feas = ["| tier | scenarios | oracle finds no path | share |", "|---|---|---|---|"]
 for t in tiers:
-    for c in ("scripted", "planner", "policy"):
+    for c in ("scripted", "planner", "guide", "policy"):
         f = os.path.join(out, t, c, "metrics.json")
         if not os.path.exists(f):
             continue
         m = json.load(open(f))
         e = m["estimates"]
         compute = "-"
-        if c == "planner":
+        if c in ("planner", "guide"):
             compute = "%.1f ms planning" % json.load(open(os.path.join(out, t, c, "planner.json")))["planning_time_ms_per_episode"]
         if c == "policy" and os.path.exists(os.path.join(out, t, "policy_time.json")):
             compute = "%.1f ms (eval wall)" % json.load(open(os.path.join(out, t, "policy_time.json")))["wall_ms_per_episode"]
@@ -74,7 +76,7 @@ for t in tiers:
         none = sum(" no path " in l for l in lines)
         feas.append("| %s | %d | %d | %.1f %% |" % (t, len(lines), none, 100.0 * none / max(1, len(lines))))
 with open(os.path.join(out, "table.md"), "w") as f:
-    f.write("# Tiers: scripted driver, planner%s\n\n" % (", policy" if checkpoint else ""))
+    f.write("# Tiers: scripted driver, planner, guide%s\n\n" % (", policy" if checkpoint else ""))
     f.write("`tools/benchmark_tiers.sh --episodes %s --seed %s%s`: %s held-out episodes per tier and controller (the same\n"
             "scenarios for each), the strict criterion (95 %% of the footprint in the slot, within 5 deg, stopped), the ODE car;\n"
             "built-in controllers get %s decisions (%.0f s), the policy its training episode limit.\n\n"

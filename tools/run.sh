@@ -1,18 +1,25 @@
 #!/usr/bin/env bash
 # The README's main job, end to end on the shipped default scenario: build;
 # generate seeded lots from the default SUMO template (bird's-eye previews,
-# SUMO exports) and the paper's scene; train the default full-mode policy
-# (PPO, the pose reward, the reverse curriculum) for a budget that fits a few
-# minutes on 2 cores; evaluate it on held-out seeds; render episodes, a
-# montage, animations and learning curves; drive the Hybrid A* planner from
-# the aisle lane for comparison; write runs/default/report.md.
-#   PARKRL_RUN_STEPS=N tools/run.sh   # another training budget (default 1500000)
+# SUMO exports) and the paper's scene; evaluate the learned parker (the
+# shipped checkpoint models/guided_parker: the guided observation, imitation
+# of the planner's tracker, PPO) from the aisle lane of the default lot and
+# on every tier beside the planner and the scripted driver; train a short
+# guided run so that learning is seen; drive the Hybrid A* planner; train
+# the pure policy (PPO, ego observation, the reverse curriculum); render
+# montages, overlays, animations and learning curves; write
+# runs/default/report.md.
+#   PARKRL_RUN_STEPS=N tools/run.sh          # the pure policy's budget (default 1500000)
+#   PARKRL_MODEL=runs/guided tools/run.sh    # another learned parker (a run folder)
+#   PARKRL_TIER_EPISODES=N tools/run.sh      # episodes per tier and controller (default 20)
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 "$root/tools/build.sh"
 . "$root/tools/setup.sh"
 parkrl="${PARKRL_BUILD_DIR:-$root/build}/src/cli/parkrl"
 steps=${PARKRL_RUN_STEPS:-1500000}
+model=${PARKRL_MODEL:-models/guided_parker}
+tier_episodes=${PARKRL_TIER_EPISODES:-20}
 out="$root/runs/default"
 mkdir -p "$out"
 cd "$root"
@@ -28,7 +35,20 @@ cd "$root"
 "$parkrl" drive --controller planner --scenario scenarios/default.yaml --episodes 50 --seed 1000 \
   --out "$out/planner" --overwrite >/dev/null
 "$parkrl" render --from "$out/planner" --episodes 16 --colour gear --out "$out/figures_planner" --overwrite
-# 3. Training (the run folder is replaced: the job is the same every time).
+# 2c. The learned parker from the aisle lane of the default lot with parked
+#     cars (the same held-out scenarios as the planner), then every tier
+#     beside the planner and the scripted driver.
+"$parkrl" eval --checkpoint "$model" --scenario scenarios/default.yaml --episodes 50 --seed 1000 --deterministic \
+  --out "$out/guided" --images 0 --overwrite
+"$parkrl" render --from "$out/guided" --episodes 16 --videos 2 --colour gear --overlay --out "$out/figures_guided" --overwrite
+"$root/tools/benchmark_tiers.sh" --episodes "$tier_episodes" --seed 1000 --checkpoint "$model" --feasibility 0 \
+  --out "$out/tiers"
+# 2d. Learning happens: a short guided run (imitation of the route's
+#     tracker, then PPO), evaluated on the default lot.
+"$parkrl" train --config scenarios/runs/guided_short.yaml --out "$out/guided_short" --overwrite
+"$parkrl" eval --checkpoint "$out/guided_short" --scenario scenarios/default.yaml --episodes 50 --seed 1000 --deterministic \
+  --out "$out/guided_short_eval" --images 0 --overwrite
+# 3. Training the pure policy (the run folder is replaced: the job is the same every time).
 "$parkrl" train --config scenarios/runs/default.yaml --steps "$steps" --out "$out/train" --overwrite
 # 4. Held-out evaluation on the first lesson's lot (the car starts in front of
 #    a free bay of the empty bay lot) and on the aisle-lane start, which needs the
@@ -41,9 +61,48 @@ cd "$root"
 # 5. Pictures.
 "$parkrl" render --from "$out/eval" --episodes 16 --videos 3 --out "$out/figures" --overwrite
 "$parkrl" render --curves "default=$out/train/progress.csv" --out "$out/curves" --overwrite
+"$parkrl" render --curves "guided_short=$out/guided_short/progress.csv" --out "$out/curves_guided_short" --overwrite
 # 6. The report.
 {
   echo "# parkrl: the default run"
+  echo
+  echo "## The learned parker parks from the aisle lane (\`scenarios/default.yaml\`: the bay lot half full)"
+  echo
+  echo "\`$model\`: the \`guided\` observation (the car's own, plus the planner's route ahead of it), imitation of the"
+  echo "route's tracker on every tier (behaviour cloning, then DAgger), PPO fine-tuning (docs/learned_parker.md)."
+  echo "The policy decides steering and speed at every step; 50 held-out scenarios (seed 1000), deterministic"
+  echo "actions, the strict criterion (95 % of the footprint in the slot, within 5 deg, stopped)."
+  echo
+  sed -n '3,$p' "$out/guided/metrics.md"
+  echo
+  echo "16 held-out episodes, the path coloured by gear; then the 16 trajectories overlaid on the first one's lot"
+  echo "(the lots differ in their parked cars, the lane starts show):"
+  echo
+  echo "![guided montage](figures_guided/montage.png)"
+  echo
+  echo "![guided overlay](figures_guided/overlay.png)"
+  echo
+  echo "Animations: [episode 0](figures_guided/episode_000.mp4), [episode 1](figures_guided/episode_001.mp4)."
+  echo
+  echo "### Every tier: the learned parker, the planner and the scripted driver"
+  echo
+  echo "$tier_episodes held-out episodes per tier and controller (the same scenarios for each); the 100-episode table is"
+  echo "in docs/tiers/table.md."
+  echo
+  sed -n '/^| tier | controller/,/^$/p' "$out/tiers/table.md"
+  echo
+  echo "### Learning happens: a short guided run"
+  echo
+  echo "\`scenarios/runs/guided_short.yaml\`: imitation rounds (\`guided_short/imitation.csv\`: episodes driven, parked,"
+  echo "decisions in the data, the actor's mean squared error), then a short PPO phase; evaluated like the shipped policy:"
+  echo
+  echo '| round | episodes | parked | decisions | mse | s |'
+  echo '|---|---|---|---|---|---|'
+  tail -n +2 "$out/guided_short/imitation.csv" | awk -F, '{printf "| %s | %s | %s | %s | %.4f | %.0f |\n", $1==0 ? "cloning" : "DAgger " $1, $2, $3, $4, $5, $6}'
+  echo
+  sed -n '3,$p' "$out/guided_short_eval/metrics.md"
+  echo
+  echo "![guided short curves](curves_guided_short/learning_curves.png)"
   echo
   echo "## The planner parks from the aisle lane (\`scenarios/default.yaml\`: the bay lot half full)"
   echo
@@ -54,7 +113,7 @@ cd "$root"
   echo
   echo "![planner montage](figures_planner/montage.png)"
   echo
-  echo "## The learned policy"
+  echo "## The pure policy: no route, the ego observation only"
   echo
   echo "\`tools/run.sh\` on $(date -u +%F): PPO in full mode (steering and signed speed, the pose reward: stop inside the"
   echo "slot, aligned) over \`scenarios/curriculum_full.yaml\` for $steps env steps; \`train/curriculum.log\` lists the lessons passed."

@@ -7,6 +7,7 @@ add_library(parkrl_trainer
   curriculum.cpp
   checkpoint.cpp
   agent.cpp
+  imitation.cpp
   trainer.cpp
   evaluate.cpp
   stats.cpp

@@ -162,6 +162,7 @@ class PpoAgent : public Agent {
   void reseed_local(uint64_t seed) override { ppo_.rng() = Rng(seed); }
   void broadcast_weights(Communicator& comm) override { comm.broadcast(ppo_.params().data(), ppo_.params().size(), 0); }
   uint32_t weights_checksum() override { return crc32c(ppo_.params().data(), ppo_.params().size() * sizeof(float)); }
+  Ppo* ppo() override { return &ppo_; }
 
  private:
   Ppo ppo_;

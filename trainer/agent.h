@@ -41,6 +41,8 @@ class Agent {
   virtual void reseed_local(uint64_t seed) = 0;
   virtual void broadcast_weights(Communicator& comm) = 0;
   virtual uint32_t weights_checksum() = 0;
+  // The PPO learner inside (imitation warm-starts it), else nullptr.
+  virtual Ppo* ppo() { return nullptr; }
 };
 
 std::unique_ptr<Agent> make_agent(const TrainConfig& cfg, int observation_size, int action_size);

@@ -170,6 +170,8 @@ Scenario Curriculum::sample(uint64_t seed) const {
   return generators_[level]->generate(seed);
 }
 
+Scenario Curriculum::sample_level(int level, uint64_t seed) const { return generators_.at(static_cast<size_t>(level))->generate(seed); }
+
 std::string Curriculum::observe(const std::vector<EpisodeEnd>& ended, double progress) {
   std::lock_guard<std::mutex> lock(mutex_);
   std::string message;

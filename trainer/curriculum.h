@@ -56,6 +56,8 @@ class Curriculum : public ScenarioSampler {
   explicit Curriculum(CurriculumSpec spec, uint64_t occupancy_seed = 1);
 
   Scenario sample(uint64_t seed) const override;
+  // A scenario of level `level`, whatever the lesson (imitation covers every level).
+  Scenario sample_level(int level, uint64_t seed) const;
   std::string vehicle_preset() const override;
   std::string sensor_preset() const override;
 

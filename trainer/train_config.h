@@ -17,6 +17,22 @@ namespace parkrl {
 enum class Algo { kPpo, kSac };
 const char* to_string(Algo a);
 
+// Imitation of the planner before reinforcement learning (trainer/imitation.h):
+// behaviour cloning on the expert's demonstrations, then DAgger rounds. PPO only.
+struct ImitationConfig {
+  int demo_episodes = 0;        // expert episodes to clone; 0: no imitation
+  int epochs = 30;              // over the demonstrations
+  int dagger_rounds = 0;
+  int dagger_episodes = 100;    // learner-driven episodes per round, every state labelled
+  int dagger_epochs = 10;       // over all the data after each round
+  double first_round_beta = 0.5;  // round 1: the share of decisions the expert takes
+  double learning_rate = 1e-3;
+  // PPO's exploration noise after imitation (log std per action): the
+  // cloned policy is precise, the initial std of 0.6 would undo it.
+  double log_std_after = -2.0;
+  bool enabled() const { return demo_episodes > 0; }
+};
+
 struct TrainConfig {
   std::string name = "run";
   std::string file;             // where it was read from
@@ -24,6 +40,7 @@ struct TrainConfig {
   PpoConfig ppo;
   int ppo_buffer_size = 2048;   // steps per PPO update over all envs (rollout = buffer / envs)
   SacConfig sac;
+  ImitationConfig imitation;
   EnvConfig env;
   std::string scenario_file;    // a ScenarioSpec YAML (absolute or relative to the working folder)
   std::string curriculum_file;  // or a curriculum YAML

@@ -90,7 +90,7 @@ void read_sac(MapReader& r, SacConfig& s) {
 
 void read_env(MapReader& r, EnvConfig& e) {
   r.choice("control", e.control, {ControlMode::kRarlap, ControlMode::kFull});
-  r.choice("observation", e.observation, {ObservationKind::kRarlap, ObservationKind::kEgo});
+  r.choice("observation", e.observation, {ObservationKind::kRarlap, ObservationKind::kEgo, ObservationKind::kGuided});
   r.choice("reward", e.reward, {RewardKind::kGor, RewardKind::kDpr, RewardKind::kMar, RewardKind::kPose});
   r.number("control_period_s", e.control_period_s);
   r.integer("max_steps", e.max_steps);
@@ -107,6 +107,17 @@ void read_env(MapReader& r, EnvConfig& e) {
   r.number("max_target_distance_m", e.max_target_distance_m);
   r.text("vehicle", e.vehicle);
   r.text("sensor", e.sensor);
+  r.map("guide", [&](MapReader& w) {
+    w.integer("max_replans", e.guide.max_replans);
+    w.integer("max_expansions", e.guide.max_expansions);
+    w.number("margin_m", e.guide.margin_m);
+    w.number("slot_margin_m", e.guide.slot_margin_m);
+    check(e.guide.margin_m >= 0.0 && e.guide.margin_m <= 1.0, w, "margin_m", "must be in [0, 1]");
+    check(e.guide.slot_margin_m >= 0.0 && e.guide.slot_margin_m <= e.guide.margin_m, w, "slot_margin_m",
+          "must be in [0, margin_m]");
+    check(e.guide.max_replans >= 0, w, "max_replans", "must be >= 0");
+    check(e.guide.max_expansions >= 1, w, "max_expansions", "must be >= 1");
+  });
   r.map("rewards", [&](MapReader& w) {
     RewardConfig& c = e.rewards;
     w.number("success", c.success);
@@ -164,6 +175,28 @@ TrainConfig parse_train_config(const std::string& text, const std::string& file)
   r.map("ppo", [&](MapReader& p) { read_ppo(p, &cfg); });
   r.map("sac", [&](MapReader& s) { read_sac(s, cfg.sac); });
   r.map("env", [&](MapReader& e) { read_env(e, cfg.env); });
+  r.map("imitation", [&](MapReader& m) {
+    ImitationConfig& c = cfg.imitation;
+    m.integer("demo_episodes", c.demo_episodes);
+    m.integer("epochs", c.epochs);
+    m.integer("dagger_rounds", c.dagger_rounds);
+    m.integer("dagger_episodes", c.dagger_episodes);
+    m.integer("dagger_epochs", c.dagger_epochs);
+    m.number("first_round_beta", c.first_round_beta);
+    m.number("learning_rate", c.learning_rate);
+    m.number("log_std_after", c.log_std_after);
+    check(c.demo_episodes >= 0, m, "demo_episodes", "must be >= 0 (0: no imitation)");
+    check(c.epochs >= 1, m, "epochs", "must be >= 1");
+    check(c.dagger_rounds >= 0, m, "dagger_rounds", "must be >= 0");
+    check(c.dagger_episodes >= 1, m, "dagger_episodes", "must be >= 1");
+    check(c.dagger_epochs >= 1, m, "dagger_epochs", "must be >= 1");
+    check(c.first_round_beta >= 0.0 && c.first_round_beta <= 1.0, m, "first_round_beta", "must be in [0, 1]");
+    check(c.learning_rate > 0.0, m, "learning_rate", "must be > 0");
+    check(c.log_std_after >= -5.0 && c.log_std_after <= 1.0, m, "log_std_after", "must be in [-5, 1]");
+    check(c.demo_episodes == 0 || cfg.algo == Algo::kPpo, m, "demo_episodes", "imitation trains a PPO policy (algo: ppo)");
+    check(c.demo_episodes == 0 || cfg.env.control == ControlMode::kFull, m, "demo_episodes",
+          "the experts drive the full control mode (env.control: full)");
+  });
   // `reward:` at the top overrides env.reward (what `parkrl train --reward` writes).
   r.choice("reward", cfg.env.reward, {RewardKind::kGor, RewardKind::kDpr, RewardKind::kMar, RewardKind::kPose});
   r.text("scenario", cfg.scenario_file);

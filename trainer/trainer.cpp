@@ -17,6 +17,7 @@
 #include "trainer/checkpoint.h"
 #include "trainer/communicator.h"
 #include "trainer/curriculum.h"
+#include "trainer/imitation.h"
 #include "trainer/parking_batch_env.h"
 #include "trainer/tensorboard.h"
 
@@ -76,6 +77,15 @@ class CsvLog {
   std::ofstream out_;
   bool has_header_ = false;
 };
+
+// One row per imitation round (trainer/imitation.h).
+void write_imitation_log(const fs::path& file, const std::vector<ImitationRound>& rounds) {
+  std::ofstream out(file);
+  out << "round,episodes,parked,decisions,mse,wall_s\n";
+  for (const ImitationRound& r : rounds) {
+    out << r.round << ',' << r.episodes << ',' << r.parked << ',' << r.decisions << ',' << r.mse << ',' << r.wall_s << '\n';
+  }
+}
 
 std::shared_ptr<Curriculum> make_curriculum(const TrainConfig& cfg) {
   CurriculumSpec spec = cfg.curriculum_file.empty() ? single_lesson(load_scenario_spec(cfg.scenario_file))
@@ -207,6 +217,11 @@ TrainResult train(TrainConfig cfg, const TrainOptions& opt) {
     curriculum->set_state_json(resume_state.at("curriculum").dump(), file);
     steps = resume_state.at("step").get<int64_t>();
     episodes_total = resume_state.at("episodes").get<int64_t>();
+  }
+  if (!opt.resume && cfg.imitation.enabled()) {
+    // Every rank computes the same warm start (same seed, same data).
+    const std::vector<ImitationRound> rounds = imitate(cfg, curriculum, *agent->ppo(), cfg.seed, con);
+    if (root) write_imitation_log(run / "imitation.csv", rounds);
   }
   agent->broadcast_weights(comm);  // identical weights on every rank from the start
   env.reset();

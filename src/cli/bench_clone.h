@@ -1,8 +1,9 @@
-// parkrl bench clone: how far imitation of the planner gets a policy. It
-// collects the planner driver's demonstrations on a scenario spec, clones
-// them into a PPO policy (behaviour cloning), optionally runs DAgger rounds,
+// parkrl bench clone: how far imitation of the planner gets a policy on one
+// scenario spec. It runs `parkrl train`'s imitation (trainer/imitation.h:
+// the expert's demonstrations cloned into a PPO policy, then DAgger rounds;
+// the expert is the planner driver, or with --guided the env's route guide)
 // and evaluates the policy alone on held-out scenarios with the strict
-// criterion after each stage. A measurement; it saves no checkpoint.
+// criterion after each round. A measurement; it saves no checkpoint.
 #pragma once
 
 #include <cstdint>
@@ -19,6 +20,7 @@ struct CloneBenchConfig {
   int eval_episodes = 100;
   uint64_t seed = 1000;  // held-out evaluation seed (parkrl eval's)
   int max_steps = 600;
+  bool guided = false;  // the `guided` observation: the env's route guide is the expert
 };
 
 int bench_clone(const CloneBenchConfig& config);

@@ -218,6 +218,7 @@ CommandRun add_bench_command(CLI::App& app) {
   app.add_option("--demos", cfg->clone.demo_episodes, "clone: planner demonstrations (episodes)")->capture_default_str();
   app.add_option("--epochs", cfg->clone.epochs, "clone: behaviour-cloning epochs")->capture_default_str();
   app.add_option("--dagger", cfg->clone.dagger_rounds, "clone: DAgger rounds after cloning")->capture_default_str();
+  app.add_flag("--guided", cfg->clone.guided, "clone: the guided observation (the planner's route ahead of the car)");
   app.add_option("--seconds", cfg->seconds, "time per case")->capture_default_str();
   app.add_option("--parked-cars", cfg->parked_cars, "sim: parked cars in the lot")->capture_default_str();
   app.add_option("--run", cfg->run_file, "train: run YAML")->capture_default_str();

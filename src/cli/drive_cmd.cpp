@@ -19,6 +19,7 @@
 #include "env/checked_generator.h"
 #include "env/parking_env.h"
 #include "env/planner_driver.h"
+#include "env/route_guide.h"
 #include "env/scripted_driver.h"
 #include "render/episode_view.h"
 #include "scenario/episode_json.h"
@@ -45,15 +46,17 @@ struct DriveConfig {
 };
 
 int run_drive(const DriveConfig& cfg) {
-  if (cfg.controller != "scripted" && cfg.controller != "random" && cfg.controller != "planner") {
-    throw InputError("--controller: unknown controller '" + cfg.controller + "' (known: scripted, planner, random)");
+  if (cfg.controller != "scripted" && cfg.controller != "random" && cfg.controller != "planner" && cfg.controller != "guide") {
+    throw InputError("--controller: unknown controller '" + cfg.controller + "' (known: scripted, planner, guide, random)");
   }
+  const bool guide = cfg.controller == "guide";
   if (cfg.mode != "rarlap" && cfg.mode != "full") {
     throw InputError("--mode: unknown mode '" + cfg.mode + "' (known: rarlap, full)");
   }
   if (cfg.episodes < 1) throw InputError("--episodes must be >= 1, found " + std::to_string(cfg.episodes));
-  if (cfg.controller == "planner" && cfg.mode != "full") {
-    throw InputError("--controller planner drives the full mode (steering and signed speed), not --mode " + cfg.mode);
+  if ((cfg.controller == "planner" || guide) && cfg.mode != "full") {
+    throw InputError("--controller " + cfg.controller + " drives the full mode (steering and signed speed), not --mode " +
+                     cfg.mode);
   }
   const bool rarlap = cfg.mode == "rarlap";
   const RewardKind reward = parse_reward_kind(cfg.reward.empty() ? (rarlap ? "mar" : "pose") : cfg.reward, "--reward");
@@ -65,6 +68,7 @@ int run_drive(const DriveConfig& cfg) {
   }
   if (cfg.max_steps < 0) throw InputError("--max-steps must be >= 0, found " + std::to_string(cfg.max_steps));
   if (cfg.max_steps > 0) env_cfg.max_steps = cfg.max_steps;
+  if (guide) env_cfg.observation = ObservationKind::kGuided;  // the env plans and tracks its route
   auto sampler = std::make_shared<GeneratorSampler>(
       make_generator(load_scenario_spec(cfg.scenario_file)));
   ParkingEnv env(env_cfg, sampler, cfg.seed);
@@ -87,13 +91,15 @@ int run_drive(const DriveConfig& cfg) {
     env.reset_to(sampler->sample(scenario_seed), scenario_seed, obs.data());
     if (cfg.controller == "planner") {
       planner.plan(env);
-    } else {
+    } else if (!guide) {
       driver.plan(env);
     }
     StepResult r;
     while (!r.terminated && !r.truncated) {
       if (cfg.controller == "planner") {
         planner.act(env, action.data());
+      } else if (guide) {
+        env.expert_action(action.data());
       } else if (cfg.controller == "scripted") {
         driver.act(env, action.data());
       } else {
@@ -108,12 +114,13 @@ int run_drive(const DriveConfig& cfg) {
     std::printf("episode %3d  seed %20llu  %-13s  %4d steps  return %9.2f  position error %5.2f m  heading error %5.1f deg%s\n",
                 ep, static_cast<unsigned long long>(e.scenario_seed), to_string(e.outcome), r.info.episode_length,
                 e.episode_return, e.final_position_error_m, e.final_heading_error_deg, e.parked ? "  parked" : "");
-    if (cfg.controller == "planner") {
-      planning_s += planner.planning_time_s();
-      const PlanResult& p = planner.last_plan();
+    if (cfg.controller == "planner" || guide) {
+      const double plan_s = guide ? env.guide()->planning_time_s() : planner.planning_time_s();
+      const PlanResult& p = guide ? env.guide()->last_plan() : planner.last_plan();
+      planning_s += plan_s;
       std::printf("             plan: %s, %.1f m, %d cusps, %d expansions, %.1f ms in all, %d replans%s%s\n",
-                  p.found ? "found" : "no path", p.path.length_m, p.path.cusps, p.expansions,
-                  1e3 * planner.planning_time_s(), planner.replans(), p.found ? "" : ": ", p.why_not.c_str());
+                  p.found ? "found" : "no path", p.path.length_m, p.path.cusps, p.expansions, 1e3 * plan_s,
+                  guide ? env.guide()->replans() : planner.replans(), p.found ? "" : ": ", p.why_not.c_str());
     }
     if (out) {
       char name[32];
@@ -130,7 +137,7 @@ int run_drive(const DriveConfig& cfg) {
   std::printf("drive: %s controller, %s mode, %s reward: %d/%d successes (%.0f %%), %.1f steps per episode\n",
               cfg.controller.c_str(), cfg.mode.c_str(), to_string(reward), successes, cfg.episodes,
               100.0 * successes / cfg.episodes, total_steps / cfg.episodes);
-  if (cfg.controller == "planner") std::printf("drive: planning %.1f ms per episode\n", 1e3 * planning_s / cfg.episodes);
+  if (cfg.controller == "planner" || guide) std::printf("drive: planning %.1f ms per episode\n", 1e3 * planning_s / cfg.episodes);
   if (out) {
     const EvalMetrics m = compute_metrics(summaries, cfg.seed);
     MetricsContext ctx;
@@ -140,7 +147,7 @@ int run_drive(const DriveConfig& cfg) {
     ctx.control = cfg.mode;
     write_text(out->path() / "metrics.json", metrics_to_json(m, summaries, ctx));
     write_text(out->path() / "metrics.md", metrics_to_markdown(m, ctx));
-    if (cfg.controller == "planner") {
+    if (cfg.controller == "planner" || guide) {
       const nlohmann::ordered_json stats{{"format", "parkrl.planner_stats.v1"},
                                          {"planning_time_ms_per_episode", 1e3 * planning_s / cfg.episodes}};
       write_text(out->path() / "planner.json", stats.dump() + "\n");
@@ -155,7 +162,7 @@ int run_drive(const DriveConfig& cfg) {
 
 CommandRun add_drive_command(CLI::App& app) {
   auto cfg = std::make_shared<DriveConfig>();
-  app.add_option("--controller", cfg->controller, "scripted | planner (Hybrid A* + tracker) | random")->capture_default_str();
+  app.add_option("--controller", cfg->controller, "scripted | planner (Hybrid A* + tracker) | guide (the guided observation's route and its tracker) | random")->capture_default_str();
   app.add_option("--scenario", cfg->scenario_file, "scenario spec (YAML)")->capture_default_str();
   app.add_option("--mode", cfg->mode, "control mode: rarlap | full")->capture_default_str();
   app.add_option("--reward", cfg->reward, "gor | dpr | mar | pose (default: mar for rarlap, pose for full)");

@@ -5,6 +5,7 @@ add_library(parkrl_env
   parking_env.cpp
   vec_env.cpp
   scripted_driver.cpp
+  route_guide.cpp
   planner_driver.cpp
   checked_generator.cpp
   shot_assist.cpp

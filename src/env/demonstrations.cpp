@@ -2,21 +2,40 @@
 
 #include <algorithm>
 
+#include "core/error.h"
+
 namespace parkrl {
 
 namespace {
+
+class PlannerExpert : public Expert {
+ public:
+  explicit PlannerExpert(const PlannerDriverConfig& config) : driver_(config) {}
+  void begin(const ParkingEnv& env) override { driver_.plan(env); }
+  void act(const ParkingEnv& env, float* action) override { driver_.act(env, action); }
+
+ private:
+  PlannerDriver driver_;
+};
+
+// The env plans and tracks its route itself; the expert only reads it.
+class GuideExpert : public Expert {
+ public:
+  void begin(const ParkingEnv&) override {}
+  void act(const ParkingEnv& env, float* action) override { env.expert_action(action); }
+};
 
 // One episode from a reset of `env`: every decision is labelled with the
 // teacher's action (clipped to the bounds) and appended to `obs_out` and
 // `act_out`; the teacher drives, unless there is a learner, which then
 // drives but where a draw below `beta` hands the decision to the teacher.
 // Returns whether the episode ended parked.
-bool labelled_episode(ParkingEnv& env, PlannerDriver& teacher, const LearnerAct* learner, double beta, Rng* rng,
+bool labelled_episode(ParkingEnv& env, Expert& teacher, const LearnerAct* learner, double beta, Rng* rng,
                       std::vector<float>* obs_out, std::vector<float>* act_out) {
   const EnvSpec& spec = env.spec();
   std::vector<float> obs(spec.observation_size), label(spec.action_size), action(spec.action_size);
   env.reset(obs.data());
-  teacher.plan(env);
+  teacher.begin(env);
   StepResult r;
   while (!r.terminated && !r.truncated) {
     teacher.act(env, label.data());
@@ -35,7 +54,16 @@ bool labelled_episode(ParkingEnv& env, PlannerDriver& teacher, const LearnerAct*
 
 }  // namespace
 
-void collect_planner_demonstrations(ParkingEnv& env, PlannerDriver& expert, int episodes, Demonstrations* out) {
+std::unique_ptr<Expert> make_expert(const ParkingEnv& env, const PlannerDriverConfig& planner) {
+  if (env.config().control != ControlMode::kFull) {
+    throw InputError("imitation: the experts drive the full control mode (steering and signed speed), not '" +
+                     std::string(to_string(env.config().control)) + "'");
+  }
+  if (env.guide() != nullptr) return std::make_unique<GuideExpert>();
+  return std::make_unique<PlannerExpert>(planner);
+}
+
+void collect_demonstrations(ParkingEnv& env, Expert& expert, int episodes, Demonstrations* out) {
   out->observation_size = env.spec().observation_size;
   out->action_size = env.spec().action_size;
   std::vector<float> ep_obs, ep_act;
@@ -51,14 +79,13 @@ void collect_planner_demonstrations(ParkingEnv& env, PlannerDriver& expert, int 
   }
 }
 
-int collect_dagger_labels(ParkingEnv& env, const PlannerDriverConfig& expert, const LearnerAct& learner, int episodes,
-                          double beta, Rng& rng, Demonstrations* out) {
+int collect_dagger_labels(ParkingEnv& env, Expert& expert, const LearnerAct& learner, int episodes, double beta,
+                          Rng& rng, Demonstrations* out) {
   out->observation_size = env.spec().observation_size;
   out->action_size = env.spec().action_size;
   int parked = 0;
   for (int e = 0; e < episodes; ++e) {
-    PlannerDriver teacher(expert);
-    parked += labelled_episode(env, teacher, &learner, beta, &rng, &out->observations, &out->actions) ? 1 : 0;
+    parked += labelled_episode(env, expert, &learner, beta, &rng, &out->observations, &out->actions) ? 1 : 0;
     ++out->episodes;
     ++out->kept;
   }

@@ -1,9 +1,12 @@
-// Demonstrations: what an expert (the planner driver) observes and does in a
-// ParkingEnv, step by step, for behaviour cloning. Only the episodes the
-// expert finishes parked are kept. Plain data; not thread-safe.
+// Demonstrations: what an expert observes and does in a ParkingEnv, step by
+// step, for behaviour cloning and DAgger. Two experts: the planner driver
+// (plans its own path at each reset) and, for the `guided` observation, the
+// env's route guide (the tracker on the very route the learner is shown).
+// Plain data; not thread-safe.
 #pragma once
 
 #include <functional>
+#include <memory>
 #include <vector>
 
 #include "core/rng.h"
@@ -19,22 +22,36 @@ struct Demonstrations {
   std::vector<float> observations;  // row-major, one row a decision
   std::vector<float> actions;       // the expert's, clipped to the action bounds
   int episodes = 0;                 // driven
-  int kept = 0;                     // parked, and so in the data
+  int kept = 0;                     // in the data
   int rows() const { return observation_size ? static_cast<int>(observations.size()) / observation_size : 0; }
 };
 
+// The teacher of a labelled episode.
+class Expert {
+ public:
+  virtual ~Expert() = default;
+  // After each reset of `env`.
+  virtual void begin(const ParkingEnv& env) = 0;
+  // The expert's action for the env's current state.
+  virtual void act(const ParkingEnv& env, float* action) = 0;
+};
+
+// The env's route guide when it has one (observation `guided`), else a
+// planner driver with `planner`.
+std::unique_ptr<Expert> make_expert(const ParkingEnv& env, const PlannerDriverConfig& planner = {});
+
 // Drives `episodes` resets of `env` with `expert`, appending the parked ones to `out`.
-void collect_planner_demonstrations(ParkingEnv& env, PlannerDriver& expert, int episodes, Demonstrations* out);
+void collect_demonstrations(ParkingEnv& env, Expert& expert, int episodes, Demonstrations* out);
 
 // A learner's action for an observation (the policy being cloned).
 using LearnerAct = std::function<void(const float* observation, float* action)>;
 
 // DAgger (Ross, Gordon and Bagnell 2011): `episodes` resets driven by the
 // learner, or by the expert with probability `beta` per decision; every
-// visited state is labelled with the expert's action there (the planner
-// driver, which replans when the car is off its path) and appended to `out`,
-// whatever the outcome. Returns how many episodes ended parked.
-int collect_dagger_labels(ParkingEnv& env, const PlannerDriverConfig& expert, const LearnerAct& learner, int episodes,
-                          double beta, Rng& rng, Demonstrations* out);
+// visited state is labelled with the expert's action there (both experts
+// replan when the car is off their path) and appended to `out`, whatever
+// the outcome. Returns how many episodes ended parked.
+int collect_dagger_labels(ParkingEnv& env, Expert& expert, const LearnerAct& learner, int episodes, double beta,
+                          Rng& rng, Demonstrations* out);
 
 }  // namespace parkrl

@@ -16,6 +16,7 @@ enum class ControlMode {
 enum class ObservationKind {
   kRarlap,  // the paper's eq. 1: agent position, target position, rays, distance
   kEgo,     // target pose in the car frame, speed, steering, scaled rays, previous action
+  kGuided,  // ego, plus the planner's route ahead of the car (env/route_guide.h)
 };
 enum class RewardKind { kGor, kDpr, kMar, kPose };
 enum class SteerInput { kAngle, kRate };     // full mode: action 0 sets the angle, or its rate
@@ -58,6 +59,16 @@ struct RewardConfig {
   double pose_shaping_gamma = 1.0;
 };
 
+// The `guided` observation's route (env/route_guide.h).
+struct GuideConfig {
+  int max_replans = 5;          // per episode, when the car leaves the route
+  int max_expansions = 60000;   // per search; a count, not a time, so that a seed gives the same route
+  // The route's clearance to the statics, and in the slot (plan/planner_config.h):
+  // wider than the planner driver's, so that a learner's small errors stay clear.
+  double margin_m = 0.2;
+  double slot_margin_m = 0.08;
+};
+
 struct EnvConfig {
   ControlMode control = ControlMode::kFull;
   ObservationKind observation = ObservationKind::kEgo;
@@ -87,6 +98,7 @@ struct EnvConfig {
   // ego observation: the target's offset is clipped to this.
   double max_target_distance_m = 40.0;
   RewardConfig rewards;
+  GuideConfig guide;  // observation: guided
   SimConfig sim;
   std::string vehicle;  // a preset name overriding the scenario's; empty: the scenario's
   std::string sensor;   // a preset name overriding the scenario's; empty: the scenario's

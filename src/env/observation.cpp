@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "env/route_guide.h"
 #include "sim/parking_check.h"
 
 namespace parkrl {
@@ -18,7 +19,12 @@ float clip(double v, float lo, float hi) { return std::clamp(static_cast<float>(
 }  // namespace
 
 int observation_size(ObservationKind kind, int ray_count, int action_size) {
-  return kind == ObservationKind::kRarlap ? 3 + 3 + ray_count + 1 : 2 + 2 + 1 + 1 + ray_count + action_size;
+  switch (kind) {
+    case ObservationKind::kRarlap: return 3 + 3 + ray_count + 1;
+    case ObservationKind::kEgo: return 2 + 2 + 1 + 1 + ray_count + action_size;
+    case ObservationKind::kGuided: return 2 + 2 + 1 + 1 + ray_count + action_size + kGuideFeatureCount;
+  }
+  return 0;
 }
 
 void observation_bounds(ObservationKind kind, int ray_count, int action_size, double max_range_m,
@@ -37,6 +43,7 @@ void observation_bounds(ObservationKind kind, int ray_count, int action_size, do
     add(6, -1.0f, 1.0f);
     add(ray_count, 0.0f, 1.0f);
     add(action_size, -1.0f, 1.0f);
+    if (kind == ObservationKind::kGuided) add(kGuideFeatureCount, -1.0f, 1.0f);
   }
 }
 

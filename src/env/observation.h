@@ -7,6 +7,13 @@
 // ego: target offset in the car frame / max_target_distance_m (2, clipped),
 //   cos and sin of the heading error, speed / max speed, steering / max
 //   steering, ray ranges / max range (N), previous action (A); all in [-1, 1].
+// guided: ego, then the route (RouteGuide::write_features, 30 floats in
+//   [-1, 1]): route found (+-1); gear of the segment driven (+-1, 0 when
+//   done); last segment (+-1); slot-margin stretch within 1.5 m (+-1);
+//   distance to the segment's end / 5 m and / 0.5 m; then for the route poses 0, 0.5,
+//   1, 2, 3 and 4.5 m ahead along the segment: x / 5 m, y / 5 m in the
+//   rear axle's frame, cos and sin of their heading relative to the car's.
+//   build_observation writes the ego part; the env appends the route.
 #pragma once
 
 #include <vector>

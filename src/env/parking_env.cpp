@@ -7,12 +7,20 @@
 #include "core/error.h"
 #include "env/observation.h"
 #include "env/reward.h"
+#include "env/route_guide.h"
 #include "scenario/vehicle_presets.h"
 
 namespace parkrl {
 
 const char* to_string(ControlMode v) { return v == ControlMode::kRarlap ? "rarlap" : "full"; }
-const char* to_string(ObservationKind v) { return v == ObservationKind::kRarlap ? "rarlap" : "ego"; }
+const char* to_string(ObservationKind v) {
+  switch (v) {
+    case ObservationKind::kRarlap: return "rarlap";
+    case ObservationKind::kEgo: return "ego";
+    case ObservationKind::kGuided: return "guided";
+  }
+  return "?";
+}
 const char* to_string(RewardKind v) {
   switch (v) {
     case RewardKind::kGor: return "gor";
@@ -65,6 +73,15 @@ ParkingEnv::ParkingEnv(const EnvConfig& config, std::shared_ptr<const ScenarioSa
   spec_.max_steps = config_.max_steps;
   action_.assign(spec_.action_size, 0.0);
   scanner_ = std::make_unique<RayScanner>(layout_);
+  if (config_.observation == ObservationKind::kGuided) {
+    if (config_.control != ControlMode::kFull) {
+      throw InputError("env: observation 'guided' needs control 'full' (the route has reverse segments)");
+    }
+    if (config_.guide.max_replans < 0 || config_.guide.max_expansions < 1) {
+      throw InputError("env: guide.max_replans must be >= 0 and guide.max_expansions >= 1");
+    }
+    guide_ = std::make_unique<RouteGuide>(vehicle_, config_.guide);
+  }
 }
 
 ParkingEnv::~ParkingEnv() = default;
@@ -87,6 +104,7 @@ void ParkingEnv::start_episode(const Scenario& scenario, uint64_t scenario_seed,
   world_->reset(scenario.start);
   scanner_->reseed(scenario_seed ^ 0x5ca9'5eedULL);
   scanner_->scan(*world_, &scan_);
+  if (guide_) guide_->begin(world_->scenario(), world_->state(), config_.control_period_s);
   scenario_seed_ = scenario_seed;
   std::fill(action_.begin(), action_.end(), 0.0);
   steer_command_rad_ = 0.0;
@@ -111,8 +129,9 @@ StepResult ParkingEnv::step(const float* action, float* observation) {
   }
   // 2. Physics for one control period, or until the episode ends.
   simulate(control_from_action());
-  // 3. Sensors, events, reward, flags.
+  // 3. Sensors, the route, events, reward, flags.
   scanner_->scan(*world_, &scan_);
+  if (guide_) guide_->update(world_->state(), config_.control_period_s);
   const SimEvents& e = world_->events();
   const bool ray_crash = config_.ray_collision_m >= 0.0 &&
                          scan_.min_range_m() - 0.5 * vehicle_.length_m <= config_.ray_collision_m;
@@ -221,6 +240,16 @@ void ParkingEnv::observe(float* observation) const {
   ObservationInput in{&world_->state(), &world_->scenario().target, &scan_, &vehicle_, &config_, action_.data(),
                       spec_.action_size};
   build_observation(config_.observation, in, observation);
+  if (guide_) {
+    const int ego = observation_size(ObservationKind::kEgo, static_cast<int>(scan_.range_m.size()), spec_.action_size);
+    guide_->write_features(world_->state().pose, observation + ego);
+  }
+}
+
+bool ParkingEnv::expert_action(float* action) const {
+  if (!guide_) return false;
+  command_to_full_action(config_, vehicle_, guide_->expert_steer_rad(), guide_->expert_speed_m_s(), action);
+  return true;
 }
 
 void ParkingEnv::record(double reward) {

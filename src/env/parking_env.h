@@ -19,6 +19,8 @@
 
 namespace parkrl {
 
+class RouteGuide;
+
 struct StepInfo {
   bool success = false;  // the mode's success: the paper's trigger (rarlap) or parked (full)
   bool collision = false;
@@ -65,6 +67,12 @@ class ParkingEnv {
   std::array<uint64_t, 4> rng_state() const { return rng_.state(); }
   void set_rng_state(const std::array<uint64_t, 4>& s) { rng_.set_state(s); }
 
+  // The planner's route (observation `guided`), else nullptr.
+  const RouteGuide* guide() const { return guide_.get(); }
+  // The guide's expert action for the current state (full mode); false
+  // without a guide.
+  bool expert_action(float* action) const;
+
   const World& world() const { return *world_; }
   const Scan& scan() const { return scan_; }
   const VehicleParams& vehicle() const { return vehicle_; }
@@ -90,6 +98,7 @@ class ParkingEnv {
   std::string level_;
   std::unique_ptr<RayScanner> scanner_;
   Scan scan_;
+  std::unique_ptr<RouteGuide> guide_;
 
   // Episode state.
   uint64_t scenario_seed_ = 0;

@@ -12,20 +12,6 @@ namespace {
 constexpr double kReplanBelowSpeedMS = 0.3;
 }  // namespace
 
-void command_to_full_action(const EnvConfig& config, const VehicleParams& vehicle, double steer_rad,
-                            double speed_m_s, float* action) {
-  action[0] = static_cast<float>(std::clamp(steer_rad / vehicle.max_steer_rad, -1.0, 1.0));
-  // Beyond the dead band the env's speed grows linearly: invert that.
-  const double band = config.full_stop_deadband;
-  if (speed_m_s == 0.0) {
-    action[1] = 0.0f;
-  } else if (speed_m_s > 0.0) {
-    action[1] = static_cast<float>(std::clamp(band + (1.0 - band) * speed_m_s / config.full_max_speed_m_s, 0.0, 1.0));
-  } else {
-    action[1] = static_cast<float>(std::clamp(-band + (1.0 - band) * speed_m_s / config.full_max_reverse_m_s, -1.0, 0.0));
-  }
-}
-
 PlannerDriver::PlannerDriver(const PlannerDriverConfig& config) : config_(config) {}
 PlannerDriver::~PlannerDriver() = default;
 

@@ -10,6 +10,7 @@
 #include <memory>
 
 #include "env/parking_env.h"
+#include "env/route_guide.h"
 #include "plan/hybrid_astar.h"
 #include "plan/path_tracker.h"
 
@@ -48,10 +49,5 @@ class PlannerDriver {
   double planning_time_s_ = 0.0;
   int replans_ = 0;
 };
-
-// A command (steering angle, signed speed) as the env's full-mode action,
-// through its stop dead band (env_config.h).
-void command_to_full_action(const EnvConfig& config, const VehicleParams& vehicle, double steer_rad,
-                            double speed_m_s, float* action);
 
 }  // namespace parkrl

@@ -7,6 +7,11 @@
 
 namespace parkrl {
 
+namespace {
+// The standing tolerance ends at most this share of a segment.
+constexpr double kStandingShareOfSegment = 0.2;
+}  // namespace
+
 PathTracker::PathTracker(const VehicleParams& vehicle, const TrackerConfig& config)
     : vehicle_(vehicle), config_(config) {}
 
@@ -16,6 +21,7 @@ void PathTracker::set_path(const std::vector<GearPose>& path) {
   segments_.clear();
   current_ = 0;
   progress_ = 0;
+  driven_m_ = 0.0;
   waited_s_ = 0.0;
   for (size_t i = 1; i < path.size(); ++i) {
     if (segments_.empty() || path[i].gear != segments_.back().gear) {
@@ -71,6 +77,7 @@ TrackerCommand PathTracker::command(const Pose2& pose_centre, double speed_m_s, 
   const double along_m = seg.gear * t.dot(d);      // beyond pose `best` in the direction of travel
   const double driven_m = seg.s_m[static_cast<size_t>(best)] + along_m;
   const double remaining_m = seg.s_m.back() - driven_m;
+  driven_m_ = driven_m;
   cmd.lateral_error_m = e;
   cmd.heading_error_rad = psi;
   cmd.segment = current_;
@@ -86,14 +93,19 @@ TrackerCommand PathTracker::command(const Pose2& pose_centre, double speed_m_s, 
 
   // Speed.
   const bool last = current_ + 1 == static_cast<int>(segments_.size());
-  if (remaining_m <= config_.stop_tolerance_m) {
+  const bool standing = std::abs(speed_m_s) < config_.standstill_m_s;
+  // Short segments (the wiggles out of a tight slot) are driven to the end.
+  const bool stood_short = standing && remaining_m <= config_.standing_tolerance_m &&
+                           remaining_m <= kStandingShareOfSegment * seg.s_m.back();
+  if (remaining_m <= config_.stop_tolerance_m || stood_short) {
     cmd.speed_m_s = 0.0;
-    if (std::abs(speed_m_s) < config_.standstill_m_s) {
+    if (standing) {
       if (last) {
         cmd.done = true;
       }
       ++current_;
       progress_ = 0;
+      driven_m_ = 0.0;
       waited_s_ = 0.0;
     }
     return cmd;
@@ -124,6 +136,40 @@ TrackerCommand PathTracker::command(const Pose2& pose_centre, double speed_m_s, 
   }
   cmd.speed_m_s = seg.gear * v;
   return cmd;
+}
+
+PathTracker::Preview PathTracker::preview() const {
+  Preview p;
+  if (finished()) return p;
+  const Segment& seg = segments_[static_cast<size_t>(current_)];
+  p.gear = seg.gear;
+  p.last_segment = current_ + 1 == static_cast<int>(segments_.size());
+  p.remaining_m = std::max(0.0, seg.s_m.back() - driven_m_);
+  for (size_t i = static_cast<size_t>(progress_); i < seg.rear.size(); ++i) {
+    if (seg.s_m[i] > driven_m_ + config_.tight_lookahead_m) break;
+    if (seg.tight[i]) {
+      p.tight_ahead = true;
+      break;
+    }
+  }
+  return p;
+}
+
+Pose2 PathTracker::rear_ahead(double ahead_m) const {
+  if (segments_.empty()) return {};
+  if (finished()) return segments_.back().rear.back();
+  const Segment& seg = segments_[static_cast<size_t>(current_)];
+  const double s = std::clamp(driven_m_ + ahead_m, 0.0, seg.s_m.back());
+  const size_t j = static_cast<size_t>(std::lower_bound(seg.s_m.begin(), seg.s_m.end(), s) - seg.s_m.begin());
+  if (j == 0) return seg.rear.front();
+  if (j >= seg.rear.size()) return seg.rear.back();
+  // Linear between the two path poses around s (they are path_step_m apart).
+  const double ds = seg.s_m[j] - seg.s_m[j - 1];
+  const double f = ds > 1e-9 ? (s - seg.s_m[j - 1]) / ds : 1.0;
+  const Pose2& a = seg.rear[j - 1];
+  const Pose2& b = seg.rear[j];
+  return {a.x_m + f * (b.x_m - a.x_m), a.y_m + f * (b.y_m - a.y_m),
+          wrap_angle_rad(a.heading_rad + f * wrap_angle_rad(b.heading_rad - a.heading_rad))};
 }
 
 }  // namespace parkrl

@@ -28,6 +28,9 @@ struct TrackerConfig {
   double decel_m_s2 = 0.6;
   double creep_m_s = 0.15;              // the least speed while still short of a stop
   double stop_tolerance_m = 0.03;       // a segment ends this close to its end
+  // ... or, with the car standing, this close (and within the last fifth of
+  // the segment): a follower that stops a little short of a cusp goes on.
+  double standing_tolerance_m = 0.03;
   double standstill_m_s = 0.05;
   double k_lateral_per_m2 = 0.6;        // k_lat
   double k_heading_per_m = 1.5;         // k_head
@@ -62,6 +65,20 @@ class PathTracker {
   int segments() const { return static_cast<int>(segments_.size()); }
   bool finished() const { return current_ >= static_cast<int>(segments_.size()); }
 
+  // Where the tracking stands after the last command(): what a learner that
+  // drives the same path is shown (env/route_guide.h).
+  struct Preview {
+    int gear = 0;               // of the segment being driven; 0 when finished
+    bool last_segment = true;
+    double remaining_m = 0.0;   // to the segment's end (a cusp or the goal)
+    bool tight_ahead = false;   // slot-margin poses within tight_lookahead_m
+  };
+  Preview preview() const;
+  // The rear-axle path pose `ahead_m` beyond the progress along the current
+  // segment, clamped to the segment's end (ground frame). After the last
+  // segment: the path's final pose.
+  Pose2 rear_ahead(double ahead_m) const;
+
  private:
   struct Segment {
     std::vector<Pose2> rear;    // rear-axle poses
@@ -77,6 +94,7 @@ class PathTracker {
   std::vector<Segment> segments_;
   int current_ = 0;
   int progress_ = 0;
+  double driven_m_ = 0.0;  // along the current segment at the last command()
   double waited_s_ = 0.0;
 };
 

@@ -15,4 +15,6 @@ add_test(NAME cli.plan
 set_tests_properties(cli.generate_errors cli.generate_deterministic cli.scan cli.drive cli.train cli.plan PROPERTIES ENVIRONMENT "SUMO_HOME=/usr/share/sumo")
 add_test(NAME cli.eval_render
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/eval_render_test.sh $<TARGET_FILE:parkrl> ${PROJECT_SOURCE_DIR})
-set_tests_properties(cli.eval_render PROPERTIES ENVIRONMENT "SUMO_HOME=/usr/share/sumo")
+add_test(NAME cli.shipped_model
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/shipped_model_test.sh $<TARGET_FILE:parkrl> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.eval_render cli.shipped_model PROPERTIES ENVIRONMENT "SUMO_HOME=/usr/share/sumo")

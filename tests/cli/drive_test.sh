@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # parkrl drive: the scripted controller parks in the paper's scene and writes
-# its episodes; bad flags fail with one line, exit status 2, and no folder.
+# its episodes, the guide parks from the lane; bad flags fail with one line, exit status 2, and no folder.
 . "$(dirname "${BASH_SOURCE[0]}")/common.sh" "$@"
 cd "$src"
 out=$("$parkrl" drive --controller scripted --scenario scenarios/rarlap.yaml --mode full --episodes 2 --out "$tmp/d")
@@ -10,7 +10,14 @@ if ! printf '%s\n' "$out" | grep -q '2/2 successes'; then echo "FAIL drive: not 
 for f in episode_000.json episode_000.csv episode_000.png episode_001.png; do
   if [[ ! -s "$tmp/d/$f" ]]; then echo "FAIL drive: $f missing"; fail=1; fi
 done
-expect_error controller "parkrl: error: --controller: unknown controller 'human' (known: scripted, planner, random)" drive --controller human
+# The guide (the guided observation's route and its tracker) parks from the lane.
+out=$("$parkrl" drive --controller guide --scenario scenarios/bay_easy.yaml --episodes 1 --out "$tmp/g")
+if ! printf '%s\n' "$out" | grep -q '1/1 successes' || [[ ! -s "$tmp/g/planner.json" ]]; then
+  echo "FAIL guide: $out"; fail=1
+fi
+expect_error guide_mode "parkrl: error: --controller guide drives the full mode (steering and signed speed), not --mode rarlap" \
+  drive --controller guide --mode rarlap
+expect_error controller "parkrl: error: --controller: unknown controller 'human' (known: scripted, planner, guide, random)" drive --controller human
 expect_error mode "parkrl: error: --mode: unknown mode 'fast' (known: rarlap, full)" drive --mode fast
 expect_error reward "parkrl: error: --reward: unknown reward 'win' (known: gor, dpr, mar, pose)" drive --reward win
 # parkrl alone lists its subcommands (and exits 2: nothing to do).

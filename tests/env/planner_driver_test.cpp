@@ -127,9 +127,9 @@ TEST(ShotAssist, NoShotIntoAWalledInSlot) {
 TEST(Demonstrations, KeepTheParkedEpisodesStepByStep) {
   auto owned = full_env("scenarios/bay_normal.yaml", 600, 8);
   ParkingEnv& env = *owned;
-  PlannerDriver expert;
+  auto expert = make_expert(env);
   Demonstrations d;
-  collect_planner_demonstrations(env, expert, 2, &d);
+  collect_demonstrations(env, *expert, 2, &d);
   EXPECT_EQ(d.episodes, 2);
   EXPECT_EQ(d.kept, 2);
   EXPECT_EQ(d.observation_size, env.spec().observation_size);
@@ -150,8 +150,9 @@ TEST(Demonstrations, DaggerLabelsTheLearnersStates) {
   ParkingEnv& env = *owned;
   Demonstrations d;
   Rng rng(1);
-  const int parked = collect_dagger_labels(env, PlannerDriverConfig{}, [](const float*, float* a) { a[0] = a[1] = 0.0f; }, 3,
-                                           0.0, rng, &d);
+  auto expert = make_expert(env);
+  const int parked =
+      collect_dagger_labels(env, *expert, [](const float*, float* a) { a[0] = a[1] = 0.0f; }, 3, 0.0, rng, &d);
   EXPECT_EQ(parked, 0);
   EXPECT_EQ(d.episodes, 3);
   EXPECT_EQ(d.rows(), 3 * 20);

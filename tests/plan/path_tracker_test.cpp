@@ -84,5 +84,48 @@ TEST(PathTracker, FlagsACarFarOffThePath) {
   EXPECT_TRUE(tracker.command({1.0, 1.0, 0.0}, 0.0, 0.0, 0.1).off_track);
 }
 
+// The preview a learner sees: on a straight 10 m path, the route 1 m ahead
+// of the car's progress is 1 m further along, clamped at the end.
+TEST(PathTracker, PreviewsTheRouteAheadOfTheCar) {
+  const std::vector<GearPose> path = centre_path({0, 0, 0}, {10, 0, 0}, 5.0);
+  PathTracker tracker(kCar);
+  tracker.set_path(path);
+  tracker.command({3.0, 0.0, 0.0}, 1.0, 0.0, 0.1);
+  const double rear_x = 3.0 - 0.5 * kCar.wheelbase_m;
+  EXPECT_NEAR(tracker.rear_ahead(0.0).x_m, rear_x, 0.03);
+  EXPECT_NEAR(tracker.rear_ahead(1.0).x_m, rear_x + 1.0, 0.03);
+  EXPECT_NEAR(tracker.rear_ahead(1.0).y_m, 0.0, 1e-6);
+  EXPECT_NEAR(tracker.rear_ahead(100.0).x_m, 10.0 - 0.5 * kCar.wheelbase_m, 1e-6);
+  const PathTracker::Preview p = tracker.preview();
+  EXPECT_EQ(p.gear, 1);
+  EXPECT_TRUE(p.last_segment);
+  EXPECT_NEAR(p.remaining_m, 7.0, 0.03);
+}
+
+// A car standing 20 cm short of a cusp goes on to the next segment with a
+// standing tolerance of 30 cm, and is driven on to the cusp without one.
+TEST(PathTracker, StandingToleranceEndsASegmentShortOfItsEnd) {
+  // 5 m forwards along x, then 5 m back: one cusp at x = 5 (body centre).
+  std::vector<GearPose> path;
+  for (int i = 0; i <= 100; ++i) path.push_back({{0.05 * i, 0.0, 0.0}, 1});
+  for (int i = 99; i >= 0; --i) path.push_back({{0.05 * i, 0.0, 0.0}, -1});
+  const Pose2 short_of_cusp{4.8, 0.0, 0.0};
+  for (double tolerance : {0.03, 0.3}) {
+    TrackerConfig config;
+    config.standing_tolerance_m = tolerance;
+    PathTracker tracker(kCar, config);
+    tracker.set_path(path);
+    TrackerCommand cmd;
+    for (int i = 0; i < 5; ++i) cmd = tracker.command(short_of_cusp, 0.0, 0.0, 0.1);
+    if (tolerance > 0.2) {
+      EXPECT_EQ(tracker.preview().gear, -1) << "the next segment, backwards";
+    } else {
+      EXPECT_GT(cmd.speed_m_s, 0.0) << "still short of the cusp: creep on";
+      EXPECT_EQ(tracker.preview().gear, 1);
+      EXPECT_NEAR(tracker.preview().remaining_m, 0.2, 0.03);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace parkrl

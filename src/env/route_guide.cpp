@@ -1,0 +1,141 @@
+#include "env/route_guide.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+
+#include "plan/rear_axle.h"
+
+namespace parkrl {
+
+namespace {
+
+// A replan starts from a car slower than this (the expert brakes to it first).
+constexpr double kReplanBelowSpeedMS = 0.3;
+// The route points shown, metres ahead of the car's progress along the
+// segment being driven: the tracker's feedback point, its curvature preview
+// and the braking distance to a cusp at cruise speed.
+constexpr std::array<double, 6> kAheadM = {0.0, 0.5, 1.0, 2.0, 3.0, 4.5};
+// Positions and remaining distance are divided by this and clipped to [-1, 1].
+constexpr double kFeatureScaleM = 5.0;
+// The remaining distance once more at a fine scale: where to stop.
+constexpr double kFineScaleM = 0.5;
+
+// The guide's tracker differs from the planner driver's in two settings,
+// both for a learner that imitates it: a regressed speed near the env's stop
+// dead band stalls the car, so the least creeping speed is twice the
+// driver's (its action is well beyond the band); and a segment ends when the
+// car stands within 30 cm of its end, not 3 cm: a regressed speed smears
+// the expert's step from creeping to stopping, and a learner that stops a
+// little short of a cusp would otherwise wait there for ever.
+TrackerConfig guide_tracker_config() {
+  TrackerConfig c;
+  c.creep_m_s = 0.3;
+  c.stop_tolerance_m = 0.1;
+  c.standing_tolerance_m = 0.3;
+  return c;
+}
+
+float clip1(double v) { return static_cast<float>(std::clamp(v, -1.0, 1.0)); }
+float sign1(bool b) { return b ? 1.0f : -1.0f; }
+
+}  // namespace
+
+void command_to_full_action(const EnvConfig& config, const VehicleParams& vehicle, double steer_rad,
+                            double speed_m_s, float* action) {
+  action[0] = static_cast<float>(std::clamp(steer_rad / vehicle.max_steer_rad, -1.0, 1.0));
+  // Beyond the dead band the env's speed grows linearly: invert that.
+  const double band = config.full_stop_deadband;
+  if (speed_m_s == 0.0) {
+    action[1] = 0.0f;
+  } else if (speed_m_s > 0.0) {
+    action[1] = static_cast<float>(std::clamp(band + (1.0 - band) * speed_m_s / config.full_max_speed_m_s, 0.0, 1.0));
+  } else {
+    action[1] = static_cast<float>(std::clamp(-band + (1.0 - band) * speed_m_s / config.full_max_reverse_m_s, -1.0, 0.0));
+  }
+}
+
+RouteGuide::RouteGuide(const VehicleParams& vehicle, const GuideConfig& config)
+    : vehicle_(vehicle), config_(config), tracker_(vehicle, guide_tracker_config()) {
+  planner_config_.max_expansions = config.max_expansions;
+  planner_config_.margin_m = config.margin_m;
+  planner_config_.slot_margin_m = config.slot_margin_m;
+  planner_config_.max_time_s = std::numeric_limits<double>::infinity();  // the count decides
+}
+
+RouteGuide::~RouteGuide() = default;
+
+void RouteGuide::begin(const Scenario& scenario, const VehicleState& state, double dt_s) {
+  scenario_ = &scenario;
+  planner_ = std::make_unique<HybridAStar>(scenario, vehicle_, planner_config_);
+  narrow_planner_.reset();
+  replans_ = 0;
+  planning_time_s_ = 0.0;
+  replan(state);
+  update(state, dt_s);
+}
+
+void RouteGuide::replan(const VehicleState& state) {
+  plan_ = planner_->plan(state.pose);
+  planning_time_s_ += plan_.time_s;
+  if (!plan_.found) {
+    // Where the wide clearance leaves no way (tight lots), the planner driver's.
+    if (!narrow_planner_) {
+      PlannerConfig narrow;
+      narrow.max_expansions = planner_config_.max_expansions;
+      narrow.max_time_s = planner_config_.max_time_s;
+      narrow_planner_ = std::make_unique<HybridAStar>(*scenario_, vehicle_, narrow);
+    }
+    plan_ = narrow_planner_->plan(state.pose);
+    planning_time_s_ += plan_.time_s;
+  }
+  tracker_.set_path(plan_.found ? plan_.path.poses : std::vector<GearPose>{});
+}
+
+void RouteGuide::update(const VehicleState& state, double dt_s) {
+  moving_off_route_ = false;
+  if (!plan_.found) {
+    command_ = TrackerCommand{};
+    return;
+  }
+  command_ = tracker_.command(state.pose, state.speed_m_s, state.steer_rad, dt_s);
+  if (!command_.off_track || replans_ >= config_.max_replans) return;
+  if (std::abs(state.speed_m_s) < kReplanBelowSpeedMS) {
+    ++replans_;
+    replan(state);
+    command_ = plan_.found ? tracker_.command(state.pose, state.speed_m_s, state.steer_rad, dt_s) : TrackerCommand{};
+  } else {
+    moving_off_route_ = true;
+  }
+}
+
+double RouteGuide::expert_speed_m_s() const { return moving_off_route_ || !plan_.found ? 0.0 : command_.speed_m_s; }
+
+void RouteGuide::write_features(const Pose2& car_centre, float* out) const {
+  std::fill(out, out + kGuideFeatureCount, 0.0f);
+  int k = 0;
+  out[k++] = sign1(plan_.found);
+  if (!plan_.found) return;
+  const PathTracker::Preview p = tracker_.preview();
+  out[k++] = static_cast<float>(p.gear);
+  out[k++] = sign1(p.last_segment);
+  out[k++] = sign1(p.tight_ahead);
+  out[k++] = clip1(p.remaining_m / kFeatureScaleM);
+  out[k++] = clip1(p.remaining_m / kFineScaleM);
+  const Pose2 rear = rear_axle_pose(car_centre, vehicle_.wheelbase_m);
+  const double c = std::cos(rear.heading_rad);
+  const double s = std::sin(rear.heading_rad);
+  for (double ahead_m : kAheadM) {
+    const Pose2 q = tracker_.rear_ahead(ahead_m);
+    const double dx = q.x_m - rear.x_m;
+    const double dy = q.y_m - rear.y_m;
+    const double dpsi = wrap_angle_rad(q.heading_rad - rear.heading_rad);
+    out[k++] = clip1((c * dx + s * dy) / kFeatureScaleM);
+    out[k++] = clip1((-s * dx + c * dy) / kFeatureScaleM);
+    out[k++] = clip1(std::cos(dpsi));
+    out[k++] = clip1(std::sin(dpsi));
+  }
+}
+
+}  // namespace parkrl

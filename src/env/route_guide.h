@@ -1,0 +1,70 @@
+// RouteGuide: the planner's route as part of what a learner sees. At each
+// reset it plans with Hybrid A* (plan/hybrid_astar.h) from the start to the
+// target; after every decision a PathTracker (plan/path_tracker.h) finds
+// where the car stands on the route, and replans from the car when it is off
+// the route and nearly stopped (a bounded number of times). The `guided`
+// observation appends the route ahead of the car (docs/learned_parker.md);
+// the tracker's command on the same route is the expert's action for
+// imitation, so labels and observations always refer to one route.
+// One guide per env; not thread-safe.
+#pragma once
+
+#include <memory>
+
+#include "env/env_config.h"
+#include "plan/hybrid_astar.h"
+#include "plan/path_tracker.h"
+#include "scenario/scenario.h"
+#include "sim/vehicle_state.h"
+
+namespace parkrl {
+
+// The guide's part of the `guided` observation, in floats (observation.h).
+constexpr int kGuideFeatureCount = 30;
+
+class RouteGuide {
+ public:
+  RouteGuide(const VehicleParams& vehicle, const GuideConfig& config);
+  ~RouteGuide();
+
+  // A new episode: plans from the car's state and takes the first command.
+  void begin(const Scenario& scenario, const VehicleState& state, double dt_s);
+  // After a decision: progress along the route, a replan when due.
+  void update(const VehicleState& state, double dt_s);
+
+  bool has_route() const { return plan_.found; }
+  // The expert's command for the current state (single-track angle, signed
+  // speed): the tracker's, but a stop while the car is off the route and
+  // still too fast to plan from.
+  double expert_steer_rad() const { return command_.steer_rad; }
+  double expert_speed_m_s() const;
+  // kGuideFeatureCount floats in [-1, 1] for the car's body-centre pose.
+  void write_features(const Pose2& car_centre, float* out) const;
+
+  const PlanResult& last_plan() const { return plan_; }
+  int replans() const { return replans_; }
+  double planning_time_s() const { return planning_time_s_; }
+
+ private:
+  void replan(const VehicleState& state);
+
+  VehicleParams vehicle_;
+  GuideConfig config_;
+  PlannerConfig planner_config_;
+  const Scenario* scenario_ = nullptr;          // the world's, for the episode
+  std::unique_ptr<HybridAStar> planner_;         // with the guide's clearance
+  std::unique_ptr<HybridAStar> narrow_planner_;  // the planner driver's, when that finds nothing
+  PathTracker tracker_;
+  PlanResult plan_;
+  TrackerCommand command_;
+  bool moving_off_route_ = false;
+  int replans_ = 0;
+  double planning_time_s_ = 0.0;
+};
+
+// A command (steering angle, signed speed) as the env's full-mode action,
+// through its stop dead band (env_config.h).
+void command_to_full_action(const EnvConfig& config, const VehicleParams& vehicle, double steer_rad,
+                            double speed_m_s, float* action);
+
+}  // namespace parkrl
