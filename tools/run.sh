@@ -3,7 +3,7 @@
 # generate seeded lots from the default SUMO template (bird's-eye previews,
 # SUMO exports) and the paper's scene; evaluate the learned parker (the
 # shipped checkpoint models/guided_parker: the guided observation, imitation
-# of the planner's tracker, PPO) from the aisle lane of the default lot and
+# of the route's tracker, one PPO update) from the aisle lane of the default lot and
 # on every tier beside the planner and the scripted driver; train a short
 # guided run so that learning is seen; drive the Hybrid A* planner; train
 # the pure policy (PPO, ego observation, the reverse curriculum); render
@@ -69,7 +69,7 @@ cd "$root"
   echo "## The learned parker parks from the aisle lane (\`scenarios/default.yaml\`: the bay lot half full)"
   echo
   echo "\`$model\`: the \`guided\` observation (the car's own, plus the planner's route ahead of it), imitation of the"
-  echo "route's tracker on every tier (behaviour cloning, then DAgger), PPO fine-tuning (docs/learned_parker.md)."
+  echo "route's tracker on every tier (behaviour cloning, then DAgger), one PPO update (docs/learned_parker.md)."
   echo "The policy decides steering and speed at every step; 50 held-out scenarios (seed 1000), deterministic"
   echo "actions, the strict criterion (95 % of the footprint in the slot, within 5 deg, stopped)."
   echo

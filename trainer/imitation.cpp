@@ -1,9 +1,13 @@
 #include "trainer/imitation.h"
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
+#include <sstream>
 
+#include "core/error.h"
 #include "core/rng.h"
+#include "core/text_file.h"
 #include "env/demonstrations.h"
 #include "env/parking_env.h"
 
@@ -84,6 +88,39 @@ std::vector<ImitationRound> imitate(const TrainConfig& cfg, std::shared_ptr<cons
   // PPO explores from the cloned policy with a small noise.
   std::fill(ppo.params().begin() + ppo.log_std_offset(), ppo.params().begin() + ppo.critic_offset(),
             static_cast<float>(ic.log_std_after));
+  return rounds;
+}
+
+namespace {
+constexpr const char* kImitationLogHeader = "round,episodes,parked,decisions,mse,wall_s";
+}  // namespace
+
+void write_imitation_log(const std::string& file, const std::vector<ImitationRound>& rounds) {
+  std::ostringstream out;
+  out << kImitationLogHeader << '\n';
+  for (const ImitationRound& r : rounds) {
+    out << r.round << ',' << r.episodes << ',' << r.parked << ',' << r.decisions << ',' << r.mse << ',' << r.wall_s << '\n';
+  }
+  write_text_file_atomic(file, out.str());
+}
+
+std::vector<ImitationRound> read_imitation_log(const std::string& file) {
+  std::istringstream in(read_text_file(file));
+  std::string line;
+  if (!std::getline(in, line) || line != kImitationLogHeader) {
+    throw_input_error(file, 1, std::string("expected the header '") + kImitationLogHeader + "'");
+  }
+  std::vector<ImitationRound> rounds;
+  for (int n = 2; std::getline(in, line); ++n) {
+    ImitationRound r;
+    char tail = 0;
+    if (std::sscanf(line.c_str(), "%d,%d,%d,%d,%lf,%lf%c", &r.round, &r.episodes, &r.parked, &r.decisions, &r.mse,
+                    &r.wall_s, &tail) != 6 ||
+        !std::isfinite(r.mse) || !std::isfinite(r.wall_s) || r.wall_s < 0.0) {
+      throw_input_error(file, n, "expected six values round,episodes,parked,decisions,mse,wall_s, found '" + line + "'");
+    }
+    rounds.push_back(r);
+  }
   return rounds;
 }
 

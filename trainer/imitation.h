@@ -11,6 +11,7 @@
 #include <functional>
 #include <memory>
 #include <ostream>
+#include <string>
 #include <vector>
 
 #include "trainer/curriculum.h"
@@ -34,5 +35,10 @@ using AfterImitationRound = std::function<void(const ImitationRound& round, Ppo&
 // Runs cfg.imitation on `ppo`; one line per round on `console` (may be null).
 std::vector<ImitationRound> imitate(const TrainConfig& cfg, std::shared_ptr<const Curriculum> curriculum, Ppo& ppo,
                                     uint64_t seed, std::ostream* console, const AfterImitationRound& after_round = {});
+
+// The rounds as `imitation.csv` in a run folder, and back (InputError with
+// file and line on a damaged file).
+void write_imitation_log(const std::string& file, const std::vector<ImitationRound>& rounds);
+std::vector<ImitationRound> read_imitation_log(const std::string& file);
 
 }  // namespace parkrl

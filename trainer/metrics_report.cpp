@@ -64,7 +64,9 @@ std::string metrics_to_json(const EvalMetrics& m, const std::vector<EpisodeSumma
   j["control"] = c.control;
   // Top-level values, each in its unit (rates in [0, 1]).
   for (const Row& r : rows(m)) j[r.key] = number(r.est->value);
-  if (c.training_steps >= 0) j["training"] = {{"steps", c.training_steps}, {"wall_s", c.training_wall_s}};
+  if (c.training_steps >= 0) {
+    j["training"] = {{"steps", c.training_steps}, {"wall_s", c.training_wall_s}, {"imitation_wall_s", c.imitation_wall_s}};
+  }
   Json ci;
   for (const Row& r : rows(m)) ci[r.key] = estimate_json(*r.est);
   j["estimates"] = std::move(ci);
@@ -91,9 +93,14 @@ std::string metrics_to_markdown(const EvalMetrics& m, const MetricsContext& c) {
          std::to_string(c.seed) + "), " + (c.deterministic ? "deterministic" : "sampled") + " actions, success = " +
          (c.control == "rarlap" ? "the paper's trigger" : "parked (the strict criterion)") + ".";
   if (c.training_steps >= 0) {
-    char b[96];
-    std::snprintf(b, sizeof(b), " Trained %lld env steps in %.1f min.", static_cast<long long>(c.training_steps),
-                  c.training_wall_s / 60.0);
+    char b[160];
+    if (c.imitation_wall_s > 0.0) {
+      std::snprintf(b, sizeof(b), " Trained by imitation for %.1f min, then %lld env steps in %.1f min.",
+                    c.imitation_wall_s / 60.0, static_cast<long long>(c.training_steps), c.training_wall_s / 60.0);
+    } else {
+      std::snprintf(b, sizeof(b), " Trained %lld env steps in %.1f min.", static_cast<long long>(c.training_steps),
+                    c.training_wall_s / 60.0);
+    }
     out += b;
   }
   out += "\n\n| metric | value | 95 % CI (bootstrap) | episodes |\n|---|---|---|---|\n";

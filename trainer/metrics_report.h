@@ -18,6 +18,7 @@ struct MetricsContext {
   std::string control;        // rarlap | full: which success criterion the env used
   int64_t training_steps = -1;     // from the run's progress.csv; -1 unknown
   double training_wall_s = -1.0;
+  double imitation_wall_s = 0.0;   // before the steps, from imitation.csv (0: none)
 };
 
 std::string metrics_to_json(const EvalMetrics& m, const std::vector<EpisodeSummary>& episodes, const MetricsContext& c);

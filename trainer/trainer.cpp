@@ -78,15 +78,6 @@ class CsvLog {
   bool has_header_ = false;
 };
 
-// One row per imitation round (trainer/imitation.h).
-void write_imitation_log(const fs::path& file, const std::vector<ImitationRound>& rounds) {
-  std::ofstream out(file);
-  out << "round,episodes,parked,decisions,mse,wall_s\n";
-  for (const ImitationRound& r : rounds) {
-    out << r.round << ',' << r.episodes << ',' << r.parked << ',' << r.decisions << ',' << r.mse << ',' << r.wall_s << '\n';
-  }
-}
-
 std::shared_ptr<Curriculum> make_curriculum(const TrainConfig& cfg) {
   CurriculumSpec spec = cfg.curriculum_file.empty() ? single_lesson(load_scenario_spec(cfg.scenario_file))
                                                     : load_curriculum(cfg.curriculum_file);
@@ -221,7 +212,7 @@ TrainResult train(TrainConfig cfg, const TrainOptions& opt) {
   if (!opt.resume && cfg.imitation.enabled()) {
     // Every rank computes the same warm start (same seed, same data).
     const std::vector<ImitationRound> rounds = imitate(cfg, curriculum, *agent->ppo(), cfg.seed, con);
-    if (root) write_imitation_log(run / "imitation.csv", rounds);
+    if (root) write_imitation_log((run / "imitation.csv").string(), rounds);
   }
   agent->broadcast_weights(comm);  // identical weights on every rank from the start
   env.reset();

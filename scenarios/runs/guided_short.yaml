@@ -10,10 +10,10 @@ env:
   reward: pose
   max_steps: 600
 imitation:
-  demo_episodes: 80
+  demo_episodes: 60
   epochs: 30
-  dagger_rounds: 2
-  dagger_episodes: 60
+  dagger_rounds: 4
+  dagger_episodes: 40
   dagger_epochs: 10
   first_round_beta: 0.5
   learning_rate: 1.0e-3
@@ -41,6 +41,6 @@ ppo:  # as scenarios/runs/guided.yaml
 envs: 16
 threads: 2
 seed: 1
-total_steps: 40960
-checkpoint_every_steps: 40960
-log_every_steps: 8192
+total_steps: 20480
+checkpoint_every_steps: 20480
+log_every_steps: 4096

@@ -17,6 +17,7 @@
 #include "scenario/scenario_json.h"
 #include "scenario/spec_yaml.h"
 #include "trainer/evaluate.h"
+#include "trainer/imitation.h"
 #include "trainer/metrics.h"
 #include "trainer/metrics_report.h"
 #include "trainer/progress_log.h"
@@ -69,6 +70,14 @@ int run_eval(const EvalFlags& f) {
       ctx.training_steps = t.steps;
       ctx.training_wall_s = t.wall_s;
     } catch (const InputError&) {
+    }
+  }
+  const std::filesystem::path imitation_log = std::filesystem::path(f.run_dir) / "imitation.csv";
+  if (std::filesystem::exists(imitation_log)) {
+    try {
+      for (const ImitationRound& r : read_imitation_log(imitation_log.string())) ctx.imitation_wall_s += r.wall_s;
+    } catch (const InputError&) {  // a courtesy, as the training time
+      ctx.imitation_wall_s = 0.0;
     }
   }
   std::printf("eval: %s on %s, %d held-out episodes (seed %llu, %s actions): success %s %%, collision %s %%, "

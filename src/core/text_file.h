@@ -1,5 +1,8 @@
 // Reading a whole text file; a file that cannot be opened is an InputError
-// naming it ("path: cannot open file: <reason>").
+// naming it ("path: cannot open file: <reason>"). Writing one atomically:
+// the bytes go to a temporary name beside it, then a rename replaces the
+// file, so that a reader never sees half of it and a failed write leaves
+// the old file as it was.
 #pragma once
 
 #include <string>
@@ -7,5 +10,8 @@
 namespace parkrl {
 
 std::string read_text_file(const std::string& path);
+
+// std::runtime_error naming the path when the file cannot be written.
+void write_text_file_atomic(const std::string& path, const std::string& text);
 
 }  // namespace parkrl

@@ -5,6 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
+
 #include "env/parking_env.h"
 #include "scenario/spec_yaml.h"
 #include "test_paths.h"
@@ -52,6 +55,28 @@ TEST(Imitation, ClonesTheGuideThenAddsTheLearnersStates) {
   for (int k = shape.log_std_offset(); k < shape.critic_offset(); ++k) EXPECT_EQ(w[k], -1.5f);
   std::vector<ImitationRound> again;
   EXPECT_EQ(imitated_weights(cfg, &again), w) << "same seed, same weights";
+}
+
+TEST(Imitation, TheLogRoundTripsAndADamagedOneIsLocated) {
+  const std::filesystem::path dir = test::temp_dir("imitation_log");
+  const std::string file = (dir / "imitation.csv").string();
+  std::vector<ImitationRound> rounds(2);
+  rounds[0] = {0, 40, 39, 8000, 0.0061, 38.5};
+  rounds[1] = {1, 20, 17, 12000, 0.0055, 12.25};
+  write_imitation_log(file, rounds);
+  const std::vector<ImitationRound> back = read_imitation_log(file);
+  ASSERT_EQ(back.size(), 2u);
+  EXPECT_EQ(back[1].round, 1);
+  EXPECT_EQ(back[1].parked, 17);
+  EXPECT_EQ(back[1].decisions, 12000);
+  EXPECT_NEAR(back[1].mse, 0.0055, 1e-12);
+  EXPECT_NEAR(back[1].wall_s, 12.25, 1e-12);
+  {
+    std::ofstream out(file, std::ios::app);
+    out << "2,20,x,1,0.1,3\n";
+  }
+  EXPECT_EQ(test::message_of([&] { read_imitation_log(file); }),
+            file + ":4: expected six values round,episodes,parked,decisions,mse,wall_s, found '2,20,x,1,0.1,3'");
 }
 
 TEST(Imitation, ConfigurationErrorsNameTheKey) {

@@ -1,0 +1,32 @@
+// Atomic text writes: the file is replaced whole, no temporary is left
+// beside it, and an unwritable place is an error naming the path.
+#include "core/text_file.h"
+
+#include <gtest/gtest.h>
+
+#include <stdexcept>
+
+#include "test_paths.h"
+
+namespace parkrl {
+namespace {
+
+TEST(TextFile, AtomicWriteReplacesTheFileAndLeavesNothingBeside) {
+  const std::filesystem::path dir = test::temp_dir("text_file");
+  const std::string file = (dir / "a.txt").string();
+  write_text_file_atomic(file, "first\n");
+  write_text_file_atomic(file, "second\n");
+  EXPECT_EQ(read_text_file(file), "second\n");
+  int entries = 0;
+  for (const auto& e : std::filesystem::directory_iterator(dir)) entries += e.is_regular_file() ? 1 : 0;
+  EXPECT_EQ(entries, 1) << "no temporary file is left";
+  try {
+    write_text_file_atomic((dir / "missing" / "b.txt").string(), "x");
+    ADD_FAILURE() << "no error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("missing/b.txt: cannot write file"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace parkrl
