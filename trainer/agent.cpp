@@ -269,9 +269,11 @@ class SacAgent : public Agent {
     comm.broadcast(&sac_.log_alpha(), 1, 0);
   }
   uint32_t weights_checksum() override {
-    uint32_t c = crc32c(sac_.params().data(), sac_.params().size() * sizeof(float));
-    c = crc32c(sac_.target_params().data(), sac_.target_params().size() * sizeof(float), c);
-    return crc32c(&sac_.log_alpha(), sizeof(float), c);
+    Crc32c crc;
+    crc.update(sac_.params().data(), sac_.params().size() * sizeof(float));
+    crc.update(sac_.target_params().data(), sac_.target_params().size() * sizeof(float));
+    crc.update(&sac_.log_alpha(), sizeof(float));
+    return crc.value();
   }
 
  private:

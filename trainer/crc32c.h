@@ -1,29 +1,30 @@
 // CRC-32C (Castagnoli), as TFRecord files (TensorBoard's event files) frame
-// their records, and as parkrl checkpoints check their weights. Written here
-// because Debian packages no C++ CRC-32C library; table-driven, one table
-// built on first use (thread-safe static initialisation).
+// their records, and as parkrl checkpoints check their weights: Boost.CRC
+// with the Castagnoli polynomial, reflected, all-ones initial value and
+// final XOR (the check value of "123456789" is 0xE3069283, tested).
 #pragma once
 
-#include <array>
+#include <boost/crc.hpp>
+
 #include <cstddef>
 #include <cstdint>
 
 namespace parkrl {
 
-inline uint32_t crc32c(const void* data, size_t n, uint32_t crc = 0) {
-  static const std::array<uint32_t, 256> table = [] {
-    std::array<uint32_t, 256> t{};
-    for (uint32_t i = 0; i < 256; ++i) {
-      uint32_t c = i;
-      for (int k = 0; k < 8; ++k) c = (c & 1u) ? (c >> 1) ^ 0x82F63B78u : c >> 1;
-      t[i] = c;
-    }
-    return t;
-  }();
-  const auto* p = static_cast<const uint8_t*>(data);
-  crc = ~crc;
-  for (size_t i = 0; i < n; ++i) crc = table[(crc ^ p[i]) & 0xFFu] ^ (crc >> 8);
-  return ~crc;
+// Over several buffers in turn, as if they were one.
+class Crc32c {
+ public:
+  void update(const void* data, size_t n) { crc_.process_bytes(data, n); }
+  uint32_t value() const { return crc_.checksum(); }
+
+ private:
+  boost::crc_optimal<32, 0x1EDC6F41, 0xFFFFFFFF, 0xFFFFFFFF, true, true> crc_;
+};
+
+inline uint32_t crc32c(const void* data, size_t n) {
+  Crc32c crc;
+  crc.update(data, n);
+  return crc.value();
 }
 
 // TFRecord's masked CRC.

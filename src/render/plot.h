@@ -1,6 +1,7 @@
-// Line plots (learning curves) drawn with OpenCV. Written here because no
-// plotting library for C++ is packaged in Debian 12 (matplot++, sciplot are
-// not); this one knows panels, series, ticks and a legend, nothing more.
+// Line plots (learning curves) drawn with OpenCV. Debian 12 does package C++
+// plotting libraries (libplplot-dev, libmgl-dev); parkrl draws its few
+// curves with OpenCV, which the bird's-eye images already link, rather than
+// add a second drawing stack. It knows panels, series, ticks and a legend.
 #pragma once
 
 #include <string>

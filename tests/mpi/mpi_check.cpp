@@ -98,8 +98,10 @@ uint32_t sac_identity(Communicator& comm, int iterations) {
     sac.iterate(env, steps, nullptr);
     steps += 4 * comm.size();
   }
-  const uint32_t c = crc32c(sac.params().data(), sac.params().size() * sizeof(float));
-  return crc32c(&sac.log_alpha(), sizeof(float), c);
+  Crc32c crc;
+  crc.update(sac.params().data(), sac.params().size() * sizeof(float));
+  crc.update(&sac.log_alpha(), sizeof(float));
+  return crc.value();
 }
 
 // Every rank's value, on every rank.

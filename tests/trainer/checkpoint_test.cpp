@@ -105,6 +105,10 @@ TEST(TensorBoardTest, ScalarsReadBackWithValidCrcs) {
   EXPECT_EQ(ev[1].value, -12.5);
   // The CRC-32C of "123456789" is 0xE3069283 (the standard check value).
   EXPECT_EQ(crc32c("123456789", 9), 0xE3069283u);
+  Crc32c parts;  // over two buffers in turn: the same
+  parts.update("12345", 5);
+  parts.update("6789", 4);
+  EXPECT_EQ(parts.value(), 0xE3069283u);
   fs::resize_file(path, fs::file_size(path) - 2);
   EXPECT_THROW(read_tensorboard_scalars(path), std::runtime_error);
   fs::remove_all(dir);
