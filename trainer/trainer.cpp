@@ -2,6 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <cstring>
@@ -12,6 +13,7 @@
 
 #include "core/error.h"
 #include "core/rng.h"
+#include "core/text_file.h"
 #include "scenario/spec_yaml.h"
 #include "trainer/agent.h"
 #include "trainer/checkpoint.h"
@@ -39,20 +41,29 @@ std::string duration_text(double s) {
   return b;
 }
 
+// The step that starts a progress.csv row; InputError naming the file and line otherwise.
+int64_t row_step(const fs::path& path, int line_number, const std::string& line) {
+  const std::string field = line.substr(0, line.find(','));
+  int64_t step = 0;
+  const auto [end, ec] = std::from_chars(field.data(), field.data() + field.size(), step);
+  if (ec != std::errc() || end != field.data() + field.size()) {
+    throw_input_error(path.string(), line_number, "expected the step first in the row, found '" + field + "'");
+  }
+  return step;
+}
+
 // progress.csv: a header from the first row's keys; on resume, the rows
 // after the checkpoint's step are dropped (they will be logged again).
 class CsvLog {
  public:
   CsvLog(const fs::path& path, bool resume, int64_t resume_step) : path_(path) {
     if (resume && fs::exists(path)) {
-      std::ifstream in(path);
+      std::istringstream in(read_text_file(path.string()));
       std::string line, kept;
-      bool header = true;
-      while (std::getline(in, line)) {
-        if (header || std::stoll(line.substr(0, line.find(','))) <= resume_step) kept += line + "\n";
-        header = false;
+      for (int n = 1; std::getline(in, line); ++n) {
+        if (n == 1 || row_step(path, n, line) <= resume_step) kept += line + "\n";
       }
-      std::ofstream(path, std::ios::trunc) << kept;
+      write_text_file_atomic(path.string(), kept);  // nothing is cut before every row has been read
       has_header_ = !kept.empty();
     }
     out_.open(path, std::ios::app);
@@ -202,7 +213,16 @@ TrainResult train(TrainConfig cfg, const TrainOptions& opt) {
     const std::string file = (checkpoint_dir(run) / "model.safetensors").string();
     agent->restore(resume_from.tensors, resume_state.at("agent").dump(), file);
     std::vector<uint64_t> rng;
-    for (const Json& w : resume_state.at("env_rng")) rng.push_back(std::stoull(w.get<std::string>()));
+    for (const Json& w : resume_state.at("env_rng")) {
+      const std::string text = w.is_string() ? w.get<std::string>() : w.dump();
+      uint64_t v = 0;
+      const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+      if (!w.is_string() || ec != std::errc() || end != text.data() + text.size()) {
+        throw_input_error((checkpoint_dir(run) / "state.json").string(), 0,
+                          "env_rng: expected unsigned 64-bit numbers as strings, found " + w.dump());
+      }
+      rng.push_back(v);
+    }
     if (rng.size() != static_cast<size_t>(4 * cfg.envs)) throw_input_error(file, 0, "env RNG state does not match the env count");
     env.set_rng_state(rng);
     curriculum->set_state_json(resume_state.at("curriculum").dump(), file);

@@ -33,6 +33,17 @@ if [[ $code -ne 0 ]] || ! grep -q "done at step" "$tmp/log2"; then echo "FAIL re
 out=$("$parkrl" eval --checkpoint "$tmp/run" --scenario "$src/scenarios/rarlap.yaml" --episodes 2 --out "$tmp/eval")
 if [[ $? -ne 0 ]] || ! grep -q '"success_rate"' "$tmp/eval/metrics.json"; then echo "FAIL eval: $out"; fail=1; fi
 
+# A damaged progress.csv on --resume: one located line, exit 2, the log as it was.
+cp -r "$tmp/run" "$tmp/badlog"
+printf 'x12,3\n' >> "$tmp/badlog/progress.csv"
+lines=$(wc -l < "$tmp/badlog/progress.csv")
+err=$("$parkrl" train --resume --out "$tmp/badlog" --steps $((step + 1024)) 2>&1 >/dev/null)
+code=$?
+want="parkrl: error: $tmp/badlog/progress.csv:$lines: expected the step first in the row, found 'x12'"
+if [[ $code -ne 2 || "$err" != "$want" || $(wc -l < "$tmp/badlog/progress.csv") -ne $lines ]]; then
+  echo "FAIL damaged progress.csv: exit $code, got '$err' want '$want'"; fail=1
+fi
+
 cp -r "$tmp/run" "$tmp/broken"
 truncate -s 100 "$tmp/broken/checkpoint/model.safetensors"
 err=$("$parkrl" train --resume --out "$tmp/broken" 2>&1 >/dev/null)
