@@ -11,6 +11,7 @@
 
 #include "cli/atomic_dir.h"
 #include "cli/commands.h"
+#include "core/text_file.h"
 #include "core/error.h"
 #include "trainer/comparison.h"
 
@@ -37,10 +38,7 @@ int run_compare(const CompareFlags& f) {
   const std::string md = comparison_markdown(groups, pairs);
   std::fputs(md.c_str(), stdout);
   if (!f.out_file.empty()) {
-    const std::filesystem::path out(f.out_file);
-    const std::filesystem::path tmp = out.string() + ".tmp";
-    write_text(tmp, md);
-    std::filesystem::rename(tmp, out);
+    write_text_file_atomic(f.out_file, md);
     std::printf("wrote %s\n", f.out_file.c_str());
   }
   return 0;

@@ -21,22 +21,29 @@ std::string read_text_file(const std::string& path) {
   return buffer.str();
 }
 
-void write_text_file_atomic(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp-" + std::to_string(::getpid());
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    out << text;
-    out.flush();
-    if (!out) {
-      std::remove(tmp.c_str());
-      throw std::runtime_error(path + ": cannot write file: " + std::strerror(errno));
-    }
+void write_file_atomic(const std::string& path, const std::function<void(const std::string& tmp_path)>& write,
+                       const std::string& suffix) {
+  const std::string tmp = path + ".tmp-" + std::to_string(::getpid()) + suffix;
+  try {
+    write(tmp);
+  } catch (...) {
+    std::remove(tmp.c_str());
+    throw;
   }
   if (std::rename(tmp.c_str(), path.c_str()) != 0) {
     const std::string why = std::strerror(errno);
     std::remove(tmp.c_str());
     throw std::runtime_error(path + ": cannot replace file: " + why);
   }
+}
+
+void write_text_file_atomic(const std::string& path, const std::string& text) {
+  write_file_atomic(path, [&](const std::string& tmp) {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    out << text;
+    out.flush();
+    if (!out) throw std::runtime_error(path + ": cannot write file: " + std::strerror(errno));
+  });
 }
 
 }  // namespace parkrl

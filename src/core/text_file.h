@@ -5,6 +5,7 @@
 // the old file as it was.
 #pragma once
 
+#include <functional>
 #include <string>
 
 namespace parkrl {
@@ -13,5 +14,12 @@ std::string read_text_file(const std::string& path);
 
 // std::runtime_error naming the path when the file cannot be written.
 void write_text_file_atomic(const std::string& path, const std::string& text);
+
+// The same for files a library writes itself (PCL, OpenCV): `write` fills
+// the temporary path it is given, whose name ends in `suffix` (libraries
+// that pick the format by the extension pick right), then a rename replaces
+// `path`. Whatever `write` throws, the temporary is removed first.
+void write_file_atomic(const std::string& path, const std::function<void(const std::string& tmp_path)>& write,
+                       const std::string& suffix = "");
 
 }  // namespace parkrl

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "core/text_file.h"
 #include "render/cv_draw.h"
 #include "render/cv_image.h"
 
@@ -78,9 +79,12 @@ Image draw_scenario(const Scenario& sc, const BirdseyeStyle& style, const std::s
 
 void write_png(const Image& image, const std::string& path) {
   const cv::Mat mat = to_mat(image);
-  const std::string tmp = path + ".tmp.png";
-  if (!cv::imwrite(tmp, mat)) throw std::runtime_error("cannot write image " + tmp);
-  std::filesystem::rename(tmp, path);
+  write_file_atomic(
+      path,
+      [&](const std::string& tmp) {
+        if (!cv::imwrite(tmp, mat)) throw std::runtime_error("cannot write image " + path);
+      },
+      ".png");  // OpenCV picks the format by the extension
 }
 
 }  // namespace parkrl

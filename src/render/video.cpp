@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "core/text_file.h"
 #include "render/cv_draw.h"
 #include "render/cv_image.h"
 
@@ -16,19 +17,23 @@ int write_episode_video(const Scenario& sc, const Episode& e, const EpisodeStyle
   const cv::Mat first = to_mat(draw_episode_frame(sc, e, 0, st, caption));
   // MPEG-4 wants even frame sizes: pad by one pixel where needed.
   const cv::Size size(first.cols + first.cols % 2, first.rows + first.rows % 2);
-  const std::string tmp = path + ".tmp.mp4";
-  cv::VideoWriter writer(tmp, cv::VideoWriter::fourcc('m', 'p', '4', 'v'), fps, size);
-  if (!writer.isOpened()) throw std::runtime_error("cannot open a video writer for " + tmp);
   int frames = 0;
-  for (size_t i = 0; i < e.steps.size(); ++i) {
-    const cv::Mat frame = i == 0 ? first : to_mat(draw_episode_frame(sc, e, static_cast<int>(i), st, caption));
-    cv::Mat padded;
-    cv::copyMakeBorder(frame, padded, 0, size.height - frame.rows, 0, size.width - frame.cols, cv::BORDER_REPLICATE);
-    writer.write(padded);
-    ++frames;
-  }
-  writer.release();
-  std::filesystem::rename(tmp, path);
+  write_file_atomic(
+      path,
+      [&](const std::string& tmp) {
+        cv::VideoWriter writer(tmp, cv::VideoWriter::fourcc('m', 'p', '4', 'v'), fps, size);
+        if (!writer.isOpened()) throw std::runtime_error("cannot open a video writer for " + path);
+        for (size_t i = 0; i < e.steps.size(); ++i) {
+          const cv::Mat frame = i == 0 ? first : to_mat(draw_episode_frame(sc, e, static_cast<int>(i), st, caption));
+          cv::Mat padded;
+          cv::copyMakeBorder(frame, padded, 0, size.height - frame.rows, 0, size.width - frame.cols,
+                             cv::BORDER_REPLICATE);
+          writer.write(padded);
+          ++frames;
+        }
+        writer.release();
+      },
+      ".mp4");  // OpenCV picks the container by the extension
   return frames;
 }
 

@@ -1,5 +1,7 @@
 #include "sim/point_cloud.h"
 
+#include "core/text_file.h"
+
 #include <pcl/io/pcd_io.h>
 
 #include <filesystem>
@@ -23,12 +25,12 @@ pcl::PointCloud<pcl::PointXYZ> scan_to_cloud(const Scan& scan) {
 
 void write_scan_pcd(const Scan& scan, const std::string& path) {
   const pcl::PointCloud<pcl::PointXYZ> cloud = scan_to_cloud(scan);
-  const std::string tmp = path + ".tmp";
-  pcl::PCDWriter writer;
-  // PCL refuses to write an empty cloud; an empty scan is still a valid file.
-  const int rc = cloud.empty() ? writer.writeASCII(tmp, cloud) : writer.writeBinary(tmp, cloud);
-  if (rc != 0) throw std::runtime_error(path + ": PCL could not write the PCD file");
-  std::filesystem::rename(tmp, path);
+  write_file_atomic(path, [&](const std::string& tmp) {
+    pcl::PCDWriter writer;
+    // PCL refuses to write an empty cloud; an empty scan is still a valid file.
+    const int rc = cloud.empty() ? writer.writeASCII(tmp, cloud) : writer.writeBinary(tmp, cloud);
+    if (rc != 0) throw std::runtime_error(path + ": PCL could not write the PCD file");
+  });
 }
 
 }  // namespace parkrl

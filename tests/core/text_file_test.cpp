@@ -1,5 +1,6 @@
-// Atomic text writes: the file is replaced whole, no temporary is left
-// beside it, and an unwritable place is an error naming the path.
+// Atomic writes: the file is replaced whole, no temporary is left beside
+// it, an unwritable place is an error naming the path, and a failed
+// library write leaves the old file.
 #include "core/text_file.h"
 
 #include <gtest/gtest.h>
@@ -26,6 +27,27 @@ TEST(TextFile, AtomicWriteReplacesTheFileAndLeavesNothingBeside) {
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("missing/b.txt: cannot write file"), std::string::npos) << e.what();
   }
+}
+
+// A library writer that fails: the old file stays, the temporary goes; the
+// temporary's name keeps the extension the library looks at.
+TEST(TextFile, AFailedLibraryWriteKeepsTheOldFile) {
+  const std::filesystem::path dir = test::temp_dir("file_atomic");
+  const std::string file = (dir / "a.png").string();
+  write_text_file_atomic(file, "old");
+  std::string seen;
+  EXPECT_THROW(write_file_atomic(
+                   file,
+                   [&](const std::string& tmp) {
+                     seen = tmp;
+                     write_text_file_atomic(tmp, "half");
+                     throw std::runtime_error("the library gave up");
+                   },
+                   ".png"),
+               std::runtime_error);
+  EXPECT_EQ(std::filesystem::path(seen).extension(), ".png");
+  EXPECT_FALSE(std::filesystem::exists(seen));
+  EXPECT_EQ(read_text_file(file), "old");
 }
 
 }  // namespace
