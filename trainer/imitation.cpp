@@ -33,6 +33,7 @@ class AllLevelsSampler : public ScenarioSampler {
 // The env's streams for imitation: apart from training's (seed, env id) streams.
 constexpr uint64_t kImitationEnvId = 0x1a17a7e;
 constexpr uint64_t kDaggerMixSalt = 0xda99e4ULL;
+constexpr const char* kImitationLogHeader = "round,episodes,parked,decisions,mse,wall_s";
 
 }  // namespace
 
@@ -86,14 +87,9 @@ std::vector<ImitationRound> imitate(const TrainConfig& cfg, std::shared_ptr<cons
     if (after_round) after_round(r, ppo);
   }
   // PPO explores from the cloned policy with a small noise.
-  std::fill(ppo.params().begin() + ppo.log_std_offset(), ppo.params().begin() + ppo.critic_offset(),
-            static_cast<float>(ic.log_std_after));
+  ppo.set_log_std(ic.log_std_after);
   return rounds;
 }
-
-namespace {
-constexpr const char* kImitationLogHeader = "round,episodes,parked,decisions,mse,wall_s";
-}  // namespace
 
 void write_imitation_log(const std::string& file, const std::vector<ImitationRound>& rounds) {
   std::ostringstream out;

@@ -27,9 +27,12 @@ Ppo::Ppo(const PpoConfig& config, int observation_size, int action_size, uint64_
   // CleanRL's gains: sqrt(2) hidden, 0.01 policy head, 1 value head (peers.md).
   actor_.init_orthogonal(rng_, std::sqrt(2.0), 0.01);
   critic_.init_orthogonal(rng_, std::sqrt(2.0), 1.0);
-  std::fill(params_.begin() + log_std_offset(), params_.begin() + critic_offset(),
-            static_cast<float>(config.init_log_std));
+  set_log_std(config.init_log_std);
   reset_adam();
+}
+
+void Ppo::set_log_std(double log_std) {
+  std::fill(params_.begin() + log_std_offset(), params_.begin() + critic_offset(), static_cast<float>(log_std));
 }
 
 void Ppo::reset_adam() { adam_ = Adam(static_cast<int>(params_.size()), AdamConfig{0.9, 0.999, config_.adam_eps}); }

@@ -92,6 +92,8 @@ class Ppo {
   // (row-major, n rows each). The optimiser is reset afterwards, so that
   // PPO starts with fresh moments. Returns the last epoch's mean loss.
   double behaviour_clone(const float* raw_obs, const float* expert_actions, int n, int epochs, double learning_rate);
+  // Every action's log standard deviation (construction; after imitation, PPO's exploration).
+  void set_log_std(double log_std);
 
   const PpoConfig& config() const { return config_; }
   int observation_size() const { return obs_size_; }

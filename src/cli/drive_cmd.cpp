@@ -50,11 +50,12 @@ int run_drive(const DriveConfig& cfg) {
     throw InputError("--controller: unknown controller '" + cfg.controller + "' (known: scripted, planner, guide, random)");
   }
   const bool guide = cfg.controller == "guide";
+  const bool plans = guide || cfg.controller == "planner";  // a Hybrid A* route, with its statistics
   if (cfg.mode != "rarlap" && cfg.mode != "full") {
     throw InputError("--mode: unknown mode '" + cfg.mode + "' (known: rarlap, full)");
   }
   if (cfg.episodes < 1) throw InputError("--episodes must be >= 1, found " + std::to_string(cfg.episodes));
-  if ((cfg.controller == "planner" || guide) && cfg.mode != "full") {
+  if (plans && cfg.mode != "full") {
     throw InputError("--controller " + cfg.controller + " drives the full mode (steering and signed speed), not --mode " +
                      cfg.mode);
   }
@@ -114,7 +115,7 @@ int run_drive(const DriveConfig& cfg) {
     std::printf("episode %3d  seed %20llu  %-13s  %4d steps  return %9.2f  position error %5.2f m  heading error %5.1f deg%s\n",
                 ep, static_cast<unsigned long long>(e.scenario_seed), to_string(e.outcome), r.info.episode_length,
                 e.episode_return, e.final_position_error_m, e.final_heading_error_deg, e.parked ? "  parked" : "");
-    if (cfg.controller == "planner" || guide) {
+    if (plans) {
       const double plan_s = guide ? env.guide()->planning_time_s() : planner.planning_time_s();
       const PlanResult& p = guide ? env.guide()->last_plan() : planner.last_plan();
       planning_s += plan_s;
@@ -137,7 +138,7 @@ int run_drive(const DriveConfig& cfg) {
   std::printf("drive: %s controller, %s mode, %s reward: %d/%d successes (%.0f %%), %.1f steps per episode\n",
               cfg.controller.c_str(), cfg.mode.c_str(), to_string(reward), successes, cfg.episodes,
               100.0 * successes / cfg.episodes, total_steps / cfg.episodes);
-  if (cfg.controller == "planner" || guide) std::printf("drive: planning %.1f ms per episode\n", 1e3 * planning_s / cfg.episodes);
+  if (plans) std::printf("drive: planning %.1f ms per episode\n", 1e3 * planning_s / cfg.episodes);
   if (out) {
     const EvalMetrics m = compute_metrics(summaries, cfg.seed);
     MetricsContext ctx;
@@ -147,7 +148,7 @@ int run_drive(const DriveConfig& cfg) {
     ctx.control = cfg.mode;
     write_text(out->path() / "metrics.json", metrics_to_json(m, summaries, ctx));
     write_text(out->path() / "metrics.md", metrics_to_markdown(m, ctx));
-    if (cfg.controller == "planner" || guide) {
+    if (plans) {
       const nlohmann::ordered_json stats{{"format", "parkrl.planner_stats.v1"},
                                          {"planning_time_ms_per_episode", 1e3 * planning_s / cfg.episodes}};
       write_text(out->path() / "planner.json", stats.dump() + "\n");

@@ -1,16 +1,8 @@
 #include "env/planner_driver.h"
 
-#include <algorithm>
-#include <cmath>
-
 #include "core/error.h"
 
 namespace parkrl {
-
-namespace {
-// A replan starts from a car slower than this (it is braked to it first).
-constexpr double kReplanBelowSpeedMS = 0.3;
-}  // namespace
 
 PlannerDriver::PlannerDriver(const PlannerDriverConfig& config) : config_(config) {}
 PlannerDriver::~PlannerDriver() = default;
@@ -42,7 +34,7 @@ void PlannerDriver::act(const ParkingEnv& env, float* action) {
     return;
   }
   TrackerCommand cmd = tracker_->command(s.pose, s.speed_m_s, s.steer_rad, dt);
-  if (cmd.off_track && replans_ < config_.max_replans && std::abs(s.speed_m_s) < kReplanBelowSpeedMS) {
+  if (cmd.slow_to_replan && replans_ < config_.max_replans) {
     ++replans_;
     if (replan(env)) cmd = tracker_->command(s.pose, s.speed_m_s, s.steer_rad, dt);
   } else if (cmd.off_track && replans_ < config_.max_replans) {

@@ -11,8 +11,6 @@ namespace parkrl {
 
 namespace {
 
-// A replan starts from a car slower than this (the expert brakes to it first).
-constexpr double kReplanBelowSpeedMS = 0.3;
 // The route points shown, metres ahead of the car's progress along the
 // segment being driven: the tracker's feedback point, its curvature preview
 // and the braking distance to a cusp at cruise speed.
@@ -101,7 +99,7 @@ void RouteGuide::update(const VehicleState& state, double dt_s) {
   }
   command_ = tracker_.command(state.pose, state.speed_m_s, state.steer_rad, dt_s);
   if (!command_.off_track || replans_ >= config_.max_replans) return;
-  if (std::abs(state.speed_m_s) < kReplanBelowSpeedMS) {
+  if (command_.slow_to_replan) {
     ++replans_;
     replan(state);
     command_ = plan_.found ? tracker_.command(state.pose, state.speed_m_s, state.steer_rad, dt_s) : TrackerCommand{};

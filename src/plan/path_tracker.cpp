@@ -83,6 +83,7 @@ TrackerCommand PathTracker::command(const Pose2& pose_centre, double speed_m_s, 
   cmd.segment = current_;
   cmd.off_track = std::abs(e) > config_.off_track_lateral_m ||
                   std::abs(psi) > deg_to_rad(config_.off_track_heading_deg);
+  cmd.slow_to_replan = cmd.off_track && std::abs(speed_m_s) < config_.replan_below_m_s;
 
   // Steering: feed-forward curvature ahead plus the error feedback.
   const double preview_s_m = driven_m + config_.preview_m + std::abs(speed_m_s) * config_.preview_s;

@@ -40,6 +40,7 @@ struct TrackerConfig {
   double steer_ready_rad = 0.12;        // ... until within this of the wanted angle
   double off_track_lateral_m = 0.5;     // beyond these the tracker asks for a new plan
   double off_track_heading_deg = 25.0;
+  double replan_below_m_s = 0.3;        // ... from a car slower than this (a driver brakes to it first)
 };
 
 struct TrackerCommand {
@@ -47,6 +48,7 @@ struct TrackerCommand {
   double speed_m_s = 0.0;   // signed: negative drives backwards
   bool done = false;        // stopped at the end of the path
   bool off_track = false;   // the error passed the bounds: replan
+  bool slow_to_replan = false;  // off track, and slow enough to plan from where the car is
   double lateral_error_m = 0.0;
   double heading_error_rad = 0.0;
   int segment = 0;
