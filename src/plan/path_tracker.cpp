@@ -113,12 +113,7 @@ TrackerCommand PathTracker::command(const Pose2& pose_centre, double speed_m_s, 
   }
   double cruise = seg.gear > 0 ? config_.cruise_forward_m_s : config_.cruise_reverse_m_s;
   if (last && remaining_m < config_.final_approach_within_m) cruise = std::min(cruise, config_.final_approach_m_s);
-  for (int i = best; i < n && seg.s_m[static_cast<size_t>(i)] <= driven_m + config_.tight_lookahead_m; ++i) {
-    if (seg.tight[static_cast<size_t>(i)]) {
-      cruise = std::min(cruise, config_.tight_m_s);
-      break;
-    }
-  }
+  if (tight_ahead(seg)) cruise = std::min(cruise, config_.tight_m_s);
   // Slow enough that the rate-limited steering reaches each coming angle in time.
   for (int i = best; i < n && seg.s_m[static_cast<size_t>(i)] <= driven_m + config_.steer_lookahead_m; i += 2) {
     const double want = std::atan(vehicle_.wheelbase_m * seg.kappa[static_cast<size_t>(i)]);
@@ -146,14 +141,16 @@ PathTracker::Preview PathTracker::preview() const {
   p.gear = seg.gear;
   p.last_segment = current_ + 1 == static_cast<int>(segments_.size());
   p.remaining_m = std::max(0.0, seg.s_m.back() - driven_m_);
-  for (size_t i = static_cast<size_t>(progress_); i < seg.rear.size(); ++i) {
-    if (seg.s_m[i] > driven_m_ + config_.tight_lookahead_m) break;
-    if (seg.tight[i]) {
-      p.tight_ahead = true;
-      break;
-    }
-  }
+  p.tight_ahead = tight_ahead(seg);
   return p;
+}
+
+bool PathTracker::tight_ahead(const Segment& seg) const {
+  for (size_t i = static_cast<size_t>(progress_); i < seg.rear.size(); ++i) {
+    if (seg.s_m[i] > driven_m_ + config_.tight_lookahead_m) return false;
+    if (seg.tight[i]) return true;
+  }
+  return false;
 }
 
 Pose2 PathTracker::rear_ahead(double ahead_m) const {

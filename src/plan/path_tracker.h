@@ -90,6 +90,8 @@ class PathTracker {
     int gear = 1;
   };
   Pose2 rear_of(const Pose2& centre) const;
+  // A slot-margin pose within tight_lookahead_m beyond the progress.
+  bool tight_ahead(const Segment& seg) const;
 
   VehicleParams vehicle_;
   TrackerConfig config_;
