@@ -2,6 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <charconv>
 #include <cmath>
 
 #include "core/error.h"
@@ -70,9 +71,16 @@ Json rng_json(const Rng& r) {
   // As strings: JSON numbers above 2^53 lose bits in other readers.
   return Json::array({std::to_string(s[0]), std::to_string(s[1]), std::to_string(s[2]), std::to_string(s[3])});
 }
-void rng_from(Rng& r, const Json& j) {
+void rng_from(Rng& r, const Json& j, const std::string& state_file) {
   std::array<uint64_t, 4> s{};
-  for (int i = 0; i < 4; ++i) s[i] = std::stoull(j.at(i).get<std::string>());
+  for (int i = 0; i < 4; ++i) {
+    const Json& w = j.at(i);
+    const std::string text = w.is_string() ? w.get<std::string>() : std::string();
+    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), s[i]);
+    if (!w.is_string() || ec != std::errc() || end != text.data() + text.size()) {
+      throw_input_error(state_file, 0, "agent rng: expected unsigned 64-bit numbers as strings, found " + w.dump());
+    }
+  }
   r.set_state(s);
 }
 
@@ -84,13 +92,14 @@ void get_stats(const TensorMap& t, const std::string& name, RunningMeanStd& s, d
   s.set(get_f64(t, name + ".mean", s.size(), file), get_f64(t, name + ".var", s.size(), file), count);
 }
 
-// A checkpoint whose JSON lacks a field is bad input, not an internal error.
+// A checkpoint whose state lacks a field, or holds one of the wrong type, is
+// bad input in the state file, not an internal error.
 template <typename F>
-void guarded(const std::string& file, F&& f) {
+void guarded(const std::string& state_file, F&& f) {
   try {
     f();
   } catch (const Json::exception& e) {
-    throw_input_error(file, 0, std::string("checkpoint state: ") + e.what());
+    throw_input_error(state_file, 0, std::string("checkpoint state: ") + e.what());
   }
 }
 
@@ -138,10 +147,11 @@ class PpoAgent : public Agent {
     j["rng"] = rng_json(ppo_.rng());
     return j.dump();
   }
-  void restore(const TensorMap& t, const std::string& state, const std::string& file) override {
-    guarded(file, [&] { restore_impl(t, state, file); });
+  void restore(const TensorMap& t, const std::string& state, const std::string& file,
+               const std::string& state_file) override {
+    guarded(state_file, [&] { restore_impl(t, state, file, state_file); });
   }
-  void restore_impl(const TensorMap& t, const std::string& state, const std::string& file) {
+  void restore_impl(const TensorMap& t, const std::string& state, const std::string& file, const std::string& state_file) {
     const Json j = Json::parse(state);
     Mlp<float>& actor = const_cast<Mlp<float>&>(ppo_.actor());
     Mlp<float>& critic = const_cast<Mlp<float>&>(ppo_.critic());
@@ -154,7 +164,7 @@ class PpoAgent : public Agent {
     ppo_.adam().t() = j.at("adam_t").get<int64_t>();
     get_stats(t, "obs_stats", ppo_.obs_stats(), j.at("obs_count").get<double>(), file);
     get_stats(t, "return_stats", ppo_.return_stats(), j.at("return_count").get<double>(), file);
-    rng_from(ppo_.rng(), j.at("rng"));
+    rng_from(ppo_.rng(), j.at("rng"), state_file);
   }
   void on_env_reset() override { std::fill(ppo_.running_returns().begin(), ppo_.running_returns().end(), 0.0); }
   bool finite() override { return all_finite(ppo_.params()); }
@@ -226,10 +236,11 @@ class SacAgent : public Agent {
     j["replay_next"] = sac_.replay().next();
     return j.dump();
   }
-  void restore(const TensorMap& t, const std::string& state, const std::string& file) override {
-    guarded(file, [&] { restore_impl(t, state, file); });
+  void restore(const TensorMap& t, const std::string& state, const std::string& file,
+               const std::string& state_file) override {
+    guarded(state_file, [&] { restore_impl(t, state, file, state_file); });
   }
-  void restore_impl(const TensorMap& t, const std::string& state, const std::string& file) {
+  void restore_impl(const TensorMap& t, const std::string& state, const std::string& file, const std::string& state_file) {
     const Json j = Json::parse(state);
     const std::vector<float> params = get_f32(t, "params", sac_.params().size(), file);
     const std::vector<float> target = get_f32(t, "target_params", sac_.target_params().size(), file);
@@ -247,7 +258,7 @@ class SacAgent : public Agent {
     sac_.log_alpha() = j.at("log_alpha").get<float>();
     sac_.pending_updates() = j.at("pending_updates").get<double>();
     get_stats(t, "obs_stats", sac_.obs_stats(), j.at("obs_count").get<double>(), file);
-    rng_from(sac_.rng(), j.at("rng"));
+    rng_from(sac_.rng(), j.at("rng"), state_file);
     const int n = j.at("replay_size").get<int>();
     const int64_t o = sac_.observation_size(), a = sac_.action_size();
     if (!sac_.replay().restore(n, j.at("replay_next").get<int>(), need(t, "replay.obs", {n, o}, file).as_f32(),

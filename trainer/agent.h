@@ -28,8 +28,10 @@ class Agent {
   virtual void act_sampled(const float* raw_obs, int n, Rng& rng, float* actions) = 0;
   virtual TensorMap tensors() = 0;
   virtual std::string state_json() = 0;  // scalars: statistics, RNG, optimiser steps
-  // Restores from a checkpoint; InputError naming `file` on a mismatch.
-  virtual void restore(const TensorMap& tensors, const std::string& state_json, const std::string& file) = 0;
+  // Restores from a checkpoint: an InputError naming `weights_file` for a
+  // tensor that does not fit, `state_file` for a missing or mistyped field.
+  virtual void restore(const TensorMap& tensors, const std::string& state_json, const std::string& weights_file,
+                       const std::string& state_file) = 0;
   // Called after each checkpoint, when the trainer resets the envs.
   virtual void on_env_reset() {}
   // All parameters finite?

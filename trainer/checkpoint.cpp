@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "core/json_text.h"
 #include "trainer/crc32c.h"
 
 namespace parkrl {
@@ -67,19 +68,42 @@ void save_checkpoint(const fs::path& run_dir, const TensorMap& tensors, const st
 
 namespace {
 // A weights file whose size and CRC-32C must be those `expected` records.
-TensorMap read_checked_weights(const fs::path& path, const nlohmann::json& expected) {
+// An unsigned field of a state file: a float, a string, a negative number or
+// one past `max` (2^64 reads as a float) is bad input there, not a cast.
+uint64_t unsigned_field(const nlohmann::json& j, const char* key, uint64_t max, const std::string& state_file) {
+  const auto it = j.find(key);
+  if (it == j.end() || !it->is_number_unsigned() || it->get<uint64_t>() > max) {
+    throw_input_error(state_file, 0, std::string("'") + key + "' must be an unsigned integer of at most " +
+                                         std::to_string(max) + ", found " + (it == j.end() ? "nothing" : it->dump()));
+  }
+  return it->get<uint64_t>();
+}
+
+TensorMap read_checked_weights(const fs::path& path, const nlohmann::json& expected, const std::string& state_file) {
+  const uint64_t bytes = unsigned_field(expected, "weights_bytes", UINT64_MAX, state_file);
+  const uint64_t crc = unsigned_field(expected, "weights_crc32c", UINT32_MAX, state_file);
   const std::string weights = read_file(path);
-  const uint64_t bytes = expected.at("weights_bytes").get<uint64_t>();
   if (weights.size() != bytes) {
     throw_input_error(path.string(), 0, "has " + std::to_string(weights.size()) + " bytes, the checkpoint says " +
                                             std::to_string(bytes) + " (truncated?)");
   }
-  if (crc32c(weights.data(), weights.size()) != expected.at("weights_crc32c").get<uint32_t>()) {
+  if (crc32c(weights.data(), weights.size()) != crc) {
     throw_input_error(path.string(), 0, "CRC-32C does not match the checkpoint's (corrupt)");
   }
   return parse_safetensors(weights, path.string());
 }
 }  // namespace
+
+std::string state_file(const fs::path& run_dir) { return (checkpoint_dir(run_dir) / "state.json").string(); }
+std::string weights_file(const fs::path& run_dir) { return (checkpoint_dir(run_dir) / "model.safetensors").string(); }
+
+void read_state_fields(const std::string& state_file, const std::function<void()>& read) {
+  try {
+    read();
+  } catch (const nlohmann::json::exception& e) {
+    throw_input_error(state_file, 0, std::string("checkpoint state: ") + e.what());
+  }
+}
 
 Checkpoint load_checkpoint(const fs::path& run_dir) {
   fs::path dir = checkpoint_dir(run_dir);
@@ -89,22 +113,20 @@ Checkpoint load_checkpoint(const fs::path& run_dir) {
     throw_input_error(run_dir.string(), 0, "no checkpoint (expected " + (dir / "state.json").string() + ")");
   }
   const std::string state_path = (dir / "state.json").string();
-  nlohmann::json state;
-  try {
-    state = nlohmann::json::parse(read_file(dir / "state.json"));
-  } catch (const nlohmann::json::parse_error& e) {
-    throw_input_error(state_path, 0, std::string("malformed JSON (truncated?): ") + e.what());
-  }
+  const nlohmann::json state = parse_json_text<nlohmann::json>(read_file(dir / "state.json"), state_path);
   if (!state.is_object() || !state.contains("weights_bytes") || !state.contains("weights_crc32c")) {
     throw_input_error(state_path, 0, "not a parkrl checkpoint state (no weights_bytes / weights_crc32c)");
   }
-  return {read_checked_weights(dir / "model.safetensors", state), state.dump()};
+  if (state.contains("ranks")) unsigned_field(state, "ranks", 4096, state_path);
+  return {read_checked_weights(dir / "model.safetensors", state, state_path), state.dump()};
 }
 
 Checkpoint load_rank_checkpoint(const fs::path& run_dir, int rank) {
   const Checkpoint main = load_checkpoint(run_dir);
   const nlohmann::json state = nlohmann::json::parse(main.state_json);
-  const int ranks = state.value("ranks", 1);
+  const int ranks = state.contains("ranks")
+                        ? static_cast<int>(unsigned_field(state, "ranks", 4096, (checkpoint_dir(run_dir) / "state.json").string()))
+                        : 1;
   const fs::path dir = checkpoint_dir(run_dir);
   if (rank < 1 || rank >= ranks) {
     throw_input_error((dir / "state.json").string(), 0, "written by " + std::to_string(ranks) + " rank(s), it has no rank " +
@@ -113,12 +135,13 @@ Checkpoint load_rank_checkpoint(const fs::path& run_dir, int rank) {
   const std::string name = "rank_" + std::to_string(rank);
   const fs::path json_path = dir / (name + ".json");
   Checkpoint c;
-  try {
-    c.state_json = nlohmann::json::parse(read_file(json_path)).dump();
-  } catch (const nlohmann::json::parse_error& e) {
-    throw_input_error(json_path.string(), 0, std::string("malformed JSON (truncated?): ") + e.what());
+  c.state_json = parse_json_text<nlohmann::json>(read_file(json_path), json_path.string()).dump();
+  const std::string state_file = (dir / "state.json").string();
+  const auto files = state.find("rank_files");
+  if (files == state.end() || !files->is_array() || files->size() < static_cast<size_t>(rank) || !(*files)[rank - 1].is_object()) {
+    throw_input_error(state_file, 0, "'rank_files' must list the files of every rank");
   }
-  c.tensors = read_checked_weights(dir / (name + ".safetensors"), state.at("rank_files").at(rank - 1));
+  c.tensors = read_checked_weights(dir / (name + ".safetensors"), (*files)[rank - 1], state_file);
   return c;
 }
 

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -34,5 +35,12 @@ Checkpoint load_checkpoint(const std::filesystem::path& run_dir);
 // checkpoint has no such rank or its files are damaged.
 Checkpoint load_rank_checkpoint(const std::filesystem::path& run_dir, int rank);
 std::filesystem::path checkpoint_dir(const std::filesystem::path& run_dir);
+// The checkpoint's state.json and weights file, for messages.
+std::string state_file(const std::filesystem::path& run_dir);
+std::string weights_file(const std::filesystem::path& run_dir);
+
+// Runs `read` over fields of a state file: a missing key or a value of the
+// wrong type is an InputError naming `state_file`, not an internal error.
+void read_state_fields(const std::string& state_file, const std::function<void()>& read);
 
 }  // namespace parkrl

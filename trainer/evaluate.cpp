@@ -77,9 +77,20 @@ LoadedPolicy load_policy(const std::filesystem::path& run_dir) {
   p.config = checkpoint_config(run_dir);
   const Checkpoint ck = load_checkpoint(run_dir);
   const nlohmann::json state = nlohmann::json::parse(ck.state_json);
-  p.observation_size = state.at("observation_size").get<int>();
-  p.agent = make_agent(p.config, p.observation_size, state.at("action_size").get<int>());
-  p.agent->restore(ck.tensors, state.at("agent").dump(), (checkpoint_dir(run_dir) / "model.safetensors").string());
+  int action_size = 0;
+  std::string agent_state;
+  read_state_fields(state_file(run_dir), [&] {
+    p.observation_size = state.at("observation_size").get<int>();
+    action_size = state.at("action_size").get<int>();
+    agent_state = state.at("agent").dump();
+  });
+  // Checked before the networks are allocated: the env's sizes are far smaller.
+  if (p.observation_size < 1 || p.observation_size > 100000 || action_size < 1 || action_size > 64) {
+    throw_input_error(state_file(run_dir), 0, "observation_size " + std::to_string(p.observation_size) + " or action_size " +
+                                                  std::to_string(action_size) + " out of range");
+  }
+  p.agent = make_agent(p.config, p.observation_size, action_size);
+  p.agent->restore(ck.tensors, agent_state, weights_file(run_dir), state_file(run_dir));
   return p;
 }
 

@@ -7,7 +7,7 @@
 
 #include "core/error.h"
 #include "core/text_file.h"
-#include "scenario/json_text.h"
+#include "core/json_text.h"
 
 namespace parkrl {
 

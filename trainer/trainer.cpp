@@ -144,10 +144,16 @@ std::vector<std::string> rng_strings(const std::vector<uint64_t>& s) {
 TrainConfig checkpoint_config(const fs::path& run_dir, std::string* config_text) {
   const Checkpoint ck = load_checkpoint(run_dir);
   const Json state = Json::parse(ck.state_json);
-  const std::string text = state.at("config_yaml").get<std::string>();
+  std::string text, file;
+  int64_t total_steps = 0;
+  read_state_fields(state_file(run_dir), [&] {
+    text = state.at("config_yaml").get<std::string>();
+    file = state.at("config_file").get<std::string>();
+    total_steps = state.at("total_steps").get<int64_t>();
+  });
   if (config_text != nullptr) *config_text = text;
-  TrainConfig cfg = parse_train_config(text, state.at("config_file").get<std::string>());
-  cfg.total_steps = state.at("total_steps").get<int64_t>();
+  TrainConfig cfg = parse_train_config(text, file);
+  cfg.total_steps = total_steps;
   return cfg;
 }
 
@@ -210,24 +216,30 @@ TrainResult train(TrainConfig cfg, const TrainOptions& opt) {
   int64_t steps = 0;
   int64_t episodes_total = 0;
   if (opt.resume) {
-    const std::string file = (checkpoint_dir(run) / "model.safetensors").string();
-    agent->restore(resume_from.tensors, resume_state.at("agent").dump(), file);
+    const std::string file = state_file(run);
+    std::string agent_state, curriculum_state;
+    read_state_fields(file, [&] {
+      agent_state = resume_state.at("agent").dump();
+      curriculum_state = resume_state.at("curriculum").dump();
+      steps = resume_state.at("step").get<int64_t>();
+      episodes_total = resume_state.at("episodes").get<int64_t>();
+      if (!resume_state.at("env_rng").is_array()) throw_input_error(file, 0, "env_rng must be a list");
+    });
+    agent->restore(resume_from.tensors, agent_state, weights_file(run), file);
     std::vector<uint64_t> rng;
     for (const Json& w : resume_state.at("env_rng")) {
       const std::string text = w.is_string() ? w.get<std::string>() : w.dump();
       uint64_t v = 0;
       const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
       if (!w.is_string() || ec != std::errc() || end != text.data() + text.size()) {
-        throw_input_error((checkpoint_dir(run) / "state.json").string(), 0,
+        throw_input_error(file, 0,
                           "env_rng: expected unsigned 64-bit numbers as strings, found " + w.dump());
       }
       rng.push_back(v);
     }
     if (rng.size() != static_cast<size_t>(4 * cfg.envs)) throw_input_error(file, 0, "env RNG state does not match the env count");
     env.set_rng_state(rng);
-    curriculum->set_state_json(resume_state.at("curriculum").dump(), file);
-    steps = resume_state.at("step").get<int64_t>();
-    episodes_total = resume_state.at("episodes").get<int64_t>();
+    curriculum->set_state_json(curriculum_state, file);
   }
   if (!opt.resume && cfg.imitation.enabled()) {
     // Every rank computes the same warm start (same seed, same data).

@@ -1,8 +1,15 @@
 #include "cli/atomic_dir.h"
 
+#include <array>
+#include <atomic>
+#include <cctype>
+#include <cerrno>
+#include <csignal>
 #include <fstream>
+#include <mutex>
 #include <stdexcept>
 
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include "core/error.h"
@@ -11,14 +18,105 @@ namespace parkrl {
 
 namespace fs = std::filesystem;
 
+namespace {
+
+// Staging folders to remove if SIGTERM, SIGINT or SIGHUP ends the process.
+// A signal handler may only call async-signal-safe functions (POSIX.1-2017,
+// 2.4.3): fork, execve, waitpid, sigaction and raise are; recursive removal
+// with the C++ library is not. So the handler runs `rm -rf` on each
+// registered folder, then dies of the signal as it would have.
+constexpr int kMaxStaged = 4;
+std::array<std::atomic<const char*>, kMaxStaged> g_staged{};
+std::once_flag g_handlers_installed;
+
+void remove_staged_and_die(int sig) {
+  for (auto& slot : g_staged) {
+    const char* path = slot.load();
+    if (path == nullptr) continue;
+    const pid_t child = fork();
+    if (child == 0) {
+      char rm[] = "/bin/rm", flags[] = "-rf", end_of_options[] = "--";
+      char* const argv[] = {rm, flags, end_of_options, const_cast<char*>(path), nullptr};
+      char* const envp[] = {nullptr};
+      execve(rm, argv, envp);
+      _exit(127);
+    }
+    if (child > 0) {
+      int status = 0;
+      while (waitpid(child, &status, 0) < 0 && errno == EINTR) {
+      }
+    }
+  }
+  struct sigaction dfl {};
+  dfl.sa_handler = SIG_DFL;
+  sigemptyset(&dfl.sa_mask);
+  sigaction(sig, &dfl, nullptr);
+  raise(sig);
+}
+
+void install_handlers() {
+  std::call_once(g_handlers_installed, [] {
+    for (int sig : {SIGTERM, SIGINT, SIGHUP}) {
+      struct sigaction old {};
+      sigaction(sig, nullptr, &old);
+      if (old.sa_handler == SIG_IGN) continue;  // nohup: keep ignoring
+      struct sigaction act {};
+      act.sa_handler = remove_staged_and_die;
+      sigemptyset(&act.sa_mask);
+      sigaction(sig, &act, nullptr);
+    }
+  });
+}
+
+void register_staged(const char* path) {
+  for (auto& slot : g_staged) {
+    const char* expected = nullptr;
+    if (slot.compare_exchange_strong(expected, path)) return;
+  }
+  // More staged folders at once than slots: the sweep below still removes it later.
+}
+
+void unregister_staged(const char* path) {
+  for (auto& slot : g_staged) {
+    const char* expected = path;
+    slot.compare_exchange_strong(expected, nullptr);
+  }
+}
+
+// Removes `.NAME.tmp-PID` (and `.NAME.tmp-PID.old`) siblings left by a
+// process that no longer runs (SIGKILL gives no chance to clean up).
+void sweep_stale(const fs::path& parent, const std::string& name) {
+  const std::string prefix = "." + name + ".tmp-";
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(parent, ec)) {
+    const std::string file = entry.path().filename().string();
+    if (file.rfind(prefix, 0) != 0) continue;
+    const std::string rest = file.substr(prefix.size());
+    size_t digits = 0;
+    while (digits < rest.size() && std::isdigit(static_cast<unsigned char>(rest[digits]))) ++digits;
+    if (digits == 0 || (digits != rest.size() && rest.substr(digits) != ".old")) continue;
+    const long pid = std::stol(rest.substr(0, digits));
+    if (pid == static_cast<long>(getpid())) continue;
+    if (kill(static_cast<pid_t>(pid), 0) == 0 || errno != ESRCH) continue;  // alive, or not ours to judge
+    std::error_code ignored;
+    fs::remove_all(entry.path(), ignored);
+  }
+}
+
+}  // namespace
+
 StagedDir::StagedDir(fs::path final_dir, bool replace) : final_(std::move(final_dir)), replace_(replace) {
   if (fs::exists(final_) && !replace_) {
     throw InputError(final_.string() + ": already exists; choose another --out or pass --overwrite");
   }
   const fs::path parent = final_.has_parent_path() ? final_.parent_path() : fs::path(".");
   fs::create_directories(parent);
+  sweep_stale(parent, final_.filename().string());
   staging_ = parent / ("." + final_.filename().string() + ".tmp-" + std::to_string(getpid()));
+  staging_text_ = staging_.string();
   fs::remove_all(staging_);
+  install_handlers();
+  register_staged(staging_text_.c_str());
   fs::create_directory(staging_);
 }
 
@@ -27,6 +125,7 @@ StagedDir::~StagedDir() {
     std::error_code ignored;
     fs::remove_all(staging_, ignored);
   }
+  unregister_staged(staging_text_.c_str());
 }
 
 void StagedDir::commit() {
@@ -40,6 +139,7 @@ void StagedDir::commit() {
     fs::rename(staging_, final_);
   }
   committed_ = true;
+  unregister_staged(staging_text_.c_str());
 }
 
 void write_text(const std::filesystem::path& path, const std::string& text) {

@@ -2,6 +2,8 @@
 // temporary sibling, commit() renames it into place; a StagedDir that is
 // destroyed uncommitted removes its temporary folder. An existing folder is
 // never touched unless `replace` is set, and then only at commit().
+// SIGTERM, SIGINT and SIGHUP remove the temporary folder too; one left by a
+// killed process (SIGKILL) is swept by the next StagedDir for the same path.
 #pragma once
 
 #include <filesystem>
@@ -23,6 +25,7 @@ class StagedDir {
  private:
   std::filesystem::path final_;
   std::filesystem::path staging_;
+  std::string staging_text_;  // registered with the signal handler: must outlive the registration
   bool replace_ = false;
   bool committed_ = false;
 };

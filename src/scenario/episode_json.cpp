@@ -5,7 +5,7 @@
 #include <sstream>
 
 #include "core/error.h"
-#include "scenario/json_text.h"
+#include "core/json_text.h"
 
 namespace parkrl {
 

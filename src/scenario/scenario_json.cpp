@@ -2,7 +2,11 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cmath>
+
 #include "core/error.h"
+#include "core/json_text.h"
+#include "sumo/input_limits.h"
 
 namespace parkrl {
 
@@ -11,14 +15,22 @@ using Json = nlohmann::ordered_json;
 namespace {
 
 Json vec(const Vec2& v) { return Json::array({v.x(), v.y()}); }
-Vec2 vec(const Json& j) { return {j.at(0).get<double>(), j.at(1).get<double>()}; }
+// Every length and position within the readers' bound (sumo/input_limits.h):
+// a scenario JSON is input too, and a huge one would size images and grids.
+double number(const Json& j) {
+  const double v = j.get<double>();
+  if (!(std::abs(v) <= sumo_limits::kMaxCoordinateM)) {
+    throw std::invalid_argument("the number " + j.dump() + " is beyond the bound of 100000 (docs/input_limits.md)");
+  }
+  return v;
+}
+Vec2 vec(const Json& j) { return {number(j.at(0)), number(j.at(1))}; }
 
 Json box(const OrientedBox& b) {
   return {{"centre_m", vec(b.centre_m)}, {"heading_rad", b.heading_rad}, {"length_m", b.length_m}, {"width_m", b.width_m}};
 }
 OrientedBox box(const Json& j) {
-  return {vec(j.at("centre_m")), j.at("heading_rad").get<double>(), j.at("length_m").get<double>(),
-          j.at("width_m").get<double>()};
+  return {vec(j.at("centre_m")), number(j.at("heading_rad")), number(j.at("length_m")), number(j.at("width_m"))};
 }
 
 StaticKind kind_from(const std::string& s) {
@@ -67,12 +79,7 @@ std::string scenario_to_json(const Scenario& sc) {
 }
 
 Scenario scenario_from_json(const std::string& text, const std::string& file) {
-  Json j;
-  try {
-    j = Json::parse(text);
-  } catch (const Json::parse_error& e) {
-    throw InputError(file + ": malformed JSON: " + e.what());
-  }
+  const Json j = parse_json_text<Json>(text, file);
   try {
     if (j.at("format").get<std::string>() != "parkrl.scenario.v1") {
       throw InputError(file + ": not a parkrl scenario (format '" + j.at("format").get<std::string>() + "')");
@@ -84,22 +91,28 @@ Scenario scenario_from_json(const std::string& text, const std::string& file) {
     sc.seed = j.at("seed").get<uint64_t>();
     sc.attempt = j.at("attempt").get<int>();
     sc.bounds = {vec(j.at("bounds").at("min_m")), vec(j.at("bounds").at("max_m"))};
+    const Vec2 extent = sc.bounds.max_m - sc.bounds.min_m;
+    if (!(extent.x() >= 0.0 && extent.y() >= 0.0 && extent.x() <= sumo_limits::kMaxLotExtentM &&
+          extent.y() <= sumo_limits::kMaxLotExtentM)) {
+      throw InputError(file + ": the bounds span " + std::to_string(extent.x()) + " x " + std::to_string(extent.y()) +
+                       " m, beyond the bound of 500 m a side (docs/input_limits.md)");
+    }
     const Json& v = j.at("vehicle");
-    sc.vehicle = {v.at("preset").get<std::string>(), v.at("length_m").get<double>(), v.at("width_m").get<double>()};
+    sc.vehicle = {v.at("preset").get<std::string>(), number(v.at("length_m")), number(v.at("width_m"))};
     sc.sensor = j.at("sensor").get<std::string>();
     sc.direction = j.at("direction").get<std::string>();
     const Json& st = j.at("start");
-    sc.start = {st.at("x_m").get<double>(), st.at("y_m").get<double>(), st.at("heading_rad").get<double>()};
+    sc.start = {number(st.at("x_m")), number(st.at("y_m")), number(st.at("heading_rad"))};
     const Json& t = j.at("target");
     sc.target.slot = t.at("slot").get<int>();
     sc.target.box = box(t.at("box"));
     sc.target.goal_headings_rad = t.at("goal_headings_rad").get<std::vector<double>>();
     sc.target.aisle_end_m = vec(t.at("aisle_end_m"));
     sc.milestone_m = vec(j.at("milestone").at("point_m"));
-    sc.milestone_radius_m = j.at("milestone").at("radius_m").get<double>();
+    sc.milestone_radius_m = number(j.at("milestone").at("radius_m"));
     for (const Json& l : j.at("lanes")) {
-      ScenarioLane lane{l.at("id").get<std::string>(), l.at("edge_id").get<std::string>(), l.at("width_m").get<double>(),
-                        l.at("length_m").get<double>(), {}};
+      ScenarioLane lane{l.at("id").get<std::string>(), l.at("edge_id").get<std::string>(), number(l.at("width_m")),
+                        number(l.at("length_m")), {}};
       for (const Json& p : l.at("shape_m")) lane.shape_m.push_back(vec(p));
       sc.lanes.push_back(std::move(lane));
     }

@@ -7,6 +7,7 @@
 #include <set>
 
 #include "core/error.h"
+#include "scenario/spec_limits.h"
 #include "scenario/yaml_reader.h"
 #include "sumo/xml_util.h"
 
@@ -57,6 +58,8 @@ const char* to_string(ParkingDirection v) {
 
 namespace {
 
+namespace lim = spec_limits;
+
 void read_demand(MapReader& d, SumoDemand& demand) {
   d.number("arrival_rate_per_h", demand.arrival_rate_per_h);
   d.number("duration_mean_s", demand.duration_mean_s);
@@ -81,6 +84,8 @@ void read_demand(MapReader& d, SumoDemand& demand) {
       t.number("width_m", type.width_m);
       t.number("probability", type.probability);
       check(type.length_m > 0.0 && type.width_m > 0.0, t, "length_m", "sizes must be > 0");
+      check_within(t, "length_m", type.length_m, 0.0, lim::kMaxVehicleLengthM);
+      check_within(t, "width_m", type.width_m, 0.0, lim::kMaxVehicleWidthM);
       check(type.probability > 0.0, t, "probability", "must be > 0");
       t.finish();
       demand.vehicle_types.push_back(type);
@@ -119,6 +124,9 @@ ScenarioSpec parse_scenario_spec(const std::string& yaml_text, const std::string
     m.range("aisle_offset_m", spec.slots.aisle_offset_m);
     check(!spec.slots.width_m || spec.slots.width_m->lo > 0.0, m, "width_m", "must be > 0");
     check(!spec.slots.length_m || spec.slots.length_m->lo > 0.0, m, "length_m", "must be > 0");
+    if (spec.slots.width_m) check_within(m, "width_m", *spec.slots.width_m, 0.0, lim::kMaxSlotWidthM);
+    if (spec.slots.length_m) check_within(m, "length_m", *spec.slots.length_m, 0.0, lim::kMaxSlotLengthM);
+    check_within(m, "aisle_offset_m", spec.slots.aisle_offset_m, -lim::kMaxJitterM, lim::kMaxJitterM);
   });
   r.map("occupancy", [&](MapReader& m) {
     m.choice("source", spec.occupancy.source,
@@ -129,6 +137,7 @@ ScenarioSpec parse_scenario_spec(const std::string& yaml_text, const std::string
     m.map("demand", [&](MapReader& d) { read_demand(d, spec.occupancy.demand); });
     check(spec.occupancy.probability >= 0.0 && spec.occupancy.probability <= 1.0, m, "probability", "must be in [0, 1]");
     check(!spec.occupancy.count || spec.occupancy.count->lo >= 0.0, m, "count", "must be >= 0");
+    if (spec.occupancy.count) check_within(m, "count", *spec.occupancy.count, 0.0, sumo_limits::kMaxSlotsPerLot);
     check(spec.occupancy.pattern.find_first_not_of("X.?") == std::string::npos, m, "pattern",
           "may only hold 'X' (occupied), '.' (free) and '?' (random)");
     check(spec.occupancy.source != OccupancySource::kPattern || !spec.occupancy.pattern.empty(), m, "pattern",
@@ -144,12 +153,19 @@ ScenarioSpec parse_scenario_spec(const std::string& yaml_text, const std::string
     m.number("flip_probability", c.flip_probability);
     check(c.length_m.lo > 0.0 && c.width_m.lo > 0.0, m, "length_m", "sizes must be > 0");
     check(c.flip_probability >= 0.0 && c.flip_probability <= 1.0, m, "flip_probability", "must be in [0, 1]");
+    check_within(m, "length_m", c.length_m, 0.0, lim::kMaxVehicleLengthM);
+    check_within(m, "width_m", c.width_m, 0.0, lim::kMaxVehicleWidthM);
+    check_within(m, "lateral_jitter_m", c.lateral_jitter_m, 0.0, lim::kMaxJitterM);
+    check_within(m, "longitudinal_jitter_m", c.longitudinal_jitter_m, 0.0, lim::kMaxJitterM);
+    check_within(m, "heading_jitter_deg", c.heading_jitter_deg, 0.0, lim::kMaxHeadingDeg);
   });
   r.map("obstacles", [&](MapReader& m) {
     m.range("count", spec.obstacles.count);
     m.range("size_m", spec.obstacles.size_m);
     check(spec.obstacles.count.lo >= 0.0, m, "count", "must be >= 0");
     check(spec.obstacles.size_m.lo > 0.0, m, "size_m", "must be > 0");
+    check_within(m, "count", spec.obstacles.count, 0.0, lim::kMaxObstacles);
+    check_within(m, "size_m", spec.obstacles.size_m, 0.0, lim::kMaxObstacleSizeM);
   });
   r.map("target", [&](MapReader& m) {
     m.choice("choose", spec.target.choice, {TargetChoice::kAnyFree, TargetChoice::kNearest, TargetChoice::kId});
@@ -166,10 +182,16 @@ ScenarioSpec parse_scenario_spec(const std::string& yaml_text, const std::string
       if (!p.IsSequence() || p.size() != 3 || !YAML::convert<std::vector<double>>::decode(p, v)) {
         m.fail(p, "pose", "must be [x_m, y_m, heading_deg]");
       }
+      for (int i = 0; i < 2; ++i) check_within(m, "pose", v[i], -lim::kMaxCoordinateM, lim::kMaxCoordinateM);
+      check_within(m, "pose", v[2], -360.0, 360.0);
       spec.start.pose = {v[0], v[1], deg_to_rad(v[2])};
     }
     m.number("position_noise_m", spec.start.position_noise_m);
     m.number("heading_noise_deg", spec.start.heading_noise_deg);
+    check_within(m, "distance_m", spec.start.distance_m, -lim::kMaxDistanceM, lim::kMaxDistanceM);
+    check_within(m, "lateral_m", spec.start.lateral_m, -lim::kMaxJitterM, lim::kMaxJitterM);
+    check_within(m, "position_noise_m", spec.start.position_noise_m, 0.0, lim::kMaxJitterM);
+    check_within(m, "heading_noise_deg", spec.start.heading_noise_deg, 0.0, lim::kMaxHeadingDeg);
   });
   if (spec.target.choice == TargetChoice::kNearest && spec.start.mode == StartMode::kLane) {
     r.fail(root["target"], "target.choose", "nearest needs start.mode fixed or marker (the start is drawn from the target in lane mode)");
@@ -182,22 +204,24 @@ ScenarioSpec parse_scenario_spec(const std::string& yaml_text, const std::string
       if (!p.IsSequence() || p.size() != 2 || !YAML::convert<std::vector<double>>::decode(p, v)) {
         m.fail(p, "point", "must be [x_m, y_m]");
       }
+      for (int i = 0; i < 2; ++i) check_within(m, "point", v[i], -lim::kMaxCoordinateM, lim::kMaxCoordinateM);
       spec.milestone.point_m = {v[0], v[1]};
     }
     m.number("radius_m", spec.milestone.radius_m);
     check(spec.milestone.radius_m > 0.0, m, "radius_m", "must be > 0");
+    check_within(m, "radius_m", spec.milestone.radius_m, 0.0, lim::kMaxDistanceM);
   });
   r.text("vehicle", spec.vehicle);
   r.text("sensor", spec.sensor);
   r.choice("direction", spec.direction, {ParkingDirection::kForward, ParkingDirection::kReverse, ParkingDirection::kEither});
   r.integer("max_attempts", spec.max_attempts);
-  check(spec.max_attempts >= 1, r, "max_attempts", "must be >= 1");
+  check_within(r, "max_attempts", spec.max_attempts, 1, lim::kMaxAttempts);
   r.map("feasibility", [&](MapReader& m) {
     m.boolean("require_path", spec.feasibility.require_path);
     m.number("margin_m", spec.feasibility.margin_m);
     m.integer("max_expansions", spec.feasibility.max_expansions);
     check(spec.feasibility.margin_m >= 0.0 && spec.feasibility.margin_m <= 0.5, m, "margin_m", "must be in [0, 0.5]");
-    check(spec.feasibility.max_expansions >= 1, m, "max_expansions", "must be >= 1");
+    check_within(m, "max_expansions", spec.feasibility.max_expansions, 1, lim::kMaxExpansions);
   });
   r.finish();
   return spec;

@@ -8,6 +8,7 @@
 #include "core/text_file.h"
 #include "core/geometry.h"
 #include "scenario/vehicle_presets.h"
+#include "scenario/spec_limits.h"
 #include "scenario/yaml_reader.h"
 
 namespace parkrl {
@@ -83,6 +84,9 @@ VehicleParams parse_vehicle_yaml(const std::string& text, const std::string& fil
   read_fields(r, v, kDriveFields);
   check_fields(r, v, kBodyFields);
   check_fields(r, v, kDriveFields);
+  check_within(r, "length_m", v.length_m, 0.0, spec_limits::kMaxVehicleLengthM);
+  check_within(r, "width_m", v.width_m, 0.0, spec_limits::kMaxVehicleWidthM);
+  check_within(r, "height_m", v.height_m, 0.0, spec_limits::kMaxVehicleHeightM);
   check(v.wheelbase_m < v.length_m, r, "wheelbase_m", "must be shorter than length_m");
   check(v.track_m < v.width_m, r, "track_m", "must be narrower than width_m");
   check(v.max_steer_rad < deg_to_rad(60.0), r, "max_steer_rad", "must be < 60 deg (1.047 rad)");

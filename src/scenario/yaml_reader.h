@@ -6,6 +6,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <charconv>
+#include <cmath>
 #include <functional>
 #include <map>
 #include <set>
@@ -16,6 +17,14 @@
 #include "scenario/spec.h"
 
 namespace parkrl {
+
+// The shortest text that reads back to the same double ("4.6", not
+// "4.5999999999999996"), for YAML writers.
+inline std::string yaml_number(double v) {
+  char buf[32];
+  const auto res = std::to_chars(buf, buf + sizeof(buf), v);
+  return std::string(buf, res.ptr);
+}
 
 // Reads one YAML mapping, remembering which keys were used so that the rest
 // can be reported as unknown.
@@ -57,7 +66,10 @@ class MapReader {
     const YAML::Node n = take(key);
     if (!n) return;
     const double v = as_number(n, key);
-    if (v != static_cast<int>(v)) fail(n, key, "must be an integer, found '" + n.Scalar() + "'");
+    // Range first: casting a double beyond int's range is undefined.
+    if (!(std::abs(v) <= 2147483647.0) || v != std::trunc(v)) {
+      fail(n, key, "must be an integer of at most 10 digits, found '" + n.Scalar() + "'");
+    }
     out = static_cast<int>(v);
   }
   void boolean(const std::string& key, bool& out) {
@@ -130,6 +142,8 @@ class MapReader {
     if (!n.IsScalar() || !YAML::convert<double>::decode(n, v)) {
       fail(n, key, "must be a number, found '" + (n.IsScalar() ? n.Scalar() : std::string("a ") + (n.IsMap() ? "mapping" : "list")) + "'");
     }
+    // YAML's .nan and .inf, and 1e999, read as doubles that no bound can hold.
+    if (!std::isfinite(v)) fail(n, key, "must be a finite number, found '" + n.Scalar() + "'");
     return v;
   }
   Range as_range(const YAML::Node& n, const std::string& key) const {
@@ -155,6 +169,22 @@ inline void check(bool ok, MapReader& r, const std::string& key, const std::stri
   if (!ok) r.fail(r.has(key) ? r.take(key) : r.node(), key, what);
 }
 
+// Fails unless lo <= value <= hi: the documented bounds on what a spec may
+// ask for (docs/input_limits.md), checked before any work is spent on it.
+inline void check_within(MapReader& r, const std::string& key, double value, double lo, double hi) {
+  if (!(value >= lo && value <= hi)) {
+    // Whole bounds as whole numbers: "10000000", not "1e+07".
+    auto text = [](double v) {
+      return v == std::trunc(v) && std::abs(v) < 1e15 ? std::to_string(static_cast<long long>(v)) : yaml_number(v);
+    };
+    check(false, r, key, "must be in [" + text(lo) + ", " + text(hi) + "] (docs/input_limits.md), found " + text(value));
+  }
+}
+inline void check_within(MapReader& r, const std::string& key, const Range& value, double lo, double hi) {
+  check_within(r, key, value.lo, lo, hi);
+  check_within(r, key, value.hi, lo, hi);
+}
+
 // Parses YAML text; a syntax error is an InputError at its line.
 inline YAML::Node parse_yaml(const std::string& text, const std::string& file) {
   try {
@@ -162,14 +192,6 @@ inline YAML::Node parse_yaml(const std::string& text, const std::string& file) {
   } catch (const YAML::Exception& e) {
     throw_input_error(file, e.mark.line + 1, "malformed YAML: " + e.msg);
   }
-}
-
-// The shortest text that reads back to the same double ("4.6", not
-// "4.5999999999999996"), for YAML writers.
-inline std::string yaml_number(double v) {
-  char buf[32];
-  const auto res = std::to_chars(buf, buf + sizeof(buf), v);
-  return std::string(buf, res.ptr);
 }
 
 }  // namespace parkrl

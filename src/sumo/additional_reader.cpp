@@ -2,6 +2,7 @@
 #include <string>
 
 #include "core/error.h"
+#include "sumo/input_limits.h"
 #include "sumo/readers.h"
 #include "sumo/xml_util.h"
 
@@ -27,7 +28,7 @@ ParkingAreaSpec read_area(const sumo_xml::Document& doc, const pugi::xml_node& n
   area.lane_id = doc.required(node, "lane");
   area.start_pos_m = doc.number(node, "startPos", 0.0);
   area.end_pos_m = doc.number(node, "endPos", std::nan(""));  // NaN: the lane end, resolved in build_lot
-  area.roadside_capacity = doc.integer(node, "roadsideCapacity", 0);
+  area.roadside_capacity = doc.integer(node, "roadsideCapacity", 0, sumo_limits::kMaxSlotsPerArea);
   if (area.roadside_capacity < 0) {
     doc.fail(node, "parkingArea '" + area.id + "': roadsideCapacity must be >= 0, found " +
                        std::to_string(area.roadside_capacity));
@@ -38,8 +39,12 @@ ParkingAreaSpec read_area(const sumo_xml::Document& doc, const pugi::xml_node& n
   area.width_m = doc.number(node, "width", 3.2);
   area.length_m = doc.number(node, "length", 0.0);
   area.angle_deg = doc.number(node, "angle", 0.0);
-  if (area.width_m <= 0.0) doc.fail(node, "parkingArea '" + area.id + "': width must be > 0");
-  if (node.attribute("length") && area.length_m <= 0.0) doc.fail(node, "parkingArea '" + area.id + "': length must be > 0");
+  if (area.width_m <= 0.0 || area.width_m > sumo_limits::kMaxSizeM) {
+    doc.fail(node, "parkingArea '" + area.id + "': width must be in (0, 50] m (docs/input_limits.md)");
+  }
+  if (node.attribute("length") && (area.length_m <= 0.0 || area.length_m > sumo_limits::kMaxSizeM)) {
+    doc.fail(node, "parkingArea '" + area.id + "': length must be in (0, 50] m (docs/input_limits.md)");
+  }
   area.name = doc.optional(node, "name", "");
   area.lines = doc.optional(node, "lines", "");
   area.depart_pos = doc.optional(node, "departPos", "");
@@ -57,10 +62,18 @@ RawSpace read_space(const sumo_xml::Document& doc, const pugi::xml_node& node, c
   space.width_m = doc.number(node, "width", area.width_m);
   space.length_m = doc.number(node, "length", area.length_m > 0.0 ? area.length_m : 7.5);
   space.angle_deg = doc.number(node, "angle", area.angle_deg);
-  if (space.width_m <= 0.0 || space.length_m <= 0.0) doc.fail(node, "space width and length must be > 0");
+  if (space.width_m <= 0.0 || space.length_m <= 0.0 || space.width_m > sumo_limits::kMaxSizeM ||
+      space.length_m > sumo_limits::kMaxSizeM) {
+    doc.fail(node, "space width and length must be in (0, 50] m (docs/input_limits.md)");
+  }
   space.name = doc.optional(node, "name", "");
   space.line = doc.line_of(node);
   return space;
+}
+
+// Roadside slots plus the <space> elements read so far.
+int area_slots(const ParkingAreaSpec& area, const std::vector<RawSpace>& spaces) {
+  return area.roadside_capacity + static_cast<int>(spaces.size());
 }
 
 }  // namespace
@@ -75,7 +88,13 @@ AdditionalContent read_additional(const std::string& xml, const std::string& fil
     if (tag == "parkingArea") {
       content.areas.push_back(read_area(doc, node));
       std::vector<RawSpace> spaces;
-      for (const pugi::xml_node& s : node.children("space")) spaces.push_back(read_space(doc, s, content.areas.back()));
+      for (const pugi::xml_node& s : node.children("space")) {
+        if (area_slots(content.areas.back(), spaces) >= sumo_limits::kMaxSlotsPerArea) {
+          doc.fail(s, "parkingArea '" + content.areas.back().id + "' has more than " +
+                          std::to_string(sumo_limits::kMaxSlotsPerArea) + " slots (docs/input_limits.md)");
+        }
+        spaces.push_back(read_space(doc, s, content.areas.back()));
+      }
       content.spaces.push_back(std::move(spaces));
     } else if (tag == "poly") {
       RawPoly poly{doc.required(node, "id"), doc.optional(node, "type", ""), doc.shape(node, "shape"), doc.line_of(node)};

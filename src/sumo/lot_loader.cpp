@@ -1,8 +1,11 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <unordered_map>
+#include <unordered_set>
 
 #include "core/error.h"
+#include "sumo/input_limits.h"
 #include "sumo/placement.h"
 #include "sumo/readers.h"
 #include "sumo/xml_util.h"
@@ -94,9 +97,19 @@ LotSpec build_lot(std::string name, std::vector<LaneSpec> lanes, const Additiona
   lot.name = std::move(name);
   lot.lanes = std::move(lanes);
   lot.additional_file = additional_file;
+  // Hash lookups: a linear search per slot made 20,000 spaces cost seconds.
+  std::unordered_map<std::string, const LaneSpec*> lane_by_id;
+  for (const LaneSpec& lane : lot.lanes) lane_by_id.emplace(lane.id, &lane);
+  std::unordered_set<std::string> slot_ids;
+  std::unordered_map<std::string, int> area_lines;
   for (size_t a = 0; a < additional.areas.size(); ++a) {
     ParkingAreaSpec area = additional.areas[a];
-    const LaneSpec* lane = lot.find_lane(area.lane_id);
+    if (const auto [it, fresh] = area_lines.emplace(area.id, area.line); !fresh) {
+      throw_input_error(additional_file, area.line,
+                        "<parkingArea>: parkingArea id '" + area.id + "' given twice, first on line " + std::to_string(it->second));
+    }
+    const auto found = lane_by_id.find(area.lane_id);
+    const LaneSpec* lane = found == lane_by_id.end() ? nullptr : found->second;
     if (lane == nullptr) {
       throw_input_error(additional_file, area.line,
                         "<parkingArea>: parkingArea '" + area.id + "' is on unknown lane '" + area.lane_id + "'");
@@ -107,11 +120,16 @@ LotSpec build_lot(std::string name, std::vector<LaneSpec> lanes, const Additiona
       throw_input_error(additional_file, area.line,
                         "<parkingArea>: parkingArea '" + area.id + "' has capacity 0 (roadsideCapacity 0 and no <space>)");
     }
+    if (lot.slots.size() + area.roadside_capacity + spaces.size() > static_cast<size_t>(sumo_limits::kMaxSlotsPerLot)) {
+      throw_input_error(additional_file, area.line,
+                        "<parkingArea>: parkingArea '" + area.id + "' takes the lot beyond " +
+                            std::to_string(sumo_limits::kMaxSlotsPerLot) + " slots (docs/input_limits.md)");
+    }
     int index = 0;
     auto add_slot = [&](const OrientedBox& box, const std::string& space_name, bool roadside) {
       SlotSpec slot;
       slot.id = area.id + "/" + (space_name.empty() ? std::to_string(index) : space_name);
-      if (lot.find_slot(slot.id) >= 0) {
+      if (!slot_ids.insert(slot.id).second) {
         throw_input_error(additional_file, area.line, "<parkingArea>: duplicate space id '" + slot.id + "'");
       }
       slot.area_id = area.id;
@@ -158,6 +176,13 @@ LotSpec build_lot(std::string name, std::vector<LaneSpec> lanes, const Additiona
   constexpr double kMargin_m = 1.0;
   lot.bounds.min_m -= Vec2(kMargin_m, kMargin_m);
   lot.bounds.max_m += Vec2(kMargin_m, kMargin_m);
+  const Vec2 extent = lot.bounds.max_m - lot.bounds.min_m;
+  if (extent.x() > sumo_limits::kMaxLotExtentM || extent.y() > sumo_limits::kMaxLotExtentM) {
+    throw_input_error(additional_file, 0,
+                      "the lot spans " + std::to_string(static_cast<long>(extent.x())) + " x " +
+                          std::to_string(static_cast<long>(extent.y())) + " m (lanes, slots and polys), beyond the bound of " +
+                          std::to_string(static_cast<long>(sumo_limits::kMaxLotExtentM)) + " m a side (docs/input_limits.md)");
+  }
   return lot;
 }
 

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "sumo/input_limits.h"
 
 namespace parkrl::sumo_xml {
 
@@ -40,15 +41,59 @@ void Document::fail(const pugi::xml_node& node, const std::string& what) const {
   throw_input_error(file_, line_of(node), std::string("<") + node.name() + ">: " + what);
 }
 
+namespace {
+
+// Whether `text` is well-formed UTF-8 (RFC 3629: no overlong forms, no
+// surrogates, at most U+10FFFF). pugixml hands bytes through as they are;
+// ids written into JSON and SUMO files must be text.
+bool valid_utf8(const std::string& text) {
+  size_t i = 0;
+  while (i < text.size()) {
+    const auto b = static_cast<unsigned char>(text[i]);
+    int more = 0;
+    unsigned min = 0;
+    unsigned cp = 0;
+    if (b < 0x80) {
+      ++i;
+      continue;
+    } else if ((b & 0xE0) == 0xC0) {
+      more = 1, min = 0x80, cp = b & 0x1F;
+    } else if ((b & 0xF0) == 0xE0) {
+      more = 2, min = 0x800, cp = b & 0x0F;
+    } else if ((b & 0xF8) == 0xF0) {
+      more = 3, min = 0x10000, cp = b & 0x07;
+    } else {
+      return false;
+    }
+    if (i + more >= text.size()) return false;  // truncated sequence
+    for (int k = 1; k <= more; ++k) {
+      const auto c = static_cast<unsigned char>(text[i + k]);
+      if ((c & 0xC0) != 0x80) return false;
+      cp = (cp << 6) | (c & 0x3F);
+    }
+    if (cp < min || cp > 0x10FFFF || (cp >= 0xD800 && cp <= 0xDFFF)) return false;
+    i += more + 1;
+  }
+  return true;
+}
+
+}  // namespace
+
+std::string Document::text_of(const pugi::xml_node& node, const pugi::xml_attribute& a) const {
+  std::string v = a.value();
+  if (!valid_utf8(v)) fail(node, std::string("attribute '") + a.name() + "' is not valid UTF-8 text");
+  return v;
+}
+
 std::string Document::required(const pugi::xml_node& node, const char* attr) const {
   const pugi::xml_attribute a = node.attribute(attr);
   if (!a) fail(node, std::string("missing attribute '") + attr + "'");
-  return a.value();
+  return text_of(node, a);
 }
 
 std::string Document::optional(const pugi::xml_node& node, const char* attr, const std::string& fallback) const {
   const pugi::xml_attribute a = node.attribute(attr);
-  return a ? std::string(a.value()) : fallback;
+  return a ? text_of(node, a) : fallback;
 }
 
 namespace {
@@ -70,6 +115,10 @@ double Document::number(const pugi::xml_node& node, const char* attr, double fal
   if (!parse_double(a.value(), &v)) {
     fail(node, std::string("attribute '") + attr + "' must be a number, found '" + a.value() + "'");
   }
+  if (std::abs(v) > sumo_limits::kMaxCoordinateM) {
+    fail(node, std::string("attribute '") + attr + "' is " + a.value() + ", beyond the bound of " +
+                   std::to_string(static_cast<long>(sumo_limits::kMaxCoordinateM)) + " (docs/input_limits.md)");
+  }
   return v;
 }
 
@@ -78,15 +127,20 @@ double Document::required_number(const pugi::xml_node& node, const char* attr) c
   return number(node, attr, 0.0);
 }
 
-int Document::integer(const pugi::xml_node& node, const char* attr, int fallback) const {
+int Document::integer(const pugi::xml_node& node, const char* attr, int fallback, int max) const {
   const pugi::xml_attribute a = node.attribute(attr);
   if (!a) return fallback;
   const std::string text = a.value();
   char* end = nullptr;
   errno = 0;
   const long v = std::strtol(text.c_str(), &end, 10);
-  if (text.empty() || errno != 0 || end != text.c_str() + text.size()) {
+  if (text.empty() || end != text.c_str() + text.size()) {
     fail(node, std::string("attribute '") + attr + "' must be an integer, found '" + text + "'");
+  }
+  // errno: beyond long's range; the bound is checked before the cast.
+  if (errno != 0 || v > max || v < -static_cast<long>(max)) {
+    fail(node, std::string("attribute '") + attr + "' is " + text + ", beyond the bound of " + std::to_string(max) +
+                   " (docs/input_limits.md)");
   }
   return static_cast<int>(v);
 }
@@ -107,12 +161,20 @@ Polyline Document::shape(const pugi::xml_node& node, const char* attr) const {
   std::istringstream in(text);
   std::string point;
   while (in >> point) {
+    if (line.size() >= static_cast<size_t>(sumo_limits::kMaxShapePoints)) {
+      fail(node, std::string("attribute '") + attr + "' has more than " + std::to_string(sumo_limits::kMaxShapePoints) +
+                     " points (docs/input_limits.md)");
+    }
     const size_t c1 = point.find(',');
     double x = 0.0, y = 0.0;
     const size_t c2 = c1 == std::string::npos ? std::string::npos : point.find(',', c1 + 1);
     if (c1 == std::string::npos || !parse_double(point.substr(0, c1), &x) ||
         !parse_double(point.substr(c1 + 1, c2 == std::string::npos ? std::string::npos : c2 - c1 - 1), &y)) {
       fail(node, std::string("attribute '") + attr + "' has a bad point '" + point + "'");
+    }
+    if (std::abs(x) > sumo_limits::kMaxCoordinateM || std::abs(y) > sumo_limits::kMaxCoordinateM) {
+      fail(node, std::string("attribute '") + attr + "' has the point '" + point + "' beyond the bound of " +
+                     std::to_string(static_cast<long>(sumo_limits::kMaxCoordinateM)) + " m (docs/input_limits.md)");
     }
     line.emplace_back(x, y);
   }

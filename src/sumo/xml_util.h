@@ -28,17 +28,22 @@ class Document {
 
   [[noreturn]] void fail(const pugi::xml_node& node, const std::string& what) const;
 
+  // Strings must be valid UTF-8.
   std::string required(const pugi::xml_node& node, const char* attr) const;
   std::string optional(const pugi::xml_node& node, const char* attr, const std::string& fallback) const;
   double number(const pugi::xml_node& node, const char* attr, double fallback) const;
   double required_number(const pugi::xml_node& node, const char* attr) const;
-  int integer(const pugi::xml_node& node, const char* attr, int fallback) const;
+  // Numbers beyond sumo_limits::kMaxCoordinateM (input_limits.h) fail.
+  // An integer beyond +-max fails before it is cast.
+  int integer(const pugi::xml_node& node, const char* attr, int fallback, int max) const;
   bool boolean(const pugi::xml_node& node, const char* attr, bool fallback) const;
   Polyline shape(const pugi::xml_node& node, const char* attr) const;
   // Fails on any attribute not in `allowed`.
   void check_attributes(const pugi::xml_node& node, std::initializer_list<const char*> allowed) const;
 
  private:
+  std::string text_of(const pugi::xml_node& node, const pugi::xml_attribute& a) const;
+
   std::string text_;
   std::string file_;
   pugi::xml_document doc_;

@@ -29,6 +29,14 @@ expect unknown_lane "parkrl: error: $tmp/lot/bay.add.xml:2: <parkingArea>: parki
 printf '<additional>\n  <parkingArea id="pa" lane="aisle_e_0" roadsideCapacity="0"/>\n</additional>\n' > "$tmp/lot/bay.add.xml"
 expect zero_capacity "parkrl: error: $tmp/lot/bay.add.xml:2: <parkingArea>: parkingArea 'pa' has capacity 0 (roadsideCapacity 0 and no <space>)" --scenario "$tmp/ok.yaml"
 
+# Issue 16: one number must not ask for unbounded work (this took > 3 GB).
+printf '<additional>\n  <parkingArea id="pa" lane="aisle_e_0" roadsideCapacity="2147483647"/>\n</additional>\n' > "$tmp/lot/bay.add.xml"
+expect huge_capacity "parkrl: error: $tmp/lot/bay.add.xml:2: <parkingArea>: attribute 'roadsideCapacity' is 2147483647, beyond the bound of 10000 (docs/input_limits.md)" --scenario "$tmp/ok.yaml"
+printf '<additional>\n  <parkingArea id="p\xff" lane="aisle_e_0" roadsideCapacity="2"/>\n</additional>\n' > "$tmp/lot/bay.add.xml"
+expect non_utf8_id "parkrl: error: $tmp/lot/bay.add.xml:2: <parkingArea>: attribute 'id' is not valid UTF-8 text" --scenario "$tmp/ok.yaml"
+printf 'lot: {dir: %s/sumo_net/bay}\nobstacles: {count: 1e9}\n' "$src" > "$tmp/obstacles.yaml"
+expect many_obstacles "parkrl: error: $tmp/obstacles.yaml:2: key 'obstacles.count': must be in [0, 1000] (docs/input_limits.md), found 1000000000" --scenario "$tmp/obstacles.yaml"
+
 printf 'lot: {dir: %s/sumo_net/bay}\nocupancy: {source: random}\n' "$src" > "$tmp/key.yaml"
 expect unknown_key "parkrl: error: $tmp/key.yaml:2: key 'ocupancy': is not a known key" --scenario "$tmp/key.yaml"
 
@@ -42,6 +50,26 @@ expect no_free_slot "parkrl: error: $tmp/full.yaml: key 'occupancy.count': at le
 mkdir -p "$tmp/keep" && echo precious > "$tmp/keep/file"
 err=$("$parkrl" generate --scenario "$src/scenarios/bay.yaml" --count 1 --out "$tmp/keep" 2>&1 >/dev/null)
 if [[ $? -ne 2 || "$(cat "$tmp/keep/file")" != precious ]]; then echo "FAIL existing folder: $err"; fail=1; fi
+
+# Issue 16: SIGTERM and SIGHUP (and SIGINT, which a script's background job
+# ignores) remove the staging folder; one left by a killed process is swept
+# by the next run with the same --out.
+for sig in TERM HUP; do
+  "$parkrl" generate --scenario "$src/scenarios/bay.yaml" --count 100000 --out "$tmp/out_sig$sig" >/dev/null 2>&1 &
+  pid=$!
+  for _ in $(seq 50); do [[ -d "$tmp/.out_sig$sig.tmp-$pid" ]] && break; sleep 0.1; done
+  [[ -d "$tmp/.out_sig$sig.tmp-$pid" ]] || { echo "FAIL SIG$sig: no staging folder to test"; fail=1; }
+  kill -$sig $pid
+  wait $pid 2>/dev/null
+  code=$?
+  if ((code < 128)); then echo "FAIL SIG$sig: exit $code, want death by the signal"; fail=1; fi
+  if ls -A "$tmp" | grep -q "out_sig$sig"; then echo "FAIL SIG$sig: staging left: $(ls -A "$tmp")"; fail=1; fi
+done
+dead=999999
+while kill -0 $dead 2>/dev/null; do dead=$((dead + 1)); done
+mkdir -p "$tmp/.out_sweep.tmp-$dead/part" "$tmp/.out_sweep.tmp-$dead.old"
+"$parkrl" generate --scenario "$src/scenarios/bay.yaml" --count 1 --out "$tmp/out_sweep" >/dev/null 2>&1 || { echo "FAIL sweep: generate failed"; fail=1; }
+if ls -A "$tmp" | grep -q "\.out_sweep"; then echo "FAIL sweep: stale staging left: $(ls -A "$tmp")"; fail=1; fi
 
 if [[ $fail -eq 0 ]]; then echo "all generate error cases passed"; fi
 exit $fail

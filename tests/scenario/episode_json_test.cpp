@@ -66,8 +66,12 @@ TEST(EpisodeJsonTest, CsvHasAHeaderAndOneRowPerStep) {
 }
 
 TEST(EpisodeJsonTest, BadFilesAreClearErrors) {
-  EXPECT_EQ(test::message_of([] { episode_from_json("{\"format\": \"parkrl.episode.v1\"", "e.json"); }).substr(0, 22),
-            "e.json: malformed JSON");
+  // The line and column where reading stopped: one past the 30 characters.
+  EXPECT_EQ(test::message_of([] { episode_from_json("{\"format\": \"parkrl.episode.v1\"", "e.json"); }).substr(0, 35),
+            "e.json:1: column 31: malformed JSON");
+  // A number beyond a double is bad input too (nlohmann's out_of_range 406).
+  EXPECT_EQ(test::message_of([] { episode_from_json("{\"format\": " + std::string(400, '9') + "}", "e.json"); }).substr(0, 58),
+            "e.json: bad JSON: [json.exception.out_of_range.406] number");
   Episode empty = two_step_episode();
   empty.steps.clear();
   EXPECT_EQ(test::message_of([&] { episode_from_json(episode_to_json(empty), "e.json"); }),

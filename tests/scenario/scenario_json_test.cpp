@@ -30,5 +30,27 @@ TEST(ScenarioJson, BadInputIsInputError) {
   }
 }
 
+// Issue 16: a scenario with huge coordinates or numbers is bad input, not an
+// image that OpenCV refuses to allocate later.
+TEST(ScenarioJson, HugeNumbersAreBoundedInput) {
+  const ScenarioGenerator gen(load_scenario_spec(test::source_path("scenarios/bay.yaml")));
+  const std::string text = scenario_to_json(gen.generate(3));
+  auto with_bounds_min_x = [&](const std::string& value) {
+    std::string t = text;
+    const size_t at = t.find("\"min_m\": [");
+    const size_t open = t.find('[', at) + 1;
+    const size_t comma = t.find(',', open);
+    t.replace(open, comma - open, value);
+    return t;
+  };
+  EXPECT_EQ(test::message_of([&] { scenario_from_json(with_bounds_min_x("-1e300"), "s.json"); }),
+            "s.json: bad scenario: the number -1e+300 is beyond the bound of 100000 (docs/input_limits.md)");
+  EXPECT_NE(test::message_of([&] { scenario_from_json(with_bounds_min_x("-90000"), "s.json"); })
+                .find("s.json: the bounds span 9"),
+            std::string::npos);
+  EXPECT_EQ(test::message_of([&] { scenario_from_json(with_bounds_min_x(std::string(400, '9')), "s.json"); }).substr(0, 60),
+            "s.json: bad JSON: [json.exception.out_of_range.406] number o");
+}
+
 }  // namespace
 }  // namespace parkrl

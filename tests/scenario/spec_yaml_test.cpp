@@ -53,7 +53,28 @@ TEST(SpecYaml, FeasibilityKeys) {
   EXPECT_DOUBLE_EQ(s.feasibility.margin_m, 0.05);
   EXPECT_EQ(s.feasibility.max_expansions, 500);
   EXPECT_EQ(message_of("lot: {dir: x}\nfeasibility: {max_expansions: 0}\n"),
-            "s.yaml:2: key 'feasibility.max_expansions': must be >= 1");
+            "s.yaml:2: key 'feasibility.max_expansions': must be in [1, 10000000] (docs/input_limits.md), found 0");
+}
+
+// Issue 16: one number must not ask for unbounded work or nonsense sizes.
+TEST(SpecYaml, BoundsNameKeyLineAndBound) {
+  EXPECT_EQ(message_of("lot: {dir: x}\nobstacles: {count: 1e9}\n"),
+            "s.yaml:2: key 'obstacles.count': must be in [0, 1000] (docs/input_limits.md), found 1000000000");
+  EXPECT_EQ(message_of("lot: {dir: x}\nslots:\n  length_m: 1e9\n"),
+            "s.yaml:3: key 'slots.length_m': must be in [0, 25] (docs/input_limits.md), found 1000000000");
+  EXPECT_EQ(message_of("lot: {dir: x}\nstart: {mode: fixed, pose: [1e300, 0, 0]}\n"),
+            "s.yaml:2: key 'start.pose': must be in [-100000, 100000] (docs/input_limits.md), found 1e+300");
+  EXPECT_EQ(message_of("lot: {dir: x}\nparked_cars: {length_m: 4, width_m: 40}\n"),
+            "s.yaml:2: key 'parked_cars.width_m': must be in [0, 4] (docs/input_limits.md), found 40");
+}
+
+TEST(SpecYaml, HugeAndNonFiniteNumbersAreBadInput) {
+  EXPECT_EQ(message_of("lot: {dir: x}\nmax_attempts: " + std::string(400, '9') + "\n"),
+            "s.yaml:2: key 'max_attempts': must be a number, found '" + std::string(400, '9') + "'");
+  EXPECT_EQ(message_of("lot: {dir: x}\nmax_attempts: 1e12\n"),
+            "s.yaml:2: key 'max_attempts': must be an integer of at most 10 digits, found '1e12'");
+  EXPECT_EQ(message_of("lot: {dir: x}\nmilestone: {radius_m: .nan}\n"),
+            "s.yaml:2: key 'milestone.radius_m': must be a finite number, found '.nan'");
 }
 
 TEST(SpecYaml, WrongTypeNamesValue) {

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
+
 #include "core/error.h"
 #include "sumo/placement.h"
 #include "test_paths.h"
@@ -121,6 +123,94 @@ TEST(AdditionalReader, WallsFromRectanglePolys) {
   EXPECT_EQ(message_of([] { lot_from("<additional><parkingArea id=\"pa\" lane=\"e_0\" roadsideCapacity=\"1\"/>\n"
                                      "<poly id=\"bad\" type=\"parkrl.pillar\" shape=\"0,0 1,0 2,1 0,1\"/></additional>"); }),
             "t.add.xml:2: <poly>: poly 'bad' of type parkrl.pillar must be a rectangle, its corners are not");
+}
+
+// Issue 16: every count and size from a file has a bound, checked before work.
+TEST(AdditionalReader, BoundsAreCheckedBeforeWork) {
+  for (const char* capacity : {"100000", "2147483647", "99999999999"}) {
+    EXPECT_EQ(message_of([&] {
+                lot_from(std::string("<additional><parkingArea id=\"pa\" lane=\"e_0\" roadsideCapacity=\"") + capacity +
+                         "\"/></additional>");
+              }),
+              std::string("t.add.xml:1: <parkingArea>: attribute 'roadsideCapacity' is ") + capacity +
+                  ", beyond the bound of 10000 (docs/input_limits.md)");
+  }
+  EXPECT_EQ(message_of([] {
+              lot_from("<additional><parkingArea id=\"pa\" lane=\"e_0\">\n<space x=\"1e300\" y=\"0\"/></parkingArea></additional>");
+            }),
+            "t.add.xml:2: <space>: attribute 'x' is 1e300, beyond the bound of 100000 (docs/input_limits.md)");
+  EXPECT_EQ(message_of([] {
+              lot_from("<additional><parkingArea id=\"pa\" lane=\"e_0\">\n<space x=\"1\" y=\"0\" length=\"1e9\"/></parkingArea></additional>");
+            }),
+            "t.add.xml:2: <space>: attribute 'length' is 1e9, beyond the bound of 100000 (docs/input_limits.md)");
+  EXPECT_EQ(message_of([] {
+              lot_from("<additional><parkingArea id=\"pa\" lane=\"e_0\">\n<space x=\"1\" y=\"0\" length=\"90\"/></parkingArea></additional>");
+            }),
+            "t.add.xml:2: <space>: space width and length must be in (0, 50] m (docs/input_limits.md)");
+  // A space 90 km away passes the coordinate bound but not the lot's extent.
+  EXPECT_EQ(message_of([] {
+              lot_from("<additional><parkingArea id=\"pa\" lane=\"e_0\"><space x=\"90000\" y=\"0\"/></parkingArea></additional>");
+            }),
+            "t.add.xml: the lot spans 90003 x 12 m (lanes, slots and polys), beyond the bound of 500 m a side "
+            "(docs/input_limits.md)");
+}
+
+TEST(AdditionalReader, TooManySpacesStopAtTheFirstOneBeyond) {
+  std::string add = "<additional><parkingArea id=\"pa\" lane=\"e_0\" roadsideCapacity=\"9999\">\n";
+  add += "<space x=\"1\" y=\"0\"/>\n<space x=\"2\" y=\"0\"/>\n</parkingArea></additional>";
+  EXPECT_EQ(message_of([&] { lot_from(add); }),
+            "t.add.xml:3: <space>: parkingArea 'pa' has more than 10000 slots (docs/input_limits.md)");
+}
+
+TEST(AdditionalReader, NonUtf8IdIsLocatedError) {
+  EXPECT_EQ(message_of([] { lot_from("<additional>\n<parkingArea id=\"p\xff\" lane=\"e_0\" roadsideCapacity=\"1\"/></additional>"); }),
+            "t.add.xml:2: <parkingArea>: attribute 'id' is not valid UTF-8 text");
+  // Valid multi-byte text passes.
+  EXPECT_EQ(lot_from("<additional><parkingArea id=\"Stra\xc3\x9f" "e\" lane=\"e_0\" roadsideCapacity=\"1\"/></additional>")
+                .areas[0].id,
+            "Stra\xc3\x9f" "e");
+}
+
+TEST(AdditionalReader, DuplicateAreaIdNamesBothLines) {
+  EXPECT_EQ(message_of([] {
+              lot_from("<additional>\n<parkingArea id=\"pa\" lane=\"e_0\" roadsideCapacity=\"1\"/>\n"
+                       "<parkingArea id=\"pa\" lane=\"e_0\" roadsideCapacity=\"1\"/></additional>");
+            }),
+            "t.add.xml:3: <parkingArea>: parkingArea id 'pa' given twice, first on line 2");
+}
+
+TEST(NetReader, DuplicateIdsAndBoundsAreLocated) {
+  EXPECT_EQ(message_of([] {
+              read_net_lanes("<net>\n<edge id=\"e\"><lane id=\"e_0\" shape=\"0,0 5,0\"/></edge>\n"
+                             "<edge id=\"e\"><lane id=\"e_1\" shape=\"0,0 5,0\"/></edge></net>", "n.net.xml");
+            }),
+            "n.net.xml:3: <edge>: edge id 'e' given twice, first on line 2");
+  EXPECT_EQ(message_of([] {
+              read_net_lanes("<net><edge id=\"e\"><lane id=\"e_0\" width=\"1e300\" shape=\"0,0 5,0\"/></edge></net>", "n.net.xml");
+            }),
+            "n.net.xml:1: <lane>: attribute 'width' is 1e300, beyond the bound of 100000 (docs/input_limits.md)");
+  EXPECT_EQ(message_of([] {
+              read_net_lanes("<net><edge id=\"e\"><lane id=\"e_0\" shape=\"0,0 1e300,0\"/></edge></net>", "n.net.xml");
+            }),
+            "n.net.xml:1: <lane>: attribute 'shape' has the point '1e300,0' beyond the bound of 100000 m (docs/input_limits.md)");
+}
+
+// Issue 16: slot ids were looked up linearly, so 20,000 spaces took 2.5 s.
+TEST(AdditionalReader, TwentyThousandSpacesLoadInLinearTime) {
+  std::string add = "<additional>\n";
+  for (int a = 0; a < 2; ++a) {
+    add += "<parkingArea id=\"pa" + std::to_string(a) + "\" lane=\"e_0\">\n";
+    for (int i = 0; i < 10000; ++i) {
+      add += "<space x=\"" + std::to_string(0.01 * i) + "\" y=\"" + std::to_string(-5 - 3 * a) + "\"/>\n";
+    }
+    add += "</parkingArea>\n";
+  }
+  add += "</additional>\n";
+  const auto t0 = std::chrono::steady_clock::now();
+  const LotSpec lot = lot_from(add);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  EXPECT_EQ(lot.slots.size(), 20000u);
+  EXPECT_LT(seconds, 1.0);  // about 0.1 s in a Release build; quadratic lookups took 2.5 s
 }
 
 TEST(LotLoader, MissingFolderAndFile) {

@@ -3,6 +3,7 @@
 #include "trainer/checkpoint.h"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <filesystem>
 #include <cstring>
@@ -53,6 +54,38 @@ TEST(SafetensorsTest, TruncatedOrInconsistentFilesAreRefused) {
             "m.safetensors: safetensors: header length 136 runs past the end of the file (truncated?)");
 }
 
+// Issue 16: a state.json field of the wrong type or range names state.json.
+TEST(CheckpointTest, StateFieldsOfTheWrongTypeNameTheStateFile) {
+  const fs::path run = fresh_dir("checkpoint_state_types");
+  const fs::path state = run / "checkpoint" / "state.json";
+  auto rewrite = [&](const std::string& from, const std::string& to) {
+    save_checkpoint(run, sample_tensors(), R"({"step": 1})");
+    std::ifstream in(state);
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const size_t at = text.find(from);
+    ASSERT_NE(at, std::string::npos) << text;
+    text.replace(at, from.size(), to);
+    std::ofstream(state) << text;
+  };
+  const size_t bytes = safetensors_bytes(sample_tensors(), {{"format", "parkrl.weights.v1"}}).size();
+  const std::string field = "\"weights_bytes\": " + std::to_string(bytes);
+  rewrite(field, "\"weights_bytes\": 18446744073709551616");
+  EXPECT_EQ(test::message_of([&] { load_checkpoint(run); }),
+            state.string() + ": 'weights_bytes' must be an unsigned integer of at most 18446744073709551615, found "
+                             "1.8446744073709552e+19");
+  rewrite(field, "\"weights_bytes\": \"nan\"");
+  EXPECT_EQ(test::message_of([&] { load_checkpoint(run); }),
+            state.string() + ": 'weights_bytes' must be an unsigned integer of at most 18446744073709551615, found \"nan\"");
+  rewrite("\"ranks\": 1", "\"ranks\": null");
+  EXPECT_EQ(test::message_of([&] { load_checkpoint(run); }),
+            state.string() + ": 'ranks' must be an unsigned integer of at most 4096, found null");
+  EXPECT_EQ(test::message_of([&] {
+              read_state_fields(state.string(), [] { (void)nlohmann::json::parse("{}").at("step").get<int>(); });
+            }).substr(0, state.string().size() + 35),
+            state.string() + ": checkpoint state: [json.exception");
+  fs::remove_all(run);
+}
+
 TEST(CheckpointTest, SavesLoadsAndRefusesDamage) {
   const fs::path run = fresh_dir("checkpoint");
   save_checkpoint(run, sample_tensors(), R"({"step": 42})");
@@ -81,8 +114,8 @@ TEST(CheckpointTest, SavesLoadsAndRefusesDamage) {
   // A truncated state file.
   save_checkpoint(run, sample_tensors(), R"({"step": 45})");
   fs::resize_file(run / "checkpoint" / "state.json", 10);
-  EXPECT_EQ(test::message_of([&] { load_checkpoint(run); }).substr(0, (run / "checkpoint/state.json").string().size() + 36),
-            (run / "checkpoint/state.json").string() + ": malformed JSON (truncated?): [json");
+  EXPECT_EQ(test::message_of([&] { load_checkpoint(run); }).substr(0, (run / "checkpoint/state.json").string().size() + 35),
+            (run / "checkpoint/state.json").string() + ":2: column 9: malformed JSON: [json");
   EXPECT_EQ(test::message_of([&] { load_checkpoint(fresh_dir("empty_run")); }).find("no checkpoint"),
             (fs::temp_directory_path() / "parkrl_test_empty_run").string().size() + 2);
   fs::remove_all(run);
