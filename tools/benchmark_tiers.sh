@@ -7,10 +7,13 @@
 # strict parked criterion; plus the share of each tier's scenarios that the
 # planner oracle (no margin, full lock, 100,000 expansions) finds no path for.
 #   tools/benchmark_tiers.sh [--episodes 100] [--seed 1000] [--checkpoint runs/default/train] [--out runs/tiers]
+#                            [--jobs 1] [--tiers "bay parallel_normal"]
+# --jobs N runs N tiers at once (the figures are the same; the policy's wall
+# time per episode is then measured under that load).
 # Writes OUT/table.md (and OUT/<tier>/<controller>/ with every episode).
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
-episodes=100 seed=1000 checkpoint="" out="$root/runs/tiers" feasibility=100 max_steps=600
+episodes=100 seed=1000 checkpoint="" out="$root/runs/tiers" feasibility=100 max_steps=600 jobs=1 only=""
 while (($#)); do
   case $1 in
     --episodes) episodes=$2; shift 2 ;;
@@ -19,6 +22,8 @@ while (($#)); do
     --out) out=$2; shift 2 ;;
     --feasibility) feasibility=$2; shift 2 ;;  # scenarios per tier for the oracle (0: skip)
     --max-steps) max_steps=$2; shift 2 ;;
+    --jobs) jobs=$2; shift 2 ;;
+    --tiers) only=$2; shift 2 ;;
     *) echo "benchmark_tiers: unknown option $1" >&2; exit 2 ;;
   esac
 done
@@ -26,9 +31,11 @@ done
 . "$root/tools/setup.sh"
 parkrl="${PARKRL_BUILD_DIR:-$root/build}/src/cli/parkrl"
 tiers=(bay_easy bay bay_normal bay_complex angled parallel_normal parallel_complex parallel_extreme rarlap bay_sumo heldout_street heldout_curb)
+if [[ -n $only ]]; then read -ra tiers <<<"$only"; fi
 cd "$root"
 mkdir -p "$out"
-for t in "${tiers[@]}"; do
+run_tier() {
+  local t=$1 c start
   echo "tiers: $t" >&2
   mkdir -p "$out/$t"
   for c in scripted planner guide; do
@@ -44,7 +51,14 @@ for t in "${tiers[@]}"; do
   if ((feasibility > 0)); then
     "$parkrl" plan --scenario "scenarios/$t.yaml" --seed 500000 --count "$feasibility" --oracle >"$out/$t/oracle.log"
   fi
+}
+running=0
+for t in "${tiers[@]}"; do
+  if ((running >= jobs)); then wait -n; running=$((running - 1)); fi
+  run_tier "$t" &
+  running=$((running + 1))
 done
+wait
 python3 - "$out" "$episodes" "$seed" "$checkpoint" "$max_steps" "${tiers[@]}" <<'PY'
 import json, os, sys
 out, episodes, seed, checkpoint, max_steps, tiers = sys.argv[1], sys.argv[2], sys.argv[3], sys.argv[4], sys.argv[5], sys.argv[6:]

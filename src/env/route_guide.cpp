@@ -26,12 +26,22 @@ constexpr double kFineScaleM = 0.5;
 // driver's (its action is well beyond the band); and a segment ends when the
 // car stands within 30 cm of its end, not 3 cm: a regressed speed smears
 // the expert's step from creeping to stopping, and a learner that stops a
-// little short of a cusp would otherwise wait there for ever.
+// little short of a cusp would otherwise wait there for ever. A moving car
+// still drives on to 3 cm, as the driver's does: ending its segments 10 cm
+// early left the car 15 deg off at the last cusp of tight parallel slots
+// (parallel_extreme: guide 87 % with 10 cm, 91 % with 3 cm;
+// docs/learned_parker.md). At a cusp it turns the wheels in place while
+// they are more than 0.25 rad (not 0.12) from the wanted angle, for as long
+// as that takes (not at most 1.5 s): the learner cannot see a timer, and
+// labels that switch between "stand" and "reverse" on nearly the same
+// observation regress to a speed inside the stop dead band, where the car
+// stalls. Neither change moves the guide's own success (parallel_extreme 91 %).
 TrackerConfig guide_tracker_config() {
   TrackerConfig c;
   c.creep_m_s = 0.3;
-  c.stop_tolerance_m = 0.1;
   c.standing_tolerance_m = 0.3;
+  c.max_steer_wait_s = std::numeric_limits<double>::infinity();
+  c.steer_ready_rad = 0.25;
   return c;
 }
 
