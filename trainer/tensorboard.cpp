@@ -1,7 +1,9 @@
 #include "trainer/tensorboard.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstring>
+#include <filesystem>
 #include <stdexcept>
 
 #include "trainer/crc32c.h"
@@ -57,6 +59,79 @@ std::string event(int64_t step, const std::string* file_version, const std::stri
 
 }  // namespace
 
+namespace {
+
+struct Record {
+  std::string framed;  // length, its CRC, payload, its CRC: as in the file
+  int64_t step = 0;
+  std::string payload;
+};
+
+int64_t event_step(const std::string& payload);
+
+// The records of an event file. With `keep_valid_prefix`, reading stops at
+// the first damaged or cut-short record (a crash mid-write) instead of
+// throwing.
+std::vector<Record> read_records(const std::string& path, bool keep_valid_prefix) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error("cannot open " + path);
+  std::vector<Record> out;
+  char header[12];
+  auto bad = [&](const std::string& what) {
+    if (!keep_valid_prefix) throw std::runtime_error(path + ": " + what);
+  };
+  while (in.read(header, 12)) {
+    uint64_t len;
+    uint32_t len_crc;
+    std::memcpy(&len, header, 8);
+    std::memcpy(&len_crc, header + 8, 4);
+    if (masked_crc32c(header, 8) != len_crc) {
+      bad("bad length CRC");
+      break;
+    }
+    std::string payload(len, '\0');
+    uint32_t data_crc;
+    if (!in.read(payload.data(), static_cast<std::streamsize>(len)) || !in.read(reinterpret_cast<char*>(&data_crc), 4)) {
+      bad("truncated record");
+      break;
+    }
+    if (masked_crc32c(payload.data(), payload.size()) != data_crc) {
+      bad("bad data CRC");
+      break;
+    }
+    Record r;
+    r.framed.assign(header, 12);
+    r.framed += payload;
+    r.framed.append(reinterpret_cast<const char*>(&data_crc), 4);
+    r.step = event_step(payload);
+    r.payload = std::move(payload);
+    out.push_back(std::move(r));
+  }
+  return out;
+}
+
+// The newest parkrl event file in `dir`, or "" if there is none.
+std::string latest_event_file(const std::string& dir) {
+  std::string best;
+  long long best_time = -1;
+  std::error_code ec;
+  for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {
+    const std::string name = entry.path().filename().string();
+    const std::string prefix = "events.out.tfevents.", suffix = ".parkrl";
+    if (name.rfind(prefix, 0) != 0 || name.size() <= prefix.size() + suffix.size() ||
+        name.compare(name.size() - suffix.size(), suffix.size(), suffix) != 0) {
+      continue;
+    }
+    const std::string stamp = name.substr(prefix.size(), name.size() - prefix.size() - suffix.size());
+    if (stamp.empty() || !std::all_of(stamp.begin(), stamp.end(), [](char c) { return c >= '0' && c <= '9'; })) continue;
+    const long long t = std::stoll(stamp);
+    if (t > best_time) best_time = t, best = entry.path().string();
+  }
+  return best;
+}
+
+}  // namespace
+
 TensorBoardWriter::TensorBoardWriter(const std::string& dir) {
   const auto now = std::chrono::duration_cast<std::chrono::seconds>(std::chrono::system_clock::now().time_since_epoch());
   path_ = dir + "/events.out.tfevents." + std::to_string(now.count()) + ".parkrl";
@@ -64,6 +139,29 @@ TensorBoardWriter::TensorBoardWriter(const std::string& dir) {
   if (!out_) throw std::runtime_error("cannot write " + path_);
   const std::string version = "brain.Event:2";
   write_record(event(0, &version, nullptr, 0.0f));
+}
+
+TensorBoardWriter::TensorBoardWriter(const std::string& dir, int64_t resume_step) {
+  path_ = latest_event_file(dir);
+  if (path_.empty()) {
+    *this = TensorBoardWriter(dir);
+    return;
+  }
+  // Keep what the checkpoint covers, as progress.csv does: the records up to
+  // its step, and not a record cut short by the crash that made the resume.
+  std::string kept;
+  for (const Record& r : read_records(path_, true)) {
+    if (r.step <= resume_step) kept += r.framed;
+  }
+  const std::string tmp = path_ + ".tmp";
+  {
+    std::ofstream t(tmp, std::ios::binary | std::ios::trunc);
+    t.write(kept.data(), static_cast<std::streamsize>(kept.size()));
+    if (!t.flush()) throw std::runtime_error("cannot write " + tmp);
+  }
+  std::filesystem::rename(tmp, path_);
+  out_.open(path_, std::ios::binary | std::ios::app);
+  if (!out_) throw std::runtime_error("cannot write " + path_);
 }
 
 void TensorBoardWriter::scalar(const std::string& tag, double value, int64_t step) {
@@ -130,29 +228,29 @@ void skip(int wire, Reader& r) {
 
 }  // namespace
 
-std::vector<ScalarEvent> read_tensorboard_scalars(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error("cannot open " + path);
-  std::vector<ScalarEvent> out;
-  char header[12];
-  while (in.read(header, 12)) {
-    uint64_t len;
-    uint32_t len_crc;
-    std::memcpy(&len, header, 8);
-    std::memcpy(&len_crc, header + 8, 4);
-    if (masked_crc32c(header, 8) != len_crc) throw std::runtime_error(path + ": bad length CRC");
-    std::string payload(len, '\0');
-    uint32_t data_crc;
-    if (!in.read(payload.data(), static_cast<std::streamsize>(len)) || !in.read(reinterpret_cast<char*>(&data_crc), 4)) {
-      throw std::runtime_error(path + ": truncated record");
+namespace {
+
+int64_t event_step(const std::string& payload) {
+  int64_t step = 0;
+  walk(payload, [&](int field, int wire, Reader& r) {
+    if (field == 2 && wire == 0) {
+      step = static_cast<int64_t>(r.varint());
+    } else {
+      skip(wire, r);
     }
-    if (masked_crc32c(payload.data(), payload.size()) != data_crc) throw std::runtime_error(path + ": bad data CRC");
-    int64_t step = 0;
+  });
+  return step;
+}
+
+}  // namespace
+
+std::vector<ScalarEvent> read_tensorboard_scalars(const std::string& path) {
+  std::vector<ScalarEvent> out;
+  for (const Record& rec : read_records(path, false)) {
+    const std::string& payload = rec.payload;
     std::vector<ScalarEvent> values;
     walk(payload, [&](int field, int wire, Reader& r) {
-      if (field == 2 && wire == 0) {
-        step = static_cast<int64_t>(r.varint());
-      } else if (field == 5 && wire == 2) {
+      if (field == 5 && wire == 2) {
         walk(take_bytes(r), [&](int f2, int w2, Reader& r2) {
           if (f2 != 1 || w2 != 2) return skip(w2, r2);
           ScalarEvent ev{"", 0.0, 0};
@@ -175,7 +273,7 @@ std::vector<ScalarEvent> read_tensorboard_scalars(const std::string& path) {
       }
     });
     for (ScalarEvent& v : values) {
-      v.step = step;
+      v.step = rec.step;
       out.push_back(v);
     }
   }

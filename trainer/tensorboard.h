@@ -16,6 +16,11 @@ class TensorBoardWriter {
   // Creates DIR/events.out.tfevents.<unix time>.parkrl and writes the
   // file-version record.
   explicit TensorBoardWriter(const std::string& dir);
+  // Resumes the newest parkrl event file in DIR (or creates one): keeps its
+  // records up to `resume_step`, as the resumed progress.csv keeps its rows,
+  // drops a record cut short by a crash, and appends, so that TensorBoard
+  // shows one run however often it was resumed.
+  TensorBoardWriter(const std::string& dir, int64_t resume_step);
   void scalar(const std::string& tag, double value, int64_t step);
   const std::string& path() const { return path_; }
 

@@ -254,7 +254,7 @@ TrainResult train(TrainConfig cfg, const TrainOptions& opt) {
   std::ofstream lessons_log;
   if (root) {
     csv = std::make_unique<CsvLog>(run / "progress.csv", opt.resume, steps);
-    tb = std::make_unique<TensorBoardWriter>(run.string());
+    tb = opt.resume ? std::make_unique<TensorBoardWriter>(run.string(), steps) : std::make_unique<TensorBoardWriter>(run.string());
     lessons_log.open(run / "curriculum.log", std::ios::app);
   }
 

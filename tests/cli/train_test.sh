@@ -29,6 +29,9 @@ step=$(grep -o '"step": [0-9]*' "$tmp/run/checkpoint/state.json" | grep -o '[0-9
 "$parkrl" train --resume --out "$tmp/run" --steps $((step + 512)) > "$tmp/log2" 2>&1
 code=$?
 if [[ $code -ne 0 ]] || ! grep -q "done at step" "$tmp/log2"; then echo "FAIL resume: exit $code"; cat "$tmp/log2"; fail=1; fi
+# One TensorBoard file however often the run resumes (issue 16).
+events=$(ls "$tmp/run" | grep -c '^events.out.tfevents')
+if [[ $events -ne 1 ]]; then echo "FAIL resume: $events TensorBoard event files, want 1"; fail=1; fi
 
 out=$("$parkrl" eval --checkpoint "$tmp/run" --scenario "$src/scenarios/rarlap.yaml" --episodes 2 --out "$tmp/eval")
 if [[ $? -ne 0 ]] || ! grep -q '"success_rate"' "$tmp/eval/metrics.json"; then echo "FAIL eval: $out"; fail=1; fi

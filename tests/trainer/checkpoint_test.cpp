@@ -147,5 +147,34 @@ TEST(TensorBoardTest, ScalarsReadBackWithValidCrcs) {
   fs::remove_all(dir);
 }
 
+// Issue 16: each --resume added an event file (28 after 25 resumes).
+TEST(TensorBoardTest, ResumeAppendsToOneFileUpToTheCheckpointStep) {
+  const fs::path dir = fresh_dir("tb_resume");
+  std::string path;
+  {
+    TensorBoardWriter tb(dir.string());
+    for (int64_t step : {100, 200, 300}) tb.scalar("success_rate", 0.1, step);
+    path = tb.path();
+  }
+  // A crash cut the last record short; the checkpoint was at step 200.
+  fs::resize_file(path, fs::file_size(path) - 3);
+  {
+    TensorBoardWriter tb(dir.string(), 200);
+    EXPECT_EQ(tb.path(), path);
+    tb.scalar("success_rate", 0.2, 300);
+  }
+  for (int resume = 0; resume < 3; ++resume) TensorBoardWriter(dir.string(), 300).scalar("success_rate", 0.3, 400 + resume);
+  int files = 0;
+  for (const auto& e : fs::directory_iterator(dir)) files += e.path().filename().string().rfind("events.", 0) == 0;
+  EXPECT_EQ(files, 1);
+  const std::vector<ScalarEvent> ev = read_tensorboard_scalars(path);
+  ASSERT_EQ(ev.size(), 4u);  // 100, 200, the resumed 300, and the last resume's 402 (earlier 400, 401 were past 300)
+  EXPECT_EQ(ev[1].step, 200);
+  EXPECT_EQ(ev[2].step, 300);
+  EXPECT_FLOAT_EQ(static_cast<float>(ev[2].value), 0.2f);
+  EXPECT_EQ(ev[3].step, 402);
+  fs::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace parkrl
