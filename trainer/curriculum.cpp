@@ -38,17 +38,32 @@ std::string fmt(double v) {
 
 }  // namespace
 
+const char* to_string(LessonMeasure m) {
+  switch (m) {
+    case LessonMeasure::kSuccessRate: return "success_rate";
+    case LessonMeasure::kReward: return "reward";
+    case LessonMeasure::kProgress: return "progress";
+  }
+  return "?";
+}
+const char* to_string(CurriculumMode m) {
+  switch (m) {
+    case CurriculumMode::kSequential: return "sequential";
+    case CurriculumMode::kSampled: return "sampled";
+  }
+  return "?";
+}
+
 CurriculumSpec parse_curriculum(const std::string& text, const std::string& file) {
   const YAML::Node root = parse_yaml(text, file);
   MapReader r(root, file, "");
   CurriculumSpec c;
   c.file = file;
   r.text("name", c.name);
-  r.text("mode", c.mode);
+  r.choice("mode", c.mode, {CurriculumMode::kSequential, CurriculumMode::kSampled});
   r.integer("warmup_episodes", c.warmup_episodes);
   r.number("focus_share", c.focus_share);
   r.integer("window_episodes", c.window_episodes);
-  check(c.mode == "sequential" || c.mode == "sampled", r, "mode", "must be sequential or sampled, found '" + c.mode + "'");
   check(c.focus_share >= 0.0 && c.focus_share <= 1.0, r, "focus_share", "must be in [0, 1]");
   check(c.window_episodes >= 1, r, "window_episodes", "must be >= 1");
   const YAML::Node lessons = r.take("lessons");
@@ -74,12 +89,10 @@ CurriculumSpec parse_curriculum(const std::string& text, const std::string& file
     lesson.spec = parse_scenario_spec(emitted.c_str(), spec_path);
     lesson.spec.file = file + " lesson '" + lesson.name + "' (" + spec_path + ")";
     l.map("completion", [&](MapReader& m) {
-      m.text("measure", lesson.measure);
+      m.choice("measure", lesson.measure, {LessonMeasure::kSuccessRate, LessonMeasure::kReward, LessonMeasure::kProgress});
       m.number("threshold", lesson.threshold);
       m.integer("min_episodes", lesson.min_episodes);
       m.number("smoothing", lesson.smoothing);
-      check(lesson.measure == "success_rate" || lesson.measure == "reward" || lesson.measure == "progress", m,
-            "measure", "must be success_rate, reward or progress, found '" + lesson.measure + "'");
       check(lesson.smoothing >= 0.0 && lesson.smoothing < 1.0, m, "smoothing", "must be in [0, 1)");
       check(lesson.min_episodes >= 1, m, "min_episodes", "must be >= 1");
     });
@@ -145,7 +158,7 @@ Scenario Curriculum::sample(uint64_t seed) const {
   int level = 0;
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    if (spec_.mode == "sequential") {
+    if (spec_.mode == CurriculumMode::kSequential) {
       level = lesson_;
     } else {
       // The level is a function of the seed and the state: deterministic.
@@ -181,15 +194,15 @@ std::string Curriculum::observe(const std::vector<EpisodeEnd>& ended, double pro
     if (level < 0) continue;
     recent_[level].push_back(e.success ? 1 : 0);
     if (static_cast<int>(recent_[level].size()) > spec_.window_episodes) recent_[level].pop_front();
-    if (spec_.mode != "sequential" || level != lesson_ || lesson_ + 1 >= static_cast<int>(spec_.lessons.size())) continue;
+    if (spec_.mode != CurriculumMode::kSequential || level != lesson_ || lesson_ + 1 >= static_cast<int>(spec_.lessons.size())) continue;
     const LessonSpec& l = spec_.lessons[lesson_];
-    const double x = l.measure == "success_rate" ? (e.success ? 1.0 : 0.0)
-                     : l.measure == "reward"     ? e.episode_return
-                                                 : progress;
+    const double x = l.measure == LessonMeasure::kSuccessRate ? (e.success ? 1.0 : 0.0)
+                     : l.measure == LessonMeasure::kReward    ? e.episode_return
+                                                              : progress;
     smoothed_ = lesson_episodes_ == 0 ? x : l.smoothing * smoothed_ + (1.0 - l.smoothing) * x;
     ++lesson_episodes_;
     if (lesson_episodes_ >= l.min_episodes && smoothed_ >= l.threshold) {
-      message = "lesson '" + l.name + "' -> '" + spec_.lessons[lesson_ + 1].name + "': smoothed " + l.measure + " " +
+      message = "lesson '" + l.name + "' -> '" + spec_.lessons[lesson_ + 1].name + "': smoothed " + to_string(l.measure) + " " +
                 fmt(smoothed_) + " >= " + fmt(l.threshold) + " after " + std::to_string(lesson_episodes_) + " episodes";
       ++lesson_;
       lesson_episodes_ = 0;

@@ -24,10 +24,17 @@
 
 namespace parkrl {
 
+// What a lesson's completion threshold is compared with.
+enum class LessonMeasure { kSuccessRate, kReward, kProgress };
+const char* to_string(LessonMeasure m);
+// Sequential lessons, or every level sampled as HOPE does.
+enum class CurriculumMode { kSequential, kSampled };
+const char* to_string(CurriculumMode m);
+
 struct LessonSpec {
   std::string name;
   ScenarioSpec spec;
-  std::string measure = "success_rate";  // success_rate | reward | progress
+  LessonMeasure measure = LessonMeasure::kSuccessRate;
   double threshold = 0.8;
   int min_episodes = 100;
   double smoothing = 0.95;     // per-episode exponential smoothing of the measure
@@ -37,7 +44,7 @@ struct LessonSpec {
 struct CurriculumSpec {
   std::string name;
   std::string file;
-  std::string mode = "sequential";  // sequential | sampled
+  CurriculumMode mode = CurriculumMode::kSequential;
   int warmup_episodes = 200;
   double focus_share = 0.5;
   int window_episodes = 250;

@@ -150,7 +150,7 @@ Attempt generate_once(const LotSpec& lot, const ScenarioSpec& spec, const Vehicl
   sc.bounds = lot.bounds;
   sc.vehicle = vehicle;
   sc.sensor = spec.sensor;
-  sc.direction = to_string(spec.direction);
+  sc.direction = spec.direction;
   for (const LaneSpec& l : lot.lanes) sc.lanes.push_back({l.id, l.edge_id, l.width_m, l.length_m, l.shape_m});
 
   // 1. Slots and occupancy.

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/geometry.h"
+#include "scenario/parking_direction.h"
 #include "sumo/lot.h"
 
 namespace parkrl {
@@ -60,7 +61,7 @@ struct Scenario {
   double milestone_radius_m = 1.0;
   VehicleDims vehicle;
   std::string sensor;
-  std::string direction;  // forward | reverse | either
+  ParkingDirection direction = ParkingDirection::kForward;
 };
 
 }  // namespace parkrl

@@ -33,6 +33,13 @@ OrientedBox box(const Json& j) {
   return {vec(j.at("centre_m")), number(j.at("heading_rad")), number(j.at("length_m")), number(j.at("width_m"))};
 }
 
+ParkingDirection direction_from(const std::string& s) {
+  for (ParkingDirection d : {ParkingDirection::kForward, ParkingDirection::kReverse, ParkingDirection::kEither}) {
+    if (s == to_string(d)) return d;
+  }
+  throw std::invalid_argument("unknown direction '" + s + "'");
+}
+
 StaticKind kind_from(const std::string& s) {
   for (StaticKind k : {StaticKind::kWall, StaticKind::kCurb, StaticKind::kPillar, StaticKind::kParkedCar}) {
     if (s == to_string(k)) return k;
@@ -53,7 +60,7 @@ std::string scenario_to_json(const Scenario& sc) {
   j["bounds"] = {{"min_m", vec(sc.bounds.min_m)}, {"max_m", vec(sc.bounds.max_m)}};
   j["vehicle"] = {{"preset", sc.vehicle.preset}, {"length_m", sc.vehicle.length_m}, {"width_m", sc.vehicle.width_m}};
   j["sensor"] = sc.sensor;
-  j["direction"] = sc.direction;
+  j["direction"] = to_string(sc.direction);
   j["start"] = {{"x_m", sc.start.x_m}, {"y_m", sc.start.y_m}, {"heading_rad", sc.start.heading_rad}};
   j["target"] = {{"slot", sc.target.slot},
                  {"box", box(sc.target.box)},
@@ -100,7 +107,7 @@ Scenario scenario_from_json(const std::string& text, const std::string& file) {
     const Json& v = j.at("vehicle");
     sc.vehicle = {v.at("preset").get<std::string>(), number(v.at("length_m")), number(v.at("width_m"))};
     sc.sensor = j.at("sensor").get<std::string>();
-    sc.direction = j.at("direction").get<std::string>();
+    sc.direction = direction_from(j.at("direction").get<std::string>());
     const Json& st = j.at("start");
     sc.start = {number(st.at("x_m")), number(st.at("y_m")), number(st.at("heading_rad"))};
     const Json& t = j.at("target");

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/geometry.h"
+#include "scenario/parking_direction.h"
 #include "sumo/occupancy_sim.h"
 
 namespace parkrl {
@@ -27,7 +28,6 @@ enum class TargetChoice { kAnyFree, kNearest, kId };
 // a curriculum.
 enum class StartMode { kLane, kFixed, kMarker, kSlot };
 enum class MilestoneMode { kAuto, kMarker, kFixed };
-enum class ParkingDirection { kForward, kReverse, kEither };
 
 struct LotSource {
   std::string dir;                // a sumo_net/<lot>/ folder, or
@@ -116,6 +116,5 @@ const char* to_string(OccupancySource v);
 const char* to_string(TargetChoice v);
 const char* to_string(StartMode v);
 const char* to_string(MilestoneMode v);
-const char* to_string(ParkingDirection v);
 
 }  // namespace parkrl

@@ -20,7 +20,7 @@ inline Scenario empty_scene(double half_m = 200.0) {
   sc.start = {0.0, 0.0, 0.0};
   sc.vehicle = {"passenger", 4.6, 1.9};
   sc.sensor = "rarlap";
-  sc.direction = "forward";
+  sc.direction = ParkingDirection::kForward;
   return sc;
 }
 

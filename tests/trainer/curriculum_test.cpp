@@ -49,6 +49,23 @@ TEST(CurriculumTest, SequentialLessonsAdvanceOnTheirOwnEpisodesAndLogWhy) {
   EXPECT_EQ(again.state_json(), cur.state_json());
 }
 
+// Issue 15: the choices are enums read with MapReader::choice; a wrong one
+// names the file, line, key and the choices.
+TEST(CurriculumTest, ModeAndMeasureAreChoices) {
+  const std::string file = test::source_path("scenarios/test_curriculum.yaml");
+  std::string yaml = kTwoLessons;
+  yaml.replace(yaml.find("name: test"), 10, "name: test\nmode: random");
+  EXPECT_EQ(test::message_of([&] { parse_curriculum(yaml, file); }),
+            file + ":2: key 'mode': must be one of sequential, sampled, found 'random'");
+  yaml = kTwoLessons;
+  yaml.replace(yaml.find("measure: success_rate"), 21, "measure: steps");
+  EXPECT_EQ(test::message_of([&] { parse_curriculum(yaml, file); }),
+            file + ":5: key 'lessons[0].completion.measure': must be one of success_rate, reward, progress, found 'steps'");
+  yaml = kTwoLessons;
+  yaml.replace(yaml.find("measure: success_rate"), 21, "measure: reward");
+  EXPECT_EQ(parse_curriculum(yaml, file).lessons[0].measure, LessonMeasure::kReward);
+}
+
 TEST(CurriculumTest, SampledModeFocusesOnTheLevelFurthestBelowItsTarget) {
   std::string yaml = kTwoLessons;
   yaml.replace(yaml.find("name: test"), 10, "name: test\nmode: sampled\nwarmup_episodes: 10\nfocus_share: 1.0");
