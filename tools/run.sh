@@ -95,7 +95,7 @@ cd "$root"
   echo
   echo "\`scenarios/runs/guided_short.yaml\`: imitation rounds (\`guided_short/imitation.csv\`: episodes driven, parked,"
   echo "decisions in the data, the actor's mean squared error), then a short PPO phase; evaluated like the shipped policy."
-  echo "Two minutes of imitation park about a third of these scenarios (32 % measured); the shipped run's 13 minutes, 94 %:"
+  echo "Two minutes of imitation park about half of these scenarios (50 % measured); the shipped run's 10 minutes, 100 %:"
   echo
   echo '| round | episodes | parked | decisions | mse | s |'
   echo '|---|---|---|---|---|---|'
