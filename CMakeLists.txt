@@ -23,6 +23,13 @@ option(PARKRL_AVX2 "compile with -mavx2 -mfma" ${parkrl_has_avx2})
 if(PARKRL_AVX2)
   add_compile_options(-mavx2 -mfma)
 endif()
+# libFuzzer targets (tests/fuzz, tools/fuzz.sh): clang only; every library
+# is instrumented for coverage and built with ASan and UBSan.
+option(PARKRL_FUZZ "build the libFuzzer targets (clang)" OFF)
+if(PARKRL_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 # GCC 12 warns falsely on std::string concatenation (GCC bug 105329).
 add_compile_options($<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
 
@@ -56,6 +63,10 @@ add_subdirectory(src/env)
 add_subdirectory(src/render)
 add_subdirectory(trainer)
 add_subdirectory(src/cli)
+
+if(PARKRL_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()
 
 include(CTest)
 if(BUILD_TESTING)

@@ -11,6 +11,7 @@ PARKRL_PACKAGES=(
   libopenmpi-dev openmpi-bin
   libompl-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  clang-14 libclang-rt-14-dev
 )
 
 missing=()
