@@ -189,7 +189,7 @@ ScenarioSpec parse_scenario_spec(const std::string& yaml_text, const std::string
     m.number("position_noise_m", spec.start.position_noise_m);
     m.number("heading_noise_deg", spec.start.heading_noise_deg);
     check_within(m, "distance_m", spec.start.distance_m, -lim::kMaxDistanceM, lim::kMaxDistanceM);
-    check_within(m, "lateral_m", spec.start.lateral_m, -lim::kMaxJitterM, lim::kMaxJitterM);
+    check_within(m, "lateral_m", spec.start.lateral_m, -lim::kMaxDistanceM, lim::kMaxDistanceM);
     check_within(m, "position_noise_m", spec.start.position_noise_m, 0.0, lim::kMaxJitterM);
     check_within(m, "heading_noise_deg", spec.start.heading_noise_deg, 0.0, lim::kMaxHeadingDeg);
   });

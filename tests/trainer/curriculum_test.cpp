@@ -2,7 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 #include "test_paths.h"
+#include "scenario/spec_yaml.h"
+#include "trainer/train_config.h"
 
 namespace parkrl {
 namespace {
@@ -64,6 +68,33 @@ TEST(CurriculumTest, ModeAndMeasureAreChoices) {
   yaml = kTwoLessons;
   yaml.replace(yaml.find("measure: success_rate"), 21, "measure: reward");
   EXPECT_EQ(parse_curriculum(yaml, file).lessons[0].measure, LessonMeasure::kReward);
+}
+
+// Every shipped run, its curriculum and every lesson's merged spec read
+// within the input bounds (a bound too tight for a shipped curriculum broke
+// the main job once), and so does every spec beside them.
+TEST(CurriculumTest, EveryShippedRunAndSpecReads) {
+  namespace fs = std::filesystem;
+  int runs = 0, curricula = 0, specs = 0;
+  for (const auto& e : fs::directory_iterator(test::source_path("scenarios/runs"))) {
+    if (e.path().extension() != ".yaml") continue;
+    EXPECT_NO_THROW(load_train_config(e.path().string())) << e.path();
+    ++runs;
+  }
+  for (const auto& e : fs::directory_iterator(test::source_path("scenarios"))) {
+    const std::string name = e.path().filename().string();
+    if (e.path().extension() != ".yaml") continue;
+    if (name.rfind("curriculum", 0) == 0) {
+      EXPECT_NO_THROW(load_curriculum(e.path().string())) << e.path();
+      ++curricula;
+    } else {
+      EXPECT_NO_THROW(load_scenario_spec(e.path().string())) << e.path();
+      ++specs;
+    }
+  }
+  EXPECT_GE(runs, 8);
+  EXPECT_GE(curricula, 3);
+  EXPECT_GE(specs, 15);
 }
 
 TEST(CurriculumTest, SampledModeFocusesOnTheLevelFurthestBelowItsTarget) {
