@@ -86,6 +86,8 @@ TensorMap parse_safetensors(const std::string& bytes, const std::string& file) {
   } catch (const nlohmann::json::exception& e) {
     fail(std::string("malformed header: ") + e.what());
   }
+  // A header that parses but is not an object (found by tools/fuzz.sh checkpoint).
+  if (!header.is_object()) fail("the header is not a JSON object");
   const size_t data_size = bytes.size() - 8 - len;
   TensorMap out;
   size_t covered = 0;
@@ -97,10 +99,17 @@ TensorMap parse_safetensors(const std::string& bytes, const std::string& file) {
       t.shape = it.value().at("shape").get<std::vector<int64_t>>();
       const auto range = it.value().at("data_offsets").get<std::vector<uint64_t>>();
       if (dtype_size(t.dtype) == 0) fail("tensor '" + it.key() + "' has unsupported dtype " + t.dtype);
+      // The element count, bounded by the data before it can overflow.
+      uint64_t elements = 1;
+      for (int64_t d : t.shape) {
+        if (d < 0) fail("tensor '" + it.key() + "' has a negative dimension");
+        if (d != 0 && elements > data_size / static_cast<uint64_t>(d)) fail("tensor '" + it.key() + "' is larger than the data");
+        elements *= static_cast<uint64_t>(d);
+      }
       if (range.size() != 2 || range[0] > range[1] || range[1] > data_size) {
         fail("tensor '" + it.key() + "' lies outside the data (truncated?)");
       }
-      if (range[1] - range[0] != static_cast<uint64_t>(t.elements()) * dtype_size(t.dtype)) {
+      if (range[1] - range[0] != elements * dtype_size(t.dtype)) {
         fail("tensor '" + it.key() + "' has a byte range that does not match its shape");
       }
       const char* begin = bytes.data() + 8 + len + range[0];

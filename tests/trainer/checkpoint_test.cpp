@@ -44,6 +44,31 @@ TEST(SafetensorsTest, RoundTripsAndFollowsTheFormat) {
   EXPECT_EQ(back.at("stats.mean").as_f64()[1], -1e300);
 }
 
+// Found by tools/fuzz.sh checkpoint: a header that is JSON but not an
+// object escaped as nlohmann's invalid_iterator; a huge shape could
+// overflow the element count.
+TEST(SafetensorsTest, NonObjectHeaderAndHugeShapesAreBadInput) {
+  auto file = [](const std::string& header, size_t data_bytes) {
+    std::string out(8, '\0');
+    const uint64_t len = header.size();
+    std::memcpy(out.data(), &len, 8);
+    return out + header + std::string(data_bytes, '\0');
+  };
+  EXPECT_EQ(test::message_of([&] { parse_safetensors(file("2", 0), "m.safetensors"); }),
+            "m.safetensors: safetensors: the header is not a JSON object");
+  EXPECT_EQ(test::message_of([&] { parse_safetensors(file("[1, 2]", 0), "m.safetensors"); }),
+            "m.safetensors: safetensors: the header is not a JSON object");
+  EXPECT_EQ(test::message_of([&] {
+              parse_safetensors(file(R"({"w": {"dtype": "F32", "shape": [4294967296, 4294967296, 16], "data_offsets": [0, 8]}})", 8),
+                                "m.safetensors");
+            }),
+            "m.safetensors: safetensors: tensor 'w' is larger than the data");
+  EXPECT_EQ(test::message_of([&] {
+              parse_safetensors(file(R"({"w": {"dtype": "F32", "shape": [-2, -1], "data_offsets": [0, 8]}})", 8), "m.safetensors");
+            }),
+            "m.safetensors: safetensors: tensor 'w' has a negative dimension");
+}
+
 TEST(SafetensorsTest, TruncatedOrInconsistentFilesAreRefused) {
   const std::string bytes = safetensors_bytes(sample_tensors());
   EXPECT_EQ(test::message_of([&] { parse_safetensors(bytes.substr(0, 5), "m.safetensors"); }),
