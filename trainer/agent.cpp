@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "core/error.h"
+#include "trainer/checkpoint.h"
 #include "trainer/crc32c.h"
 
 namespace parkrl {
@@ -92,17 +93,6 @@ void get_stats(const TensorMap& t, const std::string& name, RunningMeanStd& s, d
   s.set(get_f64(t, name + ".mean", s.size(), file), get_f64(t, name + ".var", s.size(), file), count);
 }
 
-// A checkpoint whose state lacks a field, or holds one of the wrong type, is
-// bad input in the state file, not an internal error.
-template <typename F>
-void guarded(const std::string& state_file, F&& f) {
-  try {
-    f();
-  } catch (const Json::exception& e) {
-    throw_input_error(state_file, 0, std::string("checkpoint state: ") + e.what());
-  }
-}
-
 bool all_finite(const AlignedFloats& v) {
   for (float x : v)
     if (!std::isfinite(x)) return false;
@@ -149,7 +139,7 @@ class PpoAgent : public Agent {
   }
   void restore(const TensorMap& t, const std::string& state, const std::string& file,
                const std::string& state_file) override {
-    guarded(state_file, [&] { restore_impl(t, state, file, state_file); });
+    read_state_fields(state_file, [&] { restore_impl(t, state, file, state_file); });
   }
   void restore_impl(const TensorMap& t, const std::string& state, const std::string& file, const std::string& state_file) {
     const Json j = Json::parse(state);
@@ -238,7 +228,7 @@ class SacAgent : public Agent {
   }
   void restore(const TensorMap& t, const std::string& state, const std::string& file,
                const std::string& state_file) override {
-    guarded(state_file, [&] { restore_impl(t, state, file, state_file); });
+    read_state_fields(state_file, [&] { restore_impl(t, state, file, state_file); });
   }
   void restore_impl(const TensorMap& t, const std::string& state, const std::string& file, const std::string& state_file) {
     const Json j = Json::parse(state);

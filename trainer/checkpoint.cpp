@@ -124,24 +124,22 @@ Checkpoint load_checkpoint(const fs::path& run_dir) {
 Checkpoint load_rank_checkpoint(const fs::path& run_dir, int rank) {
   const Checkpoint main = load_checkpoint(run_dir);
   const nlohmann::json state = nlohmann::json::parse(main.state_json);
-  const int ranks = state.contains("ranks")
-                        ? static_cast<int>(unsigned_field(state, "ranks", 4096, (checkpoint_dir(run_dir) / "state.json").string()))
-                        : 1;
+  const std::string state_path = state_file(run_dir);
+  const int ranks = state.contains("ranks") ? static_cast<int>(unsigned_field(state, "ranks", 4096, state_path)) : 1;
   const fs::path dir = checkpoint_dir(run_dir);
   if (rank < 1 || rank >= ranks) {
-    throw_input_error((dir / "state.json").string(), 0, "written by " + std::to_string(ranks) + " rank(s), it has no rank " +
+    throw_input_error(state_path, 0, "written by " + std::to_string(ranks) + " rank(s), it has no rank " +
                                                             std::to_string(rank) + "; resume with as many ranks");
   }
   const std::string name = "rank_" + std::to_string(rank);
   const fs::path json_path = dir / (name + ".json");
   Checkpoint c;
   c.state_json = parse_json_text<nlohmann::json>(read_file(json_path), json_path.string()).dump();
-  const std::string state_file = (dir / "state.json").string();
   const auto files = state.find("rank_files");
   if (files == state.end() || !files->is_array() || files->size() < static_cast<size_t>(rank) || !(*files)[rank - 1].is_object()) {
-    throw_input_error(state_file, 0, "'rank_files' must list the files of every rank");
+    throw_input_error(state_path, 0, "'rank_files' must list the files of every rank");
   }
-  c.tensors = read_checked_weights(dir / (name + ".safetensors"), (*files)[rank - 1], state_file);
+  c.tensors = read_checked_weights(dir / (name + ".safetensors"), (*files)[rank - 1], state_path);
   return c;
 }
 
