@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-# C is needed by the CMake scripts of PCL and MPI (toolchain.md).
+# C is needed by the CMake scripts of PCL and MPI (docs/toolchain.md).
 project(parkrl VERSION 0.1.0 LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 20)
@@ -11,7 +11,7 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 add_compile_options(-Wall -Wextra -Wpedantic)
 # AVX2 + FMA make the Eigen MLPs about 3x faster than generic x86-64
-# (toolchain.md); on by default when the building CPU has them.
+# (docs/toolchain.md); on by default when the building CPU has them.
 set(parkrl_has_avx2 OFF)
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND EXISTS /proc/cpuinfo)
   file(READ /proc/cpuinfo parkrl_cpuinfo)
@@ -23,6 +23,10 @@ option(PARKRL_AVX2 "compile with -mavx2 -mfma" ${parkrl_has_avx2})
 if(PARKRL_AVX2)
   add_compile_options(-mavx2 -mfma)
 endif()
+# Eigen would split large products over OpenMP threads wherever -fopenmp is
+# on, and the split changes the last bits with the thread count: parkrl's
+# parallelism is its own (envs, SAC's twin critics), Eigen stays serial.
+add_compile_definitions(EIGEN_DONT_PARALLELIZE)
 # libFuzzer targets (tests/fuzz, tools/fuzz.sh): clang only; every library
 # is instrumented for coverage and built with ASan and UBSan.
 option(PARKRL_FUZZ "build the libFuzzer targets (clang)" OFF)
@@ -44,13 +48,13 @@ find_package(Boost 1.74 REQUIRED)  # header-only Boost.Math (Student t for Welch
 find_package(Threads REQUIRED)
 option(PARKRL_MPI "data-parallel training over MPI when an MPI is found" ON)
 if(PARKRL_MPI)
-  find_package(MPI COMPONENTS CXX)  # MPI::MPI_CXX (toolchain.md)
+  find_package(MPI COMPONENTS CXX)  # MPI::MPI_CXX (docs/toolchain.md)
   message(STATUS "parkrl: MPI ${MPI_CXX_FOUND} (${MPI_CXX_LIBRARY_VERSION_STRING})")
 endif()
 find_package(OpenMP REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
-find_package(PCL 1.13 REQUIRED COMPONENTS common io)  # name components (toolchain.md)
+find_package(PCL 1.13 REQUIRED COMPONENTS common io)  # name components (docs/toolchain.md)
 find_package(ompl 1.5 REQUIRED)  # Reeds-Shepp curves (src/plan); no imported target, only OMPL_* variables
 
 # Every folder is a library whose link line states what it may use (DESIGN.md).

@@ -1,4 +1,4 @@
-# HOPE "Complex" bay level (peers.md): slot width 2.34-2.79 m, 5 extra
+# HOPE "Complex" bay level (docs/peers.md): slot width 2.34-2.79 m, 5 extra
 # obstacles, a busier lot and a narrower aisle.
 name: bay_complex
 lot: {dir: ../sumo_net/bay}

@@ -1,4 +1,4 @@
-# HOPE "Normal" bay level (peers.md): slot width 2.79-3.14 m, 3 extra obstacles.
+# HOPE "Normal" bay level (docs/peers.md): slot width 2.79-3.14 m, 3 extra obstacles.
 name: bay_normal
 lot: {dir: ../sumo_net/bay}
 slots: {width_m: [2.79, 3.14]}

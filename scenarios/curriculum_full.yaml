@@ -1,4 +1,4 @@
-# The full-mode curriculum (ML-Agents-style lessons, peers.md). It starts as
+# The full-mode curriculum (ML-Agents-style lessons, docs/peers.md). It starts as
 # a reverse curriculum - the car already in front of the slot, facing in - and
 # moves the start back to the aisle lane, then fills the lot, tightens the
 # slots and changes template (bay, angled, parallel). A lesson ends when its

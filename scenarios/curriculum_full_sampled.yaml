@@ -1,4 +1,4 @@
-# The full-mode levels sampled as HOPE does (peers.md): after 300 episodes
+# The full-mode levels sampled as HOPE does (docs/peers.md): after 300 episodes
 # spread evenly, half the episodes go to the level furthest below its target
 # success rate over its last 250 results, so the easy levels keep being
 # replayed while the hard ones are learnt.

@@ -1,4 +1,4 @@
-# HOPE "Complex" parallel level (peers.md): slot length 5.59-5.86 m, 5 extra obstacles.
+# HOPE "Complex" parallel level (docs/peers.md): slot length 5.59-5.86 m, 5 extra obstacles.
 name: parallel_complex
 lot: {dir: ../sumo_net/parallel}
 slots: {length_m: [5.59, 5.86]}

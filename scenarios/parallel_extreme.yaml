@@ -1,4 +1,4 @@
-# HOPE "Extreme" parallel level (peers.md): slot length 5.29-5.59 m, 8 extra obstacles.
+# HOPE "Extreme" parallel level (docs/peers.md): slot length 5.29-5.59 m, 8 extra obstacles.
 name: parallel_extreme
 lot: {dir: ../sumo_net/parallel}
 slots: {length_m: [5.29, 5.59]}

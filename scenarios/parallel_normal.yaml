@@ -1,4 +1,4 @@
-# HOPE "Normal" parallel level (peers.md): slot length 5.86-6.36 m, 3 extra obstacles.
+# HOPE "Normal" parallel level (docs/peers.md): slot length 5.86-6.36 m, 3 extra obstacles.
 name: parallel_normal
 lot: {dir: ../sumo_net/parallel}
 slots: {length_m: [5.86, 6.36]}

@@ -1,4 +1,4 @@
-# The reference paper's scene exactly (shared/reference/rarlap.md): six
+# The reference paper's scene exactly (docs/rarlap/paper.md): six
 # parked 1.8 x 4.5 m cars at their published poses, the target slot between
 # the first two, the start pose and milestone from the lot's POIs, the
 # paper's 4 x 2 m car and 10-ray layout.

@@ -115,7 +115,7 @@ def angled(root):
 
 
 def rarlap(root):
-    # The reference paper's Unity scene (shared/reference/rarlap.md): four
+    # The reference paper's Unity scene (docs/rarlap/paper.md): four
     # walls, six parked cars (1.8 x 4.5 m, nose +Y), the target between the
     # cars at x = -5.34 and 2.04, the milestone and the start pose.
     cars = [(-5.34, -6.51), (2.04, -6.86), (5.144, -6.53), (8.37, -7.49), (11.33, -7.49), (14.6, -7.49)]

@@ -1,24 +1,26 @@
 #!/usr/bin/env bash
-# Reproduces the RARLAP paper's deployment table (../shared/reference/rarlap.md):
+# Reproduces the RARLAP paper's deployment table (docs/rarlap/paper.md):
 # PPO and SAC, each with GOR, DPR and MAR, on the paper's scene with the
 # paper's ML-Agents settings, N seeds each; evaluates every run, compares MAR
 # with GOR and DPR (Welch's t, Cohen's d) and writes runs/rarlap/table.md with
 # learning curves and trajectory overlays.
 #
-#   tools/reproduce_rarlap.sh [--seeds N] [--steps N] [--sac-steps N] [--episodes N] [--out DIR] [--train-only]
+#   tools/reproduce_rarlap.sh [--seeds N] [--steps N] [--sac-steps N] [--episodes N] [--algos "ppo sac"] [--out DIR] [--train-only]
 #
-# Finished runs are kept: a run folder that exists is resumed (and returns at
-# once when it is complete), so the script can be stopped and started again.
+# The defaults are the paper's budget: 5 seeds, 2,000,000 steps for PPO and
+# for SAC. PPO runs 2M steps in about 4 minutes here, SAC about 45 (~750
+# env steps/s), so the default takes about 12 hours; `--sac-steps 160000`
+# or `--algos ppo` make it an hour. Finished runs are kept: a run folder
+# that exists is resumed (and returns at once when it is complete), so the
+# script can be stopped and started again.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 
-seeds=3
-ppo_steps=2000000    # the paper's budget
-# SAC runs at ~800 env steps/s here (5 env steps per update of batch 512), so
-# the paper's 2,000,000 steps would take 42 minutes per run; MAR reached 100 %
-# in 160,000 (README). --steps sets both budgets.
-sac_steps=160000
+seeds=5
+ppo_steps=2000000    # the paper's budget; --steps sets both
+sac_steps=2000000
 episodes=200
+algos="ppo sac"
 out="$root/runs/rarlap"
 train_only=0
 while (($#)); do
@@ -27,9 +29,10 @@ while (($#)); do
     --steps) ppo_steps=$2; sac_steps=$2; shift 2 ;;
     --sac-steps) sac_steps=$2; shift 2 ;;
     --episodes) episodes=$2; shift 2 ;;
+    --algos) algos=$2; shift 2 ;;
     --out) out=$2; shift 2 ;;
     --train-only) train_only=1; shift ;;
-    -h|--help) sed -n 2,12p "$0"; exit 0 ;;
+    -h|--help) sed -n 2,16p "$0"; exit 0 ;;
     *) echo "reproduce_rarlap: unknown argument '$1'" >&2; exit 2 ;;
   esac
 done
@@ -51,7 +54,10 @@ train() {  # algo reward seed steps
   fi
 }
 
-for algo in ppo sac; do
+for algo in $algos; do
+  [[ $algo == ppo || $algo == sac ]] || { echo "reproduce_rarlap: unknown algorithm '$algo' (ppo, sac)" >&2; exit 2; }
+done
+for algo in $algos; do
   steps=$ppo_steps; [[ $algo == sac ]] && steps=$sac_steps
   for reward in mar gor dpr; do
     for ((s = 1; s <= seeds; ++s)); do train "$algo" "$reward" "$s" "$steps"; done
@@ -62,7 +68,7 @@ done
 # Evaluation: the paper's scene with sampled actions (as ML-Agents deploys a
 # policy; the scene has one start pose, so deterministic actions would give one
 # episode 200 times), and the perturbed scene with deterministic actions.
-for run in $(for a in ppo sac; do for r in mar gor dpr; do for ((s = 1; s <= seeds; ++s)); do echo "$out/${a}_${r}_s$s"; done; done; done); do
+for run in $(for a in $algos; do for r in mar gor dpr; do for ((s = 1; s <= seeds; ++s)); do echo "$out/${a}_${r}_s$s"; done; done; done); do
   "$PARKRL" eval --checkpoint "$run" --scenario scenarios/rarlap.yaml --episodes "$episodes" --seed 1000 \
     --out "$run/eval" --images 0 --overwrite >/dev/null
   "$PARKRL" eval --checkpoint "$run" --scenario scenarios/rarlap_noisy.yaml --episodes "$episodes" --seed 2000 \
@@ -84,7 +90,16 @@ groups() {  # kind (eval | eval_noisy | progress.csv) algo
 }
 rows() { grep '^| [a-z]*-[A-Z]* |' "$1"; }        # the group rows of a compare table
 tests() { sed -n '/^| comparison/,$p' "$1"; }      # its comparisons
-for algo in ppo sac; do
+each() {  # kind: the group rows (or comparisons) of every algorithm run, one header
+  local first=1
+  for algo in $algos; do
+    if [[ $1 == rows ]]; then rows "$out/compare_${algo}_$2.md"
+    elif ((first)); then tests "$out/compare_${algo}_$2.md"
+    else tests "$out/compare_${algo}_$2.md" | tail -n +3; fi
+    first=0
+  done
+}
+for algo in $algos; do
   mapfile -t a < <(groups eval $algo); "$PARKRL" compare --all-pairs "${a[@]}" --out "$out/compare_${algo}_eval.md" >/dev/null
   mapfile -t a < <(groups eval_noisy $algo); "$PARKRL" compare --all-pairs "${a[@]}" --out "$out/compare_${algo}_noisy.md" >/dev/null
   mapfile -t a < <(groups progress.csv $algo); "$PARKRL" compare --all-pairs "${a[@]}" --out "$out/compare_${algo}_training.md" >/dev/null
@@ -102,7 +117,7 @@ rule='|---|---|---|---|---|---|---|---|---|---|---|'
 {
   echo "# RARLAP reproduced by parkrl"
   echo
-  echo "Made by \`tools/reproduce_rarlap.sh --seeds $seeds --steps $ppo_steps --sac-steps $sac_steps --episodes $episodes\` on $(date -u +%F)."
+  echo "Made by \`tools/reproduce_rarlap.sh --seeds $seeds --steps $ppo_steps --sac-steps $sac_steps --episodes $episodes --algos \"$algos\"\` on $(date -u +%F)."
   echo "PPO and SAC with the paper's ML-Agents settings (\`trainer/configs/rarlap_*.yaml\`), its scene (\`scenarios/rarlap.yaml\`),"
   echo "steering-only control at 2 m/s, success = the 0.4 m trigger, and parkrl's one change: the heading in eq. 1's third slot."
   echo "PPO trains $ppo_steps env steps (the paper's budget), SAC $sac_steps (the paper: 2,000,000). $seeds seeds each."
@@ -115,34 +130,33 @@ rule='|---|---|---|---|---|---|---|---|---|---|---|'
   echo "$header"; echo "$rule"
   echo "| paper PPO (ON-POM), MAR | 1 | 91 | 9 | 2.191 | 26.83 | 201 | | | | |"
   echo "| paper SAC (OFF-POM), MAR | 1 | 50 | 50 | 7.287 | 268.74 | 143 | | | | |"
-  rows "$out/compare_ppo_eval.md"; rows "$out/compare_sac_eval.md"
+  each rows eval
   echo
   echo "The paper's scene has one start pose; the perturbed scene (\`scenarios/rarlap_noisy.yaml\`: start moved up to 0.5 m / 5 deg) is a held-out test, deterministic actions:"
   echo
   echo "$header"; echo "$rule"
-  rows "$out/compare_ppo_noisy.md"; rows "$out/compare_sac_noisy.md"
+  each rows noisy
   echo
   echo "## Welch's t-tests on training returns (as the paper: the logged mean return, every 20,480 steps)"
   echo
   echo "The paper: PPO-MAR vs PPO-GOR t = 53.46 (d 2.39), PPO-MAR vs PPO-DPR t = 70.32 (d 3.14), PPO-DPR vs PPO-GOR t = -116.33 (d 5.20), SAC-MAR vs SAC-GOR t = 42.29 (d 1.89), SAC-MAR vs SAC-DPR t = 112.72 (d 5.04)."
   echo
-  tests "$out/compare_ppo_training.md"; tests "$out/compare_sac_training.md" | tail -n +3
+  each tests training
   echo
   echo "## Welch's t-tests on evaluation returns (the paper's scene, sampled actions)"
   echo
-  tests "$out/compare_ppo_eval.md"; tests "$out/compare_sac_eval.md" | tail -n +3
+  each tests eval
   echo
   echo "## Learning curves"
   echo
-  echo "![PPO](figures_ppo_curves/learning_curves.png)"
-  echo "![SAC](figures_sac_curves/learning_curves.png)"
+  for algo in $algos; do echo "![${algo^^}](figures_${algo}_curves/learning_curves.png)"; done
   echo
   echo "## Trajectories (MAR, seed 1; green success, red collision, yellow timeout)"
   echo
-  echo "PPO, the paper's scene: ![PPO scene](figures_ppo_mar_scene/overlay.png) perturbed: ![PPO noisy](figures_ppo_mar_noisy/overlay.png)"
-  echo
-  echo "SAC, the paper's scene: ![SAC scene](figures_sac_mar_scene/overlay.png) perturbed: ![SAC noisy](figures_sac_mar_noisy/overlay.png)"
-  echo
+  for algo in $algos; do
+    echo "${algo^^}, the paper's scene: ![${algo^^} scene](figures_${algo}_mar_scene/overlay.png) perturbed: ![${algo^^} noisy](figures_${algo}_mar_noisy/overlay.png)"
+    echo
+  done
   echo "Per-run metrics (the trigger next to the strict parked criterion, errors, path length, clearance): \`RUN/eval/metrics.md\`."
 } > "$out/table.md.tmp"
 mv "$out/table.md.tmp" "$out/table.md"

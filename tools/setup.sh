@@ -30,6 +30,6 @@ if ((${#missing[@]} > 0)); then
   "${sudo_cmd[@]}" apt-get clean
 fi
 
-# SUMO_HOME is only set in login shells (toolchain.md); without it SUMO cannot
+# SUMO_HOME is only set in login shells (docs/toolchain.md); without it SUMO cannot
 # resolve its XML schemas offline.
 export SUMO_HOME=${SUMO_HOME:-/usr/share/sumo}

@@ -19,7 +19,7 @@ add_library(parkrl_trainer
   tensorboard.cpp
   safetensors.cpp
 )
-target_link_libraries(parkrl_trainer PUBLIC parkrl_env parkrl_core Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json yaml-cpp Boost::headers)
+target_link_libraries(parkrl_trainer PUBLIC parkrl_env parkrl_core Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json yaml-cpp Boost::headers OpenMP::OpenMP_CXX)
 target_include_directories(parkrl_trainer PUBLIC ${PROJECT_SOURCE_DIR})
 
 # Data-parallel training over MPI (issue 7): built when MPI is found and

@@ -11,7 +11,7 @@ namespace parkrl {
 struct AdamConfig {
   double beta1 = 0.9;
   double beta2 = 0.999;
-  double eps = 1e-5;  // CleanRL's PPO value (peers.md); 1e-8 is the paper's default
+  double eps = 1e-5;  // CleanRL's PPO value (docs/peers.md); 1e-8 is the paper's default
 };
 
 class Adam {

@@ -4,6 +4,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <thread>
 
 #include "core/error.h"
 #include "trainer/checkpoint.h"
@@ -172,7 +173,9 @@ class PpoAgent : public Agent {
 
 class SacAgent : public Agent {
  public:
-  SacAgent(const TrainConfig& cfg, int obs, int act) : sac_(cfg.sac, obs, act, cfg.seed) {}
+  SacAgent(const TrainConfig& cfg, int obs, int act) : sac_(cfg.sac, obs, act, cfg.seed) {
+    sac_.set_threads(cfg.threads <= 0 ? static_cast<int>(std::thread::hardware_concurrency()) : cfg.threads);
+  }
 
   int64_t iterate(BatchEnv& env, int64_t steps_done, double, EpisodeStats* episodes, LogRow* log) override {
     const SacUpdateStats s = sac_.iterate(env, steps_done, episodes);

@@ -97,7 +97,7 @@ std::string num(double v, const char* f = "%.2f") {
 }  // namespace
 
 std::string comparison_markdown(const std::vector<RunGroup>& groups, const std::vector<PairComparison>& pairs) {
-  // The paper's deployment columns first (rarlap.md), then parkrl's.
+  // The paper's deployment columns first (docs/rarlap/paper.md), then parkrl's.
   std::string out =
       "| group | runs | success % (95 % CI) | collision % | final distance (m) | training time (min) | steps/episode | "
       "return | IQM success % across runs | IQM return across runs | samples |\n|---|---|---|---|---|---|---|---|---|---|---|\n";

@@ -1,4 +1,4 @@
-// Curricula of scenario specs (ML-Agents-style lessons, peers.md), and the
+// Curricula of scenario specs (ML-Agents-style lessons, docs/peers.md), and the
 // ScenarioSampler that serves them to the environments.
 //   sequential: lessons in order; a lesson ends when, after min_episodes of
 //     its own episodes, the smoothed measure (success_rate, reward or

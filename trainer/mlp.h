@@ -19,7 +19,18 @@
 
 namespace parkrl {
 
-enum class Activation { kTanh, kRelu };
+// Hidden-layer activations. Swish (x * sigmoid(x), Ramachandran et al.
+// 2017) is ML-Agents' (docs/rarlap/mlagents_fidelity.md).
+enum class Activation { kTanh, kRelu, kSwish };
+
+// How a layer's weights are drawn (biases are zero in every scheme).
+//   orthogonal:     Saxe et al. 2014, scaled by the gain (CleanRL's PPO);
+//   kaiming_normal: N(0, (gain / sqrt(fan_in))^2), He et al. 2015 with
+//                   PyTorch's "linear" nonlinearity (ML-Agents' encoders and
+//                   Gaussian mean head);
+//   xavier_uniform: U(-a, a), a = gain * sqrt(6 / (fan_in + fan_out)),
+//                   Glorot and Bengio 2010 (ML-Agents' value head).
+enum class WeightInit { kOrthogonal, kKaimingNormal, kXavierUniform };
 
 // Parameter storage on 32-byte boundaries. Eigen peels unaligned heads off
 // its vector loops, and the peeled elements round differently (no FMA), so
@@ -46,6 +57,7 @@ class Mlp {
     if (sizes_.size() < 2) throw std::invalid_argument("Mlp needs at least an input and an output size");
     z_.resize(layers());
     a_.resize(layers());
+    one_plus_exp_.resize(layers());
     dz_.resize(layers());
   }
 
@@ -68,19 +80,16 @@ class Mlp {
   // Orthogonal weights (Saxe et al. 2014) scaled by `hidden_gain` for hidden
   // layers and `output_gain` for the last; zero biases (CleanRL's scheme).
   void init_orthogonal(Rng& rng, double hidden_gain, double output_gain) {
+    init(rng, WeightInit::kOrthogonal, hidden_gain, WeightInit::kOrthogonal, output_gain);
+  }
+
+  // Hidden layers drawn by `hidden` x `hidden_gain`, the last layer by
+  // `output` x `output_gain`; zero biases.
+  void init(Rng& rng, WeightInit hidden, double hidden_gain, WeightInit output, double output_gain) {
     for (int l = 0; l < layers(); ++l) {
-      const int rows = sizes_[l + 1], cols = sizes_[l];
-      const int big = std::max(rows, cols), small = std::min(rows, cols);
-      Eigen::MatrixXd g(big, small);
-      for (int i = 0; i < big; ++i)
-        for (int j = 0; j < small; ++j) g(i, j) = rng.normal();
-      Eigen::HouseholderQR<Eigen::MatrixXd> qr(g);
-      Eigen::MatrixXd q = qr.householderQ() * Eigen::MatrixXd::Identity(big, small);
-      const Eigen::MatrixXd r = qr.matrixQR();
-      for (int j = 0; j < small; ++j) q.col(j) *= r(j, j) < 0.0 ? -1.0 : 1.0;
-      const Eigen::MatrixXd w = rows >= cols ? q : Eigen::MatrixXd(q.transpose());
-      const double gain = l + 1 == layers() ? output_gain : hidden_gain;
-      weight(l) = (gain * w).template cast<S>();
+      const bool last = l + 1 == layers();
+      weight(l) = draw_weights(rng, last ? output : hidden, last ? output_gain : hidden_gain, sizes_[l + 1], sizes_[l])
+                      .template cast<S>();
       bias(l).setZero();
     }
   }
@@ -96,6 +105,9 @@ class Mlp {
         a_[l] = z_[l];
       } else if (act_ == Activation::kTanh) {
         a_[l] = z_[l].array().tanh();
+      } else if (act_ == Activation::kSwish) {
+        one_plus_exp_[l] = S(1) + (-z_[l].array()).exp();  // kept for backward
+        a_[l] = z_[l].array() / one_plus_exp_[l].array();
       } else {
         a_[l] = z_[l].array().max(S(0));
       }
@@ -112,6 +124,10 @@ class Mlp {
         dz_[l] = d_out;
       } else if (act_ == Activation::kTanh) {
         dz_[l] = da_.array() * (S(1) - a_[l].array().square());
+      } else if (act_ == Activation::kSwish) {
+        // d/dz z s(z) = s + z s (1 - s) = s + a (1 - s), s = sigmoid(z), a = z s.
+        const auto sig = one_plus_exp_[l].array().inverse();
+        dz_[l] = da_.array() * (sig + a_[l].array() * (S(1) - sig));
       } else {
         dz_[l] = da_.array() * (z_[l].array() > S(0)).template cast<S>();
       }
@@ -132,6 +148,32 @@ class Mlp {
   Eigen::Map<Vector> bias_grad(int l) { return {grads_ + offset(l) + sizes_[l + 1] * sizes_[l], sizes_[l + 1]}; }
 
  private:
+  // rows x cols weights (outputs x inputs) in double.
+  static Eigen::MatrixXd draw_weights(Rng& rng, WeightInit kind, double gain, int rows, int cols) {
+    Eigen::MatrixXd w(rows, cols);
+    if (kind == WeightInit::kKaimingNormal) {
+      const double sd = gain / std::sqrt(static_cast<double>(cols));
+      for (int j = 0; j < cols; ++j)
+        for (int i = 0; i < rows; ++i) w(i, j) = sd * rng.normal();
+      return w;
+    }
+    if (kind == WeightInit::kXavierUniform) {
+      const double a = gain * std::sqrt(6.0 / (rows + cols));
+      for (int j = 0; j < cols; ++j)
+        for (int i = 0; i < rows; ++i) w(i, j) = rng.uniform(-a, a);
+      return w;
+    }
+    const int big = std::max(rows, cols), small = std::min(rows, cols);
+    Eigen::MatrixXd g(big, small);
+    for (int i = 0; i < big; ++i)
+      for (int j = 0; j < small; ++j) g(i, j) = rng.normal();
+    Eigen::HouseholderQR<Eigen::MatrixXd> qr(g);
+    Eigen::MatrixXd q = qr.householderQ() * Eigen::MatrixXd::Identity(big, small);
+    const Eigen::MatrixXd r = qr.matrixQR();
+    for (int j = 0; j < small; ++j) q.col(j) *= r(j, j) < 0.0 ? -1.0 : 1.0;
+    return gain * (rows >= cols ? q : Eigen::MatrixXd(q.transpose()));
+  }
+
   int offset(int l) const {
     int n = 0;
     for (int k = 0; k < l; ++k) n += sizes_[k + 1] * sizes_[k] + sizes_[k + 1];
@@ -144,6 +186,7 @@ class Mlp {
   S* grads_ = nullptr;
   const Matrix* input_ = nullptr;
   std::vector<Matrix> z_, a_, dz_;
+  std::vector<Matrix> one_plus_exp_;  // Swish: 1 + exp(-z) of the last forward
   Matrix da_;
 };
 

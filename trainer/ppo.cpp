@@ -10,6 +10,11 @@
 
 namespace parkrl {
 
+const char* to_string(PpoInit v) { return v == PpoInit::kCleanRl ? "cleanrl" : "mlagents"; }
+const char* to_string(NormalizerUpdate v) { return v == NormalizerUpdate::kStep ? "step" : "rollout"; }
+const char* to_string(AdvantageNormalization v) { return v == AdvantageNormalization::kMinibatch ? "minibatch" : "buffer"; }
+const char* to_string(EntropyOverActions v) { return v == EntropyOverActions::kSum ? "sum" : "mean"; }
+
 Ppo::Ppo(const PpoConfig& config, int observation_size, int action_size, uint64_t seed)
     : config_(config),
       obs_size_(observation_size),
@@ -24,9 +29,13 @@ Ppo::Ppo(const PpoConfig& config, int observation_size, int action_size, uint64_
   grads_.assign(n, 0.0f);
   actor_.bind(params_.data(), grads_.data());
   critic_.bind(params_.data() + critic_offset(), grads_.data() + critic_offset());
-  // CleanRL's gains: sqrt(2) hidden, 0.01 policy head, 1 value head (peers.md).
-  actor_.init_orthogonal(rng_, std::sqrt(2.0), 0.01);
-  critic_.init_orthogonal(rng_, std::sqrt(2.0), 1.0);
+  if (config.init == PpoInit::kMlAgents) {
+    actor_.init(rng_, WeightInit::kKaimingNormal, 1.0, WeightInit::kKaimingNormal, 0.2);
+    critic_.init(rng_, WeightInit::kKaimingNormal, 1.0, WeightInit::kXavierUniform, 1.0);
+  } else {
+    actor_.init_orthogonal(rng_, std::sqrt(2.0), 0.01);
+    critic_.init_orthogonal(rng_, std::sqrt(2.0), 1.0);
+  }
   set_log_std(config.init_log_std);
   reset_adam();
 }
@@ -36,6 +45,11 @@ void Ppo::set_log_std(double log_std) {
 }
 
 void Ppo::reset_adam() { adam_ = Adam(static_cast<int>(params_.size()), AdamConfig{0.9, 0.999, config_.adam_eps}); }
+
+float Ppo::env_action(float a) const {
+  const float c = static_cast<float>(config_.action_clip);
+  return std::clamp(a, -c, c) / c;
+}
 
 void Ppo::shuffle_order(int n, std::vector<int>* order) {
   order->resize(n);
@@ -56,7 +70,7 @@ const Ppo::Matrix& Ppo::actor_mean(const float* raw_obs, int n) {
 
 void Ppo::act_deterministic(const float* raw_obs, int n, float* actions) {
   const Matrix& mean = actor_mean(raw_obs, n);
-  for (int i = 0; i < n * act_size_; ++i) actions[i] = std::clamp(mean.data()[i], -1.0f, 1.0f);
+  for (int i = 0; i < n * act_size_; ++i) actions[i] = env_action(mean.data()[i]);
 }
 
 void Ppo::act_sampled(const float* raw_obs, int n, Rng& rng, float* actions) {
@@ -64,7 +78,7 @@ void Ppo::act_sampled(const float* raw_obs, int n, Rng& rng, float* actions) {
   for (int i = 0; i < n; ++i) {
     for (int k = 0; k < act_size_; ++k) {
       const float sd = std::exp(params_[log_std_offset() + k]);
-      actions[i * act_size_ + k] = std::clamp(mean(k, i) + sd * static_cast<float>(rng.normal()), -1.0f, 1.0f);
+      actions[i * act_size_ + k] = env_action(mean(k, i) + sd * static_cast<float>(rng.normal()));
     }
   }
 }
@@ -96,11 +110,17 @@ PpoUpdateStats Ppo::iterate(BatchEnv& env, double progress, EpisodeStats* episod
   const Eigen::Map<const Eigen::VectorXf> log_std(params_.data() + log_std_offset(), act_size_);
   const Eigen::VectorXf std_dev = log_std.array().exp();
   std::vector<float> final_value(1);
+  const bool learn_per_step = config_.normalize_observations && config_.normalizer_update == NormalizerUpdate::kStep;
+  const bool learn_per_rollout = config_.normalize_observations && !learn_per_step;
+  if (learn_per_rollout) raw_obs_.resize(obs_.size());
 
   // 1. Roll out: observe, act, step; rewards scaled, truncations bootstrapped.
   for (int t = 0; t < t_max; ++t) {
     const float* raw = env.observations();
-    if (config_.normalize_observations) update_synced(obs_rms_, raw, n, *comm_);
+    if (learn_per_step) update_synced(obs_rms_, raw, n, *comm_);
+    if (learn_per_rollout) {
+      std::copy(raw, raw + static_cast<size_t>(n) * obs_size_, raw_obs_.data() + static_cast<size_t>(t) * n * obs_size_);
+    }
     float* obs_t = obs_.data() + static_cast<size_t>(t) * n * obs_size_;
     normalize(raw, obs_t, n);
     rollout_obs_ = Eigen::Map<const Matrix>(obs_t, obs_size_, n);
@@ -111,7 +131,7 @@ PpoUpdateStats Ppo::iterate(BatchEnv& env, double progress, EpisodeStats* episod
       for (int k = 0; k < act_size_; ++k) {
         const float a = mean(k, i) + std_dev(k) * static_cast<float>(rng_.normal());
         act_t[i * act_size_ + k] = a;  // stored raw
-        clipped_actions_[i * act_size_ + k] = std::clamp(a, -1.0f, 1.0f);
+        clipped_actions_[i * act_size_ + k] = env_action(a);
       }
       log_probs_[t * n + i] = gaussian_log_prob(act_t + i * act_size_, &mean(0, i), log_std.data(), act_size_);
       values_[t * n + i] = value(0, i);
@@ -148,20 +168,46 @@ PpoUpdateStats Ppo::iterate(BatchEnv& env, double progress, EpisodeStats* episod
       }
     }
   }
+  if (learn_per_rollout) {
+    // ML-Agents: the normaliser learns from the trajectory, then the values
+    // for GAE and value clipping are estimated again with it. (Truncated
+    // episodes keep the bootstrap of the statistics they were cut with.)
+    update_synced(obs_rms_, raw_obs_.data(), rows_, *comm_);
+    normalize(raw_obs_.data(), obs_.data(), rows_);
+    rollout_obs_ = Eigen::Map<const Matrix>(obs_.data(), obs_size_, rows_);
+    const Matrix& v = critic_.forward(rollout_obs_);
+    std::copy(v.data(), v.data() + rows_, values_.data());
+  }
   values(env.observations(), n, last_values_.data());
 
   // 2. GAE(lambda).
   compute_gae(rewards_, values_, dones_, last_values_, t_max, n, config_.gamma, config_.gae_lambda, &advantages_,
               &returns_);
+  if (config_.advantage_normalization == AdvantageNormalization::kBuffer) normalize_advantages();
   // 3. Update.
   return update(progress);
+}
+
+void Ppo::normalize_advantages() {
+  // ML-Agents: (A - mean) / (std + 1e-10) over the update buffer, population std.
+  double moments[3] = {0.0, 0.0, static_cast<double>(rows_)};
+  for (int i = 0; i < rows_; ++i) {
+    moments[0] += advantages_[i];
+    moments[1] += static_cast<double>(advantages_[i]) * advantages_[i];
+  }
+  comm_->sum(moments, 3);
+  const double mean = moments[0] / moments[2];
+  const double std_dev = std::sqrt(std::max(0.0, moments[1] / moments[2] - mean * mean));
+  for (int i = 0; i < rows_; ++i) advantages_[i] = static_cast<float>((advantages_[i] - mean) / (std_dev + 1e-10));
 }
 
 PpoUpdateStats Ppo::update(double progress) {
   const int m = std::min(config_.minibatch_size, rows_);
   const int minibatches = std::max(1, rows_ / m);
   const float clip = static_cast<float>(config_.clip.at(progress));
-  const float ent = static_cast<float>(config_.entropy_coef.at(progress));
+  // The mean over action dimensions is the sum's coefficient divided by their number.
+  const float ent = static_cast<float>(config_.entropy_coef.at(progress) /
+                                       (config_.entropy_over_actions == EntropyOverActions::kMean ? act_size_ : 1));
   const double lr = config_.learning_rate.at(progress);
   PpoUpdateStats stats;
   stats.learning_rate = lr;
@@ -182,9 +228,11 @@ PpoUpdateStats Ppo::update(double progress) {
         ret(j) = returns_[row];
         old_v(j) = values_[row];
       }
-      const float adv_mean = adv.mean();
-      const float adv_std = std::sqrt((adv.array() - adv_mean).square().sum() / std::max(1, m - 1));
-      adv = (adv.array() - adv_mean) / (adv_std + 1e-8f);
+      if (config_.advantage_normalization == AdvantageNormalization::kMinibatch) {
+        const float adv_mean = adv.mean();
+        const float adv_std = std::sqrt((adv.array() - adv_mean).square().sum() / std::max(1, m - 1));
+        adv = (adv.array() - adv_mean) / (adv_std + 1e-8f);
+      }
 
       std::fill(grads_.begin(), grads_.end(), 0.0f);
       const Eigen::Map<Eigen::VectorXf> log_std(params_.data() + log_std_offset(), act_size_);
@@ -242,6 +290,7 @@ double Ppo::behaviour_clone(const float* raw_obs, const float* expert_actions, i
   const int minibatches = std::max(1, n / m);
   std::vector<int> order;
   Matrix obs_mb(obs_size_, m), act_mb(act_size_, m), dmean(act_size_, m);
+  const float target_scale = static_cast<float>(config_.action_clip);  // the mean that env_action maps to the expert's
   double loss = 0.0;
   for (int epoch = 0; epoch < epochs; ++epoch) {
     shuffle_order(n, &order);
@@ -254,8 +303,8 @@ double Ppo::behaviour_clone(const float* raw_obs, const float* expert_actions, i
       }
       std::fill(grads_.begin(), grads_.end(), 0.0f);
       const Matrix& mean = actor_.forward(obs_mb);
-      dmean = mean - act_mb;
-      loss += dmean.squaredNorm() / (static_cast<double>(m) * act_size_);
+      dmean = mean - target_scale * act_mb;
+      loss += dmean.squaredNorm() / (static_cast<double>(m) * act_size_ * target_scale * target_scale);
       dmean *= 2.0f / (static_cast<float>(m) * act_size_);
       actor_.backward(dmean);
       comm_->mean(grads_.data(), grads_.size());

@@ -1,9 +1,12 @@
 // PPO (Schulman et al. 2017) for continuous actions, CleanRL's recipe
-// (peers.md) plus SB3's bootstrap of V(final observation) on truncation:
-// diagonal Gaussian policy with a state-independent log-std, separate actor
-// and critic MLPs in one flat parameter vector, GAE(lambda), clipped
-// surrogate, optional value clipping, entropy bonus, minibatch epochs with
-// per-minibatch advantage normalisation, global gradient clipping, Adam.
+// plus SB3's bootstrap of V(final observation) on truncation: diagonal
+// Gaussian policy with a state-independent log-std, separate actor and
+// critic MLPs in one flat parameter vector, GAE(lambda), clipped surrogate,
+// optional value clipping, entropy bonus, minibatch epochs, global gradient
+// clipping, Adam. The keys where ML-Agents' PPO computes differently
+// (initialisation, activation, action mapping, advantage normalisation,
+// entropy, schedules' ends) are options; docs/rarlap/mlagents_fidelity.md
+// says what each does and what it measured.
 // Not thread-safe (the environment steps on its own threads).
 #pragma once
 
@@ -19,6 +22,27 @@
 #include "trainer/schedule.h"
 
 namespace parkrl {
+
+// Weight initialisation of the actor and critic.
+//   cleanrl:  orthogonal, gain sqrt(2) hidden, 0.01 mean head, 1 value head;
+//   mlagents: Kaiming-normal hidden layers (gain 1), Kaiming-normal mean head
+//             with gain 0.2, Xavier-uniform value head (gain 1).
+enum class PpoInit { kCleanRl, kMlAgents };
+// Advantages normalised per minibatch (CleanRL) or once over the whole
+// rollout buffer (ML-Agents).
+enum class AdvantageNormalization { kMinibatch, kBuffer };
+// The entropy bonus as the sum over action dimensions (the Gaussian's
+// entropy) or their mean (ML-Agents).
+enum class EntropyOverActions { kSum, kMean };
+// When the observation normaliser learns: before every rollout step
+// (CleanRL), or once from the whole rollout before the update, which then
+// normalises the stored raw observations and re-estimates their values
+// with the new statistics (ML-Agents, per trajectory).
+enum class NormalizerUpdate { kStep, kRollout };
+const char* to_string(PpoInit v);
+const char* to_string(NormalizerUpdate v);
+const char* to_string(AdvantageNormalization v);
+const char* to_string(EntropyOverActions v);
 
 struct PpoConfig {
   int rollout_steps = 128;  // per environment and update (ML-Agents: buffer_size / envs)
@@ -41,6 +65,14 @@ struct PpoConfig {
   double reward_clip = 10.0;
   double init_log_std = 0.0;
   double adam_eps = 1e-5;
+  PpoInit init = PpoInit::kCleanRl;
+  // The environment receives clamp(a, -c, c) / c of the Gaussian sample a:
+  // c = 1 clips to the action box, ML-Agents' c = 3 makes a standard
+  // deviation of 1 act as 1/3. Log-probabilities are of the unclipped sample.
+  double action_clip = 1.0;
+  AdvantageNormalization advantage_normalization = AdvantageNormalization::kMinibatch;
+  EntropyOverActions entropy_over_actions = EntropyOverActions::kSum;
+  NormalizerUpdate normalizer_update = NormalizerUpdate::kStep;
   bool operator==(const PpoConfig&) const = default;
 };
 
@@ -80,16 +112,17 @@ class Ppo {
   // Collects rollout_steps x num_envs transitions (the env must have been
   // reset), then updates. `progress` in [0, 1] drives the schedules.
   PpoUpdateStats iterate(BatchEnv& env, double progress, EpisodeStats* episodes);
-  // Deterministic actions (the mean, clipped to [-1, 1]) for raw observations.
+  // Deterministic actions (the mean, mapped as the samples are: clamp(m, -c, c) / c) for raw observations.
   void act_deterministic(const float* raw_obs, int n, float* actions);
-  // Actions sampled from the policy with `rng` (clipped to [-1, 1]).
+  // Actions sampled from the policy with `rng` (mapped to [-1, 1] by action_clip).
   void act_sampled(const float* raw_obs, int n, Rng& rng, float* actions);
   // The critic's value of raw observations (in scaled-reward units).
   void values(const float* raw_obs, int n, float* out);
   // Behaviour cloning, a warm start from demonstrations (a planner's): the
   // observations update the normaliser, then `epochs` passes of Adam on the
   // mean squared error between the policy's mean and the expert's actions
-  // (row-major, n rows each). The optimiser is reset afterwards, so that
+  // (row-major, n rows each; in the environment's [-1, 1], so the mean's
+  // target is action_clip times them). The optimiser is reset afterwards, so that
   // PPO starts with fresh moments. Returns the last epoch's mean loss.
   double behaviour_clone(const float* raw_obs, const float* expert_actions, int n, int epochs, double learning_rate);
   // Every action's log standard deviation (construction; after imitation, PPO's exploration).
@@ -123,6 +156,10 @@ class Ppo {
   PpoUpdateStats update(double progress);
   // A fresh optimiser for every parameter (construction, and after cloning).
   void reset_adam();
+  // What the environment receives for a Gaussian sample or mean.
+  float env_action(float a) const;
+  // Buffer-wide advantage normalisation (over every rank's rollout).
+  void normalize_advantages();
   // 0 .. n-1 in an order drawn from the agent's RNG (minibatches).
   void shuffle_order(int n, std::vector<int>* order);
 
@@ -138,6 +175,7 @@ class Ppo {
 
   // Rollout storage, T x N rows.
   int rows_ = 0;
+  std::vector<float> raw_obs_;  // normalizer_update: rollout
   std::vector<float> obs_, actions_, log_probs_, values_, rewards_, dones_, advantages_, returns_;
   std::vector<float> last_values_;
   // Scratch, reused every step and minibatch.

@@ -1,4 +1,4 @@
-// Probe environments (peers.md): tiny BatchEnvs whose right answers are
+// Probe environments (docs/peers.md): tiny BatchEnvs whose right answers are
 // known, so a trainer bug shows up in seconds. Observation and action are
 // one value each.
 #pragma once

@@ -124,102 +124,139 @@ SacUpdateStats Sac::iterate(BatchEnv& env, int64_t env_steps, EpisodeStats* epis
   return stats;
 }
 
+template <typename A, typename B>
+void Sac::side_by_side(A&& a, B&& b) {
+  if (threads_ < 2) {
+    a();
+    b();
+    return;
+  }
+#pragma omp parallel sections num_threads(2)
+  {
+#pragma omp section
+    a();
+#pragma omp section
+    b();
+  }
+}
+
 void Sac::update(SacUpdateStats* stats) {
-  const int b = config_.batch_size;
-  const int o = obs_size_, a = act_size_;
-  const float gamma = static_cast<float>(config_.gamma);
+  sample_minibatch();
   const float alpha = std::exp(log_alpha_);
-  const float ls_min = static_cast<float>(config_.log_std_min), ls_max = static_cast<float>(config_.log_std_max);
-  // 1. A minibatch, normalised with the current statistics.
+  critic_step(alpha, stats);
+  actor_step(alpha, stats);
+  if (config_.autotune_alpha) temperature_step();
+  polyak_step();
+  ++stats->updates;
+}
+
+void Sac::sample_minibatch() {
+  const int b = config_.batch_size, o = obs_size_, a = act_size_;
   obs_mb_.resize(o, b);
   next_mb_.resize(o, b);
   q_in_.resize(o + a, b);
   q_next_in_.resize(o + a, b);
-  Vec<float> r(b), term(b);
-  norm_buf_.resize(o);
+  rewards_mb_.resize(b);
+  terminated_mb_.resize(b);
   for (int j = 0; j < b; ++j) {
     const int i = static_cast<int>(rng_.uniform_index(replay_.size()));
-    normalize(replay_.obs(i), obs_mb_.col(j).data(), 1);
+    normalize(replay_.obs(i), obs_mb_.col(j).data(), 1);  // with the current statistics
     normalize(replay_.next_obs(i), next_mb_.col(j).data(), 1);
     q_in_.col(j).head(o) = obs_mb_.col(j);
     q_in_.col(j).tail(a) = Eigen::Map<const Eigen::VectorXf>(replay_.action(i), a);
-    r(j) = replay_.reward(i);
-    term(j) = replay_.terminated(i);
+    rewards_mb_(j) = replay_.reward(i);
+    terminated_mb_(j) = replay_.terminated(i);
   }
-  eps_.resize(a, b);
-  auto draw_eps = [&] {
-    for (int j = 0; j < b; ++j)
-      for (int k = 0; k < a; ++k) eps_(k, j) = static_cast<float>(rng_.normal());
-  };
-  // 2. Critic targets: y = r + gamma (1 - terminated) (min Q'(s', a') - alpha log pi(a'|s')).
-  draw_eps();
-  SquashedSample<float> next;
+}
+
+void Sac::draw_noise() {
+  eps_.resize(act_size_, config_.batch_size);
+  for (int j = 0; j < eps_.cols(); ++j)
+    for (int k = 0; k < act_size_; ++k) eps_(k, j) = static_cast<float>(rng_.normal());
+}
+
+void Sac::critic_step(float alpha, SacUpdateStats* stats) {
+  const int b = config_.batch_size, o = obs_size_, a = act_size_;
+  const float ls_min = static_cast<float>(config_.log_std_min), ls_max = static_cast<float>(config_.log_std_max);
+  // Targets: y = r + gamma (1 - terminated) (min Q'(s', a') - alpha log pi(a'|s')).
+  draw_noise();
   {
     const Matrix& out = actor_.forward(next_mb_);
-    squashed_gaussian<float>(out.topRows(a), out.bottomRows(a), eps_, ls_min, ls_max, &next);
+    squashed_gaussian<float>(out.topRows(a), out.bottomRows(a), eps_, ls_min, ls_max, &next_);
   }
   q_next_in_.topRows(o) = next_mb_;
-  q_next_in_.bottomRows(a) = next.action;
-  const Vec<float> tq1 = q1_target_.forward(q_next_in_).row(0).transpose();
-  const Vec<float> tq2 = q2_target_.forward(q_next_in_).row(0).transpose();
-  const Vec<float> y = r.array() + gamma * (1.0f - term.array()) *
-                                       (tq1.array().min(tq2.array()) - alpha * next.log_prob.array());
-  // 3. Critic step: 0.5 mean((Q - y)^2) for each Q.
+  q_next_in_.bottomRows(a) = next_.action;
+  side_by_side([&] { target_q1_ = q1_target_.forward(q_next_in_).row(0).transpose(); },
+               [&] { target_q2_ = q2_target_.forward(q_next_in_).row(0).transpose(); });
+  const float gamma = static_cast<float>(config_.gamma);
+  y_ = rewards_mb_.array() + gamma * (1.0f - terminated_mb_.array()) *
+                                 (target_q1_.array().min(target_q2_.array()) - alpha * next_.log_prob.array());
+  // 0.5 mean((Q - y)^2) for each Q; the two critics' gradient spans are disjoint.
   std::fill(grads_.begin(), grads_.end(), 0.0f);
-  const Vec<float> q1v = q1_.forward(q_in_).row(0).transpose();
-  d_out_ = ((q1v - y) / static_cast<float>(b)).transpose();
-  q1_.backward(d_out_);
-  const Vec<float> q2v = q2_.forward(q_in_).row(0).transpose();
-  Matrix d2 = ((q2v - y) / static_cast<float>(b)).transpose();
-  q2_.backward(d2);
+  side_by_side(
+      [&] {
+        q1_mb_ = q1_.forward(q_in_).row(0).transpose();
+        d1_ = ((q1_mb_ - y_) / static_cast<float>(b)).transpose();
+        q1_.backward(d1_);
+      },
+      [&] {
+        q2_mb_ = q2_.forward(q_in_).row(0).transpose();
+        d2_ = ((q2_mb_ - y_) / static_cast<float>(b)).transpose();
+        q2_.backward(d2_);
+      });
   comm_->mean(grads_.data() + critic_offset(), grads_.size() - critic_offset());  // data-parallel mean
   critic_adam_.step(params_.data() + critic_offset(), grads_.data() + critic_offset(), config_.learning_rate);
-  stats->q_loss += 0.5 * ((q1v - y).squaredNorm() + (q2v - y).squaredNorm()) / b;
-  stats->q_mean += q1v.mean();
-  // 4. Actor step: mean(alpha log pi(a|s) - min Q(s, a)), a reparameterised.
-  draw_eps();
-  SquashedSample<float> cur;
+  stats->q_loss += 0.5 * ((q1_mb_ - y_).squaredNorm() + (q2_mb_ - y_).squaredNorm()) / b;
+  stats->q_mean += q1_mb_.mean();
+}
+
+void Sac::actor_step(float alpha, SacUpdateStats* stats) {
+  const int b = config_.batch_size, a = act_size_;
+  const float ls_min = static_cast<float>(config_.log_std_min), ls_max = static_cast<float>(config_.log_std_max);
+  // mean(alpha log pi(a|s) - min Q(s, a)), the action reparameterised.
+  draw_noise();
   const Matrix& actor_out = actor_.forward(obs_mb_);  // kept by the actor until its backward
-  squashed_gaussian<float>(actor_out.topRows(a), actor_out.bottomRows(a), eps_, ls_min, ls_max, &cur);
-  q_in_.bottomRows(a) = cur.action;
+  squashed_gaussian<float>(actor_out.topRows(a), actor_out.bottomRows(a), eps_, ls_min, ls_max, &cur_);
+  q_in_.bottomRows(a) = cur_.action;
   std::fill(grads_.begin(), grads_.end(), 0.0f);
-  const Vec<float> c1 = q1_.forward(q_in_).row(0).transpose();
+  side_by_side([&] { c1_ = q1_.forward(q_in_).row(0).transpose(); },
+               [&] { c2_ = q2_.forward(q_in_).row(0).transpose(); });
   // dL/dQ_k is -1/B for the smaller Q of each sample, 0 for the other.
-  Matrix d1(1, b), d2b(1, b);
-  Matrix dq1_in, dq2_in;
-  Vec<float> c2 = q2_.forward(q_in_).row(0).transpose();
+  d1_.resize(1, b);
+  d2_.resize(1, b);
   for (int j = 0; j < b; ++j) {
-    const bool first = c1(j) <= c2(j);
-    d1(0, j) = first ? -1.0f / b : 0.0f;
-    d2b(0, j) = first ? 0.0f : -1.0f / b;
+    const bool first = c1_(j) <= c2_(j);
+    d1_(0, j) = first ? -1.0f / b : 0.0f;
+    d2_(0, j) = first ? 0.0f : -1.0f / b;
   }
-  q2_.backward(d2b, &dq2_in);
-  q1_.backward(d1, &dq1_in);  // q1's activations are still those of c1
-  const Mat<float> d_action = dq1_in.bottomRows(a) + dq2_in.bottomRows(a);
-  const Vec<float> d_logp = Vec<float>::Constant(b, alpha / b);
-  Mat<float> d_mean, d_raw;
-  squashed_gaussian_backward<float>(actor_out.bottomRows(a), eps_, ls_min, ls_max, cur, d_action, d_logp, &d_mean,
-                                    &d_raw);
+  // Each critic's activations are still those of its c.
+  side_by_side([&] { q1_.backward(d1_, &dq1_in_); }, [&] { q2_.backward(d2_, &dq2_in_); });
+  d_action_ = dq1_in_.bottomRows(a) + dq2_in_.bottomRows(a);
+  d_log_prob_.setConstant(b, alpha / b);
+  squashed_gaussian_backward<float>(actor_out.bottomRows(a), eps_, ls_min, ls_max, cur_, d_action_, d_log_prob_,
+                                    &d_mean_, &d_raw_);
   d_out_.resize(2 * a, b);
-  d_out_.topRows(a) = d_mean;
-  d_out_.bottomRows(a) = d_raw;
+  d_out_.topRows(a) = d_mean_;
+  d_out_.bottomRows(a) = d_raw_;
   actor_.backward(d_out_);
   comm_->mean(grads_.data(), static_cast<size_t>(critic_offset()));
   actor_adam_.step(params_.data(), grads_.data(), config_.learning_rate);
-  stats->actor_loss += (alpha * cur.log_prob.array() - c1.array().min(c2.array())).mean();
-  stats->entropy += -cur.log_prob.mean();
-  // 5. Temperature: minimise -log_alpha (log pi + target entropy), target -|A|.
-  if (config_.autotune_alpha) {
-    const float target_entropy = -static_cast<float>(a);
-    float g = -(cur.log_prob.array() + target_entropy).mean();
-    comm_->mean(&g, 1);
-    alpha_adam_.step(&log_alpha_, &g, config_.learning_rate);
-  }
-  // 6. Polyak averaging of the targets.
+  stats->actor_loss += (alpha * cur_.log_prob.array() - c1_.array().min(c2_.array())).mean();
+  stats->entropy += -cur_.log_prob.mean();
+}
+
+void Sac::temperature_step() {
+  // Minimise -log_alpha (log pi + target entropy) over the actor step's samples, target -|A|.
+  const float target_entropy = -static_cast<float>(act_size_);
+  float g = -(cur_.log_prob.array() + target_entropy).mean();
+  comm_->mean(&g, 1);
+  alpha_adam_.step(&log_alpha_, &g, config_.learning_rate);
+}
+
+void Sac::polyak_step() {
   const float tau = static_cast<float>(config_.tau);
   const float* online = params_.data() + critic_offset();
   for (size_t i = 0; i < target_params_.size(); ++i) target_params_[i] += tau * (online[i] - target_params_[i]);
-  ++stats->updates;
 }
 
 }  // namespace parkrl

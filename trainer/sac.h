@@ -1,10 +1,12 @@
 // SAC (Haarnoja et al. 2018) for continuous actions, CleanRL's recipe
-// (peers.md): tanh-squashed Gaussian actor with the log-det correction and
+// (docs/peers.md): tanh-squashed Gaussian actor with the log-det correction and
 // log-std bounds, twin Q networks with Polyak-averaged targets, automatically
 // tuned temperature with target entropy -|A|, replay buffer, random warm-up
 // steps, a configurable number of env steps per gradient step, truncation
-// bootstrapped (the replay stores the true final observation). Not
-// thread-safe.
+// bootstrapped (the replay stores the true final observation). The twin
+// critics' passes run side by side on two threads when set_threads(2) is
+// given; each network's arithmetic is the same on either thread, so the
+// weights do not depend on the thread count. Not thread-safe.
 #pragma once
 
 #include <cstdint>
@@ -16,6 +18,7 @@
 #include "trainer/adam.h"
 #include "trainer/batch_env.h"
 #include "trainer/mlp.h"
+#include "trainer/policy_math.h"
 #include "trainer/ppo.h"
 #include "trainer/replay_buffer.h"
 #include "trainer/running_stats.h"
@@ -77,6 +80,8 @@ class Sac {
   // Data-parallel training: gradients and statistics are averaged over its
   // ranks (default: one process). Not owned.
   void set_communicator(Communicator* comm) { comm_ = comm; }
+  // Threads for the update (1 or 2: the twin critics side by side).
+  void set_threads(int threads) { threads_ = threads >= 2 ? 2 : 1; }
   double& pending_updates() { return pending_updates_; }
   const Mlp<float>& actor() const { return actor_; }
   const Mlp<float>& q1() const { return q1_; }
@@ -87,7 +92,18 @@ class Sac {
 
  private:
   using Matrix = Mlp<float>::Matrix;
+  // One gradient step: a minibatch, the critics, the actor, the
+  // temperature, the targets.
   void update(SacUpdateStats* stats);
+  void sample_minibatch();
+  void draw_noise();  // eps_: a standard normal per action and sample
+  void critic_step(float alpha, SacUpdateStats* stats);
+  void actor_step(float alpha, SacUpdateStats* stats);
+  void temperature_step();
+  void polyak_step();
+  // a() and b() at once on two threads (or one after the other).
+  template <typename A, typename B>
+  void side_by_side(A&& a, B&& b);
   void normalize(const float* raw, float* out, int n) const;
   // The actor's output (means, raw log-stds) for raw observations.
   const Matrix& actor_output(const float* raw_obs, int n);
@@ -103,9 +119,13 @@ class Sac {
   RunningMeanStd obs_rms_;
   ReplayBuffer replay_;
   double pending_updates_ = 0.0;
-  // Scratch.
+  int threads_ = 1;
+  // Scratch, sized on the first update and reused.
   std::vector<float> step_obs_, step_actions_, norm_buf_;
-  Matrix obs_mb_, next_mb_, q_in_, q_next_in_, eps_, d_out_, d_q_in_;
+  Matrix obs_mb_, next_mb_, q_in_, q_next_in_, eps_, d_out_;
+  Vec<float> rewards_mb_, terminated_mb_, y_, target_q1_, target_q2_, q1_mb_, q2_mb_, c1_, c2_, d_log_prob_;
+  Matrix d1_, d2_, dq1_in_, dq2_in_, d_action_, d_mean_, d_raw_;
+  SquashedSample<float> next_, cur_;
 };
 
 }  // namespace parkrl

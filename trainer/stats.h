@@ -1,6 +1,6 @@
 // Statistics for evaluation and comparison: percentile bootstrap intervals,
 // Welch's t-test, Cohen's d and the interquartile mean (rliable practice,
-// peers.md). Pure functions; the bootstrap is seeded, so a report is the same
+// docs/peers.md). Pure functions; the bootstrap is seeded, so a report is the same
 // bytes every time.
 #pragma once
 

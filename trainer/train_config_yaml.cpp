@@ -13,7 +13,9 @@ namespace parkrl {
 
 const char* to_string(Algo a) { return a == Algo::kPpo ? "ppo" : "sac"; }
 const char* to_string(Schedule::Kind k) { return k == Schedule::Kind::kConstant ? "constant" : "linear"; }
-const char* to_string(Activation a) { return a == Activation::kTanh ? "tanh" : "relu"; }
+const char* to_string(Activation a) {
+  return a == Activation::kTanh ? "tanh" : (a == Activation::kRelu ? "relu" : "swish");
+}
 
 namespace {
 
@@ -22,13 +24,16 @@ std::string resolve(const std::string& file, const std::string& rel) {
   return (std::filesystem::path(file).parent_path() / rel).lexically_normal().string();
 }
 
-// A value with a schedule: `key` and `key_schedule` (constant | linear to 0).
+// A value with a schedule: `key`, `key_schedule` (constant | linear) and,
+// for linear, `key_end` (default 0; ML-Agents decays epsilon to 0.1).
 void scheduled(MapReader& r, const std::string& key, Schedule& s) {
-  if (r.has(key)) {
-    r.number(key, s.start);
-    }
+  r.number(key, s.start);
   r.choice(key + "_schedule", s.kind, {Schedule::Kind::kConstant, Schedule::Kind::kLinear});
-  s.end = s.kind == Schedule::Kind::kConstant ? s.start : 0.0;
+  double end = 0.0;
+  const bool has_end = r.has(key + "_end");
+  r.number(key + "_end", end);
+  check(!has_end || s.kind == Schedule::Kind::kLinear, r, key + "_end", "needs " + key + "_schedule: linear");
+  s.end = s.kind == Schedule::Kind::kConstant ? s.start : end;
 }
 
 void read_ppo(MapReader& r, TrainConfig* cfg) {
@@ -46,7 +51,13 @@ void read_ppo(MapReader& r, TrainConfig* cfg) {
   r.number("max_grad_norm", p.max_grad_norm);
   r.integer("hidden_units", p.hidden_units);
   r.integer("hidden_layers", p.hidden_layers);
-  r.choice("activation", p.activation, {Activation::kTanh, Activation::kRelu});
+  r.choice("activation", p.activation, {Activation::kTanh, Activation::kRelu, Activation::kSwish});
+  r.choice("init", p.init, {PpoInit::kCleanRl, PpoInit::kMlAgents});
+  r.number("action_clip", p.action_clip);
+  r.choice("advantage_normalization", p.advantage_normalization,
+           {AdvantageNormalization::kMinibatch, AdvantageNormalization::kBuffer});
+  r.choice("entropy_over_actions", p.entropy_over_actions, {EntropyOverActions::kSum, EntropyOverActions::kMean});
+  r.choice("normalizer_update", p.normalizer_update, {NormalizerUpdate::kStep, NormalizerUpdate::kRollout});
   r.boolean("normalize_observations", p.normalize_observations);
   r.number("observation_clip", p.observation_clip);
   r.boolean("scale_rewards", p.scale_rewards);
@@ -60,6 +71,8 @@ void read_ppo(MapReader& r, TrainConfig* cfg) {
   check(p.gamma > 0.0 && p.gamma <= 1.0, r, "gamma", "must be in (0, 1]");
   check(p.gae_lambda >= 0.0 && p.gae_lambda <= 1.0, r, "gae_lambda", "must be in [0, 1]");
   check(p.learning_rate.start > 0.0, r, "learning_rate", "must be > 0");
+  check(p.action_clip > 0.0 && p.action_clip <= 10.0, r, "action_clip", "must be in (0, 10]");
+  check(p.observation_clip > 0.0, r, "observation_clip", "must be > 0");
   check(p.hidden_units >= 1 && p.hidden_layers >= 0, r, "hidden_units", "must be >= 1 (and hidden_layers >= 0)");
 }
 

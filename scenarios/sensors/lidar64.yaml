@@ -1,5 +1,5 @@
 # A 64-ray lidar ring over 360 deg, the first ray straight ahead, 10 m like
-# HOPE's lidar (peers.md), at bumper height.
+# HOPE's lidar (docs/peers.md), at bumper height.
 name: lidar64
 max_range_m: 10
 mount_height_m: 0.5

@@ -1,4 +1,4 @@
-# The paper's 10 rays (rarlap.md): 4 front and 4 rear rays 25 deg apart, one
+# The paper's 10 rays (docs/rarlap/paper.md): 4 front and 4 rear rays 25 deg apart, one
 # per side at 65 deg from the outermost front ray, 8 m. Angles are
 # counter-clockwise from the car's nose; rays start at the body centre.
 name: rarlap

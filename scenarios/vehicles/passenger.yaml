@@ -1,4 +1,4 @@
-# Vehicle preset 'passenger': a typical passenger car, 4.6 x 1.9 m, wheelbase 2.75 m (peers.md).
+# Vehicle preset 'passenger': a typical passenger car, 4.6 x 1.9 m, wheelbase 2.75 m (docs/peers.md).
 # Copy and edit for another car: 'preset: passenger' as the first key keeps the
 # fields you leave out. Units are in the key names.
 name: passenger

@@ -1,4 +1,4 @@
-# Vehicle preset 'rarlap': the paper's 4 x 2 x 2 m car (rarlap.md); wheelbase and mass assumed.
+# Vehicle preset 'rarlap': the paper's 4 x 2 x 2 m car (docs/rarlap/paper.md); wheelbase and mass assumed.
 # Copy and edit for another car: 'preset: rarlap' as the first key keeps the
 # fields you leave out. Units are in the key names.
 name: rarlap

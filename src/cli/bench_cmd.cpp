@@ -158,11 +158,12 @@ int bench_env(const BenchConfig& cfg) {
 // End-to-end training throughput: env steps per second over all ranks,
 // updates included, with a run YAML (the paper's PPO run by default). Under
 // mpirun every rank runs its own envs and the gradients are averaged, as in
-// parkrl train.
+// parkrl train. SAC's random warm-up steps (no updates) run first, untimed.
 int bench_train(const BenchConfig& cfg) {
   const std::string& run_file = cfg.run_file;
   TrainConfig tc = load_train_config(run_file);
   if (cfg.envs_set) tc.envs = cfg.envs;
+  tc.threads = cfg.threads;  // the envs' and the update's
   Communicator& comm = process_communicator();
   const uint64_t seed = rank_seed(tc.seed, comm.rank());
   auto sampler = std::make_shared<GeneratorSampler>(make_generator(load_scenario_spec(tc.scenario_file)));
@@ -171,11 +172,14 @@ int bench_train(const BenchConfig& cfg) {
   agent->set_communicator(&comm);
   agent->broadcast_weights(comm);
   env.reset();
+  int64_t steps = 0;
+  LogRow log;
+  const int64_t warm_up = tc.algo == Algo::kSac ? tc.sac.learning_starts : 0;
+  while (steps < warm_up) steps += comm.size() * agent->iterate(env, steps, 0.0, nullptr, &log);
+  const int64_t timed_from = steps;
   using clock = std::chrono::steady_clock;
   const auto t0 = clock::now();
-  int64_t steps = 0;
   double s = 0.0;
-  LogRow log;
   for (double done = 0.0; done == 0.0;) {
     steps += comm.size() * agent->iterate(env, steps, 0.0, nullptr, &log);
     s = std::chrono::duration<double>(clock::now() - t0).count();
@@ -185,7 +189,8 @@ int bench_train(const BenchConfig& cfg) {
   if (!comm.root()) return 0;
   std::cout << "train: " << run_file << ", " << to_string(tc.algo) << ", " << comm.size() << " rank(s) x " << tc.envs
             << " envs on " << cfg.threads << " thread(s) each\n";
-  std::cout << "train: " << static_cast<long>(steps / s) << " env steps/s over all ranks (updates included)\n";
+  std::cout << "train: " << static_cast<long>((steps - timed_from) / s)
+            << " env steps/s over all ranks (updates included" << (warm_up > 0 ? ", after the warm-up" : "") << ")\n";
   return 0;
 }
 

@@ -1,5 +1,5 @@
 // Planar geometry in the ground frame: X east, Y north, metres; headings in
-// radians from +X, counter-clockwise (rarlap.md's ground frame).
+// radians from +X, counter-clockwise (docs/rarlap/paper.md's ground frame).
 // Pure values and functions; thread-safe.
 #pragma once
 

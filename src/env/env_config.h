@@ -30,7 +30,7 @@ const char* to_string(SpeedInput v);
 // "gor" | "dpr" | "mar" | "pose"; InputError "<where>: unknown reward ..." otherwise.
 RewardKind parse_reward_kind(const std::string& name, const std::string& where);
 
-// The paper's constants (rarlap.md, from the shipped script) and parkrl's
+// The paper's constants (docs/rarlap/paper.md, from the shipped script) and parkrl's
 // choices where the paper gives none.
 struct RewardConfig {
   double success = 3000.0;   // F_G
@@ -83,7 +83,7 @@ struct EnvConfig {
   double rarlap_speed_m_s = 2.0;
   double rarlap_steer_step_rad = 0.1;
   // Collision as the paper's script checks it: any ray reading, after
-  // subtracting the car's half length, at or below this (rarlap.md: 0.2 m).
+  // subtracting the car's half length, at or below this (docs/rarlap/paper.md: 0.2 m).
   // Negative: only the physical contact counts.
   double ray_collision_m = -1.0;
   // rarlap observation: put the heading (rad) in the agent position's third
@@ -92,7 +92,7 @@ struct EnvConfig {
   // full mode.
   SteerInput steer_input = SteerInput::kAngle;
   SpeedInput speed_input = SpeedInput::kSpeed;
-  double full_max_speed_m_s = 2.5;       // HOPE's +-2.5 m/s (peers.md)
+  double full_max_speed_m_s = 2.5;       // HOPE's +-2.5 m/s (docs/peers.md)
   double full_max_reverse_m_s = 2.5;
   double full_max_accel_m_s2 = 2.0;      // kAccel: speed change per second at action 1
   // kSpeed: |action| below this commands a stop (the brake pedal), so that a

@@ -1,6 +1,6 @@
 // The two observation layouts and their bounds. Pure functions, thread-safe.
 //
-// rarlap (the paper's eq. 1, rarlap.md): agent position (x, y, height),
+// rarlap (the paper's eq. 1, docs/rarlap/paper.md): agent position (x, y, height),
 //   target position (x, y, height), the ray ranges (m, from each ray's
 //   origin), the distance to the target (m); heights are 0 in parkrl's 2-D
 //   ground frame, kept so the layout has the paper's size (17 for 10 rays).

@@ -45,7 +45,7 @@ EnvConfig rarlap_env_config(RewardKind reward) {
   c.control = ControlMode::kRarlap;
   c.observation = ObservationKind::kRarlap;
   c.reward = reward;
-  c.ray_collision_m = 0.2;  // rarlap.md: F_C when a reading minus 2 m is <= 0.2 m
+  c.ray_collision_m = 0.2;  // docs/rarlap/paper.md: F_C when a reading minus 2 m is <= 0.2 m
   c.max_steps = 400;
   return c;
 }

@@ -1,4 +1,4 @@
-// The rewards: the paper's GOR, DPR and MAR (rarlap.md) and parkrl's pose
+// The rewards: the paper's GOR, DPR and MAR (docs/rarlap/paper.md) and parkrl's pose
 // reward for real parking. Pure functions of a hand-buildable input, so each
 // value is testable. Thread-safe.
 #pragma once

@@ -20,10 +20,10 @@ const char* to_string(DriveAxle v) {
 namespace {
 
 // A typical passenger car: about 4.6 x 1.9 m, wheelbase 2.75 m, 35 deg of
-// steering, 1500 kg (HOPE's car is 4.69 x 1.94 m, wheelbase 2.8 m; peers.md).
+// steering, 1500 kg (HOPE's car is 4.69 x 1.94 m, wheelbase 2.8 m; docs/peers.md).
 VehicleParams passenger() { return VehicleParams{}; }
 
-// The paper's 4 x 2 x 2 m car (rarlap.md). Its wheelbase, mass and steering
+// The paper's 4 x 2 x 2 m car (docs/rarlap/paper.md). Its wheelbase, mass and steering
 // limit are not published; these are a compact car's.
 VehicleParams rarlap_car() {
   VehicleParams v;
@@ -37,7 +37,7 @@ VehicleParams rarlap_car() {
   return v;
 }
 
-// The paper's 10 rays (rarlap.md): 4 front and 4 rear rays 25 deg apart,
+// The paper's 10 rays (docs/rarlap/paper.md): 4 front and 4 rear rays 25 deg apart,
 // one per side at 65 deg from the outermost front ray, 8 m. They start at the
 // body centre, as in the shipped script (which subtracts the half length).
 RayLayout rarlap_rays() {
@@ -59,7 +59,7 @@ struct VehicleEntry {
 };
 constexpr VehicleEntry kVehicles[] = {{"rarlap", rarlap_car}, {"passenger", passenger}};
 
-// Lidar rings: 10 m like HOPE's 120-ray lidar (peers.md).
+// Lidar rings: 10 m like HOPE's 120-ray lidar (docs/peers.md).
 RayLayout lidar64() { return ring_layout("lidar64", 64, 10.0, 0.5); }
 RayLayout lidar120() { return ring_layout("lidar120", 120, 10.0, 0.5); }
 struct SensorEntry {

@@ -1,5 +1,5 @@
 // Where a car's footprint stands against the target slot: the strict parked
-// criterion (HOPE's overlap, peers.md) and the paper's trigger (rarlap.md).
+// criterion (HOPE's overlap, docs/peers.md) and the paper's trigger (docs/rarlap/paper.md).
 // Pure functions, thread-safe.
 #pragma once
 

@@ -1,5 +1,5 @@
 // Scans as PCL point clouds, and PCD files for the usual point-cloud tools.
-// Include only from .cpp files: PCL's headers are heavy (toolchain.md).
+// Include only from .cpp files: PCL's headers are heavy (docs/toolchain.md).
 #pragma once
 
 #include <pcl/point_cloud.h>

@@ -4,8 +4,8 @@
 
 namespace parkrl {
 
-// When the car counts as parked (HOPE's 95 % overlap, peers.md) and the size
-// of the paper's destination trigger (rarlap.md).
+// When the car counts as parked (HOPE's 95 % overlap, docs/peers.md) and the size
+// of the paper's destination trigger (docs/rarlap/paper.md).
 struct ParkingCriteria {
   double min_inside_fraction = 0.95;   // share of the footprint inside the slot
   double max_heading_error_deg = 5.0;  // to the nearest accepted heading
@@ -17,7 +17,7 @@ struct SimConfig {
   double step_s = 0.02;  // one World::step
   int substeps = 1;      // ODE steps per World::step, each step_s / substeps
   double gravity_m_s2 = 9.81;
-  // Contact springs, turned into dt-consistent ERP/CFM (toolchain.md).
+  // Contact springs, turned into dt-consistent ERP/CFM (docs/toolchain.md).
   double tyre_stiffness_n_m = 5.0e5;
   double tyre_damping_n_s_m = 2.0e4;
   double obstacle_stiffness_n_m = 1.0e6;

@@ -14,7 +14,7 @@ const char* to_string(Gear g) { return g == Gear::kForward ? "forward" : "revers
 
 namespace {
 
-// Signs of ODE's hinge2 (toolchain.md): with axis 2 = the car's +y, a
+// Signs of ODE's hinge2 (docs/toolchain.md): with axis 2 = the car's +y, a
 // positive dParamVel2 turns the wheel so that the car rolls towards -x.
 constexpr double kRollForwardSign = -1.0;
 
@@ -209,7 +209,7 @@ void World::Impl::drive(const VehicleControl& u, double dt_s) {
     dJointID j = hinges[w];
     if (w == kFrontLeft || w == kFrontRight) {
       // Position servo: close the angle error within one step. ODE's
-      // Angle1 grows clockwise seen from above (toolchain.md), so the
+      // Angle1 grows clockwise seen from above (docs/toolchain.md), so the
       // counter-clockwise target enters with a minus sign.
       const double error = -wheel_target[w] - dJointGetHinge2Angle1(j);
       dJointSetHinge2Param(j, dParamVel, error / dt_s);
@@ -316,7 +316,7 @@ void World::Impl::update_events() {
   events.trigger_touched = pc.trigger_touched;
   events.parked = pc.parked;
   // The paper's milestone is a Unity trigger: it fires when the car's body
-  // overlaps it (rarlap.md), so the footprint, not the centre, must come
+  // overlaps it (docs/rarlap/paper.md), so the footprint, not the centre, must come
   // within the radius.
   if (state.footprint.distance_m(scenario.milestone_m) <= scenario.milestone_radius_m) events.milestone_reached = true;
   events.out_of_bounds = false;

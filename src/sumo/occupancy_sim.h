@@ -46,7 +46,7 @@ struct OccupancySnapshot {
 std::vector<OccupancySnapshot> simulate_occupancy(const LotSpec& lot, const SumoDemand& demand, uint64_t seed);
 
 // Sets SUMO_HOME to Debian's /usr/share/sumo when unset (SUMO needs it to find
-// its XML schemas offline; toolchain.md).
+// its XML schemas offline; docs/toolchain.md).
 void ensure_sumo_home();
 
 }  // namespace parkrl

@@ -47,7 +47,7 @@ TEST(Generator, RarlapSceneIsThePapers) {
   const Scenario b = gen.generate(2);
   EXPECT_EQ(scenario_to_json(a).substr(scenario_to_json(a).find("\"bounds\"")),
             scenario_to_json(b).substr(scenario_to_json(b).find("\"bounds\"")));  // fixed scene
-  // rarlap.md: target (-1.5, -7.21), start (16.67, 3.16) heading 180 deg,
+  // docs/rarlap/paper.md: target (-1.5, -7.21), start (16.67, 3.16) heading 180 deg,
   // milestone (5.34, 2.79) 1 x 1 m, six parked cars 1.8 x 4.5 m.
   EXPECT_NEAR(a.target.box.centre_m.x(), -1.5, 1e-9);
   EXPECT_NEAR(a.target.box.centre_m.y(), -7.21, 1e-9);

@@ -28,7 +28,7 @@ void expect_close(double analytic, double numeric, const std::string& what) {
 }
 
 TEST(MlpTest, GradientsMatchFiniteDifferences) {
-  for (Activation act : {Activation::kTanh, Activation::kRelu}) {
+  for (Activation act : {Activation::kTanh, Activation::kRelu, Activation::kSwish}) {
     Rng rng(1);
     Mlp<double> net({3, 5, 4, 2}, act);
     std::vector<double> p(net.num_params()), g(net.num_params(), 0.0);
@@ -70,6 +70,26 @@ TEST(MlpTest, OrthogonalInitHasOrthonormalRowsTimesTheGain) {
   net.init_orthogonal(rng, 1.0, 0.5);
   const MatD w = net.weight(0);
   EXPECT_NEAR(((w * w.transpose()) - 0.25 * MatD::Identity(4, 4)).norm(), 0.0, 1e-12);
+}
+
+// ML-Agents' schemes: Kaiming-normal weights have std gain / sqrt(fan_in)
+// (sample std of 256 x 400 draws within 2 %), Xavier-uniform ones lie in
+// +-gain sqrt(6 / (fan_in + fan_out)) with the uniform's std a / sqrt(3).
+TEST(MlpTest, KaimingAndXavierInitHaveTheirScales) {
+  Rng rng(4);
+  Mlp<double> net({400, 256, 3}, Activation::kSwish);
+  std::vector<double> p(net.num_params()), g(net.num_params());
+  net.bind(p.data(), g.data());
+  for (double& v : p) v = 1.0;
+  net.init(rng, WeightInit::kKaimingNormal, 1.0, WeightInit::kXavierUniform, 0.5);
+  const MatD w0 = net.weight(0), w1 = net.weight(1);
+  const double sd0 = std::sqrt(w0.array().square().mean());
+  EXPECT_NEAR(sd0, 1.0 / std::sqrt(400.0), 0.02 / std::sqrt(400.0));
+  const double a = 0.5 * std::sqrt(6.0 / (256 + 3));
+  EXPECT_LE(w1.cwiseAbs().maxCoeff(), a);
+  EXPECT_NEAR(std::sqrt(w1.array().square().mean()), a / std::sqrt(3.0), 0.1 * a);
+  EXPECT_EQ(net.bias(0).cwiseAbs().maxCoeff(), 0.0);
+  EXPECT_EQ(net.bias(1).cwiseAbs().maxCoeff(), 0.0);
 }
 
 TEST(PpoLossTest, PolicyLossGradientsMatchFiniteDifferences) {

@@ -1,4 +1,4 @@
-// PPO on the probe environments (peers.md): each finishes in well under a
+// PPO on the probe environments (docs/peers.md): each finishes in well under a
 // second and fails for a specific class of bug.
 #include "trainer/ppo.h"
 
@@ -95,6 +95,57 @@ TEST(PpoProbeTest, TruncationIsBootstrappedInAnInfiniteHorizon) {
   EXPECT_NEAR(value_at(ppo, 0.0f), 10.0f, 1.0f);
 }
 
+// Every ML-Agents option at once (docs/rarlap/mlagents_fidelity.md): the
+// probes that test the critic and the policy still pass.
+PpoConfig mlagents_probe_config() {
+  PpoConfig c = probe_config();
+  c.init = PpoInit::kMlAgents;
+  c.activation = Activation::kSwish;
+  c.action_clip = 3.0;
+  c.advantage_normalization = AdvantageNormalization::kBuffer;
+  c.entropy_over_actions = EntropyOverActions::kMean;
+  c.clip = {Schedule::Kind::kLinear, 0.3, 0.1};
+  c.value_coef = 1.0;
+  c.clip_value = true;
+  c.normalize_observations = true;
+  c.normalizer_update = NormalizerUpdate::kRollout;
+  c.observation_clip = 5.0;
+  return c;
+}
+
+TEST(PpoProbeTest, MlAgentsModeLearnsValuesAndPolicies) {
+  Ppo values = train(Probe::kTwoStep, 60, mlagents_probe_config());
+  EXPECT_NEAR(value_at(values, 0.0f), 0.9f, 0.08f);
+  EXPECT_NEAR(value_at(values, 1.0f), 1.0f, 0.08f);
+  Ppo policy = train(Probe::kObsActionReward, 60, mlagents_probe_config());
+  EXPECT_GT(action_at(policy, 1.0f), 0.3f);
+  EXPECT_LT(action_at(policy, -1.0f), -0.3f);
+}
+
+// With action_clip 3 the environment receives clamp(a, -3, 3) / 3: at the
+// initial sigma of 1 and a mean near 0 (head gain 0.2), the sampled actions'
+// std is 1/3 (0.333 less the clamp's 0.001; tolerance 0.01 over 20,000).
+TEST(PpoTest, ActionClipThreeScalesTheNoiseTheEnvironmentSees) {
+  Ppo ppo(mlagents_probe_config(), 1, 1, 7);
+  Rng rng(8);
+  const float obs = 0.5f;
+  double sum = 0.0, sq = 0.0, most = 0.0;
+  const int n = 20000;
+  for (int i = 0; i < n; ++i) {
+    float a = 0.0f;
+    ppo.act_sampled(&obs, 1, rng, &a);
+    sum += a;
+    sq += a * a;
+    most = std::max(most, std::abs(static_cast<double>(a)));
+  }
+  const double mean = sum / n;
+  EXPECT_NEAR(std::sqrt(sq / n - mean * mean), 1.0 / 3.0, 0.01);
+  EXPECT_LE(most, 1.0);
+  float det = 0.0f;
+  ppo.act_deterministic(&obs, 1, &det);
+  EXPECT_NEAR(det, mean, 0.02) << "the deterministic action is the mean mapped the same way";
+}
+
 TEST(PpoTest, SameSeedGivesIdenticalWeights) {
   const Ppo a = train(Probe::kIdentity, 5);
   const Ppo b = train(Probe::kIdentity, 5);
@@ -139,6 +190,29 @@ TEST(PpoBehaviourCloning, FitsAScriptedExpert) {
     sq += (got[0] - want[0]) * (got[0] - want[0]) + (got[1] - want[1]) * (got[1] - want[1]);
   }
   EXPECT_LT(sq / 512, 0.01) << "held-out mean squared error";
+}
+
+// With action_clip 3 the mean is fitted to 3 x the expert's action, so the
+// action the environment receives is the expert's.
+TEST(PpoBehaviourCloning, FitsTheExpertThroughTheActionClip) {
+  PpoConfig cfg;
+  cfg.hidden_units = 32;
+  cfg.minibatch_size = 256;
+  cfg.action_clip = 3.0;
+  Ppo ppo(cfg, 1, 1, 9);
+  const int n = 2048;
+  std::vector<float> obs(n), act(n);
+  Rng rng(4);
+  for (int i = 0; i < n; ++i) {
+    obs[i] = static_cast<float>(rng.uniform(-1.0, 1.0));
+    act[i] = 0.8f * obs[i];
+  }
+  ppo.behaviour_clone(obs.data(), act.data(), n, 80, 3e-3);
+  for (float o : {-0.9f, 0.0f, 0.6f}) {
+    float a = 0.0f;
+    ppo.act_deterministic(&o, 1, &a);
+    EXPECT_NEAR(a, 0.8f * o, 0.05f) << "observation " << o;
+  }
 }
 
 }  // namespace

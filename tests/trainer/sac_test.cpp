@@ -21,9 +21,10 @@ SacConfig probe_config() {
   return c;
 }
 
-Sac train(Probe probe, int env_steps, SacConfig cfg = probe_config()) {
+Sac train(Probe probe, int env_steps, SacConfig cfg = probe_config(), int threads = 1) {
   ProbeEnv env(probe, 8, 3);
   Sac sac(cfg, 1, 1, 9);
+  sac.set_threads(threads);
   env.reset();
   for (int64_t t = 0; t < env_steps; t += env.num_envs()) sac.iterate(env, t, nullptr);
   return sac;
@@ -81,6 +82,14 @@ TEST(SacTest, SameSeedGivesIdenticalWeights) {
   Sac a = train(Probe::kIdentity, 600);
   Sac b = train(Probe::kIdentity, 600);
   EXPECT_EQ(a.params(), b.params());
+}
+
+// The twin critics side by side on two threads compute what one thread does.
+TEST(SacTest, TwoUpdateThreadsGiveTheWeightsOfOne) {
+  Sac one = train(Probe::kIdentity, 800, probe_config(), 1);
+  Sac two = train(Probe::kIdentity, 800, probe_config(), 2);
+  EXPECT_EQ(one.params(), two.params());
+  EXPECT_EQ(one.target_params(), two.target_params());
 }
 
 }  // namespace

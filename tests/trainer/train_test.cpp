@@ -15,18 +15,19 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string tiny_run_yaml(const std::string& algo) {
+std::string tiny_run_yaml(const std::string& algo, int threads = 2) {
   return "name: tiny\nalgo: " + algo +
          "\nscenario: " + test::source_path("scenarios/rarlap.yaml") +
          "\nenv: {control: rarlap, observation: rarlap, reward: mar, max_steps: 50, ray_collision_m: 0.2}"
          "\nppo: {buffer_size: 64, minibatch_size: 32, epochs: 2, hidden_units: 16, learning_rate: 1.0e-3,"
          " learning_rate_schedule: linear, clip: 0.3, clip_schedule: linear}"
          "\nsac: {batch_size: 32, buffer_size: 2000, learning_starts: 64, hidden_units: 16, steps_per_update: 2}"
-         "\nenvs: 4\nthreads: 2\nseed: 3\ntotal_steps: 512\ncheckpoint_every_steps: 256\nlog_every_steps: 128\n";
+         "\nenvs: 4\nthreads: " + std::to_string(threads) + "\nseed: 3\ntotal_steps: 512\ncheckpoint_every_steps: 256\nlog_every_steps: 128\n";
 }
 
-TrainResult run(const std::string& algo, const fs::path& dir, int64_t stop_after = 0, bool resume = false) {
-  const std::string text = tiny_run_yaml(algo);
+TrainResult run(const std::string& algo, const fs::path& dir, int64_t stop_after = 0, bool resume = false,
+                int threads = 2) {
+  const std::string text = tiny_run_yaml(algo, threads);
   TrainOptions opt;
   opt.out_dir = dir;
   opt.overwrite = !resume;
@@ -49,6 +50,17 @@ TEST(TrainTest, SameSeedGivesIdenticalWeights) {
   EXPECT_EQ(weights_of(temp("a"), "critic.0.weight"), weights_of(temp("b"), "critic.0.weight"));
   EXPECT_TRUE(fs::exists(temp("a") / "progress.csv"));
   EXPECT_TRUE(fs::exists(temp("a") / "config.yaml"));
+}
+
+// The envs step on their threads and SAC's critics update side by side:
+// neither changes a bit of the weights.
+TEST(TrainTest, OneAndTwoThreadsGiveIdenticalWeights) {
+  for (const std::string algo : {"ppo", "sac"}) {
+    run(algo, temp("one_thread"), 0, false, 1);
+    run(algo, temp("two_threads"), 0, false, 2);
+    const std::string name = algo == "ppo" ? "actor.2.weight" : "params";
+    EXPECT_EQ(weights_of(temp("one_thread"), name), weights_of(temp("two_threads"), name)) << algo;
+  }
 }
 
 TEST(TrainTest, ResumeEqualsTheUninterruptedRun) {
@@ -87,10 +99,31 @@ TEST(TrainConfigTest, ErrorsNameTheFileLineAndKey) {
             "run.yaml:1: key 'scenario': give exactly one of 'scenario' and 'curriculum'");
   EXPECT_EQ(test::message_of([] { parse_train_config("scenario: a.yaml\nenv: {reward: win}\n", "run.yaml"); }),
             "run.yaml:2: key 'env.reward': must be one of gor, dpr, mar, pose, found 'win'");
+  EXPECT_EQ(test::message_of([] { parse_train_config("scenario: a.yaml\nppo: {clip: 0.3, clip_end: 0.1}\n", "run.yaml"); }),
+            "run.yaml:2: key 'ppo.clip_end': needs clip_schedule: linear");
+  EXPECT_EQ(test::message_of([] { parse_train_config("scenario: a.yaml\nppo: {action_clip: 0}\n", "run.yaml"); }),
+            "run.yaml:2: key 'ppo.action_clip': must be in (0, 10]");
+  EXPECT_EQ(test::message_of([] { parse_train_config("scenario: a.yaml\nppo: {init: xavier}\n", "run.yaml"); }),
+            "run.yaml:2: key 'ppo.init': must be one of cleanrl, mlagents, found 'xavier'");
   // Every shipped run and hyperparameter file reads.
   for (const auto& f : fs::directory_iterator(test::source_path("scenarios/runs"))) {
     EXPECT_NO_THROW(load_train_config(f.path().string())) << f.path();
   }
+}
+
+// The paper's preset computes as ML-Agents does (docs/rarlap/mlagents_fidelity.md).
+TEST(TrainConfigTest, TheRarlapPresetIsMlAgentsFaithful) {
+  const TrainConfig c = load_train_config(test::source_path("scenarios/runs/rarlap_ppo.yaml"));
+  EXPECT_EQ(c.ppo.init, PpoInit::kMlAgents);
+  EXPECT_EQ(c.ppo.activation, Activation::kSwish);
+  EXPECT_EQ(c.ppo.action_clip, 3.0);
+  EXPECT_EQ(c.ppo.advantage_normalization, AdvantageNormalization::kBuffer);
+  EXPECT_EQ(c.ppo.entropy_over_actions, EntropyOverActions::kMean);
+  EXPECT_EQ(c.ppo.clip.kind, Schedule::Kind::kLinear);
+  EXPECT_DOUBLE_EQ(c.ppo.clip.at(0.0), 0.3);
+  EXPECT_DOUBLE_EQ(c.ppo.clip.at(1.0), 0.1);
+  EXPECT_DOUBLE_EQ(c.ppo.observation_clip, 5.0);
+  EXPECT_DOUBLE_EQ(c.ppo.value_coef, 1.0);
 }
 
 }  // namespace

@@ -1,5 +1,5 @@
 # parkrl's PPO defaults for `full` mode (steering and signed speed), CleanRL's
-# continuous-control recipe (peers.md) at parkrl's scale: 4096 steps per
+# continuous-control recipe (docs/peers.md) at parkrl's scale: 4096 steps per
 # update (256 per env with 16 envs), 8 epochs of 512-sample minibatches,
 # learning rate 3e-4 annealed, GAE 0.95, clip 0.2, rewards scaled by the std
 # of the discounted return, global gradient clip 0.5, initial std 0.6.

@@ -1,4 +1,4 @@
-# parkrl's SAC defaults for `full` mode: CleanRL's recipe (peers.md) with one
+# parkrl's SAC defaults for `full` mode: CleanRL's recipe (docs/peers.md) with one
 # gradient step per 16 env steps (one per VecEnv step of 16 envs) to keep
 # up with the environment on 2 cores.
 sac:

@@ -1,4 +1,4 @@
-# The paper's SAC ("OFF-POM") settings, from its ML-Agents file (rarlap.md):
+# The paper's SAC ("OFF-POM") settings, from its ML-Agents file (docs/rarlap/paper.md):
 # learning rate 1e-3 constant, batch 512, buffer 100,000, 10,024 initial
 # random steps, tau 0.08, 5 env steps per update, initial entropy
 # coefficient 0.8 (auto-tuned), observation normalisation, 2 x 128, gamma 0.99.

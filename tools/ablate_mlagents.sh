@@ -1,0 +1,122 @@
+#!/usr/bin/env bash
+# Which of ML-Agents' implementation choices decide the paper's PPO row?
+# Trains PPO-MAR on the paper's scene with the faithful preset
+# (trainer/configs/rarlap_ppo.yaml) and with one choice at a time put back to
+# parkrl's own PPO (leave-one-out), N seeds each; evaluates every run on 200
+# episodes with sampled actions (as reproduce_rarlap.sh) and writes
+# OUT/ablation.md (docs/rarlap/mlagents_fidelity.md explains the choices).
+#
+#   tools/ablate_mlagents.sh [--seeds N] [--steps N] [--episodes N] [--variants "a b"] [--out DIR]
+#
+# Variants: faithful, parkrl (every choice put back), one choice put back
+# each, rollout_normalizer (one more ML-Agents choice added), and two of
+# parkrl's own choices added to the faithful preset (scaled_rewards,
+# no_value_clip). A run folder that is complete is kept, so the script can
+# be stopped and started again.
+set -euo pipefail
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+
+seeds=3
+steps=2000000
+episodes=200
+out="$root/runs/ablation"
+variants=""
+while (($#)); do
+  case "$1" in
+    --seeds) seeds=$2; shift 2 ;;
+    --steps) steps=$2; shift 2 ;;
+    --episodes) episodes=$2; shift 2 ;;
+    --variants) variants=$2; shift 2 ;;
+    --out) out=$2; shift 2 ;;
+    -h|--help) sed -n 2,12p "$0"; exit 0 ;;
+    *) echo "ablate_mlagents: unknown argument '$1'" >&2; exit 2 ;;
+  esac
+done
+
+# name -> the ppo keys it puts back to parkrl's own values (trainer/configs/full_ppo.yaml, ppo.h).
+declare -A override=(
+  [faithful]=""
+  [parkrl]="init: cleanrl, activation: tanh, action_clip: 1, advantage_normalization: minibatch, entropy_over_actions: sum, value_coef: 0.5, observation_clip: 10, clip_end: 0"
+  [no_action_clip]="action_clip: 1"
+  [no_swish]="activation: tanh"
+  [no_init]="init: cleanrl"
+  [no_buffer_advantages]="advantage_normalization: minibatch"
+  [no_value_weight]="value_coef: 0.5"
+  [no_observation_clip]="observation_clip: 10"
+  [no_clip_end]="clip_end: 0"
+  [rollout_normalizer]="normalizer_update: rollout"
+  [scaled_rewards]="scale_rewards: true"
+  [no_value_clip]="clip_value: false"
+)
+declare -A what=(
+  [faithful]="every ML-Agents choice (the rarlap preset)"
+  [parkrl]="none: parkrl's own PPO with the paper's hyperparameters (the previous preset)"
+  [no_action_clip]="the action is clamp(a, -1, 1), not clamp(a, -3, 3) / 3"
+  [no_swish]="tanh hidden layers, not Swish"
+  [no_init]="orthogonal init (gains sqrt 2, 0.01, 1), not Kaiming / 0.2 / Xavier"
+  [no_buffer_advantages]="advantages normalised per minibatch, not over the buffer"
+  [no_value_weight]="value loss weight 0.25 x squared error, not 0.5"
+  [no_observation_clip]="observations clipped at 10 std, not 5"
+  [no_clip_end]="epsilon decays to 0, not 0.1"
+  [rollout_normalizer]="(added) ML-Agents' normaliser timing: it learns once per rollout, the values are re-estimated"
+  [scaled_rewards]="(parkrl's, added) rewards divided by the std of the discounted return"
+  [no_value_clip]="(parkrl's, added) the value loss is not clipped around the old values"
+)
+order="faithful parkrl no_action_clip no_swish no_init no_buffer_advantages no_value_weight no_observation_clip no_clip_end rollout_normalizer scaled_rewards no_value_clip"
+[[ -z $variants ]] && variants=$order
+for v in $variants; do
+  [[ -v "override[$v]" ]] || { echo "ablate_mlagents: unknown variant '$v' (known: $order)" >&2; exit 2; }
+done
+
+if [[ -z "${PARKRL:-}" ]]; then
+  "$root/tools/build.sh"
+  PARKRL="${PARKRL_BUILD_DIR:-$root/build}/src/cli/parkrl"
+fi
+. "$root/tools/setup.sh"
+cd "$root"
+mkdir -p "$out"
+
+for v in $variants; do
+  # The paper's run file with absolute paths and the variant's keys.
+  sed -e "s|\.\./\.\./trainer/|$root/trainer/|" -e "s|\.\./rarlap.yaml|$root/scenarios/rarlap.yaml|" \
+    -e "s|^name: .*|name: ablation_$v|" scenarios/runs/rarlap_ppo.yaml > "$out/$v.yaml"
+  [[ -n ${override[$v]} ]] && echo "ppo: {${override[$v]}}" >> "$out/$v.yaml"
+  for ((s = 1; s <= seeds; ++s)); do
+    run="$out/${v}_s$s"
+    if [[ -f "$run/checkpoint/state.json" ]]; then
+      "$PARKRL" train --resume --out "$run" --steps "$steps" >/dev/null
+    else
+      "$PARKRL" train --config "$out/$v.yaml" --seed "$s" --steps "$steps" --out "$run" --overwrite >/dev/null
+    fi
+    [[ -f "$run/eval/metrics.json" ]] ||
+      "$PARKRL" eval --checkpoint "$run" --scenario scenarios/rarlap.yaml --episodes "$episodes" --seed 1000 \
+        --out "$run/eval" --images 0 --overwrite >/dev/null
+    echo "ablate_mlagents: $v seed $s done"
+  done
+done
+
+# The table: per variant, the seeds' successes, their mean with a bootstrap
+# interval over all episodes (parkrl compare), collisions and final distance.
+for v in $variants; do
+  args=()
+  for ((s = 1; s <= seeds; ++s)); do args+=("$v=$out/${v}_s$s/eval/metrics.json"); done
+  "$PARKRL" compare "${args[@]}" --out "$out/compare_$v.md" >/dev/null
+done
+for v in $variants; do echo "$v=${what[$v]}"; done > "$out/what.txt"
+python3 - "$out" "$seeds" "$steps" "$episodes" "$variants" <<'PY' > "$out/ablation.md.tmp"
+import json, sys
+out, seeds, steps, episodes, variants = sys.argv[1], int(sys.argv[2]), sys.argv[3], sys.argv[4], sys.argv[5].split()
+what = dict(line.split("=", 1) for line in open(f"{out}/what.txt").read().splitlines())
+print(f"| variant | ML-Agents choice put back to parkrl's | success % per seed | mean success % (95 % CI) | collision % | final distance (m) |")
+print("|---|---|---|---|---|---|")
+for v in variants:
+    per = []
+    for s in range(1, seeds + 1):
+        m = json.load(open(f"{out}/{v}_s{s}/eval/metrics.json"))
+        per.append(100.0 * m["success_rate"])
+    row = next(l for l in open(f"{out}/compare_{v}.md") if l.startswith(f"| {v} |"))
+    cells = [c.strip() for c in row.strip().strip("|").split("|")]
+    print(f"| {v} | {what[v]} | {' / '.join(f'{p:.1f}' for p in per)} | {cells[2]} | {cells[3]} | {cells[4]} |")
+PY
+mv "$out/ablation.md.tmp" "$out/ablation.md"
+echo "ablate_mlagents: wrote $out/ablation.md ($seeds seeds x $steps steps, $episodes episodes each)"
