@@ -6,6 +6,7 @@
 #include <cmath>
 #include <thread>
 
+#include "core/json_text.h"
 #include "core/error.h"
 #include "trainer/checkpoint.h"
 #include "trainer/crc32c.h"
@@ -152,7 +153,7 @@ class PpoAgent : public Agent {
     std::copy(log_std.begin(), log_std.end(), ppo_.params().begin() + ppo_.log_std_offset());
     ppo_.adam().m() = get_f32(t, "adam.m", ppo_.params().size(), file);
     ppo_.adam().v() = get_f32(t, "adam.v", ppo_.params().size(), file);
-    ppo_.adam().t() = j.at("adam_t").get<int64_t>();
+    ppo_.adam().t() = integer_at<int64_t>(j, "adam_t", state_file);
     get_stats(t, "obs_stats", ppo_.obs_stats(), j.at("obs_count").get<double>(), file);
     get_stats(t, "return_stats", ppo_.return_stats(), j.at("return_count").get<double>(), file);
     rng_from(ppo_.rng(), j.at("rng"), state_file);
@@ -245,16 +246,18 @@ class SacAgent : public Agent {
     sac_.critic_adam().v() = get_f32(t, "critic_adam.v", sac_.critic_adam().v().size(), file);
     sac_.alpha_adam().m() = get_f32(t, "alpha_adam.m", 1, file);
     sac_.alpha_adam().v() = get_f32(t, "alpha_adam.v", 1, file);
-    sac_.actor_adam().t() = j.at("actor_adam_t").get<int64_t>();
-    sac_.critic_adam().t() = j.at("critic_adam_t").get<int64_t>();
-    sac_.alpha_adam().t() = j.at("alpha_adam_t").get<int64_t>();
-    sac_.log_alpha() = j.at("log_alpha").get<float>();
+    sac_.actor_adam().t() = integer_at<int64_t>(j, "actor_adam_t", state_file);
+    sac_.critic_adam().t() = integer_at<int64_t>(j, "critic_adam_t", state_file);
+    sac_.alpha_adam().t() = integer_at<int64_t>(j, "alpha_adam_t", state_file);
+    const double log_alpha = j.at("log_alpha").get<double>();
+    if (!(std::abs(log_alpha) <= 100.0)) throw_input_error(state_file, 0, "'log_alpha' must be in [-100, 100]");
+    sac_.log_alpha() = static_cast<float>(log_alpha);
     sac_.pending_updates() = j.at("pending_updates").get<double>();
     get_stats(t, "obs_stats", sac_.obs_stats(), j.at("obs_count").get<double>(), file);
     rng_from(sac_.rng(), j.at("rng"), state_file);
-    const int n = j.at("replay_size").get<int>();
+    const int n = integer_at<int>(j, "replay_size", state_file);
     const int64_t o = sac_.observation_size(), a = sac_.action_size();
-    if (!sac_.replay().restore(n, j.at("replay_next").get<int>(), need(t, "replay.obs", {n, o}, file).as_f32(),
+    if (!sac_.replay().restore(n, integer_at<int>(j, "replay_next", state_file), need(t, "replay.obs", {n, o}, file).as_f32(),
                                need(t, "replay.next_obs", {n, o}, file).as_f32(),
                                need(t, "replay.actions", {n, a}, file).as_f32(),
                                need(t, "replay.rewards", {n}, file).as_f32(),

@@ -9,6 +9,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "core/json_text.h"
 #include "core/text_file.h"
 #include "core/rng.h"
 #include "env/checked_generator.h"
@@ -229,10 +230,10 @@ void Curriculum::set_state_json(const std::string& text, const std::string& file
   std::lock_guard<std::mutex> lock(mutex_);
   try {
     const nlohmann::json j = nlohmann::json::parse(text);
-    lesson_ = j.at("lesson").get<int>();
-    lesson_episodes_ = j.at("lesson_episodes").get<int>();
+    lesson_ = integer_at<int>(j, "lesson", file);
+    lesson_episodes_ = integer_at<int>(j, "lesson_episodes", file);
     smoothed_ = j.at("smoothed").get<double>();
-    total_episodes_ = j.at("total_episodes").get<int64_t>();
+    total_episodes_ = integer_at<int64_t>(j, "total_episodes", file);
     const auto recent = j.at("recent").get<std::vector<std::vector<int>>>();
     if (recent.size() != recent_.size() || lesson_ < 0 || lesson_ >= static_cast<int>(spec_.lessons.size())) {
       throw_input_error(file, 0, "the curriculum state does not match the curriculum's " + std::to_string(recent_.size()) +

@@ -2,6 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/json_text.h"
 #include "core/error.h"
 #include "core/rng.h"
 #include "env/checked_generator.h"
@@ -80,8 +81,8 @@ LoadedPolicy load_policy(const std::filesystem::path& run_dir) {
   int action_size = 0;
   std::string agent_state;
   read_state_fields(state_file(run_dir), [&] {
-    p.observation_size = state.at("observation_size").get<int>();
-    action_size = state.at("action_size").get<int>();
+    p.observation_size = integer_at<int>(state, "observation_size", state_file(run_dir));
+    action_size = integer_at<int>(state, "action_size", state_file(run_dir));
     agent_state = state.at("agent").dump();
   });
   // Checked before the networks are allocated: the env's sizes are far smaller.

@@ -125,7 +125,7 @@ MetricsFile load_metrics_file(const std::string& path) {
     f.final_distance_m = j.at("final_distance_m").get<double>();
     f.steps_per_episode = j.at("steps_per_episode").get<double>();
     if (j.contains("training")) {
-      f.training_steps = j["training"].at("steps").get<int64_t>();
+      f.training_steps = integer_at<int64_t>(j["training"], "steps", path);
       f.training_wall_s = j["training"].at("wall_s").get<double>();
     }
     const Json& per = j.at("per_episode");

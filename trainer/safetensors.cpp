@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "core/json_text.h"
 
 namespace parkrl {
 
@@ -96,8 +97,19 @@ TensorMap parse_safetensors(const std::string& bytes, const std::string& file) {
     try {
       Tensor t;
       t.dtype = it.value().at("dtype").get<std::string>();
-      t.shape = it.value().at("shape").get<std::vector<int64_t>>();
-      const auto range = it.value().at("data_offsets").get<std::vector<uint64_t>>();
+      const auto integers = [&](const char* key, auto zero) {
+        std::vector<decltype(zero)> out;
+        const nlohmann::json& list = it.value().at(key);
+        if (!list.is_array()) fail("tensor '" + it.key() + "' has a " + key + " that is not a list");
+        for (const auto& v : list) {
+          const auto x = checked_integer<decltype(zero)>(v);
+          if (!x) fail("tensor '" + it.key() + "' has a " + key + " entry that is not an integer in range");
+          out.push_back(*x);
+        }
+        return out;
+      };
+      t.shape = integers("shape", int64_t{0});
+      const std::vector<uint64_t> range = integers("data_offsets", uint64_t{0});
       if (dtype_size(t.dtype) == 0) fail("tensor '" + it.key() + "' has unsupported dtype " + t.dtype);
       // The element count, bounded by the data before it can overflow.
       uint64_t elements = 1;

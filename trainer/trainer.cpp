@@ -11,6 +11,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "core/json_text.h"
 #include "core/error.h"
 #include "core/rng.h"
 #include "core/text_file.h"
@@ -149,7 +150,7 @@ TrainConfig checkpoint_config(const fs::path& run_dir, std::string* config_text)
   read_state_fields(state_file(run_dir), [&] {
     text = state.at("config_yaml").get<std::string>();
     file = state.at("config_file").get<std::string>();
-    total_steps = state.at("total_steps").get<int64_t>();
+    total_steps = integer_at<int64_t>(state, "total_steps", state_file(run_dir));
   });
   if (config_text != nullptr) *config_text = text;
   TrainConfig cfg = parse_train_config(text, file);
@@ -221,8 +222,8 @@ TrainResult train(TrainConfig cfg, const TrainOptions& opt) {
     read_state_fields(file, [&] {
       agent_state = resume_state.at("agent").dump();
       curriculum_state = resume_state.at("curriculum").dump();
-      steps = resume_state.at("step").get<int64_t>();
-      episodes_total = resume_state.at("episodes").get<int64_t>();
+      steps = integer_at<int64_t>(resume_state, "step", file);
+      episodes_total = integer_at<int64_t>(resume_state, "episodes", file);
       if (!resume_state.at("env_rng").is_array()) throw_input_error(file, 0, "env_rng must be a list");
     });
     agent->restore(resume_from.tensors, agent_state, weights_file(run), file);

@@ -7,7 +7,11 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <cstdint>
+#include <limits>
+#include <optional>
 #include <string>
+#include <utility>
 
 #include "core/error.h"
 
@@ -42,6 +46,33 @@ Json parse_json_text(const std::string& text, const std::string& file) {
     // out_of_range 406: a number beyond a double (a 400-digit integer).
     throw_input_error(file, 0, std::string("bad JSON: ") + err.what());
   }
+}
+
+// A JSON value as an integer of type T, or nothing when it is not an
+// integer that fits T. nlohmann's get<T>() converts a float, or an integer
+// beyond T, with undefined behaviour.
+template <typename T, typename Json>
+std::optional<T> checked_integer(const Json& v) {
+  if (v.is_number_unsigned()) {
+    const uint64_t u = v.template get<uint64_t>();
+    if (std::in_range<T>(u)) return static_cast<T>(u);
+  } else if (v.is_number_integer()) {
+    const int64_t i = v.template get<int64_t>();
+    if (std::in_range<T>(i)) return static_cast<T>(i);
+  }
+  return std::nullopt;
+}
+
+// j[key] as an integer of type T; anything else is bad input that names the
+// key. A missing key throws nlohmann's out_of_range, as at() does.
+template <typename T, typename Json>
+T integer_at(const Json& j, const char* key, const std::string& file) {
+  const Json& v = j.at(key);
+  if (const std::optional<T> x = checked_integer<T>(v)) return *x;
+  throw_input_error(file, 0,
+                    std::string("'") + key + "' must be an integer in [" + std::to_string(std::numeric_limits<T>::min()) +
+                        ", " + std::to_string(std::numeric_limits<T>::max()) + "], found " +
+                        (v.is_number() ? v.dump() : std::string("a ") + v.type_name()));
 }
 
 }  // namespace parkrl

@@ -73,7 +73,7 @@ Episode episode_from_json(const std::string& text, const std::string& file) {
       throw_input_error(file, 0, "not a parkrl.episode.v1 file (format '" + j.at("format").get<std::string>() + "')");
     }
     Episode e;
-    e.scenario_seed = j.at("scenario_seed").get<uint64_t>();
+    e.scenario_seed = integer_at<uint64_t>(j, "scenario_seed", file);
     e.spec_name = j.at("spec_name").get<std::string>();
     e.outcome = outcome_from(j.at("outcome").get<std::string>(), file);
     e.episode_return = j.at("return").get<double>();
@@ -98,7 +98,7 @@ Episode episode_from_json(const std::string& text, const std::string& file) {
       step.pose = {s.at("x").get<double>(), s.at("y").get<double>(), s.at("heading").get<double>()};
       step.speed_m_s = s.at("speed").get<double>();
       step.steer_rad = s.at("steer").get<double>();
-      step.gear = s.at("gear").get<int>();
+      step.gear = integer_at<int>(s, "gear", file);
       step.action = s.at("action").get<std::vector<double>>();
       step.reward = s.at("reward").get<double>();
       step.min_range_m = s.at("min_range").get<double>();

@@ -95,8 +95,8 @@ Scenario scenario_from_json(const std::string& text, const std::string& file) {
     sc.spec_name = j.at("spec_name").get<std::string>();
     sc.lot_name = j.at("lot_name").get<std::string>();
     sc.net_file = j.at("net_file").get<std::string>();
-    sc.seed = j.at("seed").get<uint64_t>();
-    sc.attempt = j.at("attempt").get<int>();
+    sc.seed = integer_at<uint64_t>(j, "seed", file);
+    sc.attempt = integer_at<int>(j, "attempt", file);
     sc.bounds = {vec(j.at("bounds").at("min_m")), vec(j.at("bounds").at("max_m"))};
     const Vec2 extent = sc.bounds.max_m - sc.bounds.min_m;
     if (!(extent.x() >= 0.0 && extent.y() >= 0.0 && extent.x() <= sumo_limits::kMaxLotExtentM &&
@@ -111,7 +111,7 @@ Scenario scenario_from_json(const std::string& text, const std::string& file) {
     const Json& st = j.at("start");
     sc.start = {number(st.at("x_m")), number(st.at("y_m")), number(st.at("heading_rad"))};
     const Json& t = j.at("target");
-    sc.target.slot = t.at("slot").get<int>();
+    sc.target.slot = integer_at<int>(t, "slot", file);
     sc.target.box = box(t.at("box"));
     sc.target.goal_headings_rad = t.at("goal_headings_rad").get<std::vector<double>>();
     sc.target.aisle_end_m = vec(t.at("aisle_end_m"));

@@ -52,5 +52,26 @@ TEST(ScenarioJson, HugeNumbersAreBoundedInput) {
             "s.json: bad JSON: [json.exception.out_of_range.406] number o");
 }
 
+// Found by tools/fuzz.sh scenario_json: an integer field written as a float,
+// or beyond its type (a seed past 2^64 parses as a double), is bad input;
+// nlohmann's own conversion would be undefined behaviour.
+TEST(ScenarioJson, IntegersOutOfTheirRangeAreBadInput) {
+  const ScenarioGenerator gen(load_scenario_spec(test::source_path("scenarios/bay.yaml")));
+  const std::string text = scenario_to_json(gen.generate(3));
+  auto with_seed = [&](const std::string& value) {
+    std::string t = text;
+    const size_t at = t.find("\"seed\": ") + 8;
+    t.replace(at, t.find_first_of(",\n", at) - at, value);
+    return t;
+  };
+  EXPECT_EQ(test::message_of([&] { scenario_from_json(with_seed("18913414364902440083"), "s.json"); }),
+            "s.json: 'seed' must be an integer in [0, 18446744073709551615], found 1.891341436490244e+19");
+  EXPECT_EQ(test::message_of([&] { scenario_from_json(with_seed("-1"), "s.json"); }),
+            "s.json: 'seed' must be an integer in [0, 18446744073709551615], found -1");
+  EXPECT_EQ(test::message_of([&] { scenario_from_json(with_seed("\"3\""), "s.json"); }),
+            "s.json: 'seed' must be an integer in [0, 18446744073709551615], found a string");
+  EXPECT_NO_THROW(scenario_from_json(with_seed("18446744073709551615"), "s.json"));
+}
+
 }  // namespace
 }  // namespace parkrl
