@@ -118,11 +118,11 @@ rule='|---|---|---|---|---|---|---|---|---|---|---|'
   echo "# RARLAP reproduced by parkrl"
   echo
   echo "Made by \`tools/reproduce_rarlap.sh --seeds $seeds --steps $ppo_steps --sac-steps $sac_steps --episodes $episodes --algos \"$algos\"\` on $(date -u +%F)."
-  echo "PPO and SAC with the paper's ML-Agents settings (\`trainer/configs/rarlap_*.yaml\`), its scene (\`scenarios/rarlap.yaml\`),"
+  echo "${algos^^} with the paper's ML-Agents settings as ML-Agents computes them (\`trainer/configs/rarlap_*.yaml\`, docs/rarlap/mlagents_fidelity.md), its scene (\`scenarios/rarlap.yaml\`),"
   echo "steering-only control at 2 m/s, success = the 0.4 m trigger, and parkrl's one change: the heading in eq. 1's third slot."
-  echo "PPO trains $ppo_steps env steps (the paper's budget), SAC $sac_steps (the paper: 2,000,000). $seeds seeds each."
+  echo "PPO trains $ppo_steps env steps, SAC $sac_steps (the paper: 2,000,000 each; only the algorithms in --algos run). $seeds seeds each."
   echo "Each run is evaluated on $episodes episodes; success, collision and final distance are averaged over the seeds' runs,"
-  echo "the interval is a 95 % bootstrap over all their episodes, IQM is across seeds (rliable; with 3 seeds it is their mean)."
+  echo "the interval is a 95 % bootstrap over all their episodes, IQM is across seeds (rliable; with 3 or fewer seeds it is their mean)."
   echo "Training time is wall time on this machine ($(nproc) cores) and grows with anything else running on it."
   echo
   echo "## Deployment metrics: the paper's scene, sampled actions (as ML-Agents deploys)"
