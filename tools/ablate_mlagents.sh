@@ -68,12 +68,7 @@ for v in $variants; do
   [[ -v "override[$v]" ]] || { echo "ablate_mlagents: unknown variant '$v' (known: $order)" >&2; exit 2; }
 done
 
-if [[ -z "${PARKRL:-}" ]]; then
-  "$root/tools/build.sh"
-  PARKRL="${PARKRL_BUILD_DIR:-$root/build}/src/cli/parkrl"
-fi
-. "$root/tools/setup.sh"
-cd "$root"
+. "$root/tools/parkrl_binary.sh"
 mkdir -p "$out"
 
 for v in $variants; do
@@ -107,7 +102,7 @@ python3 - "$out" "$seeds" "$steps" "$episodes" "$variants" <<'PY' > "$out/ablati
 import json, sys
 out, seeds, steps, episodes, variants = sys.argv[1], int(sys.argv[2]), sys.argv[3], sys.argv[4], sys.argv[5].split()
 what = dict(line.split("=", 1) for line in open(f"{out}/what.txt").read().splitlines())
-print(f"| variant | ML-Agents choice put back to parkrl's | success % per seed | mean success % (95 % CI) | collision % | final distance (m) |")
+print(f"| variant | the change against the faithful preset | success % per seed | mean success % (95 % CI) | collision % | final distance (m) |")
 print("|---|---|---|---|---|---|")
 for v in variants:
     per = []

@@ -37,12 +37,7 @@ while (($#)); do
   esac
 done
 
-if [[ -z "${PARKRL:-}" ]]; then
-  "$root/tools/build.sh"
-  PARKRL="${PARKRL_BUILD_DIR:-$root/build}/src/cli/parkrl"
-fi
-. "$root/tools/setup.sh"
-cd "$root"
+. "$root/tools/parkrl_binary.sh"
 mkdir -p "$out"
 
 train() {  # algo reward seed steps
