@@ -6,8 +6,8 @@
 #include <cmath>
 #include <thread>
 
-#include "core/json_text.h"
 #include "core/error.h"
+#include "core/json_text.h"
 #include "trainer/checkpoint.h"
 #include "trainer/crc32c.h"
 

@@ -2,8 +2,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/json_text.h"
 #include "core/error.h"
+#include "core/json_text.h"
 #include "core/rng.h"
 #include "env/checked_generator.h"
 #include "env/parking_env.h"

@@ -11,8 +11,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "core/json_text.h"
 #include "core/error.h"
+#include "core/json_text.h"
 #include "core/rng.h"
 #include "core/text_file.h"
 #include "scenario/spec_yaml.h"
