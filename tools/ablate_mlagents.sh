@@ -33,39 +33,28 @@ while (($#)); do
   esac
 done
 
-# name -> the ppo keys it puts back to parkrl's own values (trainer/configs/full_ppo.yaml, ppo.h).
-declare -A override=(
-  [faithful]=""
-  [parkrl]="init: cleanrl, activation: tanh, action_clip: 1, advantage_normalization: minibatch, entropy_over_actions: sum, value_coef: 0.5, observation_clip: 10, clip_end: 0"
-  [no_action_clip]="action_clip: 1"
-  [no_swish]="activation: tanh"
-  [no_init]="init: cleanrl"
-  [no_buffer_advantages]="advantage_normalization: minibatch"
-  [no_value_weight]="value_coef: 0.5"
-  [no_observation_clip]="observation_clip: 10"
-  [no_clip_end]="clip_end: 0"
-  [rollout_normalizer]="normalizer_update: rollout"
-  [scaled_rewards]="scale_rewards: true"
-  [no_value_clip]="clip_value: false"
+# name -> "the ppo keys it sets | what that changes" (parkrl's own values are
+# those of trainer/configs/full_ppo.yaml and ppo.h).
+declare -A variant=(
+  [faithful]="|every ML-Agents choice (the rarlap preset)"
+  [parkrl]="init: cleanrl, activation: tanh, action_clip: 1, advantage_normalization: minibatch, entropy_over_actions: sum, value_coef: 0.5, observation_clip: 10, clip_end: 0|none: parkrl's own PPO with the paper's hyperparameters (the previous preset)"
+  [no_action_clip]="action_clip: 1|the action is clamp(a, -1, 1), not clamp(a, -3, 3) / 3"
+  [no_swish]="activation: tanh|tanh hidden layers, not Swish"
+  [no_init]="init: cleanrl|orthogonal init (gains sqrt 2, 0.01, 1), not Kaiming / 0.2 / Xavier"
+  [no_buffer_advantages]="advantage_normalization: minibatch|advantages normalised per minibatch, not over the buffer"
+  [no_value_weight]="value_coef: 0.5|value loss weight 0.25 x squared error, not 0.5"
+  [no_observation_clip]="observation_clip: 10|observations clipped at 10 std, not 5"
+  [no_clip_end]="clip_end: 0|epsilon decays to 0, not 0.1"
+  [rollout_normalizer]="normalizer_update: rollout|(added) ML-Agents' normaliser timing: it learns once per rollout, the values are re-estimated"
+  [scaled_rewards]="scale_rewards: true|(parkrl's, added) rewards divided by the std of the discounted return"
+  [no_value_clip]="clip_value: false|(parkrl's, added) the value loss is not clipped around the old values"
 )
-declare -A what=(
-  [faithful]="every ML-Agents choice (the rarlap preset)"
-  [parkrl]="none: parkrl's own PPO with the paper's hyperparameters (the previous preset)"
-  [no_action_clip]="the action is clamp(a, -1, 1), not clamp(a, -3, 3) / 3"
-  [no_swish]="tanh hidden layers, not Swish"
-  [no_init]="orthogonal init (gains sqrt 2, 0.01, 1), not Kaiming / 0.2 / Xavier"
-  [no_buffer_advantages]="advantages normalised per minibatch, not over the buffer"
-  [no_value_weight]="value loss weight 0.25 x squared error, not 0.5"
-  [no_observation_clip]="observations clipped at 10 std, not 5"
-  [no_clip_end]="epsilon decays to 0, not 0.1"
-  [rollout_normalizer]="(added) ML-Agents' normaliser timing: it learns once per rollout, the values are re-estimated"
-  [scaled_rewards]="(parkrl's, added) rewards divided by the std of the discounted return"
-  [no_value_clip]="(parkrl's, added) the value loss is not clipped around the old values"
-)
+keys() { echo "${variant[$1]%%|*}"; }
+what() { echo "${variant[$1]#*|}"; }
 order="faithful parkrl no_action_clip no_swish no_init no_buffer_advantages no_value_weight no_observation_clip no_clip_end rollout_normalizer scaled_rewards no_value_clip"
 [[ -z $variants ]] && variants=$order
 for v in $variants; do
-  [[ -v "override[$v]" ]] || { echo "ablate_mlagents: unknown variant '$v' (known: $order)" >&2; exit 2; }
+  [[ -v "variant[$v]" ]] || { echo "ablate_mlagents: unknown variant '$v' (known: $order)" >&2; exit 2; }
 done
 
 . "$root/tools/parkrl_binary.sh"
@@ -75,7 +64,7 @@ for v in $variants; do
   # The paper's run file with absolute paths and the variant's keys.
   sed -e "s|\.\./\.\./trainer/|$root/trainer/|" -e "s|\.\./rarlap.yaml|$root/scenarios/rarlap.yaml|" \
     -e "s|^name: .*|name: ablation_$v|" scenarios/runs/rarlap_ppo.yaml > "$out/$v.yaml"
-  [[ -n ${override[$v]} ]] && echo "ppo: {${override[$v]}}" >> "$out/$v.yaml"
+  [[ -n $(keys "$v") ]] && echo "ppo: {$(keys "$v")}" >> "$out/$v.yaml"
   for ((s = 1; s <= seeds; ++s)); do
     run="$out/${v}_s$s"
     if [[ -f "$run/checkpoint/state.json" ]]; then
@@ -97,11 +86,13 @@ for v in $variants; do
   for ((s = 1; s <= seeds; ++s)); do args+=("$v=$out/${v}_s$s/eval/metrics.json"); done
   "$PARKRL" compare "${args[@]}" --out "$out/compare_$v.md" >/dev/null
 done
-for v in $variants; do echo "$v=${what[$v]}"; done > "$out/what.txt"
-python3 - "$out" "$seeds" "$steps" "$episodes" "$variants" <<'PY' > "$out/ablation.md.tmp"
+described=()
+for v in $variants; do described+=("$v=$(what "$v")"); done
+python3 - "$out" "$seeds" "${described[@]}" <<'PY' > "$out/ablation.md.tmp"
 import json, sys
-out, seeds, steps, episodes, variants = sys.argv[1], int(sys.argv[2]), sys.argv[3], sys.argv[4], sys.argv[5].split()
-what = dict(line.split("=", 1) for line in open(f"{out}/what.txt").read().splitlines())
+out, seeds = sys.argv[1], int(sys.argv[2])
+what = dict(arg.split("=", 1) for arg in sys.argv[3:])
+variants = list(what)
 print(f"| variant | the change against the faithful preset | success % per seed | mean success % (95 % CI) | collision % | final distance (m) |")
 print("|---|---|---|---|---|---|")
 for v in variants:

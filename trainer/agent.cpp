@@ -4,10 +4,10 @@
 
 #include <charconv>
 #include <cmath>
-#include <thread>
 
 #include "core/error.h"
 #include "core/json_text.h"
+#include "core/threads.h"
 #include "trainer/checkpoint.h"
 #include "trainer/crc32c.h"
 
@@ -175,7 +175,7 @@ class PpoAgent : public Agent {
 class SacAgent : public Agent {
  public:
   SacAgent(const TrainConfig& cfg, int obs, int act) : sac_(cfg.sac, obs, act, cfg.seed) {
-    sac_.set_threads(cfg.threads <= 0 ? static_cast<int>(std::thread::hardware_concurrency()) : cfg.threads);
+    sac_.set_threads(resolve_threads(cfg.threads));
   }
 
   int64_t iterate(BatchEnv& env, int64_t steps_done, double, EpisodeStats* episodes, LogRow* log) override {

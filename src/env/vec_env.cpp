@@ -2,16 +2,16 @@
 
 #include <algorithm>
 #include <exception>
-#include <thread>
 
 #include "core/error.h"
+#include "core/threads.h"
 
 namespace parkrl {
 
 VecEnv::VecEnv(const EnvConfig& config, std::shared_ptr<const ScenarioSampler> sampler, int num_envs, uint64_t seed,
                int threads) {
   if (num_envs < 1) throw InputError("env: the number of environments must be >= 1");
-  threads_ = threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  threads_ = resolve_threads(threads);
   threads_ = std::min(threads_, num_envs);
   for (int i = 0; i < num_envs; ++i) envs_.push_back(std::make_unique<ParkingEnv>(config, sampler, seed, i));
   obs_size_ = spec().observation_size;
