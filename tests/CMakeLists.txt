@@ -1,6 +1,11 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# Tiny environments with known optima for the learners' tests (support/).
+add_library(parkrl_test_support support/probe_envs.cpp)
+target_include_directories(parkrl_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(parkrl_test_support PUBLIC parkrl_rl)
+
 add_executable(parkrl_tests
   core/geometry_test.cpp
   core/rng_test.cpp
@@ -19,14 +24,14 @@ add_executable(parkrl_tests
   env/reward_test.cpp
   env/parking_env_test.cpp
   env/scripted_driver_test.cpp
-  trainer/math_test.cpp
-  trainer/ppo_test.cpp
-  trainer/sac_test.cpp
-  trainer/checkpoint_test.cpp
+  trainer/rl/math_test.cpp
+  trainer/rl/ppo_test.cpp
+  trainer/rl/sac_test.cpp
+  trainer/io/checkpoint_test.cpp
   trainer/train_test.cpp
   trainer/curriculum_test.cpp
-  trainer/metrics_test.cpp
-  trainer/synced_stats_test.cpp
+  trainer/stats/metrics_test.cpp
+  trainer/rl/synced_stats_test.cpp
   render/episode_view_test.cpp
   sim/ray_scanner_test.cpp
   plan/reeds_shepp_test.cpp
@@ -36,9 +41,13 @@ add_executable(parkrl_tests
   env/planner_driver_test.cpp
   env/route_guide_test.cpp
   trainer/imitation_test.cpp
+  trainer/rl/rank_payload_test.cpp
+  trainer/io/progress_log_test.cpp
+  trainer/stats/metrics_report_test.cpp
+  trainer/stats/comparison_test.cpp
 )
 target_include_directories(parkrl_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(parkrl_tests PRIVATE parkrl_trainer parkrl_env parkrl_plan parkrl_sim_pcl parkrl_sim parkrl_scenario parkrl_render parkrl_sumo SUMO::libsumocpp nlohmann_json::nlohmann_json GTest::gtest_main)
+target_link_libraries(parkrl_tests PRIVATE parkrl_test_support parkrl_trainer parkrl_env parkrl_plan parkrl_sim_pcl parkrl_sim parkrl_scenario parkrl_render parkrl_sumo SUMO::libsumocpp nlohmann_json::nlohmann_json GTest::gtest_main)
 target_compile_definitions(parkrl_tests PRIVATE
   PARKRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}" PARKRL_BINARY="$<TARGET_FILE:parkrl>")
 gtest_discover_tests(parkrl_tests PROPERTIES ENVIRONMENT "SUMO_HOME=/usr/share/sumo" DISCOVERY_TIMEOUT 60)
@@ -51,7 +60,7 @@ if(TARGET MPI::MPI_CXX AND PARKRL_MPI)
   find_program(PARKRL_MPIRUN mpirun)
   add_executable(parkrl_mpi_check mpi/mpi_check.cpp)
   target_include_directories(parkrl_mpi_check PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(parkrl_mpi_check PRIVATE parkrl_trainer)
+  target_link_libraries(parkrl_mpi_check PRIVATE parkrl_test_support parkrl_trainer)
   if(PARKRL_MPIRUN)
     add_test(NAME mpi.two_ranks
       COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi/mpi_test.sh $<TARGET_FILE:parkrl_mpi_check> $<TARGET_FILE:parkrl> ${PROJECT_SOURCE_DIR})

@@ -6,7 +6,10 @@
 # episodes with sampled actions (as reproduce_rarlap.sh) and writes
 # OUT/ablation.md (docs/rarlap/mlagents_fidelity.md explains the choices).
 #
-#   tools/ablate_mlagents.sh [--seeds N] [--steps N] [--episodes N] [--variants "a b"] [--out DIR]
+#   tools/ablate_mlagents.sh [--seeds N] [--steps N] [--episodes N] [--variants "a b"] [--threads N] [--out DIR]
+#
+# --threads 1 lets two invocations with different --variants share 2 cores
+# (the bytes do not depend on the thread count).
 #
 # Variants: faithful, parkrl (every choice put back), one choice put back
 # each, rollout_normalizer (one more ML-Agents choice added), and two of
@@ -21,12 +24,14 @@ steps=2000000
 episodes=200
 out="$root/runs/ablation"
 variants=""
+threads=2
 while (($#)); do
   case "$1" in
     --seeds) seeds=$2; shift 2 ;;
     --steps) steps=$2; shift 2 ;;
     --episodes) episodes=$2; shift 2 ;;
     --variants) variants=$2; shift 2 ;;
+    --threads) threads=$2; shift 2 ;;
     --out) out=$2; shift 2 ;;
     -h|--help) sed -n 2,12p "$0"; exit 0 ;;
     *) echo "ablate_mlagents: unknown argument '$1'" >&2; exit 2 ;;
@@ -68,9 +73,9 @@ for v in $variants; do
   for ((s = 1; s <= seeds; ++s)); do
     run="$out/${v}_s$s"
     if [[ -f "$run/checkpoint/state.json" ]]; then
-      "$PARKRL" train --resume --out "$run" --steps "$steps" >/dev/null
+      "$PARKRL" train --resume --out "$run" --steps "$steps" --threads "$threads" >/dev/null
     else
-      "$PARKRL" train --config "$out/$v.yaml" --seed "$s" --steps "$steps" --out "$run" --overwrite >/dev/null
+      "$PARKRL" train --config "$out/$v.yaml" --seed "$s" --steps "$steps" --threads "$threads" --out "$run" --overwrite >/dev/null
     fi
     [[ -f "$run/eval/metrics.json" ]] ||
       "$PARKRL" eval --checkpoint "$run" --scenario scenarios/rarlap.yaml --episodes "$episodes" --seed 1000 \

@@ -8,8 +8,8 @@
 #include "core/error.h"
 #include "core/json_text.h"
 #include "core/threads.h"
-#include "trainer/checkpoint.h"
-#include "trainer/crc32c.h"
+#include "trainer/io/checkpoint.h"
+#include "trainer/io/crc32c.h"
 
 namespace parkrl {
 

@@ -8,16 +8,15 @@
 #include <utility>
 #include <vector>
 
-#include "trainer/batch_env.h"
-#include "trainer/communicator.h"
-#include "trainer/ppo.h"
-#include "trainer/safetensors.h"
-#include "trainer/sac.h"
+#include "trainer/io/progress_log.h"
+#include "trainer/io/safetensors.h"
+#include "trainer/rl/batch_env.h"
+#include "trainer/rl/communicator.h"
+#include "trainer/rl/ppo.h"
+#include "trainer/rl/sac.h"
 #include "trainer/train_config.h"
 
 namespace parkrl {
-
-using LogRow = std::vector<std::pair<std::string, double>>;
 
 class Agent {
  public:

@@ -20,7 +20,7 @@
 
 #include "env/scenario_sampler.h"
 #include "scenario/generator.h"
-#include "trainer/batch_env.h"
+#include "trainer/rl/batch_env.h"
 
 namespace parkrl {
 

@@ -8,7 +8,7 @@
 #include "env/checked_generator.h"
 #include "env/parking_env.h"
 #include "env/shot_assist.h"
-#include "trainer/checkpoint.h"
+#include "trainer/io/checkpoint.h"
 #include "trainer/trainer.h"
 
 namespace parkrl {

@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "trainer/curriculum.h"
-#include "trainer/ppo.h"
+#include "trainer/rl/ppo.h"
 #include "trainer/train_config.h"
 
 namespace parkrl {

@@ -4,7 +4,7 @@
 #include <memory>
 
 #include "env/vec_env.h"
-#include "trainer/batch_env.h"
+#include "trainer/rl/batch_env.h"
 
 namespace parkrl {
 

@@ -9,8 +9,8 @@
 #include <string>
 
 #include "env/env_config.h"
-#include "trainer/ppo.h"
-#include "trainer/sac.h"
+#include "trainer/rl/ppo.h"
+#include "trainer/rl/sac.h"
 
 namespace parkrl {
 

@@ -11,7 +11,7 @@
 #include <ostream>
 #include <string>
 
-#include "trainer/communicator.h"
+#include "trainer/rl/communicator.h"
 #include "trainer/train_config.h"
 
 namespace parkrl {

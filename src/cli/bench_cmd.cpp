@@ -21,8 +21,8 @@
 #include "scenario/vehicle_presets.h"
 #include "sim/bench_drive.h"
 #include "trainer/agent.h"
-#include "trainer/communicator.h"
 #include "trainer/parking_batch_env.h"
+#include "trainer/rl/communicator.h"
 #include "trainer/train_config.h"
 
 namespace parkrl {

@@ -11,9 +11,9 @@
 
 #include "cli/atomic_dir.h"
 #include "cli/commands.h"
-#include "core/text_file.h"
 #include "core/error.h"
-#include "trainer/comparison.h"
+#include "core/text_file.h"
+#include "trainer/stats/comparison.h"
 
 namespace parkrl {
 

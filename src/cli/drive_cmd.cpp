@@ -26,8 +26,8 @@
 #include "scenario/scenario_json.h"
 #include "scenario/spec_yaml.h"
 #include "trainer/evaluate.h"
-#include "trainer/metrics.h"
-#include "trainer/metrics_report.h"
+#include "trainer/stats/metrics.h"
+#include "trainer/stats/metrics_report.h"
 
 namespace parkrl {
 

@@ -10,17 +10,17 @@
 
 #include "cli/atomic_dir.h"
 #include "cli/commands.h"
-#include "core/error.h"
 #include "cli/episode_caption.h"
+#include "core/error.h"
 #include "render/episode_view.h"
 #include "scenario/episode_json.h"
 #include "scenario/scenario_json.h"
 #include "scenario/spec_yaml.h"
 #include "trainer/evaluate.h"
 #include "trainer/imitation.h"
-#include "trainer/metrics.h"
-#include "trainer/metrics_report.h"
-#include "trainer/progress_log.h"
+#include "trainer/io/progress_log.h"
+#include "trainer/stats/metrics.h"
+#include "trainer/stats/metrics_report.h"
 
 namespace parkrl {
 

@@ -7,7 +7,7 @@
 
 #include "cli/commands.h"
 #include "core/error.h"
-#include "trainer/communicator.h"
+#include "trainer/rl/communicator.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"parkrl: learn to park a car in SUMO-defined lots", "parkrl"};

@@ -22,9 +22,9 @@
 #include "scenario/episode_json.h"
 #include "scenario/scenario_json.h"
 #include "scenario/spec_yaml.h"
-#include "trainer/comparison.h"
 #include "trainer/evaluate.h"
-#include "trainer/progress_log.h"
+#include "trainer/io/progress_log.h"
+#include "trainer/stats/comparison.h"
 
 namespace parkrl {
 

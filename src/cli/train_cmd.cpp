@@ -11,10 +11,10 @@
 #include <memory>
 #include <sstream>
 
-#include "core/text_file.h"
 #include "cli/commands.h"
 #include "core/error.h"
-#include "trainer/communicator.h"
+#include "core/text_file.h"
+#include "trainer/rl/communicator.h"
 #include "trainer/trainer.h"
 
 namespace parkrl {
@@ -41,9 +41,13 @@ int run_train(const TrainFlags& f) {
   TrainConfig cfg;
   std::string text;
   if (f.resume) {
-    if (!f.reward.empty() || !f.algo.empty()) throw InputError("--reward and --algo cannot change on --resume");
+    if (!f.reward.empty() || !f.algo.empty() || f.seed >= 0 || f.envs > 0) {
+      throw InputError("--reward, --algo, --seed and --envs cannot change on --resume");
+    }
     if (f.out_dir.empty()) throw InputError("--resume needs --out (the run folder to continue)");
     cfg = checkpoint_config(f.out_dir, &text);
+    // The thread count changes speed only, never bytes (the determinism tests).
+    if (f.threads >= 0) cfg.threads = f.threads;
   } else {
     if (f.config_file.empty()) throw InputError("--config is required (a run YAML, e.g. scenarios/runs/rarlap_ppo.yaml)");
     text = read_text_file(f.config_file);

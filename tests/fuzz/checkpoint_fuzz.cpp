@@ -7,7 +7,7 @@
 #include <fstream>
 
 #include "fuzz_input.h"
-#include "trainer/checkpoint.h"
+#include "trainer/io/checkpoint.h"
 
 namespace {
 

@@ -18,12 +18,12 @@
 
 #include "core/rng.h"
 #include "core/text_file.h"
-#include "trainer/checkpoint.h"
-#include "trainer/communicator.h"
-#include "trainer/crc32c.h"
-#include "trainer/ppo.h"
-#include "trainer/probe_envs.h"
-#include "trainer/sac.h"
+#include "support/probe_envs.h"
+#include "trainer/io/checkpoint.h"
+#include "trainer/io/crc32c.h"
+#include "trainer/rl/communicator.h"
+#include "trainer/rl/ppo.h"
+#include "trainer/rl/sac.h"
 #include "trainer/trainer.h"
 
 namespace parkrl {

@@ -4,8 +4,8 @@
 
 #include <filesystem>
 
-#include "test_paths.h"
 #include "scenario/spec_yaml.h"
+#include "test_paths.h"
 #include "trainer/train_config.h"
 
 namespace parkrl {

@@ -7,8 +7,8 @@
 #include <filesystem>
 
 #include "test_paths.h"
-#include "trainer/checkpoint.h"
 #include "trainer/curriculum.h"
+#include "trainer/io/checkpoint.h"
 
 namespace parkrl {
 namespace {

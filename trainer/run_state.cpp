@@ -1,0 +1,144 @@
+#include "trainer/run_state.h"
+
+#include <nlohmann/json.hpp>
+
+#include <charconv>
+#include <fstream>
+#include <vector>
+
+#include "core/error.h"
+#include "core/json_text.h"
+#include "trainer/rl/rank_payload.h"
+
+namespace parkrl {
+
+namespace fs = std::filesystem;
+using Json = nlohmann::json;
+
+namespace {
+
+// The fields of a rank's own state: the agent's scalars and the env RNGs
+// (unsigned 64-bit numbers as strings: JSON numbers are doubles to many readers).
+Json rank_state(Agent& agent, const ParkingBatchEnv& env) {
+  Json state;
+  state["agent"] = Json::parse(agent.state_json());
+  std::vector<std::string> rng;
+  for (uint64_t w : env.rng_state()) rng.push_back(std::to_string(w));
+  state["env_rng"] = rng;
+  return state;
+}
+
+std::vector<uint64_t> read_env_rng(const Json& state, const std::string& file, int envs) {
+  std::vector<uint64_t> rng;
+  read_state_fields(file, [&] {
+    if (!state.at("env_rng").is_array()) throw_input_error(file, 0, "env_rng must be a list");
+  });
+  for (const Json& w : state.at("env_rng")) {
+    const std::string text = w.is_string() ? w.get<std::string>() : w.dump();
+    uint64_t v = 0;
+    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+    if (!w.is_string() || ec != std::errc() || end != text.data() + text.size()) {
+      throw_input_error(file, 0, "env_rng: expected unsigned 64-bit numbers as strings, found " + w.dump());
+    }
+    rng.push_back(v);
+  }
+  if (rng.size() != static_cast<size_t>(4 * envs)) throw_input_error(file, 0, "env RNG state does not match the env count");
+  return rng;
+}
+
+}  // namespace
+
+ResumePoint prepare_run_folder(const fs::path& run, const TrainOptions& opt, Communicator& comm) {
+  ResumePoint from;
+  std::string folder_error;
+  if (comm.root()) {
+    try {
+      if (opt.resume) {
+        from.checkpoint = load_checkpoint(run);
+        from.state_json = from.checkpoint.state_json;
+        int saved_ranks = 1;
+        read_state_fields(state_file(run), [&] { saved_ranks = Json::parse(from.state_json).value("ranks", 1); });
+        if (saved_ranks != comm.size()) {
+          throw InputError(state_file(run) + ": written by " + std::to_string(saved_ranks) +
+                           " rank(s); resume it with as many (started with " + std::to_string(comm.size()) + ")");
+        }
+      } else {
+        if (fs::exists(run) && !opt.overwrite) {
+          throw InputError(run.string() + ": already exists; choose another --out, pass --overwrite, or --resume it");
+        }
+        fs::remove_all(run);
+        fs::create_directories(run);
+        std::ofstream(run / "config.yaml") << opt.config_text;
+      }
+    } catch (const InputError& e) {
+      folder_error = e.what();
+    }
+  }
+  comm.broadcast(&folder_error, 0);
+  if (!folder_error.empty()) throw SharedInputError(folder_error);
+  if (opt.resume && !comm.root()) {
+    // The other ranks' own state (a shared file system holds the run folder).
+    from.checkpoint = load_rank_checkpoint(run, comm.rank());
+    Json state = Json::parse(load_checkpoint(run).state_json);
+    const Json mine = Json::parse(from.checkpoint.state_json);
+    state["agent"] = mine.at("agent");
+    state["env_rng"] = mine.at("env_rng");
+    from.state_json = state.dump();
+  }
+  return from;
+}
+
+RunCounters restore_run(const ResumePoint& from, const fs::path& run, int envs, Agent& agent, ParkingBatchEnv& env,
+                        Curriculum& curriculum) {
+  const std::string file = state_file(run);
+  const Json state = Json::parse(from.state_json);
+  RunCounters counters;
+  std::string agent_state, curriculum_state;
+  read_state_fields(file, [&] {
+    agent_state = state.at("agent").dump();
+    curriculum_state = state.at("curriculum").dump();
+    counters.steps = integer_at<int64_t>(state, "step", file);
+    counters.episodes = integer_at<int64_t>(state, "episodes", file);
+  });
+  agent.restore(from.checkpoint.tensors, agent_state, weights_file(run), file);
+  env.set_rng_state(read_env_rng(state, file, envs));
+  curriculum.set_state_json(curriculum_state, file);
+  return counters;
+}
+
+void save_run_checkpoint(const fs::path& run, const TrainConfig& cfg, const std::string& config_text,
+                         const RunCounters& counters, Agent& agent, ParkingBatchEnv& env, Curriculum& curriculum,
+                         Communicator& comm) {
+  std::string mine;
+  if (!comm.root()) {
+    PayloadWriter w;
+    w.put_bytes(safetensors_bytes(agent.tensors()));
+    w.put_bytes(rank_state(agent, env).dump());
+    mine = w.bytes();
+  }
+  const std::vector<std::string> parts = comm.size() > 1 ? comm.gather(mine, 0) : std::vector<std::string>{};
+  if (!comm.root()) return;
+  Json state = rank_state(agent, env);
+  state["format"] = "parkrl.checkpoint.v1";
+  state["algo"] = to_string(cfg.algo);
+  state["step"] = counters.steps;
+  state["total_steps"] = cfg.total_steps;
+  state["episodes"] = counters.episodes;
+  state["config_file"] = fs::absolute(cfg.file).string();
+  state["config_yaml"] = config_text;
+  state["observation_size"] = env.observation_size();
+  state["action_size"] = env.action_size();
+  state["curriculum"] = Json::parse(curriculum.state_json());
+  state["lesson"] = curriculum.lesson_name(curriculum.lesson());
+  std::vector<RankCheckpoint> others;
+  for (size_t r = 1; r < parts.size(); ++r) {
+    PayloadReader reader(parts[r]);
+    RankCheckpoint rank;
+    rank.weights_bytes = reader.get_bytes();
+    rank.state_json = reader.get_bytes();
+    others.push_back(std::move(rank));
+  }
+  save_checkpoint(run, agent.tensors(), state.dump(), others);
+}
+
+}  // namespace parkrl
