@@ -19,7 +19,7 @@ using Json = nlohmann::json;
 
 // An MLP's layers as named row-major tensors (Python users read
 // weight[out, in] as PyTorch does).
-void put_mlp(TensorMap* t, const std::string& prefix, Mlp<float>& net) {
+void put_mlp(TensorMap* t, const std::string& prefix, const Mlp<float>& net) {
   for (int l = 0; l < net.layers(); ++l) {
     const Eigen::MatrixXf w = net.weight(l);
     const Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> rm = w;
@@ -43,13 +43,14 @@ const Tensor& need(const TensorMap& t, const std::string& name, std::vector<int6
   return it->second;
 }
 
-void get_mlp(const TensorMap& t, const std::string& prefix, Mlp<float>& net, const std::string& file) {
+// The layers of `net` from the tensors into `params`, the net's span of a
+// copy of the learner's parameters.
+void get_mlp(const TensorMap& t, const std::string& prefix, const Mlp<float>& net, float* params, const std::string& file) {
   for (int l = 0; l < net.layers(); ++l) {
     const int rows = net.sizes()[l + 1], cols = net.sizes()[l];
     const std::vector<float> w = need(t, prefix + "." + std::to_string(l) + ".weight", {rows, cols}, file).as_f32();
-    net.weight(l) = Eigen::Map<const Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(w.data(), rows, cols);
     const std::vector<float> b = need(t, prefix + "." + std::to_string(l) + ".bias", {rows}, file).as_f32();
-    net.bias(l) = Eigen::Map<const Eigen::VectorXf>(b.data(), rows);
+    net.store_layer(params, l, w.data(), b.data());
   }
 }
 
@@ -118,10 +119,8 @@ class PpoAgent : public Agent {
   void act_sampled(const float* obs, int n, Rng& rng, float* actions) override { ppo_.act_sampled(obs, n, rng, actions); }
   TensorMap tensors() override {
     TensorMap t;
-    Mlp<float>& actor = const_cast<Mlp<float>&>(ppo_.actor());
-    Mlp<float>& critic = const_cast<Mlp<float>&>(ppo_.critic());
-    put_mlp(&t, "actor", actor);
-    put_mlp(&t, "critic", critic);
+    put_mlp(&t, "actor", ppo_.actor());
+    put_mlp(&t, "critic", ppo_.critic());
     std::vector<float> log_std(ppo_.params().begin() + ppo_.log_std_offset(), ppo_.params().begin() + ppo_.critic_offset());
     put_vec(&t, "log_std", log_std);
     put_vec(&t, "adam.m", ppo_.adam().m());
@@ -145,12 +144,12 @@ class PpoAgent : public Agent {
   }
   void restore_impl(const TensorMap& t, const std::string& state, const std::string& file, const std::string& state_file) {
     const Json j = Json::parse(state);
-    Mlp<float>& actor = const_cast<Mlp<float>&>(ppo_.actor());
-    Mlp<float>& critic = const_cast<Mlp<float>&>(ppo_.critic());
-    get_mlp(t, "actor", actor, file);
-    get_mlp(t, "critic", critic, file);
+    std::vector<float> params(ppo_.params().begin(), ppo_.params().end());
+    get_mlp(t, "actor", ppo_.actor(), params.data() + ppo_.actor_offset(), file);
+    get_mlp(t, "critic", ppo_.critic(), params.data() + ppo_.critic_offset(), file);
     const std::vector<float> log_std = get_f32(t, "log_std", ppo_.action_size(), file);
-    std::copy(log_std.begin(), log_std.end(), ppo_.params().begin() + ppo_.log_std_offset());
+    std::copy(log_std.begin(), log_std.end(), params.begin() + ppo_.log_std_offset());
+    ppo_.set_params(params);
     ppo_.adam().m() = get_f32(t, "adam.m", ppo_.params().size(), file);
     ppo_.adam().v() = get_f32(t, "adam.v", ppo_.params().size(), file);
     ppo_.adam().t() = integer_at<int64_t>(j, "adam_t", state_file);
@@ -162,7 +161,7 @@ class PpoAgent : public Agent {
   bool finite() override { return all_finite(ppo_.params()); }
   void set_communicator(Communicator* comm) override { ppo_.set_communicator(comm); }
   void reseed_local(uint64_t seed) override { ppo_.rng() = Rng(seed); }
-  void broadcast_weights(Communicator& comm) override { comm.broadcast(ppo_.params().data(), ppo_.params().size(), 0); }
+  void broadcast_weights(Communicator& comm) override { ppo_.broadcast_params(comm, 0); }
   uint32_t weights_checksum() override { return crc32c(ppo_.params().data(), ppo_.params().size() * sizeof(float)); }
   Ppo* ppo() override { return &ppo_; }
 
@@ -196,7 +195,7 @@ class SacAgent : public Agent {
   void act_sampled(const float* obs, int n, Rng& rng, float* actions) override { sac_.act_sampled(obs, n, rng, actions); }
   TensorMap tensors() override {
     TensorMap t;
-    put_mlp(&t, "actor", const_cast<Mlp<float>&>(sac_.actor()));
+    put_mlp(&t, "actor", sac_.actor());
     put_vec(&t, "params", sac_.params());
     put_vec(&t, "target_params", sac_.target_params());
     put_vec(&t, "actor_adam.m", sac_.actor_adam().m());
@@ -236,10 +235,8 @@ class SacAgent : public Agent {
   }
   void restore_impl(const TensorMap& t, const std::string& state, const std::string& file, const std::string& state_file) {
     const Json j = Json::parse(state);
-    const std::vector<float> params = get_f32(t, "params", sac_.params().size(), file);
-    const std::vector<float> target = get_f32(t, "target_params", sac_.target_params().size(), file);
-    sac_.params().assign(params.begin(), params.end());
-    sac_.target_params().assign(target.begin(), target.end());
+    sac_.set_params(get_f32(t, "params", sac_.params().size(), file));
+    sac_.set_target_params(get_f32(t, "target_params", sac_.target_params().size(), file));
     sac_.actor_adam().m() = get_f32(t, "actor_adam.m", sac_.actor_adam().m().size(), file);
     sac_.actor_adam().v() = get_f32(t, "actor_adam.v", sac_.actor_adam().v().size(), file);
     sac_.critic_adam().m() = get_f32(t, "critic_adam.m", sac_.critic_adam().m().size(), file);
@@ -264,17 +261,11 @@ class SacAgent : public Agent {
                                need(t, "replay.terminated", {n}, file).as_f32())) {
       throw_input_error(file, 0, "the replay buffer does not fit the configured buffer_size");
     }
-    // The params vectors were replaced: rebind the networks to the new storage.
-    sac_.rebind();
   }
   bool finite() override { return all_finite(sac_.params()) && std::isfinite(sac_.log_alpha()); }
   void set_communicator(Communicator* comm) override { sac_.set_communicator(comm); }
   void reseed_local(uint64_t seed) override { sac_.rng() = Rng(seed); }
-  void broadcast_weights(Communicator& comm) override {
-    comm.broadcast(sac_.params().data(), sac_.params().size(), 0);
-    comm.broadcast(sac_.target_params().data(), sac_.target_params().size(), 0);
-    comm.broadcast(&sac_.log_alpha(), 1, 0);
-  }
+  void broadcast_weights(Communicator& comm) override { sac_.broadcast_weights(comm, 0); }
   uint32_t weights_checksum() override {
     Crc32c crc;
     crc.update(sac_.params().data(), sac_.params().size() * sizeof(float));

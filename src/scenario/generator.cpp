@@ -19,6 +19,9 @@ LotSpec load_spec_lot(const ScenarioSpec& spec) {
 
 namespace {
 
+// Parallel slots lie within about 25 degrees of their lane (cos 25 deg = 0.906).
+constexpr double kParallelSlotCos = 0.9;
+
 double draw(const Range& r, Rng& rng) { return r.lo == r.hi ? r.lo : rng.uniform(r.lo, r.hi); }
 
 struct LaneHit {
@@ -101,8 +104,7 @@ SlotApproach approach(const OrientedBox& slot, const std::vector<ScenarioLane>& 
   const Vec2 h = heading_dir(slot.heading_rad);
   const Vec2 l(-h.y(), h.x());
   const Vec2 to_lane = hit.projection.point_m - slot.centre_m;
-  // Parallel slots lie within about 25 degrees of their lane.
-  const bool parallel = std::abs(h.dot(lane_dir)) > 0.9;
+  const bool parallel = std::abs(h.dot(lane_dir)) > kParallelSlotCos;
   const Vec2 axis = parallel ? l : h;
   const double half = parallel ? 0.5 * slot.width_m : 0.5 * slot.length_m;
   const Vec2 out = axis.dot(to_lane) >= 0.0 ? axis : Vec2(-axis);
@@ -135,14 +137,20 @@ std::vector<OrientedBox> lane_corridors(const std::vector<ScenarioLane>& lanes) 
   return boxes;
 }
 
-struct Attempt {
-  std::optional<Scenario> scenario;
-  std::string why_not;
-};
+// A parked car fits its slot with this much to spare on each side,
+// whatever size was drawn.
+constexpr double kParkedCarSpareM = 0.05;
+// Pillars keep this far from the target slot and from the start footprint,
+// and a pillar that finds no free place in this many draws is left out.
+constexpr double kPillarTargetMarginM = 0.3;
+constexpr double kPillarStartMarginM = 0.5;
+constexpr int kPillarTries = 30;
+// A target slot overlapping an obstacle by less than this is still free
+// (parked cars drawn at the slot's own size touch its edges).
+constexpr double kTargetOverlapToleranceM = 0.02;
 
-Attempt generate_once(const LotSpec& lot, const ScenarioSpec& spec, const VehicleDims& vehicle,
-                      const std::vector<OccupancySnapshot>& snapshots, Rng& rng) {
-  Attempt result;
+// The scenario's fields that no draw decides.
+Scenario scenario_frame(const LotSpec& lot, const ScenarioSpec& spec, const VehicleDims& vehicle) {
   Scenario sc;
   sc.spec_name = spec.name;
   sc.lot_name = lot.name;
@@ -152,92 +160,87 @@ Attempt generate_once(const LotSpec& lot, const ScenarioSpec& spec, const Vehicl
   sc.sensor = spec.sensor;
   sc.direction = spec.direction;
   for (const LaneSpec& l : lot.lanes) sc.lanes.push_back({l.id, l.edge_id, l.width_m, l.length_m, l.shape_m});
+  return sc;
+}
 
-  // 1. Slots and occupancy.
-  sc.slots = vary_slots(lot, sc.lanes, spec.slots, rng);
-  const std::vector<SlotOccupancy> occupancy =
-      draw_occupancy(spec.occupancy, static_cast<int>(sc.slots.size()), snapshots, rng);
-  for (size_t i = 0; i < sc.slots.size(); ++i) sc.slots[i].occupied = occupancy[i].occupied;
+// A start pose with the spec's position and heading noise.
+Pose2 noisy_start(Pose2 p, const StartSpec& start, Rng& rng) {
+  const double noise_m = start.position_noise_m;
+  p.x_m += noise_m > 0.0 ? rng.uniform(-noise_m, noise_m) : 0.0;
+  p.y_m += noise_m > 0.0 ? rng.uniform(-noise_m, noise_m) : 0.0;
+  const double hn = start.heading_noise_deg;
+  p.heading_rad = wrap_angle_rad(p.heading_rad + (hn > 0.0 ? deg_to_rad(rng.uniform(-hn, hn)) : 0.0));
+  return p;
+}
 
-  // 2. Start pose when it does not depend on the target.
-  const double noise_m = spec.start.position_noise_m;
-  auto noisy = [&](Pose2 p) {
-    p.x_m += noise_m > 0.0 ? rng.uniform(-noise_m, noise_m) : 0.0;
-    p.y_m += noise_m > 0.0 ? rng.uniform(-noise_m, noise_m) : 0.0;
-    const double hn = spec.start.heading_noise_deg;
-    p.heading_rad = wrap_angle_rad(p.heading_rad + (hn > 0.0 ? deg_to_rad(rng.uniform(-hn, hn)) : 0.0));
-    return p;
-  };
-  if (spec.start.mode == StartMode::kFixed) sc.start = noisy(spec.start.pose);
-  if (spec.start.mode == StartMode::kMarker) {
-    const MarkerSpec* m = lot.find_marker("parkrl.start");
-    sc.start = noisy({m->position_m.x(), m->position_m.y(), m->heading_rad});
-  }
-
-  // 3. Target.
-  int target = -1;
-  if (spec.target.choice == TargetChoice::kId) {
-    target = lot.find_slot(spec.target.id);
+// The target slot's index, or -1 when no slot is free.
+int choose_target(Scenario& sc, const LotSpec& lot, const TargetSpec& spec, Rng& rng) {
+  if (spec.choice == TargetChoice::kId) {
+    const int target = lot.find_slot(spec.id);
     sc.slots[target].occupied = false;
-  } else {
-    std::vector<int> free;
-    for (size_t i = 0; i < sc.slots.size(); ++i) {
-      if (!sc.slots[i].occupied) free.push_back(static_cast<int>(i));
-    }
-    if (free.empty()) {
-      result.why_not = "no free slot";
-      return result;
-    }
-    if (spec.target.choice == TargetChoice::kAnyFree) {
-      target = free[rng.uniform_index(free.size())];
-    } else {
-      double best = INFINITY;
-      for (int i : free) {
-        const double d = (sc.slots[i].box.centre_m - sc.start.position()).norm();
-        if (d < best) best = d, target = i;
-      }
-    }
+    return target;
   }
-  const ScenarioSlot& target_slot = sc.slots[target];
-  const SlotApproach app = approach(target_slot.box, sc.lanes);
+  std::vector<int> free;
+  for (size_t i = 0; i < sc.slots.size(); ++i) {
+    if (!sc.slots[i].occupied) free.push_back(static_cast<int>(i));
+  }
+  if (free.empty()) return -1;
+  if (spec.choice == TargetChoice::kAnyFree) return free[rng.uniform_index(free.size())];
+  int target = -1;
+  double best = INFINITY;
+  for (int i : free) {
+    const double d = (sc.slots[i].box.centre_m - sc.start.position()).norm();
+    if (d < best) best = d, target = i;
+  }
+  return target;
+}
+
+// The target, its aisle end and its goal headings for the spec's direction.
+SlotApproach set_target(Scenario& sc, int target) {
+  const ScenarioSlot& slot = sc.slots[target];
+  const SlotApproach app = approach(slot.box, sc.lanes);
   sc.target.slot = target;
-  sc.target.box = target_slot.box;
+  sc.target.box = slot.box;
   sc.target.aisle_end_m = app.aisle_end_m;
   const double fwd = wrap_angle_rad(app.into_heading_rad);
   const double rev = wrap_angle_rad(app.into_heading_rad + kPi);
-  switch (spec.direction) {
+  switch (sc.direction) {
     case ParkingDirection::kForward: sc.target.goal_headings_rad = {fwd}; break;
     case ParkingDirection::kReverse: sc.target.goal_headings_rad = {app.parallel ? fwd : rev}; break;
     case ParkingDirection::kEither: sc.target.goal_headings_rad = {fwd, rev}; break;
   }
+  return app;
+}
 
-  // 4. Start pose on the lane, upstream of the target.
-  if (spec.start.mode == StartMode::kLane) {
+// Start poses that depend on the target: on the lane upstream of it, or in
+// front of the slot. Returns why not when the drawn distance leaves the lane.
+std::string place_start_near_target(Scenario& sc, const StartSpec& start, const SlotApproach& app, Rng& rng) {
+  if (start.mode == StartMode::kLane) {
     const LaneHit hit = nearest_lane(sc.lanes, app.aisle_end_m);
-    const double s = hit.projection.s_m - draw(spec.start.distance_m, rng);
+    const double s = hit.projection.s_m - draw(start.distance_m, rng);
     const double lane_len = polyline_length_m(hit.lane->shape_m);
-    if (s < 0.0 || s > lane_len) {
-      result.why_not = "start distance falls off lane '" + hit.lane->id + "'";
-      return result;
-    }
+    if (s < 0.0 || s > lane_len) return "start distance falls off lane '" + hit.lane->id + "'";
     const Vec2 dir = polyline_dir_at(hit.lane->shape_m, s);
-    const Vec2 p = polyline_point_at(hit.lane->shape_m, s) + draw(spec.start.lateral_m, rng) * Vec2(-dir.y(), dir.x());
-    sc.start = noisy({p.x(), p.y(), std::atan2(dir.y(), dir.x())});
+    const Vec2 p = polyline_point_at(hit.lane->shape_m, s) + draw(start.lateral_m, rng) * Vec2(-dir.y(), dir.x());
+    sc.start = noisy_start({p.x(), p.y(), std::atan2(dir.y(), dir.x())}, start, rng);
   }
-
-  if (spec.start.mode == StartMode::kSlot) {
+  if (start.mode == StartMode::kSlot) {
+    const double fwd = wrap_angle_rad(app.into_heading_rad);
+    const double rev = wrap_angle_rad(app.into_heading_rad + kPi);
     const Vec2 into = heading_dir(fwd);
-    const Vec2 p = app.aisle_end_m - draw(spec.start.distance_m, rng) * into +
-                   draw(spec.start.lateral_m, rng) * Vec2(-into.y(), into.x());
-    const bool backing_in = spec.direction == ParkingDirection::kReverse && !app.parallel;
-    sc.start = noisy({p.x(), p.y(), backing_in ? rev : fwd});
+    const Vec2 p = app.aisle_end_m - draw(start.distance_m, rng) * into +
+                   draw(start.lateral_m, rng) * Vec2(-into.y(), into.x());
+    const bool backing_in = sc.direction == ParkingDirection::kReverse && !app.parallel;
+    sc.start = noisy_start({p.x(), p.y(), backing_in ? rev : fwd}, start, rng);
   }
+  return "";
+}
 
-  // 5. Milestone.
-  sc.milestone_radius_m = spec.milestone.radius_m;
-  switch (spec.milestone.mode) {
+void place_milestone(Scenario& sc, const LotSpec& lot, const MilestoneSpec& spec, const SlotApproach& app) {
+  sc.milestone_radius_m = spec.radius_m;
+  switch (spec.mode) {
     case MilestoneMode::kAuto: sc.milestone_m = app.lane_point_m; break;
-    case MilestoneMode::kFixed: sc.milestone_m = spec.milestone.point_m; break;
+    case MilestoneMode::kFixed: sc.milestone_m = spec.point_m; break;
     case MilestoneMode::kMarker: {
       const MarkerSpec* m = lot.find_marker("parkrl.milestone");
       sc.milestone_m = m->position_m;
@@ -245,19 +248,20 @@ Attempt generate_once(const LotSpec& lot, const ScenarioSpec& spec, const Vehicl
       break;
     }
   }
+}
 
-  // 6. Static obstacles: the lot's walls, the parked cars, pillars.
-  sc.statics = lot.walls;
-  const ParkedCarSpec& pc = spec.parked_cars;
+// A car in every occupied slot, of the recorded or a drawn size, jittered
+// within its slot and sometimes turned around.
+void place_parked_cars(Scenario& sc, const std::vector<SlotOccupancy>& occupancy, const ParkedCarSpec& pc, Rng& rng) {
   for (size_t i = 0; i < sc.slots.size(); ++i) {
     if (!sc.slots[i].occupied) continue;
     const OrientedBox& slot = sc.slots[i].box;
     const SlotOccupancy& occ = occupancy[i];
-    // A car fits its slot with 5 cm to spare, whatever was drawn.
-    const double len = std::min(occ.length_m > 0.0 ? occ.length_m : draw(pc.length_m, rng), slot.length_m - 0.05);
-    const double wid = std::min(occ.width_m > 0.0 ? occ.width_m : draw(pc.width_m, rng), slot.width_m - 0.05);
-    const double room_lat = std::max(0.0, 0.5 * (slot.width_m - wid) - 0.05);
-    const double room_lon = std::max(0.0, 0.5 * (slot.length_m - len) - 0.05);
+    const double len =
+        std::min(occ.length_m > 0.0 ? occ.length_m : draw(pc.length_m, rng), slot.length_m - kParkedCarSpareM);
+    const double wid = std::min(occ.width_m > 0.0 ? occ.width_m : draw(pc.width_m, rng), slot.width_m - kParkedCarSpareM);
+    const double room_lat = std::max(0.0, 0.5 * (slot.width_m - wid) - kParkedCarSpareM);
+    const double room_lon = std::max(0.0, 0.5 * (slot.length_m - len) - kParkedCarSpareM);
     const double lat = std::min(pc.lateral_jitter_m, room_lat);
     const double lon = std::min(pc.longitudinal_jitter_m, room_lon);
     const Vec2 h = heading_dir(slot.heading_rad);
@@ -272,21 +276,24 @@ Attempt generate_once(const LotSpec& lot, const ScenarioSpec& spec, const Vehicl
     car.heading_rad = wrap_angle_rad(car.heading_rad);
     sc.statics.push_back({"car:" + sc.slots[i].id, StaticKind::kParkedCar, car});
   }
-  const OrientedBox start_box = footprint(sc.start, vehicle);
-  const int pillars = static_cast<int>(std::lround(draw(spec.obstacles.count, rng)));
+}
+
+// Pillars stand among the slots (where they are in the way), not on the
+// lanes or beyond the curbs, and leave the target and the start free.
+void place_pillars(Scenario& sc, const ObstacleSpec& obstacles, const OrientedBox& target_box,
+                   const OrientedBox& start_box, Rng& rng) {
+  const int pillars = static_cast<int>(std::lround(draw(obstacles.count, rng)));
   const std::vector<OrientedBox> corridors = lane_corridors(sc.lanes);
-  // Pillars stand among the slots (where they are in the way), not on the
-  // lanes or beyond the curbs.
   Bounds2 slot_area = Bounds2::empty();
   for (const ScenarioSlot& s : sc.slots) slot_area.expand(s.box);
   for (int k = 0; k < pillars; ++k) {
-    for (int tries = 0; tries < 30; ++tries) {
-      const double size = draw(spec.obstacles.size_m, rng);
+    for (int tries = 0; tries < kPillarTries; ++tries) {
+      const double size = draw(obstacles.size_m, rng);
       const Vec2 p(rng.uniform(slot_area.min_m.x(), slot_area.max_m.x()), rng.uniform(slot_area.min_m.y(), slot_area.max_m.y()));
       const OrientedBox pillar{p, 0.0, size, size};
       const bool blocked =
-          hits_any(pillar, sc.statics) || overlaps(pillar, inflate(target_slot.box, 0.3)) ||
-          overlaps(pillar, inflate(start_box, 0.5)) ||
+          hits_any(pillar, sc.statics) || overlaps(pillar, inflate(target_box, kPillarTargetMarginM)) ||
+          overlaps(pillar, inflate(start_box, kPillarStartMarginM)) ||
           std::any_of(corridors.begin(), corridors.end(), [&](const OrientedBox& c) { return overlaps(pillar, c); });
       if (!blocked) {
         sc.statics.push_back({"pillar:" + std::to_string(k), StaticKind::kPillar, pillar});
@@ -294,23 +301,63 @@ Attempt generate_once(const LotSpec& lot, const ScenarioSpec& spec, const Vehicl
       }
     }
   }
+}
 
-  // 7. Feasibility.
-  if (hits_any(inflate(target_slot.box, -0.02), sc.statics)) {
-    result.why_not = "target slot '" + target_slot.id + "' overlaps an obstacle";
-    return result;
+// Why the scenario cannot be driven ("" when it can): the target is
+// blocked, or the start collides or leaves the lot.
+std::string infeasibility(const Scenario& sc, const OrientedBox& start_box) {
+  if (hits_any(inflate(sc.target.box, -kTargetOverlapToleranceM), sc.statics)) {
+    return "target slot '" + sc.slots[sc.target.slot].id + "' overlaps an obstacle";
   }
-  if (hits_any(start_box, sc.statics)) {
-    result.why_not = "start pose collides with an obstacle";
-    return result;
-  }
+  if (hits_any(start_box, sc.statics)) return "start pose collides with an obstacle";
   for (const Vec2& c : start_box.corners()) {
-    if (!sc.bounds.contains(c)) {
-      result.why_not = "start pose leaves the lot bounds";
-      return result;
-    }
+    if (!sc.bounds.contains(c)) return "start pose leaves the lot bounds";
   }
-  result.scenario = std::move(sc);
+  return "";
+}
+
+struct Attempt {
+  std::optional<Scenario> scenario;
+  std::string why_not;
+};
+
+// One draw of a scenario, stage by stage; the stages draw from `rng` in
+// this order, which the same-seed tests pin.
+Attempt generate_once(const LotSpec& lot, const ScenarioSpec& spec, const VehicleDims& vehicle,
+                      const std::vector<OccupancySnapshot>& snapshots, Rng& rng) {
+  Attempt result;
+  Scenario sc = scenario_frame(lot, spec, vehicle);
+  // 1. Slots and occupancy.
+  sc.slots = vary_slots(lot, sc.lanes, spec.slots, rng);
+  const std::vector<SlotOccupancy> occupancy =
+      draw_occupancy(spec.occupancy, static_cast<int>(sc.slots.size()), snapshots, rng);
+  for (size_t i = 0; i < sc.slots.size(); ++i) sc.slots[i].occupied = occupancy[i].occupied;
+  // 2. Start pose when it does not depend on the target.
+  if (spec.start.mode == StartMode::kFixed) sc.start = noisy_start(spec.start.pose, spec.start, rng);
+  if (spec.start.mode == StartMode::kMarker) {
+    const MarkerSpec* m = lot.find_marker("parkrl.start");
+    sc.start = noisy_start({m->position_m.x(), m->position_m.y(), m->heading_rad}, spec.start, rng);
+  }
+  // 3. Target.
+  const int target = choose_target(sc, lot, spec.target, rng);
+  if (target < 0) {
+    result.why_not = "no free slot";
+    return result;
+  }
+  const SlotApproach app = set_target(sc, target);
+  // 4. Start pose on the lane or in front of the target.
+  result.why_not = place_start_near_target(sc, spec.start, app, rng);
+  if (!result.why_not.empty()) return result;
+  // 5. Milestone.
+  place_milestone(sc, lot, spec.milestone, app);
+  // 6. Static obstacles: the lot's walls, the parked cars, pillars.
+  sc.statics = lot.walls;
+  place_parked_cars(sc, occupancy, spec.parked_cars, rng);
+  const OrientedBox start_box = footprint(sc.start, vehicle);
+  place_pillars(sc, spec.obstacles, sc.target.box, start_box, rng);
+  // 7. Feasibility.
+  result.why_not = infeasibility(sc, start_box);
+  if (result.why_not.empty()) result.scenario = std::move(sc);
   return result;
 }
 

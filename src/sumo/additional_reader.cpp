@@ -106,6 +106,17 @@ AdditionalContent read_additional(const std::string& xml, const std::string& fil
       marker.position_m = {doc.required_number(node, "x"), doc.required_number(node, "y")};
       marker.heading_rad = navi_deg_to_heading_rad(doc.number(node, "angle", 0.0));
       marker.params = read_params(doc, node);
+      if (marker.type == "parkrl.milestone") {
+        // The generator reads the milestone's radius from here (scenario/generator.cpp).
+        for (const pugi::xml_node& p : node.children("param")) {
+          if (std::string(p.attribute("key").value()) != "radius_m") continue;
+          const double radius_m = doc.number(p, "value", 0.0);
+          if (!(radius_m > 0.0 && radius_m <= sumo_limits::kMaxSizeM)) {
+            doc.fail(p, "param 'radius_m' must be in (0, " + std::to_string(static_cast<int>(sumo_limits::kMaxSizeM)) +
+                            "] m, found '" + p.attribute("value").value() + "'");
+          }
+        }
+      }
       content.markers.push_back(std::move(marker));
     }
     // Other SUMO additionals (detectors, vTypes, ...) are legal and not ours.

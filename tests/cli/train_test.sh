@@ -26,9 +26,14 @@ if [[ $code -ne 0 ]]; then echo "FAIL sigint: exit $code"; cat "$tmp/log"; fail=
 if ! grep -q "interrupted at step" "$tmp/log"; then echo "FAIL sigint: no 'interrupted' line"; fail=1; fi
 if [[ ! -s "$tmp/run/checkpoint/model.safetensors" ]]; then echo "FAIL sigint: no checkpoint"; fail=1; fi
 step=$(grep -o '"step": [0-9]*' "$tmp/run/checkpoint/state.json" | grep -o '[0-9]*$')
-"$parkrl" train --resume --out "$tmp/run" --steps $((step + 512)) > "$tmp/log2" 2>&1
+"$parkrl" train --resume --out "$tmp/run" --steps $((step + 512)) --threads 1 > "$tmp/log2" 2>&1
 code=$?
 if [[ $code -ne 0 ]] || ! grep -q "done at step" "$tmp/log2"; then echo "FAIL resume: exit $code"; cat "$tmp/log2"; fail=1; fi
+# On --resume the thread count may change (speed only); the seed may not.
+err=$("$parkrl" train --resume --out "$tmp/run" --seed 7 2>&1 >/dev/null)
+code=$?
+want="parkrl: error: --reward, --algo, --seed and --envs cannot change on --resume"
+if [[ $code -ne 2 || "$err" != "$want" ]]; then echo "FAIL resume --seed: exit $code, got '$err'"; fail=1; fi
 # One TensorBoard file however often the run resumes (issue 16).
 events=$(ls "$tmp/run" | grep -c '^events.out.tfevents')
 if [[ $events -ne 1 ]]; then echo "FAIL resume: $events TensorBoard event files, want 1"; fail=1; fi

@@ -102,6 +102,18 @@ TEST(AdditionalReader, BadNumberAndUnknownAttribute) {
             "t.add.xml:1: <parkingArea>: unknown attribute 'colour'");
 }
 
+TEST(AdditionalReader, MilestoneRadiusIsANumberInRange) {
+  const std::string area = "  <parkingArea id=\"pa\" lane=\"e_0\" roadsideCapacity=\"2\"/>\n";
+  auto poi = [&](const std::string& radius) {
+    return "<additional>\n" + area + "  <poi id=\"m\" type=\"parkrl.milestone\" x=\"1\" y=\"2\">\n" +
+           "    <param key=\"radius_m\" value=\"" + radius + "\"/>\n  </poi>\n</additional>";
+  };
+  EXPECT_EQ(message_of([&] { lot_from(poi("wide")); }),
+            "t.add.xml:4: <param>: attribute 'value' must be a number, found 'wide'");
+  EXPECT_EQ(message_of([&] { lot_from(poi("-1")); }), "t.add.xml:4: <param>: param 'radius_m' must be in (0, 50] m, found '-1'");
+  EXPECT_EQ(message_of([&] { lot_from(poi("2.5")); }), "no error");
+}
+
 TEST(AdditionalReader, AreaPastLaneEndNeedsFriendlyPos) {
   EXPECT_NE(message_of([] { lot_from(R"(<additional><parkingArea id="pa" lane="e_0" startPos="50" endPos="70" roadsideCapacity="2"/></additional>)"); })
                 .find("t.add.xml:1: <parkingArea>: parkingArea 'pa' spans 50"),

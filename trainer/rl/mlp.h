@@ -144,6 +144,18 @@ class Mlp {
 
   Eigen::Map<Matrix> weight(int l) { return {params_ + offset(l), sizes_[l + 1], sizes_[l]}; }
   Eigen::Map<Vector> bias(int l) { return {params_ + offset(l) + sizes_[l + 1] * sizes_[l], sizes_[l + 1]}; }
+  Eigen::Map<const Matrix> weight(int l) const { return {params_ + offset(l), sizes_[l + 1], sizes_[l]}; }
+  Eigen::Map<const Vector> bias(int l) const { return {params_ + offset(l) + sizes_[l + 1] * sizes_[l], sizes_[l + 1]}; }
+  // Layer l's weights (outputs x inputs, row-major) and bias written into
+  // `params`, storage laid out as this net's span (a copy of the learner's
+  // parameters, for a checkpoint being restored).
+  void store_layer(S* params, int l, const S* weight_row_major, const S* bias_values) const {
+    using RowMajor = Eigen::Matrix<S, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+    Eigen::Map<Matrix>(params + offset(l), sizes_[l + 1], sizes_[l]) =
+        Eigen::Map<const RowMajor>(weight_row_major, sizes_[l + 1], sizes_[l]);
+    Eigen::Map<Vector>(params + offset(l) + sizes_[l + 1] * sizes_[l], sizes_[l + 1]) =
+        Eigen::Map<const Vector>(bias_values, sizes_[l + 1]);
+  }
   Eigen::Map<Matrix> weight_grad(int l) { return {grads_ + offset(l), sizes_[l + 1], sizes_[l]}; }
   Eigen::Map<Vector> bias_grad(int l) { return {grads_ + offset(l) + sizes_[l + 1] * sizes_[l], sizes_[l + 1]}; }
 

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <stdexcept>
+#include <string>
 
 #include "trainer/rl/gae.h"
 #include "trainer/rl/policy_math.h"
@@ -39,6 +41,16 @@ Ppo::Ppo(const PpoConfig& config, int observation_size, int action_size, uint64_
   set_log_std(config.init_log_std);
   reset_adam();
 }
+
+void Ppo::set_params(const std::vector<float>& values) {
+  if (values.size() != params_.size()) {
+    throw std::invalid_argument("Ppo::set_params: " + std::to_string(values.size()) + " values for " +
+                                std::to_string(params_.size()) + " parameters");
+  }
+  std::copy(values.begin(), values.end(), params_.begin());
+}
+
+void Ppo::broadcast_params(Communicator& comm, int root) { comm.broadcast(params_.data(), params_.size(), root); }
 
 void Ppo::set_log_std(double log_std) {
   std::fill(params_.begin() + log_std_offset(), params_.begin() + critic_offset(), static_cast<float>(log_std));

@@ -131,8 +131,13 @@ class Ppo {
   const PpoConfig& config() const { return config_; }
   int observation_size() const { return obs_size_; }
   int action_size() const { return act_size_; }
-  // The state a checkpoint saves.
-  AlignedFloats& params() { return params_; }
+  // The state a checkpoint saves. The parameters [actor | log-std | critic]
+  // are owned here and the networks view them: set_params copies into that
+  // storage (std::invalid_argument for another size).
+  const AlignedFloats& params() const { return params_; }
+  void set_params(const std::vector<float>& values);
+  // Rank `root`'s parameters on every rank.
+  void broadcast_params(Communicator& comm, int root);
   Adam& adam() { return adam_; }
   RunningMeanStd& obs_stats() { return obs_rms_; }
   RunningMeanStd& return_stats() { return ret_rms_; }

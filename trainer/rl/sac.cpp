@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 #include "trainer/rl/policy_math.h"
 #include "trainer/rl/synced_stats.h"
@@ -25,7 +27,7 @@ Sac::Sac(const SacConfig& config, int observation_size, int action_size, uint64_
   grads_.assign(params_.size(), 0.0f);
   target_params_.assign(2 * nq, 0.0f);
   target_grads_.assign(2 * nq, 0.0f);
-  rebind();
+  bind_networks();
   actor_.init_orthogonal(rng_, std::sqrt(2.0), 0.01);
   q1_.init_orthogonal(rng_, std::sqrt(2.0), 1.0);
   q2_.init_orthogonal(rng_, std::sqrt(2.0), 1.0);
@@ -37,13 +39,34 @@ Sac::Sac(const SacConfig& config, int observation_size, int action_size, uint64_
   alpha_adam_ = Adam(1, adam);
 }
 
-void Sac::rebind() {
+void Sac::bind_networks() {
   const int na = actor_.num_params(), nq = q1_.num_params();
   actor_.bind(params_.data(), grads_.data());
   q1_.bind(params_.data() + na, grads_.data() + na);
   q2_.bind(params_.data() + na + nq, grads_.data() + na + nq);
   q1_target_.bind(target_params_.data(), target_grads_.data());
   q2_target_.bind(target_params_.data() + nq, target_grads_.data() + nq);
+}
+
+namespace {
+void copy_into(AlignedFloats* storage, const std::vector<float>& values, const char* what) {
+  if (values.size() != storage->size()) {
+    throw std::invalid_argument(std::string(what) + ": " + std::to_string(values.size()) + " values for " +
+                                std::to_string(storage->size()) + " parameters");
+  }
+  std::copy(values.begin(), values.end(), storage->begin());
+}
+}  // namespace
+
+void Sac::set_params(const std::vector<float>& values) { copy_into(&params_, values, "Sac::set_params"); }
+void Sac::set_target_params(const std::vector<float>& values) {
+  copy_into(&target_params_, values, "Sac::set_target_params");
+}
+
+void Sac::broadcast_weights(Communicator& comm, int root) {
+  comm.broadcast(params_.data(), params_.size(), root);
+  comm.broadcast(target_params_.data(), target_params_.size(), root);
+  comm.broadcast(&log_alpha_, 1, root);
 }
 
 void Sac::normalize(const float* raw, float* out, int n) const {

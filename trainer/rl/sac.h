@@ -68,9 +68,15 @@ class Sac {
   const SacConfig& config() const { return config_; }
   int observation_size() const { return obs_size_; }
   int action_size() const { return act_size_; }
-  // Checkpoint state: [actor | q1 | q2], targets [q1 | q2], log alpha.
-  AlignedFloats& params() { return params_; }
-  AlignedFloats& target_params() { return target_params_; }
+  // Checkpoint state: [actor | q1 | q2], targets [q1 | q2], log alpha. The
+  // parameters are owned here and the networks view them: the setters copy
+  // into that storage (std::invalid_argument for another size).
+  const AlignedFloats& params() const { return params_; }
+  const AlignedFloats& target_params() const { return target_params_; }
+  void set_params(const std::vector<float>& values);
+  void set_target_params(const std::vector<float>& values);
+  // Rank `root`'s parameters, targets and temperature on every rank.
+  void broadcast_weights(Communicator& comm, int root);
   float& log_alpha() { return log_alpha_; }
   Adam& actor_adam() { return actor_adam_; }
   Adam& critic_adam() { return critic_adam_; }
@@ -87,10 +93,10 @@ class Sac {
   const Mlp<float>& q1() const { return q1_; }
   int critic_offset() const { return actor_.num_params(); }
   ReplayBuffer& replay() { return replay_; }
-  // Points the networks at params()/target_params() again (after they were replaced).
-  void rebind();
 
  private:
+  // Points the networks at their spans of params_ and target_params_ (once: the storage never moves).
+  void bind_networks();
   using Matrix = Mlp<float>::Matrix;
   // One gradient step: a minibatch, the critics, the actor, the
   // temperature, the targets.

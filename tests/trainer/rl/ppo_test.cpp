@@ -146,10 +146,24 @@ TEST(PpoTest, ActionClipThreeScalesTheNoiseTheEnvironmentSees) {
   EXPECT_NEAR(det, mean, 0.02) << "the deterministic action is the mean mapped the same way";
 }
 
+// The networks view the learner's own storage: parameters set from outside
+// act at once, without rebinding, and another size is refused.
+TEST(PpoTest, SetParamsActsThroughTheNetworksAtOnce) {
+  Ppo trained = train(Probe::kIdentity, 5);
+  Ppo fresh = train(Probe::kIdentity, 0);
+  fresh.obs_stats() = trained.obs_stats();
+  fresh.set_params(std::vector<float>(trained.params().begin(), trained.params().end()));
+  float obs = 0.5f, a = 0.0f, b = 0.0f;
+  trained.act_deterministic(&obs, 1, &a);
+  fresh.act_deterministic(&obs, 1, &b);
+  EXPECT_EQ(a, b);
+  EXPECT_THROW(fresh.set_params(std::vector<float>(3, 0.0f)), std::invalid_argument);
+}
+
 TEST(PpoTest, SameSeedGivesIdenticalWeights) {
   const Ppo a = train(Probe::kIdentity, 5);
   const Ppo b = train(Probe::kIdentity, 5);
-  EXPECT_EQ(const_cast<Ppo&>(a).params(), const_cast<Ppo&>(b).params());
+  EXPECT_EQ(a.params(), b.params());
 }
 
 }  // namespace

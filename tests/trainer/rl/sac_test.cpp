@@ -73,8 +73,9 @@ TEST(SacProbeTest, TruncationIsBootstrappedInAnInfiniteHorizon) {
   Mlp<float> q = sac.q1();
   Mlp<float>::Matrix in(2, 1);
   in << 0.0f, action_at(sac, 0.0f);
+  std::vector<float> params(sac.params().begin() + sac.critic_offset(), sac.params().end());
   std::vector<float> grads(q.num_params());
-  q.bind(sac.params().data() + sac.critic_offset(), grads.data());
+  q.bind(params.data(), grads.data());
   EXPECT_NEAR(q.forward(in)(0, 0), 10.0f, 1.0f);
 }
 
