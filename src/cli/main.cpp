@@ -12,6 +12,8 @@
 int main(int argc, char** argv) {
   CLI::App app{"parkrl: learn to park a car in SUMO-defined lots", "parkrl"};
   app.require_subcommand(1);
+  // Every option's --help shows its default (subcommands inherit this).
+  app.option_defaults()->always_capture_default();
   std::map<CLI::App*, parkrl::CommandRun> commands;
   auto add = [&](const char* name, const char* help, parkrl::CommandRun (*make)(CLI::App&)) {
     CLI::App* sub = app.add_subcommand(name, help);

@@ -371,8 +371,8 @@ ScenarioGenerator::ScenarioGenerator(LotSpec lot, ScenarioSpec spec, uint64_t oc
   if (spec_.feasibility.require_path && !check_) {
     throw InputError(spec_.file + ": key 'feasibility.require_path' needs the planner's check, which this command does not install");
   }
-  vehicle_ = vehicle_dims(spec_.vehicle, spec_.file);
-  check_sensor_preset(spec_.sensor, spec_.file);
+  vehicle_ = vehicle_dims(spec_.vehicle, spec_.file, spec_.line_of("vehicle"));
+  check_sensor_preset(spec_.sensor, spec_.file, spec_.line_of("sensor"));
   check_spec();
   if (spec_.occupancy.source == OccupancySource::kSumo) {
     snapshots_ = simulate_occupancy(lot_, spec_.occupancy.demand, occupancy_seed);
@@ -381,41 +381,41 @@ ScenarioGenerator::ScenarioGenerator(LotSpec lot, ScenarioSpec spec, uint64_t oc
 }
 
 void ScenarioGenerator::check_spec() const {
-  const std::string& file = spec_.file;
+  // At the key's line in the spec (or its section's, when the key is a default).
+  auto fail = [&](const char* key, const std::string& what) {
+    throw_input_error(spec_.file, spec_.line_of(key), std::string("key '") + key + "': " + what);
+  };
   const int n = static_cast<int>(lot_.slots.size());
   const bool forced_target = spec_.target.choice == TargetChoice::kId;
   if (forced_target && lot_.find_slot(spec_.target.id) < 0) {
     std::string some;
     for (int i = 0; i < std::min(n, 4); ++i) some += (i ? ", " : "") + lot_.slots[i].id;
-    throw_input_error(file, 0, "key 'target.id': no slot '" + spec_.target.id + "' in lot '" + lot_.name + "' (slots: " +
-                                   some + (n > 4 ? ", ..." : "") + ")");
+    fail("target.id", "no slot '" + spec_.target.id + "' in lot '" + lot_.name + "' (slots: " + some +
+                          (n > 4 ? ", ..." : "") + ")");
   }
   const OccupancySpec& occ = spec_.occupancy;
   const std::string lot_size = " (lot '" + lot_.name + "' has " + std::to_string(n) + " slots)";
   if (!forced_target && occ.source == OccupancySource::kRandom) {
     if (occ.count && occ.count->lo >= n) {
-      throw_input_error(file, 0, "key 'occupancy.count': at least " + std::to_string(static_cast<int>(occ.count->lo)) +
-                                     " parked cars leave no free slot" + lot_size);
+      fail("occupancy.count",
+           "at least " + std::to_string(static_cast<int>(occ.count->lo)) + " parked cars leave no free slot" + lot_size);
     }
-    if (!occ.count && occ.probability >= 1.0) {
-      throw_input_error(file, 0, "key 'occupancy.probability': 1 leaves no free slot" + lot_size);
-    }
+    if (!occ.count && occ.probability >= 1.0) fail("occupancy.probability", "1 leaves no free slot" + lot_size);
   }
   if (occ.source == OccupancySource::kPattern) {
     if (static_cast<int>(occ.pattern.size()) != n) {
-      throw_input_error(file, 0, "key 'occupancy.pattern': has " + std::to_string(occ.pattern.size()) +
-                                     " places, the lot has " + std::to_string(n) + " slots");
+      fail("occupancy.pattern", "has " + std::to_string(occ.pattern.size()) + " places, the lot has " +
+                                    std::to_string(n) + " slots");
     }
     if (!forced_target && occ.pattern.find_first_of(".?") == std::string::npos) {
-      throw_input_error(file, 0, "key 'occupancy.pattern': '" + occ.pattern + "' leaves no free slot");
+      fail("occupancy.pattern", "'" + occ.pattern + "' leaves no free slot");
     }
   }
   if (spec_.start.mode == StartMode::kMarker && !lot_.find_marker("parkrl.start")) {
-    throw_input_error(file, 0, "key 'start.mode': marker needs a <poi type=\"parkrl.start\"> in " + lot_.additional_file);
+    fail("start.mode", "marker needs a <poi type=\"parkrl.start\"> in " + lot_.additional_file);
   }
   if (spec_.milestone.mode == MilestoneMode::kMarker && !lot_.find_marker("parkrl.milestone")) {
-    throw_input_error(file, 0,
-                      "key 'milestone.mode': marker needs a <poi type=\"parkrl.milestone\"> in " + lot_.additional_file);
+    fail("milestone.mode", "marker needs a <poi type=\"parkrl.milestone\"> in " + lot_.additional_file);
   }
 }
 

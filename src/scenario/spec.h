@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -97,6 +98,19 @@ struct FeasibilitySpec {
 struct ScenarioSpec {
   std::string name;
   std::string file;                     // where it was read from (messages)
+  // The line of every key the file gives ("occupancy.count" -> 12), so that
+  // checks made after reading (the generator's) can name it.
+  std::map<std::string, int> key_lines;
+  // The line of `key` ("a.b"), else of its nearest enclosing key that the
+  // file gives, else 0.
+  int line_of(std::string key) const {
+    for (;;) {
+      if (const auto it = key_lines.find(key); it != key_lines.end()) return it->second;
+      const size_t dot = key.rfind('.');
+      if (dot == std::string::npos) return 0;
+      key.resize(dot);
+    }
+  }
   LotSource lot;
   SlotVariation slots;
   OccupancySpec occupancy;

@@ -93,6 +93,16 @@ void read_demand(MapReader& d, SumoDemand& demand) {
   }
 }
 
+// "a.b" -> line for every mapping key under `node`.
+void record_key_lines(const YAML::Node& node, const std::string& prefix, std::map<std::string, int>* lines) {
+  if (!node.IsMap()) return;
+  for (const auto& kv : node) {
+    const std::string key = prefix.empty() ? kv.first.Scalar() : prefix + "." + kv.first.Scalar();
+    lines->emplace(key, kv.first.Mark().line + 1);
+    record_key_lines(kv.second, key, lines);
+  }
+}
+
 }  // namespace
 
 ScenarioSpec parse_scenario_spec(const std::string& yaml_text, const std::string& file) {
@@ -102,6 +112,7 @@ ScenarioSpec parse_scenario_spec(const std::string& yaml_text, const std::string
   spec.file = file;
   spec.name = std::filesystem::path(file).stem().string();
   MapReader r(root, file, "");
+  record_key_lines(root, "", &spec.key_lines);
   r.text("name", spec.name);
   const std::filesystem::path base = std::filesystem::path(file).parent_path();
   auto resolve = [&](std::string& p) {

@@ -92,15 +92,15 @@ std::vector<std::string> vehicle_preset_names() {
   return names;
 }
 
-VehicleParams vehicle_preset(const std::string& preset, const std::string& file) {
+VehicleParams vehicle_preset(const std::string& preset, const std::string& file, int line) {
   for (const auto& e : kVehicles) {
     if (preset == e.name) return e.make();
   }
-  throw_input_error(file, 0, "key 'vehicle': unknown preset '" + preset + "' (known: " + known_names(kVehicles) + ")");
+  throw_input_error(file, line, "key 'vehicle': unknown preset '" + preset + "' (known: " + known_names(kVehicles) + ")");
 }
 
-VehicleDims vehicle_dims(const std::string& preset, const std::string& file) {
-  const VehicleParams v = vehicle_preset(preset, file);
+VehicleDims vehicle_dims(const std::string& preset, const std::string& file, int line) {
+  const VehicleParams v = vehicle_preset(preset, file, line);
   return {v.name, v.length_m, v.width_m};
 }
 
@@ -110,13 +110,15 @@ std::vector<std::string> sensor_preset_names() {
   return names;
 }
 
-RayLayout ray_layout_preset(const std::string& preset, const std::string& file) {
+RayLayout ray_layout_preset(const std::string& preset, const std::string& file, int line) {
   for (const auto& e : kSensors) {
     if (preset == e.name) return e.make();
   }
-  throw_input_error(file, 0, "key 'sensor': unknown preset '" + preset + "' (known: " + known_names(kSensors) + ")");
+  throw_input_error(file, line, "key 'sensor': unknown preset '" + preset + "' (known: " + known_names(kSensors) + ")");
 }
 
-void check_sensor_preset(const std::string& preset, const std::string& file) { ray_layout_preset(preset, file); }
+void check_sensor_preset(const std::string& preset, const std::string& file, int line) {
+  ray_layout_preset(preset, file, line);
+}
 
 }  // namespace parkrl

@@ -13,12 +13,12 @@
 namespace parkrl {
 
 // Throws InputError naming `file` and the known names for an unknown preset.
-VehicleParams vehicle_preset(const std::string& preset, const std::string& file);
-VehicleDims vehicle_dims(const std::string& preset, const std::string& file);
+VehicleParams vehicle_preset(const std::string& preset, const std::string& file, int line = 0);
+VehicleDims vehicle_dims(const std::string& preset, const std::string& file, int line = 0);
 std::vector<std::string> vehicle_preset_names();
 
-RayLayout ray_layout_preset(const std::string& preset, const std::string& file);
-void check_sensor_preset(const std::string& preset, const std::string& file);
+RayLayout ray_layout_preset(const std::string& preset, const std::string& file, int line = 0);
+void check_sensor_preset(const std::string& preset, const std::string& file, int line = 0);
 std::vector<std::string> sensor_preset_names();
 
 // N rays over 360 deg from the body centre, the first straight ahead.

@@ -44,7 +44,10 @@ printf 'lot: {dir: %s/sumo_net/bay}\nocCupancy: 1\n' "$src" | sed 's/ocCupancy: 
 expect wrong_type "parkrl: error: $tmp/type.yaml:2: key 'occupancy.probability': must be a number, found 'high'" --scenario "$tmp/type.yaml"
 
 printf 'lot: {dir: %s/sumo_net/bay}\noccupancy: {source: random, count: 40}\n' "$src" > "$tmp/full.yaml"
-expect no_free_slot "parkrl: error: $tmp/full.yaml: key 'occupancy.count': at least 40 parked cars leave no free slot (lot 'bay' has 40 slots)" --scenario "$tmp/full.yaml"
+expect no_free_slot "parkrl: error: $tmp/full.yaml:2: key 'occupancy.count': at least 40 parked cars leave no free slot (lot 'bay' has 40 slots)" --scenario "$tmp/full.yaml"
+
+printf 'lot: {dir: %s/sumo_net/bay}\nvehicle: truck\n' "$src" > "$tmp/truck.yaml"
+expect unknown_vehicle "parkrl: error: $tmp/truck.yaml:2: key 'vehicle': unknown preset 'truck' (known: rarlap, passenger)" --scenario "$tmp/truck.yaml"
 
 # An existing folder is never overwritten without --overwrite.
 mkdir -p "$tmp/keep" && echo precious > "$tmp/keep/file"

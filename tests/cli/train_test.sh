@@ -29,6 +29,8 @@ step=$(grep -o '"step": [0-9]*' "$tmp/run/checkpoint/state.json" | grep -o '[0-9
 "$parkrl" train --resume --out "$tmp/run" --steps $((step + 512)) --threads 1 > "$tmp/log2" 2>&1
 code=$?
 if [[ $code -ne 0 ]] || ! grep -q "done at step" "$tmp/log2"; then echo "FAIL resume: exit $code"; cat "$tmp/log2"; fail=1; fi
+# --help shows the defaults (issue 15).
+if ! "$parkrl" eval --help | grep -q -- '--episodes INT=100'; then echo "FAIL help: no default for eval --episodes"; fail=1; fi
 # On --resume the thread count may change (speed only); the seed may not.
 err=$("$parkrl" train --resume --out "$tmp/run" --seed 7 2>&1 >/dev/null)
 code=$?

@@ -104,8 +104,13 @@ TEST(Generator, SlotVariationKeepsRowsAbutting) {
 TEST(Generator, ImpossibleSpecsAreClearErrors) {
   ScenarioSpec full = spec_of("bay");
   full.occupancy.count = Range{40, 40};
+  // bay.yaml gives 'occupancy' but not its 'count': the error is at the section's line.
+  ASSERT_EQ(full.key_lines.count("occupancy.count"), 0u);
+  ASSERT_GT(full.line_of("occupancy.count"), 0);
+  EXPECT_EQ(full.line_of("occupancy.count"), full.line_of("occupancy"));
   EXPECT_EQ(message_of([&] { ScenarioGenerator g(full); }),
-            full.file + ": key 'occupancy.count': at least 40 parked cars leave no free slot (lot 'bay' has 40 slots)");
+            full.file + ":" + std::to_string(full.line_of("occupancy")) +
+                ": key 'occupancy.count': at least 40 parked cars leave no free slot (lot 'bay' has 40 slots)");
   ScenarioSpec bad_target = spec_of("bay");
   bad_target.target = {TargetChoice::kId, "north/99"};
   EXPECT_NE(message_of([&] { ScenarioGenerator g(bad_target); }).find("key 'target.id': no slot 'north/99' in lot 'bay'"),
