@@ -83,7 +83,7 @@ TEST(EpisodeView, RayHitsAndOverlayOutcomeColour) {
 
 TEST(EpisodeView, VideoHasOneFramePerStep) {
   const Fixture fx;
-  const std::string path = (std::filesystem::temp_directory_path() / "parkrl_episode_view_test.mp4").string();
+  const std::string path = (test::temp_dir("episode_video") / "episode.mp4").string();
   EXPECT_EQ(write_episode_video(fx.sc, fx.ep, EpisodeStyle{}, "video", path, 10.0), 9);
   const VideoInfo info = probe_video(path);
   EXPECT_EQ(info.frames, 9);

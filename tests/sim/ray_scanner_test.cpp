@@ -10,6 +10,7 @@
 #include "scenario/vehicle_presets.h"
 #include "sim/point_cloud.h"
 #include "sim/sim_scenes.h"
+#include "test_paths.h"
 
 namespace parkrl {
 namespace {
@@ -118,7 +119,7 @@ TEST(PointCloudTest, APcdFileReadsBackWithTheHitPoints) {
   scanner.scan(world, &scan);
   const pcl::PointCloud<pcl::PointXYZ> cloud = scan_to_cloud(scan);
   ASSERT_EQ(static_cast<int>(cloud.size()), scan.hit_count());
-  const std::string path = (std::filesystem::temp_directory_path() / "parkrl_scan_test.pcd").string();
+  const std::string path = (test::temp_dir("scan_pcd") / "scan.pcd").string();
   write_scan_pcd(scan, path);
   pcl::PointCloud<pcl::PointXYZ> back;
   ASSERT_EQ(pcl::io::loadPCDFile(path, back), 0);

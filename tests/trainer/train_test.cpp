@@ -3,6 +3,7 @@
 #include "trainer/trainer.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 
@@ -41,7 +42,11 @@ std::vector<uint8_t> weights_of(const fs::path& dir, const std::string& name) {
   return load_checkpoint(dir).tensors.at(name).bytes;
 }
 
-fs::path temp(const std::string& name) { return fs::temp_directory_path() / ("parkrl_train_" + name); }
+// A run folder path of this process's own, so that parallel ctest runs do not
+// share it (the same name is the same folder within a test).
+fs::path temp(const std::string& name) {
+  return fs::temp_directory_path() / ("parkrl_train_" + name + "_" + std::to_string(::getpid()));
+}
 
 TEST(TrainTest, SameSeedGivesIdenticalWeights) {
   run("ppo", temp("a"));

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "core/text_file.h"
 #include "trainer/io/crc32c.h"
 
 namespace parkrl {
@@ -153,13 +154,7 @@ TensorBoardWriter::TensorBoardWriter(const std::string& dir, int64_t resume_step
   for (const Record& r : read_records(path_, true)) {
     if (r.step <= resume_step) kept += r.framed;
   }
-  const std::string tmp = path_ + ".tmp";
-  {
-    std::ofstream t(tmp, std::ios::binary | std::ios::trunc);
-    t.write(kept.data(), static_cast<std::streamsize>(kept.size()));
-    if (!t.flush()) throw std::runtime_error("cannot write " + tmp);
-  }
-  std::filesystem::rename(tmp, path_);
+  write_text_file_atomic(path_, kept);  // bytes, written as they are
   out_.open(path_, std::ios::binary | std::ios::app);
   if (!out_) throw std::runtime_error("cannot write " + path_);
 }

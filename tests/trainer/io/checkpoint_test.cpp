@@ -18,12 +18,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-fs::path fresh_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("parkrl_test_" + name);
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+fs::path fresh_dir(const std::string& name) { return test::temp_dir("checkpoint_" + name); }
 
 TensorMap sample_tensors() {
   const float w[6] = {1, 2, 3, 4, 5, 6};
@@ -141,8 +136,8 @@ TEST(CheckpointTest, SavesLoadsAndRefusesDamage) {
   fs::resize_file(run / "checkpoint" / "state.json", 10);
   EXPECT_EQ(test::message_of([&] { load_checkpoint(run); }).substr(0, (run / "checkpoint/state.json").string().size() + 35),
             (run / "checkpoint/state.json").string() + ":2: column 9: malformed JSON: [json");
-  EXPECT_EQ(test::message_of([&] { load_checkpoint(fresh_dir("empty_run")); }).find("no checkpoint"),
-            (fs::temp_directory_path() / "parkrl_test_empty_run").string().size() + 2);
+  const fs::path empty = fresh_dir("empty_run");
+  EXPECT_EQ(test::message_of([&] { load_checkpoint(empty); }).find("no checkpoint"), empty.string().size() + 2);
   fs::remove_all(run);
 }
 
