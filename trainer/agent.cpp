@@ -2,7 +2,6 @@
 
 #include <nlohmann/json.hpp>
 
-#include <charconv>
 #include <cmath>
 
 #include "core/error.h"
@@ -77,14 +76,7 @@ Json rng_json(const Rng& r) {
 }
 void rng_from(Rng& r, const Json& j, const std::string& state_file) {
   std::array<uint64_t, 4> s{};
-  for (int i = 0; i < 4; ++i) {
-    const Json& w = j.at(i);
-    const std::string text = w.is_string() ? w.get<std::string>() : std::string();
-    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), s[i]);
-    if (!w.is_string() || ec != std::errc() || end != text.data() + text.size()) {
-      throw_input_error(state_file, 0, "agent rng: expected unsigned 64-bit numbers as strings, found " + w.dump());
-    }
-  }
+  for (int i = 0; i < 4; ++i) s[i] = u64_from_string(j.at(i), state_file, "agent rng");
   r.set_state(s);
 }
 

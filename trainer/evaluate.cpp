@@ -75,8 +75,8 @@ uint64_t eval_scenario_seed(uint64_t seed, int i) {
 LoadedPolicy load_policy(const std::filesystem::path& run_dir) {
   LoadedPolicy p;
   p.run_dir = run_dir;
-  p.config = checkpoint_config(run_dir);
-  const Checkpoint ck = load_checkpoint(run_dir);
+  const Checkpoint ck = load_checkpoint(run_dir);  // read and checked once
+  p.config = checkpoint_config(ck.state_json, run_dir);
   const nlohmann::json state = nlohmann::json::parse(ck.state_json);
   int action_size = 0;
   std::string agent_state;

@@ -2,7 +2,6 @@
 
 #include <nlohmann/json.hpp>
 
-#include <charconv>
 #include <fstream>
 #include <vector>
 
@@ -33,15 +32,7 @@ std::vector<uint64_t> read_env_rng(const Json& state, const std::string& file, i
   read_state_fields(file, [&] {
     if (!state.at("env_rng").is_array()) throw_input_error(file, 0, "env_rng must be a list");
   });
-  for (const Json& w : state.at("env_rng")) {
-    const std::string text = w.is_string() ? w.get<std::string>() : w.dump();
-    uint64_t v = 0;
-    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
-    if (!w.is_string() || ec != std::errc() || end != text.data() + text.size()) {
-      throw_input_error(file, 0, "env_rng: expected unsigned 64-bit numbers as strings, found " + w.dump());
-    }
-    rng.push_back(v);
-  }
+  for (const Json& w : state.at("env_rng")) rng.push_back(u64_from_string(w, file, "env_rng"));
   if (rng.size() != static_cast<size_t>(4 * envs)) throw_input_error(file, 0, "env RNG state does not match the env count");
   return rng;
 }

@@ -112,8 +112,11 @@ bool check_ranks(Communicator& comm, Agent& agent, const LogRow& agent_log, bool
 }  // namespace
 
 TrainConfig checkpoint_config(const fs::path& run_dir, std::string* config_text) {
-  const Checkpoint ck = load_checkpoint(run_dir);
-  const Json state = Json::parse(ck.state_json);
+  return checkpoint_config(load_checkpoint(run_dir).state_json, run_dir, config_text);
+}
+
+TrainConfig checkpoint_config(const std::string& state_json, const fs::path& run_dir, std::string* config_text) {
+  const Json state = Json::parse(state_json);
   std::string text, file;
   int64_t total_steps = 0;
   read_state_fields(state_file(run_dir), [&] {

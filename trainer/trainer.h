@@ -47,5 +47,8 @@ TrainResult train(TrainConfig config, const TrainOptions& options);
 
 // A run's configuration as its checkpoint saved it (for --resume and eval).
 TrainConfig checkpoint_config(const std::filesystem::path& run_dir, std::string* config_text = nullptr);
+// The same from a checkpoint already loaded (its state.json text).
+TrainConfig checkpoint_config(const std::string& state_json, const std::filesystem::path& run_dir,
+                              std::string* config_text = nullptr);
 
 }  // namespace parkrl

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <charconv>
 #include <cstdint>
 #include <limits>
 #include <optional>
@@ -73,6 +74,20 @@ T integer_at(const Json& j, const char* key, const std::string& file) {
                     std::string("'") + key + "' must be an integer in [" + std::to_string(std::numeric_limits<T>::min()) +
                         ", " + std::to_string(std::numeric_limits<T>::max()) + "], found " +
                         (v.is_number() ? v.dump() : std::string("a ") + v.type_name()));
+}
+
+// An unsigned 64-bit number written as a JSON string (RNG states: JSON
+// numbers are doubles to many readers). Anything else is bad input naming
+// `what` and the value.
+template <typename Json>
+uint64_t u64_from_string(const Json& w, const std::string& file, const std::string& what) {
+  const std::string text = w.is_string() ? w.template get<std::string>() : std::string();
+  uint64_t v = 0;
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+  if (!w.is_string() || text.empty() || ec != std::errc() || end != text.data() + text.size()) {
+    throw_input_error(file, 0, what + ": expected unsigned 64-bit numbers as strings, found " + w.dump());
+  }
+  return v;
 }
 
 }  // namespace parkrl
