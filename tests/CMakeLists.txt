@@ -45,6 +45,8 @@ add_executable(parkrl_tests
   trainer/io/progress_log_test.cpp
   trainer/stats/metrics_report_test.cpp
   trainer/stats/comparison_test.cpp
+  scenario/occupancy_test.cpp
+  render/montage_test.cpp
 )
 target_include_directories(parkrl_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(parkrl_tests PRIVATE parkrl_test_support parkrl_trainer parkrl_env parkrl_plan parkrl_sim_pcl parkrl_sim parkrl_scenario parkrl_render parkrl_sumo SUMO::libsumocpp nlohmann_json::nlohmann_json GTest::gtest_main)

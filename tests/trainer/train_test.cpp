@@ -6,9 +6,12 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <set>
 
 #include "test_paths.h"
+#include "scenario/spec_yaml.h"
 #include "trainer/curriculum.h"
+#include "trainer/evaluate.h"
 #include "trainer/io/checkpoint.h"
 
 namespace parkrl {
@@ -129,6 +132,34 @@ TEST(TrainConfigTest, TheRarlapPresetIsMlAgentsFaithful) {
   EXPECT_DOUBLE_EQ(c.ppo.clip.at(1.0), 0.1);
   EXPECT_DOUBLE_EQ(c.ppo.observation_clip, 5.0);
   EXPECT_DOUBLE_EQ(c.ppo.value_coef, 1.0);
+}
+
+// Evaluation replays: the same seed gives the same episodes, deterministic
+// or sampled; the held-out scenario seeds are distinct.
+TEST(EvaluateTest, SameSeedGivesTheSameEpisodesOnHeldOutScenarios) {
+  run("ppo", temp("eval"));
+  LoadedPolicy policy = load_policy(temp("eval"));
+  EXPECT_EQ(policy.config.algo, Algo::kPpo);
+  const ScenarioSpec spec = load_scenario_spec(test::source_path("scenarios/rarlap.yaml"));
+  for (const bool deterministic : {true, false}) {
+    EvalOptions opt;
+    opt.episodes = 3;
+    opt.deterministic = deterministic;
+    const std::vector<EvalEpisode> a = evaluate(policy, spec, opt);
+    const std::vector<EvalEpisode> b = evaluate(policy, spec, opt);
+    ASSERT_EQ(a.size(), 3u);
+    for (size_t i = 0; i < a.size(); ++i) {
+      EXPECT_EQ(a[i].scenario.seed, eval_scenario_seed(opt.seed, static_cast<int>(i)));
+      EXPECT_EQ(a[i].steps, b[i].steps);
+      EXPECT_EQ(a[i].episode.steps.back().pose.x_m, b[i].episode.steps.back().pose.x_m);
+      EXPECT_EQ(a[i].episode.episode_return, b[i].episode.episode_return);
+      EXPECT_EQ(a[i].steps + 1, static_cast<int>(a[i].episode.steps.size()));  // steps[0] is the start
+    }
+  }
+  std::set<uint64_t> seeds;
+  for (int i = 0; i < 1000; ++i) seeds.insert(eval_scenario_seed(1000, i));
+  EXPECT_EQ(seeds.size(), 1000u);
+  EXPECT_NE(eval_scenario_seed(1000, 0), eval_scenario_seed(1001, 0));
 }
 
 }  // namespace
