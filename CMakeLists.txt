@@ -27,6 +27,9 @@ endif()
 # on, and the split changes the last bits with the thread count: parkrl's
 # parallelism is its own (envs, SAC's twin critics), Eigen stays serial.
 add_compile_definitions(EIGEN_DONT_PARALLELIZE)
+# nlohmann's exceptions name the JSON pointer of the value they are about,
+# which core/json_text.h turns into the value's line in the file.
+add_compile_definitions(JSON_DIAGNOSTICS=1)
 # libFuzzer targets (tests/fuzz, tools/fuzz.sh): clang only; every library
 # is instrumented for coverage and built with ASan and UBSan.
 option(PARKRL_FUZZ "build the libFuzzer targets (clang)" OFF)

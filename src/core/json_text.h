@@ -1,13 +1,16 @@
 // The text of a parkrl JSON file parsed, or one clear InputError naming the
 // file: "empty file" for nothing but whitespace, "malformed JSON" at the line
-// and column of a syntax error, and numbers beyond a double's range.
-// Include from .cpp files only (it pulls in nlohmann/json).
+// and column of a syntax error, and numbers beyond a double's range; a
+// missing key or a wrong type found while reading the parsed value, at the
+// line of the value (throw_json_error). Include from .cpp files only (it
+// pulls in nlohmann/json).
 #pragma once
 
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <charconv>
+#include <iterator>
 #include <cstdint>
 #include <limits>
 #include <optional>
@@ -32,6 +35,135 @@ inline TextPosition position_of(const std::string& text, size_t offset) {
   const size_t line_start = offset == 0 ? 0 : text.rfind('\n', offset - 1);
   const int column = static_cast<int>(line_start == std::string::npos || offset == 0 ? offset + 1 : offset - line_start);
   return {line, column};
+}
+
+// nlohmann keeps no positions in a parsed value, so the position of a value
+// is found again in the text: a SAX pass reads it through an iterator that
+// counts the bytes the lexer has taken.
+namespace json_position {
+
+struct CountingIterator {
+  using iterator_category = std::input_iterator_tag;
+  using value_type = char;
+  using difference_type = std::ptrdiff_t;
+  using pointer = const char*;
+  using reference = const char&;
+  const char* at = nullptr;
+  size_t* taken = nullptr;  // bytes before the one read last
+  const char* begin = nullptr;
+  reference operator*() const {
+    *taken = static_cast<size_t>(at - begin);
+    return *at;
+  }
+  CountingIterator& operator++() {
+    ++at;
+    return *this;
+  }
+  CountingIterator operator++(int) {
+    CountingIterator old = *this;
+    ++at;
+    return old;
+  }
+  bool operator==(const CountingIterator& o) const { return at == o.at; }
+  bool operator!=(const CountingIterator& o) const { return at != o.at; }
+};
+
+// Follows the JSON pointer of every value as the parser meets it and notes
+// where the lexer was when the wanted one began.
+class PointerFinder : public nlohmann::json_sax<nlohmann::json> {
+ public:
+  PointerFinder(std::string wanted, const size_t* taken) : wanted_(std::move(wanted)), taken_(taken) {}
+  std::optional<size_t> found;
+
+  bool null() override { return scalar(); }
+  bool boolean(bool) override { return scalar(); }
+  bool number_integer(number_integer_t) override { return scalar(); }
+  bool number_unsigned(number_unsigned_t) override { return scalar(); }
+  bool number_float(number_float_t, const string_t&) override { return scalar(); }
+  bool string(string_t&) override { return scalar(); }
+  bool binary(binary_t&) override { return scalar(); }
+  bool start_object(std::size_t) override { return open(false); }
+  bool end_object() override { return close(); }
+  bool start_array(std::size_t) override { return open(true); }
+  bool end_array() override { return close(); }
+  bool key(string_t& k) override {
+    frames_.back().key = k;
+    return true;
+  }
+  bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception&) override { return false; }
+
+ private:
+  struct Frame {
+    bool array = false;
+    size_t index = 0;
+    std::string key;
+  };
+  void begin_value() {
+    if (found) return;
+    std::string path;
+    for (const Frame& f : frames_) {
+      path += '/';
+      if (f.array) {
+        path += std::to_string(f.index);
+      } else {
+        for (char c : f.key) path += c == '~' ? std::string("~0") : c == '/' ? std::string("~1") : std::string(1, c);
+      }
+    }
+    if (path == wanted_) found = *taken_;
+  }
+  void end_value() {
+    if (!frames_.empty() && frames_.back().array) ++frames_.back().index;
+  }
+  bool scalar() {
+    begin_value();
+    end_value();
+    return !found;
+  }
+  bool open(bool array) {
+    begin_value();
+    frames_.push_back({array, 0, {}});
+    return !found;
+  }
+  bool close() {
+    frames_.pop_back();
+    end_value();
+    return true;
+  }
+  std::string wanted_;
+  const size_t* taken_;
+  std::vector<Frame> frames_;
+};
+
+}  // namespace json_position
+
+// Where the value at JSON pointer `pointer` ("/slots/3/box", "" for the
+// whole document) stands in `text`; line 0 when the text has none there.
+inline TextPosition position_of_pointer(const std::string& text, const std::string& pointer) {
+  size_t taken = 0;
+  json_position::PointerFinder finder(pointer, &taken);
+  const json_position::CountingIterator first{text.data(), &taken, text.data()};
+  const json_position::CountingIterator last{text.data() + text.size(), &taken, text.data()};
+  nlohmann::json::sax_parse(first, last, &finder);
+  if (!finder.found) return {};
+  return position_of(text, *finder.found);
+}
+
+// An exception nlohmann threw while a parsed value of `text` was read, as
+// one located InputError: "file:line: context: /a/0/b: what". The pointer is
+// in the message because the project builds with JSON_DIAGNOSTICS
+// (CMakeLists.txt); without one the line is 0.
+[[noreturn]] inline void throw_json_error(const std::string& file, const std::string& text, const std::string& context,
+                                          const nlohmann::json::exception& e) {
+  std::string what = e.what();
+  const size_t tag_end = what.find("] ");
+  if (tag_end != std::string::npos) what = what.substr(tag_end + 2);  // drop "[json.exception.type_error.302]"
+  int line = 0;
+  if (what.rfind("(", 0) == 0 && what.find(") ") != std::string::npos) {
+    const std::string pointer = what.substr(1, what.find(") ") - 1);
+    line = position_of_pointer(text, pointer).line;
+    what = (pointer.empty() ? std::string("/") : pointer) + ": " + what.substr(what.find(") ") + 2);
+  }
+  throw_input_error(file, line, context + ": " + what);
 }
 
 template <typename Json = nlohmann::ordered_json>

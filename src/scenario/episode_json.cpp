@@ -109,7 +109,7 @@ Episode episode_from_json(const std::string& text, const std::string& file) {
     if (e.steps.empty()) throw_input_error(file, 0, "the episode has no steps");
     return e;
   } catch (const Json::exception& err) {
-    throw_input_error(file, 0, std::string("episode: ") + err.what());
+    throw_json_error(file, text, "episode", err);
   }
 }
 

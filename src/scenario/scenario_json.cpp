@@ -136,6 +136,8 @@ Scenario scenario_from_json(const std::string& text, const std::string& file) {
     return sc;
   } catch (const InputError&) {
     throw;
+  } catch (const nlohmann::json::exception& e) {
+    throw_json_error(file, text, "bad scenario", e);
   } catch (const std::exception& e) {
     throw InputError(file + ": bad scenario: " + e.what());
   }

@@ -2,7 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "core/error.h"
+#include "core/json_text.h"
 #include "scenario/generator.h"
 #include "scenario/spec_yaml.h"
 #include "test_paths.h"
@@ -28,6 +31,22 @@ TEST(ScenarioJson, BadInputIsInputError) {
   } catch (const InputError& e) {
     EXPECT_EQ(std::string(e.what()).rfind("s.json: bad scenario: ", 0), 0u) << e.what();
   }
+}
+
+// A wrong type or a missing key deep in a scenario: its JSON pointer, at its line.
+TEST(ScenarioJson, WrongTypesAreLocatedByLineAndPointer) {
+  const ScenarioGenerator gen(load_scenario_spec(test::source_path("scenarios/bay.yaml")));
+  std::string text = scenario_to_json(gen.generate(3));
+  const size_t at = text.find("\"occupied\": ", text.find("\"slots\""));
+  const size_t value = at + std::string("\"occupied\": ").size();
+  text.replace(value, text.find_first_of(",\n}", value) - value, "\"yes\"");
+  const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n'));
+  EXPECT_EQ(test::message_of([&] { scenario_from_json(text, "s.json"); }),
+            "s.json:" + std::to_string(line) + ": bad scenario: /slots/0/occupied: type must be boolean, but is string");
+  // The position of any pointer, and none for a pointer the text lacks.
+  EXPECT_EQ(position_of_pointer("{\n \"a\": [1,\n 2]}", "/a/1").line, 3);
+  EXPECT_EQ(position_of_pointer("{\n \"a/b\": {\"c~\": 4}}", "/a~1b/c~0").line, 2);
+  EXPECT_EQ(position_of_pointer("{\"a\": 1}", "/b").line, 0);
 }
 
 // Issue 16: a scenario with huge coordinates or numbers is bad input, not an

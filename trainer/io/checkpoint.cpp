@@ -7,6 +7,7 @@
 
 #include "core/error.h"
 #include "core/json_text.h"
+#include "core/text_file.h"
 #include "trainer/io/crc32c.h"
 
 namespace parkrl {
@@ -101,7 +102,13 @@ void read_state_fields(const std::string& state_file, const std::function<void()
   try {
     read();
   } catch (const nlohmann::json::exception& e) {
-    throw_input_error(state_file, 0, std::string("checkpoint state: ") + e.what());
+    // The error path only: the file is read again to find the value's line.
+    std::string text;
+    try {
+      text = read_text_file(state_file);
+    } catch (const InputError&) {
+    }
+    throw_json_error(state_file, text, "checkpoint state", e);
   }
 }
 

@@ -132,7 +132,7 @@ MetricsFile load_metrics_file(const std::string& path) {
     f.returns = per.at("return").get<std::vector<double>>();
     for (const Json& o : per.at("outcome")) f.successes.push_back(o.get<std::string>() == "success" ? 1.0 : 0.0);
   } catch (const Json::exception& e) {
-    throw_input_error(path, 0, std::string("metrics: ") + e.what());
+    throw_json_error(path, text, "metrics", e);
   }
   if (f.returns.empty()) throw_input_error(path, 0, "no episodes in the metrics file");
   return f;

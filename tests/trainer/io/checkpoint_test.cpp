@@ -3,12 +3,15 @@
 #include "trainer/io/checkpoint.h"
 
 #include <gtest/gtest.h>
+
+#include <algorithm>
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
 #include <cstring>
 #include <fstream>
 
+#include "core/text_file.h"
 #include "test_paths.h"
 #include "trainer/io/crc32c.h"
 #include "trainer/io/tensorboard.h"
@@ -99,10 +102,19 @@ TEST(CheckpointTest, StateFieldsOfTheWrongTypeNameTheStateFile) {
   rewrite("\"ranks\": 1", "\"ranks\": null");
   EXPECT_EQ(test::message_of([&] { load_checkpoint(run); }),
             state.string() + ": 'ranks' must be an unsigned integer of at most 4096, found null");
+  // A value of the wrong type is named by its JSON pointer, at its line in state.json.
+  rewrite("\"ranks\": 1", "\"ranks\": 1");  // a fresh, well-formed state.json
+  const std::string text = read_text_file(state.string());
+  const int ranks_line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + text.find("\"ranks\""), '\n'));
+  EXPECT_GT(ranks_line, 1);
+  EXPECT_EQ(test::message_of([&] {
+              read_state_fields(state.string(), [&] { (void)nlohmann::json::parse(text).at("ranks").get<std::string>(); });
+            }),
+            state.string() + ":" + std::to_string(ranks_line) + ": checkpoint state: /ranks: type must be string, but is number");
   EXPECT_EQ(test::message_of([&] {
               read_state_fields(state.string(), [] { (void)nlohmann::json::parse("{}").at("step").get<int>(); });
-            }).substr(0, state.string().size() + 35),
-            state.string() + ": checkpoint state: [json.exception");
+            }),
+            state.string() + ": checkpoint state: key 'step' not found");
   fs::remove_all(run);
 }
 
