@@ -72,7 +72,10 @@ struct CountingIterator {
 // where the lexer was when the wanted one began.
 class PointerFinder : public nlohmann::json_sax<nlohmann::json> {
  public:
-  PointerFinder(std::string wanted, const size_t* taken) : wanted_(std::move(wanted)), taken_(taken) {}
+  PointerFinder(std::string wanted, const size_t* taken)
+      : wanted_(std::move(wanted)),
+        wanted_depth_(static_cast<size_t>(std::count(wanted_.begin(), wanted_.end(), '/'))),
+        taken_(taken) {}
   std::optional<size_t> found;
 
   bool null() override { return scalar(); }
@@ -99,7 +102,8 @@ class PointerFinder : public nlohmann::json_sax<nlohmann::json> {
     std::string key;
   };
   void begin_value() {
-    if (found) return;
+    // Only values at the wanted depth can match: the work stays linear in the text.
+    if (found || frames_.size() != wanted_depth_) return;
     std::string path;
     for (const Frame& f : frames_) {
       path += '/';
@@ -130,6 +134,7 @@ class PointerFinder : public nlohmann::json_sax<nlohmann::json> {
     return true;
   }
   std::string wanted_;
+  size_t wanted_depth_;
   const size_t* taken_;
   std::vector<Frame> frames_;
 };

@@ -47,6 +47,11 @@ TEST(ScenarioJson, WrongTypesAreLocatedByLineAndPointer) {
   EXPECT_EQ(position_of_pointer("{\n \"a\": [1,\n 2]}", "/a/1").line, 3);
   EXPECT_EQ(position_of_pointer("{\n \"a/b\": {\"c~\": 4}}", "/a~1b/c~0").line, 2);
   EXPECT_EQ(position_of_pointer("{\"a\": 1}", "/b").line, 0);
+  // Deep nesting before the wrong value: finding it stays linear in the text
+  // (values deeper than the pointer are not compared).
+  const std::string deep = "{\"a\": " + std::string(20000, '[') + std::string(20000, ']') + ",\n\"format\": 5}";
+  EXPECT_EQ(test::message_of([&] { scenario_from_json(deep, "d.json"); }),
+            "d.json:2: bad scenario: /format: type must be string, but is number");
 }
 
 // Issue 16: a scenario with huge coordinates or numbers is bad input, not an
