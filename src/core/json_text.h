@@ -171,9 +171,44 @@ inline TextPosition position_of_pointer(const std::string& text, const std::stri
   throw_input_error(file, line, context + ": " + what);
 }
 
+// parkrl's JSON files nest 6 levels at most. Deeper input is refused before
+// nlohmann sees it: copying a parsed value recurses once per level, so a
+// hostile file of nested brackets would overflow the stack.
+inline constexpr int kMaxJsonDepth = 64;
+
+// The first byte where brackets outside strings nest deeper than `max_depth`.
+inline std::optional<size_t> too_deep_at(const std::string& text, int max_depth) {
+  int depth = 0;
+  bool in_string = false, escaped = false;
+  for (size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (in_string) {
+      if (escaped) {
+        escaped = false;
+      } else if (c == '\\') {
+        escaped = true;
+      } else if (c == '"') {
+        in_string = false;
+      }
+    } else if (c == '"') {
+      in_string = true;
+    } else if (c == '[' || c == '{') {
+      if (++depth > max_depth) return i;
+    } else if (c == ']' || c == '}') {
+      --depth;
+    }
+  }
+  return std::nullopt;
+}
+
 template <typename Json = nlohmann::ordered_json>
 Json parse_json_text(const std::string& text, const std::string& file) {
   if (text.find_first_not_of(" \t\r\n") == std::string::npos) throw_input_error(file, 0, "empty file");
+  if (const std::optional<size_t> at = too_deep_at(text, kMaxJsonDepth)) {
+    const TextPosition p = position_of(text, *at);
+    throw_input_error(file, p.line, "column " + std::to_string(p.column) + ": nested deeper than " +
+                                        std::to_string(kMaxJsonDepth) + " levels");
+  }
   try {
     return Json::parse(text);
   } catch (const nlohmann::json::parse_error& err) {

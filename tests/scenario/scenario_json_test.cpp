@@ -47,11 +47,15 @@ TEST(ScenarioJson, WrongTypesAreLocatedByLineAndPointer) {
   EXPECT_EQ(position_of_pointer("{\n \"a\": [1,\n 2]}", "/a/1").line, 3);
   EXPECT_EQ(position_of_pointer("{\n \"a/b\": {\"c~\": 4}}", "/a~1b/c~0").line, 2);
   EXPECT_EQ(position_of_pointer("{\"a\": 1}", "/b").line, 0);
-  // Deep nesting before the wrong value: finding it stays linear in the text
-  // (values deeper than the pointer are not compared).
-  const std::string deep = "{\"a\": " + std::string(20000, '[') + std::string(20000, ']') + ",\n\"format\": 5}";
-  EXPECT_EQ(test::message_of([&] { scenario_from_json(deep, "d.json"); }),
+  // Nesting before the wrong value: values deeper than the pointer are not compared.
+  const std::string nested = "{\"a\": " + std::string(60, '[') + std::string(60, ']') + ",\n\"format\": 5}";
+  EXPECT_EQ(test::message_of([&] { scenario_from_json(nested, "d.json"); }),
             "d.json:2: bad scenario: /format: type must be string, but is number");
+  // Hostile nesting is refused before parsing (copying a parsed value
+  // recurses per level: 20,000 levels overflowed the stack under ASan).
+  const std::string deep = "{\"a\": \"[[\",\n \"b\": " + std::string(20000, '[') + std::string(20000, ']') + "}";
+  EXPECT_EQ(test::message_of([&] { scenario_from_json(deep, "d.json"); }),
+            "d.json:2: column 70: nested deeper than 64 levels");
 }
 
 // Issue 16: a scenario with huge coordinates or numbers is bad input, not an
