@@ -81,6 +81,9 @@ TensorMap parse_safetensors(const std::string& bytes, const std::string& file) {
   uint64_t len = 0;
   std::memcpy(&len, bytes.data(), 8);
   if (len > bytes.size() - 8) fail("header length " + std::to_string(len) + " runs past the end of the file (truncated?)");
+  if (too_deep_at(bytes.substr(8, len), kMaxJsonDepth)) {
+    fail("the header nests deeper than " + std::to_string(kMaxJsonDepth) + " levels");
+  }
   nlohmann::json header;
   try {
     header = nlohmann::json::parse(bytes.begin() + 8, bytes.begin() + 8 + static_cast<std::ptrdiff_t>(len));
