@@ -12,7 +12,9 @@
 #include <Eigen/StdVector>
 
 #include <cmath>
+#include <algorithm>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "core/rng.h"
@@ -37,6 +39,16 @@ enum class WeightInit { kOrthogonal, kKaimingNormal, kXavierUniform };
 // a buffer's address would change the last bits of the results: aligned
 // storage keeps training bitwise reproducible.
 using AlignedFloats = std::vector<float, Eigen::aligned_allocator<float>>;
+
+// Copies `values` into parameter storage that networks view (so nothing is
+// rebound); std::invalid_argument naming `what` for another size.
+inline void copy_params_into(AlignedFloats* storage, const std::vector<float>& values, const char* what) {
+  if (values.size() != storage->size()) {
+    throw std::invalid_argument(std::string(what) + ": " + std::to_string(values.size()) + " values for " +
+                                std::to_string(storage->size()) + " parameters");
+  }
+  std::copy(values.begin(), values.end(), storage->begin());
+}
 
 // {inputs, hidden x layers, outputs}.
 inline std::vector<int> mlp_sizes(int inputs, int hidden, int layers, int outputs) {

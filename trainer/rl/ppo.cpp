@@ -42,13 +42,7 @@ Ppo::Ppo(const PpoConfig& config, int observation_size, int action_size, uint64_
   reset_adam();
 }
 
-void Ppo::set_params(const std::vector<float>& values) {
-  if (values.size() != params_.size()) {
-    throw std::invalid_argument("Ppo::set_params: " + std::to_string(values.size()) + " values for " +
-                                std::to_string(params_.size()) + " parameters");
-  }
-  std::copy(values.begin(), values.end(), params_.begin());
-}
+void Ppo::set_params(const std::vector<float>& values) { copy_params_into(&params_, values, "Ppo::set_params"); }
 
 void Ppo::broadcast_params(Communicator& comm, int root) { comm.broadcast(params_.data(), params_.size(), root); }
 

@@ -48,19 +48,9 @@ void Sac::bind_networks() {
   q2_target_.bind(target_params_.data() + nq, target_grads_.data() + nq);
 }
 
-namespace {
-void copy_into(AlignedFloats* storage, const std::vector<float>& values, const char* what) {
-  if (values.size() != storage->size()) {
-    throw std::invalid_argument(std::string(what) + ": " + std::to_string(values.size()) + " values for " +
-                                std::to_string(storage->size()) + " parameters");
-  }
-  std::copy(values.begin(), values.end(), storage->begin());
-}
-}  // namespace
-
-void Sac::set_params(const std::vector<float>& values) { copy_into(&params_, values, "Sac::set_params"); }
+void Sac::set_params(const std::vector<float>& values) { copy_params_into(&params_, values, "Sac::set_params"); }
 void Sac::set_target_params(const std::vector<float>& values) {
-  copy_into(&target_params_, values, "Sac::set_target_params");
+  copy_params_into(&target_params_, values, "Sac::set_target_params");
 }
 
 void Sac::broadcast_weights(Communicator& comm, int root) {
