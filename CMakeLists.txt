@@ -39,6 +39,12 @@ if(PARKRL_FUZZ)
 endif()
 # GCC 12 warns falsely on std::string concatenation (GCC bug 105329).
 add_compile_options($<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
+# With JSON_DIAGNOSTICS, GCC before 15 warns falsely that nlohmann's object
+# map is read outside its storage (-Warray-bounds in stl_tree.h; nlohmann/json
+# issue 3808, closed as a compiler bug). The sanitizer build checks bounds for real.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 15)
+  add_compile_options(-Wno-array-bounds)
+endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(pugixml CONFIG REQUIRED)

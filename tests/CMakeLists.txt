@@ -54,6 +54,10 @@ target_compile_definitions(parkrl_tests PRIVATE
   PARKRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}" PARKRL_BINARY="$<TARGET_FILE:parkrl>")
 gtest_discover_tests(parkrl_tests PROPERTIES ENVIRONMENT "SUMO_HOME=/usr/share/sumo" DISCOVERY_TIMEOUT 60)
 
+# Internal headers stay inside their module (tests/layout).
+add_test(NAME Layout.InternalHeadersStayInTheirModule
+  COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/layout/internal_headers.cmake)
+
 add_subdirectory(cli)
 add_subdirectory(bench)
 

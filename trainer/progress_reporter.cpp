@@ -1,4 +1,4 @@
-#include "trainer/progress_reporter.h"
+#include "progress_reporter.h"
 
 #include <algorithm>
 #include <cmath>

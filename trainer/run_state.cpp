@@ -1,4 +1,4 @@
-#include "trainer/run_state.h"
+#include "run_state.h"
 
 #include <nlohmann/json.hpp>
 

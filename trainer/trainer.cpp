@@ -15,10 +15,11 @@
 #include "trainer/imitation.h"
 #include "trainer/io/checkpoint.h"
 #include "trainer/parking_batch_env.h"
-#include "trainer/progress_reporter.h"
 #include "trainer/rl/communicator.h"
 #include "trainer/rl/rank_payload.h"
-#include "trainer/run_state.h"
+
+#include "progress_reporter.h"
+#include "run_state.h"
 
 namespace parkrl {
 

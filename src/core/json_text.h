@@ -171,6 +171,15 @@ inline TextPosition position_of_pointer(const std::string& text, const std::stri
   throw_input_error(file, line, context + ": " + what);
 }
 
+// A value that parsed but is wrong where it stands, thrown as nlohmann
+// throws its own type errors: with JSON_DIAGNOSTICS the message starts with
+// the value's pointer, so the caller's throw_json_error names its line. Only
+// inside a try block that ends in throw_json_error.
+template <typename Json>
+[[noreturn]] void throw_json_value_error(const Json& value, const std::string& what) {
+  throw nlohmann::detail::other_error::create(501, what, &value);
+}
+
 // parkrl's JSON files nest 6 levels at most. Deeper input is refused before
 // nlohmann sees it: copying a parsed value recurses once per level, so a
 // hostile file of nested brackets would overflow the stack.

@@ -9,8 +9,9 @@
 #include <filesystem>
 
 #include "core/text_file.h"
-#include "render/cv_draw.h"
-#include "render/cv_image.h"
+
+#include "cv_draw.h"
+#include "cv_image.h"
 
 namespace parkrl {
 

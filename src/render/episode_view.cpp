@@ -4,8 +4,8 @@
 #include <cmath>
 #include <cstdio>
 
-#include "render/cv_draw.h"
-#include "render/cv_image.h"
+#include "cv_draw.h"
+#include "cv_image.h"
 
 namespace parkrl {
 

@@ -5,7 +5,7 @@
 
 #include <algorithm>
 
-#include "render/cv_image.h"
+#include "cv_image.h"
 
 namespace parkrl {
 

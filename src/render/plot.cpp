@@ -8,7 +8,7 @@
 #include <cstdio>
 #include <limits>
 
-#include "render/cv_image.h"
+#include "cv_image.h"
 
 namespace parkrl {
 

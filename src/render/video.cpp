@@ -6,8 +6,9 @@
 #include <stdexcept>
 
 #include "core/text_file.h"
-#include "render/cv_draw.h"
-#include "render/cv_image.h"
+
+#include "cv_draw.h"
+#include "cv_image.h"
 
 namespace parkrl {
 

@@ -23,12 +23,13 @@ const char* to_string(EpisodeOutcome v) {
 namespace {
 using Json = nlohmann::ordered_json;
 
-EpisodeOutcome outcome_from(const std::string& s, const std::string& file) {
+EpisodeOutcome outcome_from(const Json& value) {
+  const std::string s = value.get<std::string>();
   for (EpisodeOutcome v : {EpisodeOutcome::kRunning, EpisodeOutcome::kSuccess, EpisodeOutcome::kCollision,
                            EpisodeOutcome::kOutOfBounds, EpisodeOutcome::kTimeout}) {
     if (s == to_string(v)) return v;
   }
-  throw_input_error(file, 0, "unknown episode outcome '" + s + "'");
+  throw_json_value_error(value, "unknown episode outcome '" + s + "'");
 }
 }  // namespace
 
@@ -70,12 +71,12 @@ Episode episode_from_json(const std::string& text, const std::string& file) {
   const Json j = parse_json_text(text, file);
   try {
     if (j.at("format").get<std::string>() != "parkrl.episode.v1") {
-      throw_input_error(file, 0, "not a parkrl.episode.v1 file (format '" + j.at("format").get<std::string>() + "')");
+      throw_json_value_error(j.at("format"), "not a parkrl.episode.v1 file (format '" + j.at("format").get<std::string>() + "')");
     }
     Episode e;
     e.scenario_seed = integer_at<uint64_t>(j, "scenario_seed", file);
     e.spec_name = j.at("spec_name").get<std::string>();
-    e.outcome = outcome_from(j.at("outcome").get<std::string>(), file);
+    e.outcome = outcome_from(j.at("outcome"));
     e.episode_return = j.at("return").get<double>();
     e.final_position_error_m = j.at("final_position_error_m").get<double>();
     e.final_heading_error_deg = j.at("final_heading_error_deg").get<double>();
@@ -106,7 +107,7 @@ Episode episode_from_json(const std::string& text, const std::string& file) {
       if (s.contains("ranges")) step.ranges_m = s.at("ranges").get<std::vector<double>>();
       e.steps.push_back(std::move(step));
     }
-    if (e.steps.empty()) throw_input_error(file, 0, "the episode has no steps");
+    if (e.steps.empty()) throw_json_value_error(j.at("steps"), "the episode has no steps");
     return e;
   } catch (const Json::exception& err) {
     throw_json_error(file, text, "episode", err);

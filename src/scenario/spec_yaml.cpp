@@ -7,9 +7,10 @@
 #include <set>
 
 #include "core/error.h"
-#include "scenario/spec_limits.h"
+#include "core/text_file.h"
 #include "scenario/yaml_reader.h"
-#include "sumo/xml_util.h"
+
+#include "spec_limits.h"
 
 namespace parkrl {
 

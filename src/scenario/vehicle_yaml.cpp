@@ -8,8 +8,9 @@
 #include "core/text_file.h"
 #include "core/geometry.h"
 #include "scenario/vehicle_presets.h"
-#include "scenario/spec_limits.h"
 #include "scenario/yaml_reader.h"
+
+#include "spec_limits.h"
 
 namespace parkrl {
 

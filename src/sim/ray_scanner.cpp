@@ -4,7 +4,8 @@
 #include <cmath>
 
 #include "sim/ode_runtime.h"
-#include "sim/world_internal.h"
+
+#include "world_internal.h"
 
 namespace parkrl {
 

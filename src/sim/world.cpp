@@ -6,7 +6,8 @@
 #include "sim/ackermann.h"
 #include "sim/ode_runtime.h"
 #include "sim/parking_check.h"
-#include "sim/world_internal.h"
+
+#include "world_internal.h"
 
 namespace parkrl {
 

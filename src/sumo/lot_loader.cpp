@@ -8,7 +8,8 @@
 #include "sumo/input_limits.h"
 #include "sumo/placement.h"
 #include "sumo/readers.h"
-#include "sumo/xml_util.h"
+
+#include "xml_util.h"
 
 namespace parkrl {
 

@@ -4,7 +4,8 @@
 #include "core/error.h"
 #include "sumo/input_limits.h"
 #include "sumo/readers.h"
-#include "sumo/xml_util.h"
+
+#include "xml_util.h"
 
 namespace parkrl {
 

@@ -1,4 +1,4 @@
-#include "sumo/xml_util.h"
+#include "xml_util.h"
 
 #include <algorithm>
 #include <cerrno>

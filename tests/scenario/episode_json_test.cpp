@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <nlohmann/json.hpp>
 
 #include "test_paths.h"
@@ -74,10 +76,20 @@ TEST(EpisodeJsonTest, BadFilesAreClearErrors) {
             "e.json: bad JSON: [json.exception.out_of_range.406] number");
   Episode empty = two_step_episode();
   empty.steps.clear();
-  EXPECT_EQ(test::message_of([&] { episode_from_json(episode_to_json(empty), "e.json"); }),
-            "e.json: the episode has no steps");
-  EXPECT_EQ(test::message_of([] { episode_from_json("{\"format\": \"other\"}", "e.json"); }),
-            "e.json: not a parkrl.episode.v1 file (format 'other')");
+  // Values that parse but are wrong name their line and pointer.
+  const std::string no_steps = episode_to_json(empty);
+  const auto line_of = [](const std::string& text, const std::string& key) {
+    return 1 + std::count(text.begin(), text.begin() + static_cast<long>(text.find(key)), '\n');
+  };
+  EXPECT_EQ(test::message_of([&] { episode_from_json(no_steps, "e.json"); }),
+            "e.json:" + std::to_string(line_of(no_steps, "\"steps\"")) + ": episode: /steps: the episode has no steps");
+  EXPECT_EQ(test::message_of([] { episode_from_json("{\n\"format\": \"other\"}", "e.json"); }),
+            "e.json:2: episode: /format: not a parkrl.episode.v1 file (format 'other')");
+  std::string odd_outcome = episode_to_json(two_step_episode());
+  odd_outcome.replace(odd_outcome.find("\"collision\""), 11, "\"parked\"");
+  EXPECT_EQ(test::message_of([&] { episode_from_json(odd_outcome, "e.json"); }),
+            "e.json:" + std::to_string(line_of(odd_outcome, "\"outcome\"")) +
+                ": episode: /outcome: unknown episode outcome 'parked'");
 }
 
 }  // namespace

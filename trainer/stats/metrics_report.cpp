@@ -118,7 +118,9 @@ MetricsFile load_metrics_file(const std::string& path) {
   f.path = path;
   const Json j = parse_json_text(text, path);
   try {
-    if (j.value("format", "") != "parkrl.metrics.v1") throw_input_error(path, 0, "not a parkrl.metrics.v1 file");
+    if (j.value("format", "") != "parkrl.metrics.v1") {
+      throw_json_value_error(j.contains("format") ? j.at("format") : j, "not a parkrl.metrics.v1 file");
+    }
     f.run = j.at("run").get<std::string>();
     f.success_rate = j.at("success_rate").get<double>();
     f.collision_rate = j.at("collision_rate").get<double>();
@@ -131,10 +133,10 @@ MetricsFile load_metrics_file(const std::string& path) {
     const Json& per = j.at("per_episode");
     f.returns = per.at("return").get<std::vector<double>>();
     for (const Json& o : per.at("outcome")) f.successes.push_back(o.get<std::string>() == "success" ? 1.0 : 0.0);
+    if (f.returns.empty()) throw_json_value_error(per.at("return"), "no episodes in the metrics file");
   } catch (const Json::exception& e) {
     throw_json_error(path, text, "metrics", e);
   }
-  if (f.returns.empty()) throw_input_error(path, 0, "no episodes in the metrics file");
   return f;
 }
 

@@ -59,7 +59,7 @@ TEST(MetricsReport, WrongFilesAreBadInputNamingThem) {
   const std::string other = (dir / "other.json").string();
   write_text_file_atomic(other, "{\"format\": \"something else\"}");
   EXPECT_NE(test::message_of([&] { load_metrics_file(other); }).find(other), std::string::npos);
-  EXPECT_NE(test::message_of([&] { load_metrics_file(other); }).find("not a parkrl.metrics.v1 file"), std::string::npos);
+  EXPECT_EQ(test::message_of([&] { load_metrics_file(other); }), other + ":1: metrics: /format: not a parkrl.metrics.v1 file");
   const std::string typed = (dir / "typed.json").string();
   write_text_file_atomic(typed, "{\"format\": \"parkrl.metrics.v1\", \"run\": 3}");
   EXPECT_NE(test::message_of([&] { load_metrics_file(typed); }).find(typed), std::string::npos);
