@@ -70,6 +70,7 @@ def num(e, f="%.1f"):
 rows = ["| tier | controller | success % (95 % CI) | collision % | timeout % | path m | gear changes | steps | compute per episode |",
         "|---|---|---|---|---|---|---|---|---|"]
 feas = ["| tier | scenarios | oracle finds no path | share |", "|---|---|---|---|"]
+park = ["| tier | both parked | planner steps | policy steps | policy - planner (95 % CI, paired) |", "|---|---|---|---|---|"]
 for t in tiers:
     for c in ("scripted", "planner", "guide", "policy"):
         f = os.path.join(out, t, c, "metrics.json")
@@ -84,6 +85,21 @@ for t in tiers:
             compute = "%.1f ms (eval wall)" % json.load(open(os.path.join(out, t, "policy_time.json")))["wall_ms_per_episode"]
         rows.append("| %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (t, c, pct(e["success_rate"]), pct(e["collision_rate"]),
                     pct(e["timeout_rate"]), num(e["path_length_m"]), num(e["gear_changes"]), num(e["steps_per_episode"], "%.0f"), compute))
+    # Time to park, paired: the episodes (the same scenarios) that both the
+    # planner and the policy parked, so that timeouts and failures do not count.
+    fp, fq = (os.path.join(out, t, c, "metrics.json") for c in ("planner", "policy"))
+    if os.path.exists(fp) and os.path.exists(fq):
+        p, q = (json.load(open(x))["per_episode"] for x in (fp, fq))
+        both = [i for i in range(min(len(p["outcome"]), len(q["outcome"])))
+                if p["outcome"][i] == "success" and q["outcome"][i] == "success"]
+        if both:
+            d = [q["steps"][i] - p["steps"][i] for i in both]
+            mean = sum(d) / len(d)
+            sd = (sum((x - mean) ** 2 for x in d) / max(1, len(d) - 1)) ** 0.5
+            half = 1.96 * sd / len(d) ** 0.5
+            park.append("| %s | %d | %.0f | %.0f | %+.1f (%+.1f to %+.1f) |" % (
+                t, len(both), sum(p["steps"][i] for i in both) / len(both), sum(q["steps"][i] for i in both) / len(both),
+                mean, mean - half, mean + half))
     log = os.path.join(out, t, "oracle.log")
     if os.path.exists(log):
         lines = [l for l in open(log) if l.startswith("seed ")]
@@ -96,6 +112,11 @@ with open(os.path.join(out, "table.md"), "w") as f:
             "built-in controllers get %s decisions (%.0f s), the policy its training episode limit.\n\n"
             % (episodes, seed, (" --checkpoint " + checkpoint) if checkpoint else "", episodes, max_steps, 0.1 * int(max_steps)))
     f.write("\n".join(rows) + "\n\n")
+    if len(park) > 2:
+        f.write("## Time to park\n\n"
+                "Decisions (0.1 s each) to park, over the episodes that the planner and the policy both parked (the same scenarios);\n"
+                "the interval is the normal one of the paired differences.\n\n")
+        f.write("\n".join(park) + "\n\n")
     if len(feas) > 2:
         f.write("## Feasibility: scenarios without any collision-free path\n\n"
                 "The planner as oracle (no clearance margin, the full steering range, at most 100,000 expansions) on other seeds of each tier; a spec\n"

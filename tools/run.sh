@@ -69,7 +69,8 @@ cd "$root"
   echo "## The learned parker parks from the aisle lane (\`scenarios/default.yaml\`: the bay lot half full)"
   echo
   echo "\`$model\`: the \`guided\` observation (the car's own, plus the planner's route ahead of it), imitation of the"
-  echo "route's tracker on every tier (behaviour cloning, then DAgger), one PPO update (docs/learned_parker.md)."
+  echo "route's tracker on every tier (behaviour cloning, then DAgger), then 250,000 steps of PPO, which teach it to park"
+  echo "faster than the planner it imitated (docs/learned_parker.md)."
   echo "The policy decides steering and speed at every step; 50 held-out scenarios (seed 1000), deterministic"
   echo "actions, the strict criterion (95 % of the footprint in the slot, within 5 deg, stopped)."
   echo
@@ -90,6 +91,9 @@ cd "$root"
   echo "in docs/tiers/table.md."
   echo
   sed -n '/^| tier | controller/,/^$/p' "$out/tiers/table.md"
+  echo "Time to park: decisions (0.1 s each) over the episodes both the planner and the learned parker parked:"
+  echo
+  sed -n '/^| tier | both parked/,/^$/p' "$out/tiers/table.md"
   echo
   echo "### Learning happens: a short guided run"
   echo

@@ -98,9 +98,12 @@ bool all_finite(const AlignedFloats& v) {
 
 class PpoAgent : public Agent {
  public:
-  PpoAgent(const TrainConfig& cfg, int obs, int act) : ppo_(cfg.ppo, obs, act, cfg.seed) {}
+  PpoAgent(const TrainConfig& cfg, int obs, int act)
+      : ppo_(cfg.ppo, obs, act, cfg.seed), critic_warmup_steps_(cfg.imitation.critic_warmup_steps) {}
 
-  int64_t iterate(BatchEnv& env, int64_t, double progress, EpisodeStats* episodes, LogRow* log) override {
+  int64_t iterate(BatchEnv& env, int64_t steps_done, double progress, EpisodeStats* episodes, LogRow* log) override {
+    // Decided by the step count alone, so a resumed run freezes the same updates.
+    ppo_.set_actor_frozen(steps_done < critic_warmup_steps_);
     const PpoUpdateStats s = ppo_.iterate(env, progress, episodes);
     *log = {{"policy_loss", s.policy_loss}, {"value_loss", s.value_loss},     {"entropy", s.entropy},
             {"approx_kl", s.approx_kl},     {"clip_fraction", s.clip_fraction}, {"explained_variance", s.explained_variance},
@@ -159,6 +162,7 @@ class PpoAgent : public Agent {
 
  private:
   Ppo ppo_;
+  int64_t critic_warmup_steps_;
 };
 
 // ---- SAC -------------------------------------------------------------

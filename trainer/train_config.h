@@ -30,6 +30,10 @@ struct ImitationConfig {
   // PPO's exploration noise after imitation (log std per action): the
   // cloned policy is precise, the initial std of 0.6 would undo it.
   double log_std_after = -2.0;
+  // PPO's first env steps after imitation train the critic only (the actor
+  // frozen), so that its advantages are estimates before the policy moves.
+  // An experiment: the shipped recipe does not use it (docs/learned_parker.md).
+  int critic_warmup_steps = 0;
   bool enabled() const { return demo_episodes > 0; }
 };
 

@@ -198,6 +198,7 @@ TrainConfig parse_train_config(const std::string& text, const std::string& file)
     m.number("first_round_beta", c.first_round_beta);
     m.number("learning_rate", c.learning_rate);
     m.number("log_std_after", c.log_std_after);
+    m.integer("critic_warmup_steps", c.critic_warmup_steps);
     check(c.demo_episodes >= 0, m, "demo_episodes", "must be >= 0 (0: no imitation)");
     check(c.epochs >= 1, m, "epochs", "must be >= 1");
     check(c.dagger_rounds >= 0, m, "dagger_rounds", "must be >= 0");
@@ -206,6 +207,7 @@ TrainConfig parse_train_config(const std::string& text, const std::string& file)
     check(c.first_round_beta >= 0.0 && c.first_round_beta <= 1.0, m, "first_round_beta", "must be in [0, 1]");
     check(c.learning_rate > 0.0, m, "learning_rate", "must be > 0");
     check(c.log_std_after >= -5.0 && c.log_std_after <= 1.0, m, "log_std_after", "must be in [-5, 1]");
+    check(c.critic_warmup_steps >= 0, m, "critic_warmup_steps", "must be >= 0");
     check(c.demo_episodes == 0 || cfg.algo == Algo::kPpo, m, "demo_episodes", "imitation trains a PPO policy (algo: ppo)");
     check(c.demo_episodes == 0 || cfg.env.control == ControlMode::kFull, m, "demo_episodes",
           "the experts drive the full control mode (env.control: full)");

@@ -1,12 +1,12 @@
 # The learned parker from the aisle lane (docs/learned_parker.md): the
 # `guided` observation (ego, plus the planner's route ahead of the car),
 # imitation of the route's tracker on every tier (behaviour cloning, then
-# DAgger), then one PPO update (4096 steps) with the pose reward over the
-# tiers sampled as HOPE does. This run made the shipped checkpoint
-# models/guided_parker (about 13 minutes on 2 cores). Longer PPO fine-tuning
-# (`--steps 204800`) measured no gain (docs/learned_parker.md). The PPO
-# settings are written out here, not taken from a hyperparameter file, so
-# that a checkpoint of this run evaluates anywhere.
+# DAgger), then 253,952 steps of PPO with the pose reward over the tiers
+# sampled as HOPE does, which teach the policy to park faster than the
+# planner it imitated (its time cost). This run made the shipped checkpoint
+# models/guided_parker. The PPO settings are written out here, not taken
+# from a hyperparameter file, so that a checkpoint of this run evaluates
+# anywhere.
 name: guided
 algo: ppo
 curriculum: ../curriculum_guided.yaml
@@ -47,6 +47,6 @@ ppo:  # full_ppo.yaml's recipe, gentler for fine-tuning a cloned policy: learnin
 envs: 16
 threads: 2
 seed: 1
-total_steps: 4096
-checkpoint_every_steps: 4096
+total_steps: 253952
+checkpoint_every_steps: 49152
 log_every_steps: 4096

@@ -245,8 +245,10 @@ PpoUpdateStats Ppo::update(double progress) {
       mean_mb = actor_.forward(minibatch_obs_);
       PpoPolicyStats ps;
       const float pl = ppo_policy_loss<float>(mean_mb, log_std, act_mb, old_lp, adv, clip, ent, &dmean, &dlog_std, &ps);
-      actor_.backward(dmean);
-      Eigen::Map<Eigen::VectorXf>(grads_.data() + log_std_offset(), act_size_) += dlog_std;
+      if (!actor_frozen_) {
+        actor_.backward(dmean);
+        Eigen::Map<Eigen::VectorXf>(grads_.data() + log_std_offset(), act_size_) += dlog_std;
+      }
       v = critic_.forward(minibatch_obs_).row(0).transpose();
       const float vl = ppo_value_loss<float>(v, ret, old_v, clip, config_.clip_value, &dv);
       dvalue_ = (static_cast<float>(config_.value_coef) * dv).transpose();

@@ -127,6 +127,12 @@ class Ppo {
   double behaviour_clone(const float* raw_obs, const float* expert_actions, int n, int epochs, double learning_rate);
   // Every action's log standard deviation (construction; after imitation, PPO's exploration).
   void set_log_std(double log_std);
+  // While frozen, updates train the critic only: the actor and its log-std
+  // get no gradient, so with the fresh Adam moments cloning leaves they do
+  // not move. For a critic warm-up after imitation (the critic has never
+  // seen a return); measured on the learned parker, it did not help
+  // (docs/learned_parker.md).
+  void set_actor_frozen(bool frozen) { actor_frozen_ = frozen; }
 
   const PpoConfig& config() const { return config_; }
   int observation_size() const { return obs_size_; }
@@ -189,6 +195,7 @@ class Ppo {
   Matrix obs_batch_, rollout_obs_, minibatch_obs_, dvalue_;
   std::vector<float> step_actions_, clipped_actions_, norm_buf_;
   std::vector<int> order_;
+  bool actor_frozen_ = false;
 };
 
 }  // namespace parkrl

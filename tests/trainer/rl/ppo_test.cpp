@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
 #include "support/probe_envs.h"
 
@@ -158,6 +159,27 @@ TEST(PpoTest, SetParamsActsThroughTheNetworksAtOnce) {
   fresh.act_deterministic(&obs, 1, &b);
   EXPECT_EQ(a, b);
   EXPECT_THROW(fresh.set_params(std::vector<float>(3, 0.0f)), std::invalid_argument);
+}
+
+TEST(PpoTest, AFrozenActorLeavesThePolicyAndTrainsTheCritic) {
+  ProbeEnv env(Probe::kObsActionReward, 8, 11, 10);
+  Ppo ppo(probe_config(), 1, 1, 5);
+  const std::vector<float> before(ppo.params().begin(), ppo.params().end());
+  ppo.set_actor_frozen(true);
+  env.reset();
+  for (int i = 0; i < 40; ++i) ppo.iterate(env, 0.0, nullptr);
+  const std::vector<float> after(ppo.params().begin(), ppo.params().end());
+  // The actor and log-std, bit for bit; the critic moved and learned the
+  // values of the random policy (reward +-1 with even odds: about 0).
+  for (int i = 0; i < ppo.critic_offset(); ++i) ASSERT_EQ(after[i], before[i]) << "parameter " << i;
+  EXPECT_NE(std::vector<float>(after.begin() + ppo.critic_offset(), after.end()),
+            std::vector<float>(before.begin() + ppo.critic_offset(), before.end()));
+  EXPECT_NEAR(value_at(ppo, 1.0f), 0.0f, 0.25f);
+  // Thawed, the same learner follows the observation's sign.
+  ppo.set_actor_frozen(false);
+  for (int i = 0; i < 60; ++i) ppo.iterate(env, static_cast<double>(i) / 60, nullptr);
+  EXPECT_GT(action_at(ppo, 1.0f), 0.0f);
+  EXPECT_LT(action_at(ppo, -1.0f), 0.0f);
 }
 
 TEST(PpoTest, SameSeedGivesIdenticalWeights) {
