@@ -66,6 +66,13 @@ pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
 find_package(PCL 1.13 REQUIRED COMPONENTS common io)  # name components (docs/toolchain.md)
 find_package(ompl 1.5 REQUIRED)  # Reeds-Shepp curves (src/plan); no imported target, only OMPL_* variables
 
+# Headers under a module's internal/ folder are that library's own (they name
+# heavy dependencies or implementation types): reachable only from its
+# sources, which include them by bare name. tests/layout checks no one else does.
+function(parkrl_internal_headers target)
+  target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/internal)
+endfunction()
+
 # Every folder is a library whose link line states what it may use (DESIGN.md).
 add_subdirectory(src/core)
 add_subdirectory(src/sumo)

@@ -53,5 +53,5 @@ add_library(parkrl_trainer
 )
 target_link_libraries(parkrl_trainer PUBLIC parkrl_rl parkrl_run_io parkrl_eval_stats parkrl_env parkrl_core
   PRIVATE nlohmann_json::nlohmann_json yaml-cpp Boost::headers)
-target_include_directories(parkrl_trainer PUBLIC ${PROJECT_SOURCE_DIR}
-  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/internal)  # the loop's own stages (run_state, progress_reporter)
+target_include_directories(parkrl_trainer PUBLIC ${PROJECT_SOURCE_DIR})
+parkrl_internal_headers(parkrl_trainer)  # the loop's own stages (run_state, progress_reporter)

@@ -13,7 +13,4 @@ add_library(parkrl_sim_pcl point_cloud.cpp)
 target_link_libraries(parkrl_sim_pcl PUBLIC parkrl_sim ${PCL_LIBRARIES})
 target_include_directories(parkrl_sim_pcl SYSTEM PUBLIC ${PCL_INCLUDE_DIRS})
 target_compile_definitions(parkrl_sim_pcl PUBLIC ${PCL_DEFINITIONS})
-# Headers under internal/ are this library's own (they name heavy
-# dependencies or implementation types): reachable only from its sources,
-# which include them by bare name. tests/layout checks no one else does.
-target_include_directories(parkrl_sim PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/internal)
+parkrl_internal_headers(parkrl_sim)
