@@ -130,29 +130,12 @@ class Mlp {
   // Backward pass of the last forward(): d_out is dLoss/dOutput (outputs x
   // batch). Adds the parameter gradients to the bound gradient span; writes
   // dLoss/dInput when d_in is given.
-  void backward(const Matrix& d_out, Matrix* d_in = nullptr) {
-    for (int l = layers() - 1; l >= 0; --l) {
-      if (l + 1 == layers()) {
-        dz_[l] = d_out;
-      } else if (act_ == Activation::kTanh) {
-        dz_[l] = da_.array() * (S(1) - a_[l].array().square());
-      } else if (act_ == Activation::kSwish) {
-        // d/dz z s(z) = s + z s (1 - s) = s + a (1 - s), s = sigmoid(z), a = z s.
-        const auto sig = one_plus_exp_[l].array().inverse();
-        dz_[l] = da_.array() * (sig + a_[l].array() * (S(1) - sig));
-      } else {
-        dz_[l] = da_.array() * (z_[l].array() > S(0)).template cast<S>();
-      }
-      const Matrix& in = l == 0 ? *input_ : a_[l - 1];
-      weight_grad(l).noalias() += dz_[l] * in.transpose();
-      bias_grad(l) += dz_[l].rowwise().sum();
-      if (l > 0) {
-        da_.noalias() = weight(l).transpose() * dz_[l];
-      } else if (d_in != nullptr) {
-        d_in->noalias() = weight(0).transpose() * dz_[0];
-      }
-    }
-  }
+  void backward(const Matrix& d_out, Matrix* d_in = nullptr) { backward_pass(d_out, d_in, true); }
+
+  // dLoss/dInput of the last forward() alone, the parameter gradients left
+  // as they are: about half a backward pass's multiplications. SAC's actor
+  // step needs the critics' action gradient, not their weight gradients.
+  void input_gradient(const Matrix& d_out, Matrix* d_in) { backward_pass(d_out, d_in, false); }
 
   Eigen::Map<Matrix> weight(int l) { return {params_ + offset(l), sizes_[l + 1], sizes_[l]}; }
   Eigen::Map<Vector> bias(int l) { return {params_ + offset(l) + sizes_[l + 1] * sizes_[l], sizes_[l + 1]}; }
@@ -172,6 +155,32 @@ class Mlp {
   Eigen::Map<Vector> bias_grad(int l) { return {grads_ + offset(l) + sizes_[l + 1] * sizes_[l], sizes_[l + 1]}; }
 
  private:
+  void backward_pass(const Matrix& d_out, Matrix* d_in, bool param_grads) {
+    for (int l = layers() - 1; l >= 0; --l) {
+      if (l + 1 == layers()) {
+        dz_[l] = d_out;
+      } else if (act_ == Activation::kTanh) {
+        dz_[l] = da_.array() * (S(1) - a_[l].array().square());
+      } else if (act_ == Activation::kSwish) {
+        // d/dz z s(z) = s + z s (1 - s) = s + a (1 - s), s = sigmoid(z), a = z s.
+        const auto sig = one_plus_exp_[l].array().inverse();
+        dz_[l] = da_.array() * (sig + a_[l].array() * (S(1) - sig));
+      } else {
+        dz_[l] = da_.array() * (z_[l].array() > S(0)).template cast<S>();
+      }
+      if (param_grads) {
+        const Matrix& in = l == 0 ? *input_ : a_[l - 1];
+        weight_grad(l).noalias() += dz_[l] * in.transpose();
+        bias_grad(l) += dz_[l].rowwise().sum();
+      }
+      if (l > 0) {
+        da_.noalias() = weight(l).transpose() * dz_[l];
+      } else if (d_in != nullptr) {
+        d_in->noalias() = weight(0).transpose() * dz_[0];
+      }
+    }
+  }
+
   // rows x cols weights (outputs x inputs) in double.
   static Eigen::MatrixXd draw_weights(Rng& rng, WeightInit kind, double gain, int rows, int cols) {
     Eigen::MatrixXd w(rows, cols);

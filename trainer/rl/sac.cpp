@@ -231,7 +231,7 @@ void Sac::actor_step(float alpha, SacUpdateStats* stats) {
   const Matrix& actor_out = actor_.forward(obs_mb_);  // kept by the actor until its backward
   squashed_gaussian<float>(actor_out.topRows(a), actor_out.bottomRows(a), eps_, ls_min, ls_max, &cur_);
   q_in_.bottomRows(a) = cur_.action;
-  std::fill(grads_.begin(), grads_.end(), 0.0f);
+  std::fill(grads_.begin(), grads_.begin() + critic_offset(), 0.0f);  // the critics' span is not used here
   side_by_side([&] { c1_ = q1_.forward(q_in_).row(0).transpose(); },
                [&] { c2_ = q2_.forward(q_in_).row(0).transpose(); });
   // dL/dQ_k is -1/B for the smaller Q of each sample, 0 for the other.
@@ -242,8 +242,9 @@ void Sac::actor_step(float alpha, SacUpdateStats* stats) {
     d1_(0, j) = first ? -1.0f / b : 0.0f;
     d2_(0, j) = first ? 0.0f : -1.0f / b;
   }
-  // Each critic's activations are still those of its c.
-  side_by_side([&] { q1_.backward(d1_, &dq1_in_); }, [&] { q2_.backward(d2_, &dq2_in_); });
+  // Each critic's activations are still those of its c; only the gradient
+  // with respect to the action is needed, not the critics' own.
+  side_by_side([&] { q1_.input_gradient(d1_, &dq1_in_); }, [&] { q2_.input_gradient(d2_, &dq2_in_); });
   d_action_ = dq1_in_.bottomRows(a) + dq2_in_.bottomRows(a);
   d_log_prob_.setConstant(b, alpha / b);
   squashed_gaussian_backward<float>(actor_out.bottomRows(a), eps_, ls_min, ls_max, cur_, d_action_, d_log_prob_,

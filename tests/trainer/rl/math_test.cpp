@@ -62,6 +62,27 @@ TEST(MlpTest, GradientsMatchFiniteDifferences) {
   }
 }
 
+TEST(MlpTest, InputGradientEqualsBackwardsAndLeavesTheParameterGradients) {
+  for (Activation act : {Activation::kTanh, Activation::kRelu, Activation::kSwish}) {
+    Rng rng(2);
+    Mlp<double> net({3, 5, 4, 2}, act);
+    std::vector<double> p(net.num_params()), g(net.num_params(), 0.0);
+    net.bind(p.data(), g.data());
+    net.init_orthogonal(rng, std::sqrt(2.0), 1.0);
+    const MatD x = random_matrix(rng, 3, 6);
+    const MatD w = random_matrix(rng, 2, 6);
+    net.forward(x);
+    MatD full, only;
+    net.backward(w, &full);
+    const std::vector<double> after_backward = g;
+    net.input_gradient(w, &only);
+    EXPECT_EQ(g, after_backward);  // not one parameter gradient touched
+    ASSERT_EQ(only.rows(), 3);
+    ASSERT_EQ(only.cols(), 6);
+    EXPECT_EQ(only, full);  // the same operations: bit for bit
+  }
+}
+
 TEST(MlpTest, OrthogonalInitHasOrthonormalRowsTimesTheGain) {
   Rng rng(2);
   Mlp<double> net({8, 4}, Activation::kTanh);
