@@ -25,11 +25,14 @@ std::string resolve(const std::string& file, const std::string& rel) {
 }
 
 // A value with a schedule: `key`, `key_schedule` (constant | linear) and,
-// for linear, `key_end` (default 0; ML-Agents decays epsilon to 0.1).
+// for linear, `key_end` (default 0; ML-Agents decays epsilon to 0.1). A run
+// file's block is read over its hyperparameters file's, so a linear end
+// read before stays unless this block sets it.
 void scheduled(MapReader& r, const std::string& key, Schedule& s) {
+  const bool was_linear = s.kind == Schedule::Kind::kLinear;
   r.number(key, s.start);
   r.choice(key + "_schedule", s.kind, {Schedule::Kind::kConstant, Schedule::Kind::kLinear});
-  double end = 0.0;
+  double end = was_linear ? s.end : 0.0;
   const bool has_end = r.has(key + "_end");
   r.number(key + "_end", end);
   check(!has_end || s.kind == Schedule::Kind::kLinear, r, key + "_end", "needs " + key + "_schedule: linear");

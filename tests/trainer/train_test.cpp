@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <fstream>
 #include <set>
 
 #include "test_paths.h"
@@ -132,6 +133,29 @@ TEST(TrainConfigTest, TheRarlapPresetIsMlAgentsFaithful) {
   EXPECT_DOUBLE_EQ(c.ppo.clip.at(1.0), 0.1);
   EXPECT_DOUBLE_EQ(c.ppo.observation_clip, 5.0);
   EXPECT_DOUBLE_EQ(c.ppo.value_coef, 1.0);
+}
+
+// A run file's ppo block is read over its hyperparameters file's: a key it
+// does not set keeps the file's value, a schedule's end included. (Until
+// 2026-12-17 any ppo block reset epsilon's end from 0.1 to 0.)
+TEST(TrainConfigTest, ARunFilesPpoBlockKeepsTheHyperparameterFilesScheduleEnd) {
+  const TrainConfig u = load_train_config(test::source_path("scenarios/runs/rarlap_ppo_unclipped.yaml"));
+  EXPECT_FALSE(u.ppo.clip_value);
+  EXPECT_EQ(u.ppo.clip.kind, Schedule::Kind::kLinear);
+  EXPECT_DOUBLE_EQ(u.ppo.clip.at(1.0), 0.1);
+  const fs::path dir = temp("overlay");
+  fs::create_directories(dir);
+  std::ofstream(dir / "h.yaml") << "ppo: {clip: 0.3, clip_schedule: linear, clip_end: 0.1}\n";
+  auto with = [&](const std::string& block) {
+    std::ofstream(dir / "run.yaml") << "scenario: a.yaml\nhyperparameters: h.yaml\nppo: " << block << "\n";
+    return load_train_config((dir / "run.yaml").string()).ppo.clip;
+  };
+  EXPECT_DOUBLE_EQ(with("{clip: 0.2}").at(1.0), 0.1);                     // the start changes, the end stays
+  EXPECT_DOUBLE_EQ(with("{clip_end: 0}").at(1.0), 0.0);                   // set explicitly
+  EXPECT_DOUBLE_EQ(with("{clip_schedule: constant}").at(1.0), 0.3);       // constant: the start throughout
+  std::ofstream(dir / "h.yaml") << "ppo: {clip: 0.3}\n";
+  EXPECT_DOUBLE_EQ(with("{clip_schedule: linear}").at(1.0), 0.0);         // newly linear: ML-Agents' end, 0
+  fs::remove_all(dir);
 }
 
 // Evaluation replays: the same seed gives the same episodes, deterministic
