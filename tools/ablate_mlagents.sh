@@ -6,20 +6,25 @@
 # episodes with sampled actions (as reproduce_rarlap.sh) and writes
 # OUT/ablation.md (docs/rarlap/mlagents_fidelity.md explains the choices).
 #
-#   tools/ablate_mlagents.sh [--seeds N] [--steps N] [--episodes N] [--variants "a b"] [--threads N] [--out DIR]
+#   tools/ablate_mlagents.sh [--seeds N] [--first-seed F] [--steps N] [--episodes N] [--variants "a b"] [--threads N] [--out DIR]
 #
+# Seeds F .. F+N-1 (F = 1 unless given): two invocations with different
+# --first-seed split one variant's seeds between them; the table is written
+# over the seeds of the invocation.
 # --threads 1 lets two invocations with different --variants share 2 cores
 # (the bytes do not depend on the thread count).
 #
 # Variants: faithful, parkrl (every choice put back), one choice put back
 # each, rollout_normalizer (one more ML-Agents choice added), and two of
 # parkrl's own choices added to the faithful preset (scaled_rewards,
-# no_value_clip). A run folder that is complete is kept, so the script can
+# no_value_clip), and no_value_clip combined with each of the two other
+# choices that collapsed no seed of 3 (unclipped_*). A run folder that is complete is kept, so the script can
 # be stopped and started again.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 
 seeds=3
+first_seed=1
 steps=2000000
 episodes=200
 out="$root/runs/ablation"
@@ -28,12 +33,13 @@ threads=2
 while (($#)); do
   case "$1" in
     --seeds) seeds=$2; shift 2 ;;
+    --first-seed) first_seed=$2; shift 2 ;;
     --steps) steps=$2; shift 2 ;;
     --episodes) episodes=$2; shift 2 ;;
     --variants) variants=$2; shift 2 ;;
     --threads) threads=$2; shift 2 ;;
     --out) out=$2; shift 2 ;;
-    -h|--help) sed -n 2,12p "$0"; exit 0 ;;
+    -h|--help) sed -n 2,16p "$0"; exit 0 ;;
     *) echo "ablate_mlagents: unknown argument '$1'" >&2; exit 2 ;;
   esac
 done
@@ -53,10 +59,12 @@ declare -A variant=(
   [rollout_normalizer]="normalizer_update: rollout|(added) ML-Agents' normaliser timing: it learns once per rollout, the values are re-estimated"
   [scaled_rewards]="scale_rewards: true|(parkrl's, added) rewards divided by the std of the discounted return"
   [no_value_clip]="clip_value: false|(parkrl's, added) the value loss is not clipped around the old values"
+  [unclipped_orthogonal]="clip_value: false, init: cleanrl|no_value_clip and no_init together"
+  [unclipped_no_clip_end]="clip_value: false, clip_end: 0|no_value_clip and no_clip_end together"
 )
 keys() { echo "${variant[$1]%%|*}"; }
 what() { echo "${variant[$1]#*|}"; }
-order="faithful parkrl no_action_clip no_swish no_init no_buffer_advantages no_value_weight no_observation_clip no_clip_end rollout_normalizer scaled_rewards no_value_clip"
+order="faithful parkrl no_action_clip no_swish no_init no_buffer_advantages no_value_weight no_observation_clip no_clip_end rollout_normalizer scaled_rewards no_value_clip unclipped_orthogonal unclipped_no_clip_end"
 [[ -z $variants ]] && variants=$order
 for v in $variants; do
   [[ -v "variant[$v]" ]] || { echo "ablate_mlagents: unknown variant '$v' (known: $order)" >&2; exit 2; }
@@ -70,7 +78,7 @@ for v in $variants; do
   sed -e "s|\.\./\.\./trainer/|$root/trainer/|" -e "s|\.\./rarlap.yaml|$root/scenarios/rarlap.yaml|" \
     -e "s|^name: .*|name: ablation_$v|" scenarios/runs/rarlap_ppo.yaml > "$out/$v.yaml"
   [[ -n $(keys "$v") ]] && echo "ppo: {$(keys "$v")}" >> "$out/$v.yaml"
-  for ((s = 1; s <= seeds; ++s)); do
+  for ((s = first_seed; s < first_seed + seeds; ++s)); do
     run="$out/${v}_s$s"
     if [[ -f "$run/checkpoint/state.json" ]]; then
       "$PARKRL" train --resume --out "$run" --steps "$steps" --threads "$threads" >/dev/null
@@ -88,21 +96,21 @@ done
 # interval over all episodes (parkrl compare), collisions and final distance.
 for v in $variants; do
   args=()
-  for ((s = 1; s <= seeds; ++s)); do args+=("$v=$out/${v}_s$s/eval/metrics.json"); done
+  for ((s = first_seed; s < first_seed + seeds; ++s)); do args+=("$v=$out/${v}_s$s/eval/metrics.json"); done
   "$PARKRL" compare "${args[@]}" --out "$out/compare_$v.md" >/dev/null
 done
 described=()
 for v in $variants; do described+=("$v=$(what "$v")"); done
-python3 - "$out" "$seeds" "${described[@]}" <<'PY' > "$out/ablation.md.tmp"
+python3 - "$out" "$first_seed" "$seeds" "${described[@]}" <<'PY' > "$out/ablation.md.tmp"
 import json, sys
-out, seeds = sys.argv[1], int(sys.argv[2])
-what = dict(arg.split("=", 1) for arg in sys.argv[3:])
+out, first, seeds = sys.argv[1], int(sys.argv[2]), int(sys.argv[3])
+what = dict(arg.split("=", 1) for arg in sys.argv[4:])
 variants = list(what)
 print(f"| variant | the change against the faithful preset | success % per seed | mean success % (95 % CI) | collision % | final distance (m) |")
 print("|---|---|---|---|---|---|")
 for v in variants:
     per = []
-    for s in range(1, seeds + 1):
+    for s in range(first, first + seeds):
         m = json.load(open(f"{out}/{v}_s{s}/eval/metrics.json"))
         per.append(100.0 * m["success_rate"])
     row = next(l for l in open(f"{out}/compare_{v}.md") if l.startswith(f"| {v} |"))
@@ -110,4 +118,4 @@ for v in variants:
     print(f"| {v} | {what[v]} | {' / '.join(f'{p:.1f}' for p in per)} | {cells[2]} | {cells[3]} | {cells[4]} |")
 PY
 mv "$out/ablation.md.tmp" "$out/ablation.md"
-echo "ablate_mlagents: wrote $out/ablation.md ($seeds seeds x $steps steps, $episodes episodes each)"
+echo "ablate_mlagents: wrote $out/ablation.md (seeds $first_seed-$((first_seed + seeds - 1)) x $steps steps, $episodes episodes each)"
