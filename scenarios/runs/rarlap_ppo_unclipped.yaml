@@ -1,9 +1,10 @@
 # The paper's PPO as ML-Agents computes it (rarlap_ppo.yaml) with one change:
 # the value loss is not clipped around the old values. ML-Agents clips the
-# value's change at epsilon (0.3) in the raw return scale, where the returns
-# are about 3000: the critic can hardly move, and 1 seed in 5 collapses.
-# Unclipped, PPO-MAR parks more often and on every seed
-# (docs/rarlap/mlagents_fidelity.md; tools/ablate_mlagents.sh --variants no_value_clip).
+# value's change at epsilon (0.3, decaying to 0.1) in the raw return scale,
+# where the returns are about 3000: the critic can hardly move, and 1 seed in
+# 5 collapses. Unclipped, PPO-MAR parks 90.0 % (5 seeds x 200 episodes, every
+# seed 84 % or more; docs/rarlap/mlagents_fidelity.md,
+# tools/ablate_mlagents.sh --seeds 5 --variants no_value_clip).
 name: rarlap_ppo_unclipped
 algo: ppo
 hyperparameters: ../../trainer/configs/rarlap_ppo.yaml
