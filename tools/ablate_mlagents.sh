@@ -17,9 +17,10 @@
 # Variants: faithful, parkrl (every choice put back), one choice put back
 # each, rollout_normalizer (one more ML-Agents choice added), and two of
 # parkrl's own choices added to the faithful preset (scaled_rewards,
-# no_value_clip), and no_value_clip combined with each of the two other
-# choices that collapsed no seed of 3 (unclipped_*). A run folder that is complete is kept, so the script can
-# be stopped and started again.
+# no_value_clip), and two combinations that keep the no_value_clip change
+# with epsilon decaying to 0 (unclipped_*: what the 2026-12-16 runs measured
+# by a bug, docs/rarlap/mlagents_fidelity.md). A run folder that is complete
+# is kept, so the script can be stopped and started again.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 
@@ -39,7 +40,7 @@ while (($#)); do
     --variants) variants=$2; shift 2 ;;
     --threads) threads=$2; shift 2 ;;
     --out) out=$2; shift 2 ;;
-    -h|--help) sed -n 2,16p "$0"; exit 0 ;;
+    -h|--help) sed -n 2,23p "$0"; exit 0 ;;
     *) echo "ablate_mlagents: unknown argument '$1'" >&2; exit 2 ;;
   esac
 done
@@ -59,7 +60,7 @@ declare -A variant=(
   [rollout_normalizer]="normalizer_update: rollout|(added) ML-Agents' normaliser timing: it learns once per rollout, the values are re-estimated"
   [scaled_rewards]="scale_rewards: true|(parkrl's, added) rewards divided by the std of the discounted return"
   [no_value_clip]="clip_value: false|(parkrl's, added) the value loss is not clipped around the old values"
-  [unclipped_orthogonal]="clip_value: false, init: cleanrl|no_value_clip and no_init together"
+  [unclipped_orthogonal]="clip_value: false, init: cleanrl, clip_end: 0|no_value_clip, no_init and no_clip_end together"
   [unclipped_no_clip_end]="clip_value: false, clip_end: 0|no_value_clip and no_clip_end together"
 )
 keys() { echo "${variant[$1]%%|*}"; }
