@@ -8,8 +8,8 @@
 #   tools/reproduce_rarlap.sh [--seeds N] [--steps N] [--sac-steps N] [--episodes N] [--algos "ppo sac"] [--out DIR] [--train-only]
 #
 # The defaults are the paper's budget: 5 seeds, 2,000,000 steps for PPO and
-# for SAC. PPO runs 2M steps in about 4 minutes here, SAC about 45 (~750
-# env steps/s), so the default takes about 12 hours; `--sac-steps 160000`
+# for SAC. PPO runs 2M steps in about 4 minutes here, SAC about 30 (~1,160
+# env steps/s alone on 2 cores), so the default takes about 8.5 hours; `--sac-steps 160000`
 # or `--algos ppo` make it an hour. Finished runs are kept: a run folder
 # that exists is resumed (and returns at once when it is complete), so the
 # script can be stopped and started again.
