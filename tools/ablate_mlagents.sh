@@ -18,9 +18,11 @@
 # each, rollout_normalizer (one more ML-Agents choice added), and two of
 # parkrl's own choices added to the faithful preset (scaled_rewards,
 # no_value_clip), and two combinations that keep the no_value_clip change
-# with epsilon decaying to 0 (unclipped_*: what the 2026-12-16 runs measured
-# by a bug, docs/rarlap/mlagents_fidelity.md). A run folder that is complete
-# is kept, so the script can be stopped and started again.
+# with epsilon decaying to 0 (unclipped_orthogonal, unclipped_no_clip_end:
+# what the 2026-12-16 runs measured by a bug, docs/rarlap/mlagents_fidelity.md),
+# and unclipped_action_clip (no_value_clip with no_action_clip). A run
+# folder that is complete is kept, so the script can be stopped and started
+# again.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 
@@ -40,7 +42,7 @@ while (($#)); do
     --variants) variants=$2; shift 2 ;;
     --threads) threads=$2; shift 2 ;;
     --out) out=$2; shift 2 ;;
-    -h|--help) sed -n 2,23p "$0"; exit 0 ;;
+    -h|--help) sed -n 2,25p "$0"; exit 0 ;;
     *) echo "ablate_mlagents: unknown argument '$1'" >&2; exit 2 ;;
   esac
 done
@@ -62,10 +64,11 @@ declare -A variant=(
   [no_value_clip]="clip_value: false|(parkrl's, added) the value loss is not clipped around the old values"
   [unclipped_orthogonal]="clip_value: false, init: cleanrl, clip_end: 0|no_value_clip, no_init and no_clip_end together"
   [unclipped_no_clip_end]="clip_value: false, clip_end: 0|no_value_clip and no_clip_end together"
+  [unclipped_action_clip]="clip_value: false, action_clip: 1|no_value_clip and no_action_clip together (the two that collapse no seed of 5)"
 )
 keys() { echo "${variant[$1]%%|*}"; }
 what() { echo "${variant[$1]#*|}"; }
-order="faithful parkrl no_action_clip no_swish no_init no_buffer_advantages no_value_weight no_observation_clip no_clip_end rollout_normalizer scaled_rewards no_value_clip unclipped_orthogonal unclipped_no_clip_end"
+order="faithful parkrl no_action_clip no_swish no_init no_buffer_advantages no_value_weight no_observation_clip no_clip_end rollout_normalizer scaled_rewards no_value_clip unclipped_orthogonal unclipped_no_clip_end unclipped_action_clip"
 [[ -z $variants ]] && variants=$order
 for v in $variants; do
   [[ -v "variant[$v]" ]] || { echo "ablate_mlagents: unknown variant '$v' (known: $order)" >&2; exit 2; }

@@ -5,14 +5,17 @@
 # with GOR and DPR (Welch's t, Cohen's d) and writes runs/rarlap/table.md with
 # learning curves and trajectory overlays.
 #
-#   tools/reproduce_rarlap.sh [--seeds N] [--steps N] [--sac-steps N] [--episodes N] [--algos "ppo sac"] [--out DIR] [--train-only]
+#   tools/reproduce_rarlap.sh [--seeds N] [--steps N] [--sac-steps N] [--episodes N] [--algos "ppo sac"]
+#                             [--jobs N] [--out DIR] [--train-only]
 #
 # The defaults are the paper's budget: 5 seeds, 2,000,000 steps for PPO and
 # for SAC. PPO runs 2M steps in about 4 minutes here, SAC about 30 (~1,160
 # env steps/s alone on 2 cores), so the default takes about 8.5 hours; `--sac-steps 160000`
-# or `--algos ppo` make it an hour. Finished runs are kept: a run folder
-# that exists is resumed (and returns at once when it is complete), so the
-# script can be stopped and started again.
+# or `--algos ppo` make it an hour. --jobs 2 trains two runs at a time on one
+# thread each (logs in OUT/logs/): SAC then makes ~1,050 steps/s per run,
+# ~2,100 together, and the whole table takes about 4.5 hours. Finished runs
+# are kept: a run folder that exists is resumed (and returns at once when it
+# is complete), so the script can be stopped and started again.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 
@@ -23,6 +26,7 @@ episodes=200
 algos="ppo sac"
 out="$root/runs/rarlap"
 train_only=0
+jobs=1
 while (($#)); do
   case "$1" in
     --seeds) seeds=$2; shift 2 ;;
@@ -30,34 +34,52 @@ while (($#)); do
     --sac-steps) sac_steps=$2; shift 2 ;;
     --episodes) episodes=$2; shift 2 ;;
     --algos) algos=$2; shift 2 ;;
+    --jobs) jobs=$2; shift 2 ;;
     --out) out=$2; shift 2 ;;
     --train-only) train_only=1; shift ;;
-    -h|--help) sed -n 2,16p "$0"; exit 0 ;;
+    -h|--help) sed -n 2,19p "$0"; exit 0 ;;
     *) echo "reproduce_rarlap: unknown argument '$1'" >&2; exit 2 ;;
   esac
 done
 
+[[ $jobs =~ ^[1-9][0-9]*$ ]] || { echo "reproduce_rarlap: --jobs must be a positive integer, not '$jobs'" >&2; exit 2; }
 . "$root/tools/parkrl_binary.sh"
 mkdir -p "$out"
 
-train() {  # algo reward seed steps
+train() {  # algo reward seed steps [train flags]
   local run="$out/$1_$2_s$3"
   if [[ -f "$run/checkpoint/state.json" ]]; then
-    "$PARKRL" train --resume --out "$run" --steps "$4"
+    "$PARKRL" train --resume --out "$run" --steps "$4" "${@:5}"
   else
-    "$PARKRL" train --config "scenarios/runs/rarlap_$1.yaml" --reward "$2" --seed "$3" --steps "$4" --out "$run" --overwrite
+    "$PARKRL" train --config "scenarios/runs/rarlap_$1.yaml" --reward "$2" --seed "$3" --steps "$4" --out "$run" --overwrite "${@:5}"
   fi
 }
 
 for algo in $algos; do
   [[ $algo == ppo || $algo == sac ]] || { echo "reproduce_rarlap: unknown algorithm '$algo' (ppo, sac)" >&2; exit 2; }
 done
+runs=()  # "algo reward seed steps", in the table's order
 for algo in $algos; do
   steps=$ppo_steps; [[ $algo == sac ]] && steps=$sac_steps
   for reward in mar gor dpr; do
-    for ((s = 1; s <= seeds; ++s)); do train "$algo" "$reward" "$s" "$steps"; done
+    for ((s = 1; s <= seeds; ++s)); do runs+=("$algo $reward $s $steps"); done
   done
 done
+if ((jobs == 1)); then
+  for r in "${runs[@]}"; do train $r; done
+else
+  # A queue that `jobs` workers take runs from: whichever finishes first takes
+  # the next, so short PPO runs and long SAC runs share the cores evenly. One
+  # thread per run: the bytes do not depend on the thread count.
+  mkdir -p "$out/logs"
+  export -f train
+  export out PARKRL
+  printf '%s\n' "${runs[@]}" |
+    xargs -P "$jobs" -L 1 bash -c 'set -euo pipefail; echo "reproduce_rarlap: training $1 $2 seed $3"
+      train "$@" --threads 1 > "$out/logs/$1_$2_s$3.log" 2>&1 ||
+      { echo "reproduce_rarlap: $1 $2 seed $3 failed, see $out/logs/$1_$2_s$3.log" >&2; exit 255; }' _ ||
+    { echo "reproduce_rarlap: training stopped (a run failed)" >&2; exit 1; }
+fi
 ((train_only)) && exit 0
 
 # Evaluation: the paper's scene with sampled actions (as ML-Agents deploys a
