@@ -12,8 +12,8 @@
 # for SAC. PPO runs 2M steps in about 4 minutes here, SAC about 30 (~1,160
 # env steps/s alone on 2 cores), so the default takes about 8.5 hours; `--sac-steps 160000`
 # or `--algos ppo` make it an hour. --jobs 2 trains two runs at a time on one
-# thread each (logs in OUT/logs/): SAC then makes ~1,050 steps/s per run,
-# ~2,100 together, and the whole table takes about 4.5 hours. Finished runs
+# thread each (logs in OUT/logs/): SAC then makes ~880 steps/s per run,
+# ~1,760 together, and the whole table takes about 5.5 hours. Finished runs
 # are kept: a run folder that exists is resumed (and returns at once when it
 # is complete), so the script can be stopped and started again.
 set -euo pipefail

@@ -143,6 +143,11 @@ TEST(TrainConfigTest, ARunFilesPpoBlockKeepsTheHyperparameterFilesScheduleEnd) {
   EXPECT_FALSE(u.ppo.clip_value);
   EXPECT_EQ(u.ppo.clip.kind, Schedule::Kind::kLinear);
   EXPECT_DOUBLE_EQ(u.ppo.clip.at(1.0), 0.1);
+  const TrainConfig k = load_train_config(test::source_path("scenarios/runs/rarlap_ppo_unclipped_clamped.yaml"));
+  EXPECT_FALSE(k.ppo.clip_value);
+  EXPECT_DOUBLE_EQ(k.ppo.action_clip, 1.0);
+  EXPECT_EQ(k.ppo.activation, Activation::kSwish);  // the rest stays ML-Agents'
+  EXPECT_DOUBLE_EQ(k.ppo.clip.at(1.0), 0.1);
   const fs::path dir = temp("overlay");
   fs::create_directories(dir);
   std::ofstream(dir / "h.yaml") << "ppo: {clip: 0.3, clip_schedule: linear, clip_end: 0.1}\n";
