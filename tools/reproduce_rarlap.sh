@@ -6,7 +6,11 @@
 # learning curves and trajectory overlays.
 #
 #   tools/reproduce_rarlap.sh [--seeds N] [--steps N] [--sac-steps N] [--episodes N] [--algos "ppo sac"]
-#                             [--jobs N] [--out DIR] [--train-only]
+#                             [--ppo-run FILE] [--sac-run FILE] [--jobs N] [--out DIR] [--train-only]
+#
+# --ppo-run / --sac-run: the run files (default scenarios/runs/rarlap_ppo.yaml
+# and rarlap_sac.yaml; e.g. rarlap_ppo_unclipped_clamped.yaml), trained with
+# each of the three rewards.
 #
 # The defaults are the paper's budget: 5 seeds, 2,000,000 steps for PPO and
 # for SAC. PPO runs 2M steps in about 4 minutes here, SAC about 30 (~1,160
@@ -27,6 +31,8 @@ algos="ppo sac"
 out="$root/runs/rarlap"
 train_only=0
 jobs=1
+ppo_run=scenarios/runs/rarlap_ppo.yaml
+sac_run=scenarios/runs/rarlap_sac.yaml
 while (($#)); do
   case "$1" in
     --seeds) seeds=$2; shift 2 ;;
@@ -35,14 +41,19 @@ while (($#)); do
     --episodes) episodes=$2; shift 2 ;;
     --algos) algos=$2; shift 2 ;;
     --jobs) jobs=$2; shift 2 ;;
+    --ppo-run) ppo_run=$2; shift 2 ;;
+    --sac-run) sac_run=$2; shift 2 ;;
     --out) out=$2; shift 2 ;;
     --train-only) train_only=1; shift ;;
-    -h|--help) sed -n 2,19p "$0"; exit 0 ;;
+    -h|--help) sed -n 2,22p "$0"; exit 0 ;;
     *) echo "reproduce_rarlap: unknown argument '$1'" >&2; exit 2 ;;
   esac
 done
 
 [[ $jobs =~ ^[1-9][0-9]*$ ]] || { echo "reproduce_rarlap: --jobs must be a positive integer, not '$jobs'" >&2; exit 2; }
+for f in "$ppo_run" "$sac_run"; do
+  [[ -f $f || -f $root/$f ]] || { echo "reproduce_rarlap: run file '$f' not found" >&2; exit 2; }
+done
 . "$root/tools/parkrl_binary.sh"
 mkdir -p "$out"
 
@@ -51,7 +62,8 @@ train() {  # algo reward seed steps [train flags]
   if [[ -f "$run/checkpoint/state.json" ]]; then
     "$PARKRL" train --resume --out "$run" --steps "$4" "${@:5}"
   else
-    "$PARKRL" train --config "scenarios/runs/rarlap_$1.yaml" --reward "$2" --seed "$3" --steps "$4" --out "$run" --overwrite "${@:5}"
+    local config=$ppo_run; [[ $1 == sac ]] && config=$sac_run
+    "$PARKRL" train --config "$config" --reward "$2" --seed "$3" --steps "$4" --out "$run" --overwrite "${@:5}"
   fi
 }
 
@@ -73,7 +85,7 @@ else
   # thread per run: the bytes do not depend on the thread count.
   mkdir -p "$out/logs"
   export -f train
-  export out PARKRL
+  export out PARKRL ppo_run sac_run
   printf '%s\n' "${runs[@]}" |
     xargs -P "$jobs" -L 1 bash -c 'set -euo pipefail; echo "reproduce_rarlap: training $1 $2 seed $3"
       train "$@" --threads 1 > "$out/logs/$1_$2_s$3.log" 2>&1 ||
@@ -134,7 +146,7 @@ rule='|---|---|---|---|---|---|---|---|---|---|---|'
 {
   echo "# RARLAP reproduced by parkrl"
   echo
-  echo "Made by \`tools/reproduce_rarlap.sh --seeds $seeds --steps $ppo_steps --sac-steps $sac_steps --episodes $episodes --algos \"$algos\"\` on $(date -u +%F)."
+  echo "Made by \`tools/reproduce_rarlap.sh --seeds $seeds --steps $ppo_steps --sac-steps $sac_steps --episodes $episodes --algos \"$algos\" --ppo-run $ppo_run --sac-run $sac_run\` on $(date -u +%F)."
   echo "${algos^^} with the paper's ML-Agents settings as ML-Agents computes them (\`trainer/configs/rarlap_*.yaml\`, docs/rarlap/mlagents_fidelity.md), its scene (\`scenarios/rarlap.yaml\`),"
   echo "steering-only control at 2 m/s, success = the 0.4 m trigger, and parkrl's one change: the heading in eq. 1's third slot."
   echo "PPO trains $ppo_steps env steps, SAC $sac_steps (the paper: 2,000,000 each; only the algorithms in --algos run). $seeds seeds each."
