@@ -51,9 +51,12 @@ while (($#)); do
 done
 
 [[ $jobs =~ ^[1-9][0-9]*$ ]] || { echo "reproduce_rarlap: --jobs must be a positive integer, not '$jobs'" >&2; exit 2; }
-for f in "$ppo_run" "$sac_run"; do
-  [[ -f $f || -f $root/$f ]] || { echo "reproduce_rarlap: run file '$f' not found" >&2; exit 2; }
-done
+resolve() {  # a run file named from here or from the repository root (the script works there)
+  if [[ -f $1 ]]; then realpath "$1"; elif [[ -f $root/$1 ]]; then echo "$root/$1"
+  else echo "reproduce_rarlap: run file '$1' not found" >&2; return 2; fi
+}
+ppo_run=$(resolve "$ppo_run") || exit 2
+sac_run=$(resolve "$sac_run") || exit 2
 . "$root/tools/parkrl_binary.sh"
 mkdir -p "$out"
 
@@ -146,7 +149,7 @@ rule='|---|---|---|---|---|---|---|---|---|---|---|'
 {
   echo "# RARLAP reproduced by parkrl"
   echo
-  echo "Made by \`tools/reproduce_rarlap.sh --seeds $seeds --steps $ppo_steps --sac-steps $sac_steps --episodes $episodes --algos \"$algos\" --ppo-run $ppo_run --sac-run $sac_run\` on $(date -u +%F)."
+  echo "Made by \`tools/reproduce_rarlap.sh --seeds $seeds --steps $ppo_steps --sac-steps $sac_steps --episodes $episodes --algos \"$algos\" --ppo-run ${ppo_run#"$root"/} --sac-run ${sac_run#"$root"/}\` on $(date -u +%F)."
   echo "${algos^^} with the paper's ML-Agents settings as ML-Agents computes them (\`trainer/configs/rarlap_*.yaml\`, docs/rarlap/mlagents_fidelity.md), its scene (\`scenarios/rarlap.yaml\`),"
   echo "steering-only control at 2 m/s, success = the 0.4 m trigger, and parkrl's one change: the heading in eq. 1's third slot."
   echo "PPO trains $ppo_steps env steps, SAC $sac_steps (the paper: 2,000,000 each; only the algorithms in --algos run). $seeds seeds each."
