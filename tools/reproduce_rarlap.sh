@@ -150,7 +150,7 @@ rule='|---|---|---|---|---|---|---|---|---|---|---|'
   echo "# RARLAP reproduced by parkrl"
   echo
   echo "Made by \`tools/reproduce_rarlap.sh --seeds $seeds --steps $ppo_steps --sac-steps $sac_steps --episodes $episodes --algos \"$algos\" --ppo-run ${ppo_run#"$root"/} --sac-run ${sac_run#"$root"/}\` on $(date -u +%F)."
-  echo "${algos^^} with the paper's ML-Agents settings as ML-Agents computes them (\`trainer/configs/rarlap_*.yaml\`, docs/rarlap/mlagents_fidelity.md), its scene (\`scenarios/rarlap.yaml\`),"
+  echo "${algos^^} with the run files named above (by default the paper's ML-Agents settings as ML-Agents computes them: \`trainer/configs/rarlap_*.yaml\`, docs/rarlap/mlagents_fidelity.md), its scene (\`scenarios/rarlap.yaml\`),"
   echo "steering-only control at 2 m/s, success = the 0.4 m trigger, and parkrl's one change: the heading in eq. 1's third slot."
   echo "PPO trains $ppo_steps env steps, SAC $sac_steps (the paper: 2,000,000 each; only the algorithms in --algos run). $seeds seeds each."
   echo "Each run is evaluated on $episodes episodes; success, collision and final distance are averaged over the seeds' runs,"
