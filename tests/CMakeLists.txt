@@ -40,6 +40,7 @@ add_executable(parkrl_tests
   plan/path_tracker_test.cpp
   env/planner_driver_test.cpp
   env/route_guide_test.cpp
+  env/replan_teacher_test.cpp
   trainer/imitation_test.cpp
   trainer/rl/rank_payload_test.cpp
   trainer/io/progress_log_test.cpp

@@ -52,6 +52,6 @@ add_library(parkrl_trainer
   evaluate.cpp
 )
 target_link_libraries(parkrl_trainer PUBLIC parkrl_rl parkrl_run_io parkrl_eval_stats parkrl_env parkrl_core
-  PRIVATE nlohmann_json::nlohmann_json yaml-cpp Boost::headers)
+  PRIVATE nlohmann_json::nlohmann_json yaml-cpp Boost::headers OpenMP::OpenMP_CXX)
 target_include_directories(parkrl_trainer PUBLIC ${PROJECT_SOURCE_DIR})
 parkrl_internal_headers(parkrl_trainer)  # the loop's own stages (run_state, progress_reporter)

@@ -17,9 +17,24 @@ namespace parkrl {
 enum class Algo { kPpo, kSac };
 const char* to_string(Algo a);
 
+// Who labels the imitation data. kAuto: the env's route guide for the
+// `guided` observation, else the planner driver (one plan per episode);
+// kReplan: a fresh plan from every labelled state (env/replan_teacher.h), so
+// that labels are a function of the state, for learners that see no route;
+// kStandstill: a fresh plan whenever the car stands, followed while it moves
+// (labels a function of the state and the last stop, which `slot` shows).
+enum class ImitationTeacher { kAuto, kReplan, kStandstill };
+const char* to_string(ImitationTeacher t);
+
 // Imitation of the planner before reinforcement learning (trainer/imitation.h):
 // behaviour cloning on the expert's demonstrations, then DAgger rounds. PPO only.
 struct ImitationConfig {
+  ImitationTeacher teacher = ImitationTeacher::kAuto;
+  int replan_every = 1;         // kReplan: decisions between fresh plans (labels)
+  // Episodes are split over this many envs of their own that collect on the
+  // run's threads; the data is joined in lane order, so a seed gives the same
+  // bytes for any thread count (and 1 lane the single-env stream of before).
+  int lanes = 1;
   int demo_episodes = 0;        // expert episodes to clone; 0: no imitation
   int epochs = 30;              // over the demonstrations
   int dagger_rounds = 0;

@@ -12,6 +12,14 @@
 namespace parkrl {
 
 const char* to_string(Algo a) { return a == Algo::kPpo ? "ppo" : "sac"; }
+const char* to_string(ImitationTeacher t) {
+  switch (t) {
+    case ImitationTeacher::kAuto: return "auto";
+    case ImitationTeacher::kReplan: return "replan";
+    case ImitationTeacher::kStandstill: return "standstill";
+  }
+  return "?";
+}
 const char* to_string(Schedule::Kind k) { return k == Schedule::Kind::kConstant ? "constant" : "linear"; }
 const char* to_string(Activation a) {
   return a == Activation::kTanh ? "tanh" : (a == Activation::kRelu ? "relu" : "swish");
@@ -106,7 +114,7 @@ void read_sac(MapReader& r, SacConfig& s) {
 
 void read_env(MapReader& r, EnvConfig& e) {
   r.choice("control", e.control, {ControlMode::kRarlap, ControlMode::kFull});
-  r.choice("observation", e.observation, {ObservationKind::kRarlap, ObservationKind::kEgo, ObservationKind::kGuided});
+  r.choice("observation", e.observation, {ObservationKind::kRarlap, ObservationKind::kEgo, ObservationKind::kGuided, ObservationKind::kSlot});
   r.choice("reward", e.reward, {RewardKind::kGor, RewardKind::kDpr, RewardKind::kMar, RewardKind::kPose});
   r.number("control_period_s", e.control_period_s);
   r.integer("max_steps", e.max_steps);
@@ -121,6 +129,8 @@ void read_env(MapReader& r, EnvConfig& e) {
   r.number("full_max_accel_m_s2", e.full_max_accel_m_s2);
   r.number("full_stop_deadband", e.full_stop_deadband);
   r.number("max_target_distance_m", e.max_target_distance_m);
+  r.number("standstill_m_s", e.standstill_m_s);
+  check(e.standstill_m_s > 0.0 && e.standstill_m_s <= 1.0, r, "standstill_m_s", "must be in (0, 1]");
   r.text("vehicle", e.vehicle);
   r.text("sensor", e.sensor);
   r.map("guide", [&](MapReader& w) {
@@ -193,6 +203,9 @@ TrainConfig parse_train_config(const std::string& text, const std::string& file)
   r.map("env", [&](MapReader& e) { read_env(e, cfg.env); });
   r.map("imitation", [&](MapReader& m) {
     ImitationConfig& c = cfg.imitation;
+    m.choice("teacher", c.teacher, {ImitationTeacher::kAuto, ImitationTeacher::kReplan, ImitationTeacher::kStandstill});
+    m.integer("replan_every", c.replan_every);
+    m.integer("lanes", c.lanes);
     m.integer("demo_episodes", c.demo_episodes);
     m.integer("epochs", c.epochs);
     m.integer("dagger_rounds", c.dagger_rounds);
@@ -203,6 +216,8 @@ TrainConfig parse_train_config(const std::string& text, const std::string& file)
     m.number("log_std_after", c.log_std_after);
     m.integer("critic_warmup_steps", c.critic_warmup_steps);
     check(c.demo_episodes >= 0, m, "demo_episodes", "must be >= 0 (0: no imitation)");
+    check(c.replan_every >= 1 && c.replan_every <= 100, m, "replan_every", "must be in [1, 100]");
+    check(c.lanes >= 1 && c.lanes <= 64, m, "lanes", "must be in [1, 64]");
     check(c.epochs >= 1, m, "epochs", "must be >= 1");
     check(c.dagger_rounds >= 0, m, "dagger_rounds", "must be >= 0");
     check(c.dagger_episodes >= 1, m, "dagger_episodes", "must be >= 1");

@@ -3,6 +3,7 @@ add_library(parkrl_cli_lib
   generate_cmd.cpp
   bench_cmd.cpp
   bench_plan.cpp
+  bench_decide.cpp
   bench_clone.cpp
   scan_cmd.cpp
   drive_cmd.cpp

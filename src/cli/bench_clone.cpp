@@ -48,8 +48,23 @@ int bench_clone(const CloneBenchConfig& c) {
   // The imitation of `parkrl train` (trainer/imitation.h) on one spec.
   TrainConfig cfg;
   cfg.env.max_steps = c.max_steps;  // full control, pose reward: the default run's
-  cfg.env.observation = c.guided ? ObservationKind::kGuided : ObservationKind::kEgo;
-  cfg.ppo.hidden_units = c.guided ? 256 : 128;  // scenarios/runs/guided.yaml's and default.yaml's networks
+  if (c.observation != "ego" && c.observation != "slot") {
+    throw InputError("bench clone: --observation must be ego or slot, found '" + c.observation + "'");
+  }
+  const bool slot = c.observation == "slot";
+  cfg.env.observation = c.guided ? ObservationKind::kGuided : slot ? ObservationKind::kSlot : ObservationKind::kEgo;
+  cfg.env.sensor = c.sensor;
+  // scenarios/runs/guided.yaml's and planner_free.yaml's networks, and default.yaml's.
+  cfg.ppo.hidden_units = c.guided || slot ? 256 : 128;
+  cfg.imitation.teacher = c.standstill_teacher ? ImitationTeacher::kStandstill
+                          : c.replan_teacher   ? ImitationTeacher::kReplan
+                                               : ImitationTeacher::kAuto;
+  cfg.imitation.replan_every = c.replan_every;
+  cfg.imitation.lanes = c.lanes;
+  cfg.threads = c.threads;
+  if (c.replan_every < 1 || c.replan_every > 100 || c.lanes < 1 || c.lanes > 64 || c.threads < 0) {
+    throw InputError("bench clone: --replan-every must be in [1, 100], --lanes in [1, 64], --threads >= 0");
+  }
   cfg.ppo.init_log_std = -0.5;
   cfg.imitation.demo_episodes = c.demo_episodes;
   cfg.imitation.epochs = c.epochs;
@@ -62,7 +77,10 @@ int bench_clone(const CloneBenchConfig& c) {
   Ppo ppo(cfg.ppo, eval_env.spec().observation_size, eval_env.spec().action_size, c.seed);
   const auto t0 = std::chrono::steady_clock::now();
   std::printf("clone: %s, %s observation; the expert: %s\n", c.scenario_file.c_str(), to_string(cfg.env.observation),
-              c.guided ? "the route guide's tracker" : "the planner driver");
+              c.guided                ? "the route guide's tracker"
+              : c.standstill_teacher ? "the standstill teacher"
+              : c.replan_teacher     ? "the replan teacher"
+                                     : "the planner driver");
   // Training draws (seed + 1) differ from the held-out evaluation seeds.
   imitate(cfg, curriculum, ppo, c.seed + 1, &std::cout,
           [&](const ImitationRound& r, Ppo& p) { report(r, p, eval_env, *sampler, c); });

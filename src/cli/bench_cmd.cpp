@@ -1,6 +1,7 @@
-// parkrl bench generate|sim|env|train|plan|clone: scenarios per second, physics
-// steps per second (one core), VecEnv steps per second, PPO training
-// throughput, planning times per tier, imitation of the planner.
+// parkrl bench generate|sim|env|train|plan|clone|decide: scenarios per second,
+// physics steps per second (one core), VecEnv steps per second, PPO training
+// throughput, planning times per tier, imitation of the planner, a
+// planner-free policy's decision time beside the planner's.
 #include <CLI/CLI.hpp>
 
 #include <chrono>
@@ -10,6 +11,7 @@
 #include <vector>
 
 #include "cli/bench_clone.h"
+#include "cli/bench_decide.h"
 #include "cli/bench_plan.h"
 #include "cli/commands.h"
 #include "core/error.h"
@@ -44,6 +46,7 @@ struct BenchConfig {
   bool scenario_set = false;
   int episodes = 50;  // plan
   CloneBenchConfig clone;
+  std::string checkpoint;  // decide
 };
 
 // Generates for about `seconds` and returns scenarios per second.
@@ -203,34 +206,51 @@ int run_bench(const BenchConfig& cfg) {
     return bench_plan(cfg.scenario_set ? std::vector<std::string>{cfg.scenario_file} : cfg.tiers, cfg.episodes,
                       std::min(cfg.seconds, 0.5));
   }
+  if (cfg.what == "decide") {
+    return bench_decide(cfg.checkpoint, cfg.scenario_set ? std::vector<std::string>{cfg.scenario_file} : cfg.tiers,
+                        cfg.episodes);
+  }
   if (cfg.what == "clone") {
     CloneBenchConfig c = cfg.clone;
     if (cfg.scenario_set) c.scenario_file = cfg.scenario_file;
     return bench_clone(c);
   }
-  throw InputError("bench: unknown benchmark '" + cfg.what + "' (known: generate, sim, env, train, plan, clone)");
+  throw InputError("bench: unknown benchmark '" + cfg.what + "' (known: generate, sim, env, train, plan, clone, decide)");
 }
 
 }  // namespace
 
 CommandRun add_bench_command(CLI::App& app) {
   auto cfg = std::make_shared<BenchConfig>();
-  app.add_option("what", cfg->what, "benchmark: generate | sim | env | train | plan | clone")->capture_default_str();
+  app.add_option("what", cfg->what, "benchmark: generate | sim | env | train | plan | clone | decide")->capture_default_str();
   app.add_option("--scenario", cfg->scenario_file, "scenario spec (YAML); plan: one tier instead of the normal, complex and extreme tiers")
       ->capture_default_str()
       ->each([cfg](const std::string&) { cfg->scenario_set = true; });
-  app.add_option("--episodes", cfg->episodes, "plan: scenarios per tier")->capture_default_str();
+  app.add_option("--episodes", cfg->episodes, "plan, decide: scenarios per tier")->capture_default_str();
+  app.add_option("--checkpoint", cfg->checkpoint, "decide: a planner-free policy's run folder");
   app.add_option("--demos", cfg->clone.demo_episodes, "clone: planner demonstrations (episodes)")->capture_default_str();
   app.add_option("--epochs", cfg->clone.epochs, "clone: behaviour-cloning epochs")->capture_default_str();
   app.add_option("--dagger", cfg->clone.dagger_rounds, "clone: DAgger rounds after cloning")->capture_default_str();
   app.add_flag("--guided", cfg->clone.guided, "clone: the guided observation (the planner's route ahead of the car)");
+  app.add_option("--observation", cfg->clone.observation, "clone: ego | slot (without --guided)")->capture_default_str();
+  app.add_option("--sensor", cfg->clone.sensor, "clone: a sensor preset instead of the scenario's (e.g. lidar120)");
+  app.add_flag("--replan-teacher", cfg->clone.replan_teacher, "clone: labels from a fresh plan at the labelled states");
+  app.add_flag("--standstill-teacher", cfg->clone.standstill_teacher,
+               "clone: labels from a fresh plan made whenever the car stands");
+  app.add_option("--replan-every", cfg->clone.replan_every, "clone: decisions between the replan teacher's plans")
+      ->capture_default_str();
+  app.add_option("--lanes", cfg->clone.lanes, "clone: envs the episodes are split over")->capture_default_str();
+  app.add_option("--dagger-episodes", cfg->clone.dagger_episodes, "clone: learner episodes per DAgger round")
+      ->capture_default_str();
   app.add_option("--seconds", cfg->seconds, "time per case")->capture_default_str();
   app.add_option("--parked-cars", cfg->parked_cars, "sim: parked cars in the lot")->capture_default_str();
   app.add_option("--run", cfg->run_file, "train: run YAML")->capture_default_str();
   app.add_option("--envs", cfg->envs, "env: environments; train: per rank (default: the run's)")
       ->capture_default_str()
       ->each([cfg](const std::string&) { cfg->envs_set = true; });
-  app.add_option("--threads", cfg->threads, "env: threads")->capture_default_str();
+  app.add_option("--threads", cfg->threads, "env, clone: threads")
+      ->capture_default_str()
+      ->each([cfg](const std::string& v) { cfg->clone.threads = std::stoi(v); });
   return [cfg] { return run_bench(*cfg); };
 }
 

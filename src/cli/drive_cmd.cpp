@@ -1,6 +1,8 @@
 // parkrl drive: runs a built-in controller in the environment - `scripted`
-// (Stanley into the slot), `planner` (Hybrid A* and a path tracker) or
-// `random` - prints
+// (Stanley into the slot), `planner` (Hybrid A* and a path tracker), `guide`
+// (the guided observation's route and its tracker), `replan` (a fresh plan
+// at every decision) and `standstill` (a fresh plan whenever the car stands):
+// the planner-free parker's teachers, or `random` - prints
 // each episode and the success rate, and optionally writes the episodes
 // (JSON, CSV), bird's-eye images and metrics.json/md (parkrl eval's format)
 // into a folder that appears whole.
@@ -19,6 +21,7 @@
 #include "env/checked_generator.h"
 #include "env/parking_env.h"
 #include "env/planner_driver.h"
+#include "env/replan_teacher.h"
 #include "env/route_guide.h"
 #include "env/scripted_driver.h"
 #include "render/episode_view.h"
@@ -40,22 +43,29 @@ struct DriveConfig {
   std::string reward;  // default: mar for rarlap, pose for full
   int episodes = 10;
   int max_steps = 0;  // 0: the env's default
+  int replan_every = 1;  // replan: decisions between fresh plans
   uint64_t seed = 1;
   std::string out_dir;
   bool overwrite = false;
 };
 
 int run_drive(const DriveConfig& cfg) {
-  if (cfg.controller != "scripted" && cfg.controller != "random" && cfg.controller != "planner" && cfg.controller != "guide") {
-    throw InputError("--controller: unknown controller '" + cfg.controller + "' (known: scripted, planner, guide, random)");
+  if (cfg.controller != "scripted" && cfg.controller != "random" && cfg.controller != "planner" && cfg.controller != "guide" &&
+      cfg.controller != "replan" && cfg.controller != "standstill") {
+    throw InputError("--controller: unknown controller '" + cfg.controller +
+                     "' (known: scripted, planner, guide, replan, standstill, random)");
   }
   const bool guide = cfg.controller == "guide";
+  const bool replan = cfg.controller == "replan" || cfg.controller == "standstill";  // the replan teacher
   const bool plans = guide || cfg.controller == "planner";  // a Hybrid A* route, with its statistics
   if (cfg.mode != "rarlap" && cfg.mode != "full") {
     throw InputError("--mode: unknown mode '" + cfg.mode + "' (known: rarlap, full)");
   }
   if (cfg.episodes < 1) throw InputError("--episodes must be >= 1, found " + std::to_string(cfg.episodes));
-  if (plans && cfg.mode != "full") {
+  if (cfg.replan_every < 1 || cfg.replan_every > 100) {
+    throw InputError("--replan-every must be in [1, 100], found " + std::to_string(cfg.replan_every));
+  }
+  if ((plans || replan) && cfg.mode != "full") {
     throw InputError("--controller " + cfg.controller + " drives the full mode (steering and signed speed), not --mode " +
                      cfg.mode);
   }
@@ -76,6 +86,7 @@ int run_drive(const DriveConfig& cfg) {
   env.set_recording(true);
   ScriptedDriver driver;
   PlannerDriver planner;
+  ReplanTeacher teacher(ReplanTeacherConfig{env_cfg.guide, cfg.replan_every, cfg.controller == "standstill"});
   Rng random(cfg.seed);
   std::unique_ptr<StagedDir> out;
   if (!cfg.out_dir.empty()) out = std::make_unique<StagedDir>(cfg.out_dir, cfg.overwrite);
@@ -92,6 +103,8 @@ int run_drive(const DriveConfig& cfg) {
     env.reset_to(sampler->sample(scenario_seed), scenario_seed, obs.data());
     if (cfg.controller == "planner") {
       planner.plan(env);
+    } else if (replan) {
+      teacher.begin(env);
     } else if (!guide) {
       driver.plan(env);
     }
@@ -101,6 +114,8 @@ int run_drive(const DriveConfig& cfg) {
         planner.act(env, action.data());
       } else if (guide) {
         env.expert_action(action.data());
+      } else if (replan) {
+        teacher.act(env, action.data());
       } else if (cfg.controller == "scripted") {
         driver.act(env, action.data());
       } else {
@@ -123,6 +138,11 @@ int run_drive(const DriveConfig& cfg) {
                   p.found ? "found" : "no path", p.path.length_m, p.path.cusps, p.expansions, 1e3 * plan_s,
                   guide ? env.guide()->replans() : planner.replans(), p.found ? "" : ": ", p.why_not.c_str());
     }
+    if (replan) {
+      planning_s += teacher.planning_time_s();
+      std::printf("             replans: %d searches, %d found nothing, %.1f ms in all\n", teacher.plans(),
+                  teacher.failed_plans(), 1e3 * teacher.planning_time_s());
+    }
     if (out) {
       char name[32];
       std::snprintf(name, sizeof(name), "episode_%03d", ep);
@@ -138,7 +158,7 @@ int run_drive(const DriveConfig& cfg) {
   std::printf("drive: %s controller, %s mode, %s reward: %d/%d successes (%.0f %%), %.1f steps per episode\n",
               cfg.controller.c_str(), cfg.mode.c_str(), to_string(reward), successes, cfg.episodes,
               100.0 * successes / cfg.episodes, total_steps / cfg.episodes);
-  if (plans) std::printf("drive: planning %.1f ms per episode\n", 1e3 * planning_s / cfg.episodes);
+  if (plans || replan) std::printf("drive: planning %.1f ms per episode\n", 1e3 * planning_s / cfg.episodes);
   if (out) {
     const EvalMetrics m = compute_metrics(summaries, cfg.seed);
     MetricsContext ctx;
@@ -148,7 +168,7 @@ int run_drive(const DriveConfig& cfg) {
     ctx.control = cfg.mode;
     write_text(out->path() / "metrics.json", metrics_to_json(m, summaries, ctx));
     write_text(out->path() / "metrics.md", metrics_to_markdown(m, ctx));
-    if (plans) {
+    if (plans || replan) {
       const nlohmann::ordered_json stats{{"format", "parkrl.planner_stats.v1"},
                                          {"planning_time_ms_per_episode", 1e3 * planning_s / cfg.episodes}};
       write_text(out->path() / "planner.json", stats.dump() + "\n");
@@ -163,7 +183,7 @@ int run_drive(const DriveConfig& cfg) {
 
 CommandRun add_drive_command(CLI::App& app) {
   auto cfg = std::make_shared<DriveConfig>();
-  app.add_option("--controller", cfg->controller, "scripted | planner (Hybrid A* + tracker) | guide (the guided observation's route and its tracker) | random")->capture_default_str();
+  app.add_option("--controller", cfg->controller, "scripted | planner (Hybrid A* + tracker) | guide (the guided observation's route and its tracker) | replan (a fresh plan at every decision) | standstill (a fresh plan whenever the car stands) | random")->capture_default_str();
   app.add_option("--scenario", cfg->scenario_file, "scenario spec (YAML)")->capture_default_str();
   app.add_option("--mode", cfg->mode, "control mode: rarlap | full")->capture_default_str();
   app.add_option("--reward", cfg->reward, "gor | dpr | mar | pose (default: mar for rarlap, pose for full)");
@@ -171,6 +191,7 @@ CommandRun add_drive_command(CLI::App& app) {
   app.add_option("--seed", cfg->seed, "held-out scenario seed (the same scenarios as parkrl eval --seed)")->capture_default_str();
   app.add_option("--max-steps", cfg->max_steps, "decisions per episode before a timeout (0: the env's 300, 400 in rarlap mode)")
       ->capture_default_str();
+  app.add_option("--replan-every", cfg->replan_every, "replan: decisions between fresh plans")->capture_default_str();
   app.add_option("--out", cfg->out_dir, "write episodes (JSON, CSV) and images here");
   app.add_flag("--overwrite", cfg->overwrite, "replace an existing --out folder");
   return [cfg] { return run_drive(*cfg); };

@@ -10,5 +10,6 @@ add_library(parkrl_env
   checked_generator.cpp
   shot_assist.cpp
   demonstrations.cpp
+  replan_teacher.cpp
 )
 target_link_libraries(parkrl_env PUBLIC parkrl_sim parkrl_plan parkrl_scenario PRIVATE OpenMP::OpenMP_CXX)

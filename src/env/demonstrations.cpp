@@ -12,7 +12,10 @@ class PlannerExpert : public Expert {
  public:
   explicit PlannerExpert(const PlannerDriverConfig& config) : driver_(config) {}
   void begin(const ParkingEnv& env) override { driver_.plan(env); }
-  void act(const ParkingEnv& env, float* action) override { driver_.act(env, action); }
+  bool act(const ParkingEnv& env, float* action) override {
+    driver_.act(env, action);
+    return true;
+  }
 
  private:
   PlannerDriver driver_;
@@ -22,12 +25,12 @@ class PlannerExpert : public Expert {
 class GuideExpert : public Expert {
  public:
   void begin(const ParkingEnv&) override {}
-  void act(const ParkingEnv& env, float* action) override { env.expert_action(action); }
+  bool act(const ParkingEnv& env, float* action) override { return env.expert_action(action); }
 };
 
-// One episode from a reset of `env`: every decision is labelled with the
-// teacher's action (clipped to the bounds) and appended to `obs_out` and
-// `act_out`; the teacher drives, unless there is a learner, which then
+// One episode from a reset of `env`: every decision the teacher labels is
+// appended to `obs_out` and `act_out` with the teacher's action (clipped to
+// the bounds); the teacher drives, unless there is a learner, which then
 // drives but where a draw below `beta` hands the decision to the teacher.
 // Returns whether the episode ended parked.
 bool labelled_episode(ParkingEnv& env, Expert& teacher, const LearnerAct* learner, double beta, Rng* rng,
@@ -38,12 +41,14 @@ bool labelled_episode(ParkingEnv& env, Expert& teacher, const LearnerAct* learne
   teacher.begin(env);
   StepResult r;
   while (!r.terminated && !r.truncated) {
-    teacher.act(env, label.data());
+    const bool labelled = teacher.act(env, label.data());
     for (int a = 0; a < spec.action_size; ++a) label[a] = std::clamp(label[a], spec.action_low[a], spec.action_high[a]);
-    obs_out->insert(obs_out->end(), obs.begin(), obs.end());
-    act_out->insert(act_out->end(), label.begin(), label.end());
+    if (labelled) {
+      obs_out->insert(obs_out->end(), obs.begin(), obs.end());
+      act_out->insert(act_out->end(), label.begin(), label.end());
+    }
     if (learner == nullptr || rng->uniform(0.0, 1.0) < beta) {
-      action = label;
+      teacher.drive(env, label.data(), action.data());
     } else {
       (*learner)(obs.data(), action.data());
     }

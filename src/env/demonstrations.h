@@ -5,6 +5,7 @@
 // Plain data; not thread-safe.
 #pragma once
 
+#include <algorithm>
 #include <functional>
 #include <memory>
 #include <vector>
@@ -32,8 +33,15 @@ class Expert {
   virtual ~Expert() = default;
   // After each reset of `env`.
   virtual void begin(const ParkingEnv& env) = 0;
-  // The expert's action for the env's current state.
-  virtual void act(const ParkingEnv& env, float* action) = 0;
+  // The expert's action for the env's current state. True when it is a
+  // label for the learner; false when the expert only drives (a decision
+  // between the replan teacher's fresh plans, or one it found no path for).
+  virtual bool act(const ParkingEnv& env, float* action) = 0;
+  // The action when the expert drives (demonstrations, DAgger's mixed
+  // decisions), after act() on the same state: by default the label itself.
+  virtual void drive(const ParkingEnv& env, const float* label, float* action) {
+    std::copy(label, label + env.spec().action_size, action);
+  }
 };
 
 // The env's route guide when it has one (observation `guided`), else a

@@ -17,6 +17,7 @@ enum class ObservationKind {
   kRarlap,  // the paper's eq. 1: agent position, target position, rays, distance
   kEgo,     // target pose in the car frame, speed, steering, scaled rays, previous action
   kGuided,  // ego, plus the planner's route ahead of the car (env/route_guide.h)
+  kSlot,    // ego, plus the target slot's corners in the car frame: what a car knows without a planner
 };
 enum class RewardKind { kGor, kDpr, kMar, kPose };
 enum class SteerInput { kAngle, kRate };     // full mode: action 0 sets the angle, or its rate
@@ -100,6 +101,9 @@ struct EnvConfig {
   double full_stop_deadband = 0.15;
   // ego observation: the target's offset is clipped to this.
   double max_target_distance_m = 40.0;
+  // Below this speed the car stands: the slot layout remembers the pose of
+  // the last decision it stood at (its own odometry).
+  double standstill_m_s = 0.05;
   RewardConfig rewards;
   GuideConfig guide;  // observation: guided
   SimConfig sim;

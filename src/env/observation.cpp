@@ -13,6 +13,8 @@ namespace {
 // rarlap positions are clipped to a box far larger than any lot.
 constexpr float kMaxCoordinateM = 1000.0f;
 constexpr float kMaxDistanceM = 2000.0f;
+// slot: corner coordinates are divided by this (a manoeuvre's reach).
+constexpr double kSlotScaleM = 10.0;
 
 float clip(double v, float lo, float hi) { return std::clamp(static_cast<float>(v), lo, hi); }
 
@@ -23,6 +25,7 @@ int observation_size(ObservationKind kind, int ray_count, int action_size) {
     case ObservationKind::kRarlap: return 3 + 3 + ray_count + 1;
     case ObservationKind::kEgo: return 2 + 2 + 1 + 1 + ray_count + action_size;
     case ObservationKind::kGuided: return 2 + 2 + 1 + 1 + ray_count + action_size + kGuideFeatureCount;
+    case ObservationKind::kSlot: return 2 + 2 + 1 + 1 + ray_count + action_size + kSlotFeatureCount;
   }
   return 0;
 }
@@ -44,6 +47,7 @@ void observation_bounds(ObservationKind kind, int ray_count, int action_size, do
     add(ray_count, 0.0f, 1.0f);
     add(action_size, -1.0f, 1.0f);
     if (kind == ObservationKind::kGuided) add(kGuideFeatureCount, -1.0f, 1.0f);
+    if (kind == ObservationKind::kSlot) add(kSlotFeatureCount, -1.0f, 1.0f);
   }
 }
 
@@ -85,6 +89,21 @@ void build_observation(ObservationKind kind, const ObservationInput& in, float* 
   const double inv_range = 1.0 / scan.max_range_m;
   for (int i = 0; i < rays; ++i) out[k++] = clip(scan.range_m[i] * inv_range, 0.0f, 1.0f);
   for (int a = 0; a < in.action_size; ++a) out[k++] = clip(in.previous_action[a], -1.0f, 1.0f);
+  if (kind != ObservationKind::kSlot) return;
+  const double c = std::cos(s.pose.heading_rad);
+  const double sn = std::sin(s.pose.heading_rad);
+  const double inv_slot = 1.0 / kSlotScaleM;
+  auto write_point = [&](const Vec2& p) {
+    const Vec2 d = p - Vec2(s.pose.x_m, s.pose.y_m);
+    out[k++] = clip((c * d.x() + sn * d.y()) * inv_slot, -1.0f, 1.0f);
+    out[k++] = clip((-sn * d.x() + c * d.y()) * inv_slot, -1.0f, 1.0f);
+  };
+  for (const Vec2& p : in.target->box.corners()) write_point(p);
+  const Pose2& stop = in.last_stop != nullptr ? *in.last_stop : s.pose;
+  write_point(stop.position());
+  const double dpsi = wrap_angle_rad(stop.heading_rad - s.pose.heading_rad);
+  out[k++] = clip(std::cos(dpsi), -1.0f, 1.0f);
+  out[k++] = clip(std::sin(dpsi), -1.0f, 1.0f);
 }
 
 }  // namespace parkrl

@@ -1,4 +1,4 @@
-// The two observation layouts and their bounds. Pure functions, thread-safe.
+// The four observation layouts and their bounds. Pure functions, thread-safe.
 //
 // rarlap (the paper's eq. 1, docs/rarlap/paper.md): agent position (x, y, height),
 //   target position (x, y, height), the ray ranges (m, from each ray's
@@ -14,6 +14,13 @@
 //   1, 2, 3 and 4.5 m ahead along the segment: x / 5 m, y / 5 m in the
 //   rear axle's frame, cos and sin of their heading relative to the car's.
 //   build_observation writes the ego part; the env appends the route.
+// slot: ego, then the target slot's four corners (x, y) in the car's
+//   body frame / 10 m, clipped to [-1, 1], in the slot box's own order
+//   (front-left, rear-left, rear-right, front-right along its heading): the
+//   slot's position, size and axis at the scale of a manoeuvre, from the map;
+//   then the car's own memory, the pose it last stood still at, in the body
+//   frame (x / 10 m, y / 10 m, cos and sin of its heading relative to the
+//   car's). No planner (the planner-free parker, docs/planner_free_parker.md).
 #pragma once
 
 #include <vector>
@@ -25,6 +32,9 @@
 #include "sim/vehicle_state.h"
 
 namespace parkrl {
+
+// The slot layout's features after the ego part: corners and the last stop.
+constexpr int kSlotFeatureCount = 12;
 
 int observation_size(ObservationKind kind, int ray_count, int action_size);
 void observation_bounds(ObservationKind kind, int ray_count, int action_size, double max_range_m,
@@ -38,6 +48,7 @@ struct ObservationInput {
   const EnvConfig* config;
   const double* previous_action;  // action_size values
   int action_size;
+  const Pose2* last_stop = nullptr;  // slot: where the car last stood still
 };
 
 // Writes observation_size() floats to `out`.

@@ -18,6 +18,7 @@ const char* to_string(ObservationKind v) {
     case ObservationKind::kRarlap: return "rarlap";
     case ObservationKind::kEgo: return "ego";
     case ObservationKind::kGuided: return "guided";
+    case ObservationKind::kSlot: return "slot";
   }
   return "?";
 }
@@ -102,6 +103,7 @@ void ParkingEnv::start_episode(const Scenario& scenario, uint64_t scenario_seed,
     world_->set_scenario(scenario);
   }
   world_->reset(scenario.start);
+  last_stop_ = world_->state().pose;
   scanner_->reseed(scenario_seed ^ 0x5ca9'5eedULL);
   scanner_->scan(*world_, &scan_);
   if (guide_) guide_->begin(world_->scenario(), world_->state(), config_.control_period_s);
@@ -131,6 +133,7 @@ StepResult ParkingEnv::step(const float* action, float* observation) {
   simulate(control_from_action());
   // 3. Sensors, the route, events, reward, flags.
   scanner_->scan(*world_, &scan_);
+  if (std::abs(world_->state().speed_m_s) < config_.standstill_m_s) last_stop_ = world_->state().pose;
   if (guide_) guide_->update(world_->state(), config_.control_period_s);
   const SimEvents& e = world_->events();
   const bool ray_crash = config_.ray_collision_m >= 0.0 &&
@@ -238,7 +241,7 @@ double ParkingEnv::potential() const {
 
 void ParkingEnv::observe(float* observation) const {
   ObservationInput in{&world_->state(), &world_->scenario().target, &scan_, &vehicle_, &config_, action_.data(),
-                      spec_.action_size};
+                      spec_.action_size, &last_stop_};
   build_observation(config_.observation, in, observation);
   if (guide_) {
     const int ego = observation_size(ObservationKind::kEgo, static_cast<int>(scan_.range_m.size()), spec_.action_size);

@@ -73,6 +73,10 @@ class ParkingEnv {
   // without a guide.
   bool expert_action(float* action) const;
 
+  // The car's pose at the last decision it stood still at (the episode's
+  // start at first): the slot layout's memory.
+  const Pose2& last_stop_pose() const { return last_stop_; }
+
   const World& world() const { return *world_; }
   const Scan& scan() const { return scan_; }
   const VehicleParams& vehicle() const { return vehicle_; }
@@ -106,6 +110,7 @@ class ParkingEnv {
   double steer_command_rad_ = 0.0;
   double speed_command_m_s_ = 0.0;
   double potential_ = 0.0;
+  Pose2 last_stop_;
   double return_ = 0.0;
   int length_ = 0;
   bool recording_ = false;

@@ -20,6 +20,8 @@ constexpr double kFeatureScaleM = 5.0;
 // The remaining distance once more at a fine scale: where to stop.
 constexpr double kFineScaleM = 0.5;
 
+}  // namespace
+
 // The guide's tracker differs from the planner driver's in two settings,
 // both for a learner that imitates it: a regressed speed near the env's stop
 // dead band stalls the car, so the least creeping speed is twice the
@@ -36,6 +38,7 @@ constexpr double kFineScaleM = 0.5;
 // labels that switch between "stand" and "reverse" on nearly the same
 // observation regress to a speed inside the stop dead band, where the car
 // stalls. Neither change moves the guide's own success (parallel_extreme 91 %).
+
 TrackerConfig guide_tracker_config() {
   TrackerConfig c;
   c.creep_m_s = 0.3;
@@ -44,6 +47,8 @@ TrackerConfig guide_tracker_config() {
   c.steer_ready_rad = 0.25;
   return c;
 }
+
+namespace {
 
 float clip1(double v) { return static_cast<float>(std::clamp(v, -1.0, 1.0)); }
 float sign1(bool b) { return b ? 1.0f : -1.0f; }

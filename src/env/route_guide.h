@@ -62,6 +62,10 @@ class RouteGuide {
   double planning_time_s_ = 0.0;
 };
 
+// The tracker settings for a learner's teacher: the planner driver's, but
+// with labels a regressing network can follow (route_guide.cpp says why).
+TrackerConfig guide_tracker_config();
+
 // A command (steering angle, signed speed) as the env's full-mode action,
 // through its stop dead band (env_config.h).
 void command_to_full_action(const EnvConfig& config, const VehicleParams& vehicle, double steer_rad,

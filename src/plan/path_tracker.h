@@ -66,6 +66,7 @@ class PathTracker {
 
   int segments() const { return static_cast<int>(segments_.size()); }
   bool finished() const { return current_ >= static_cast<int>(segments_.size()); }
+  int segment() const { return current_; }  // the one being driven
 
   // Where the tracking stands after the last command(): what a learner that
   // drives the same path is shown (env/route_guide.h).

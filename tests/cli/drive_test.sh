@@ -17,7 +17,7 @@ if ! printf '%s\n' "$out" | grep -q '1/1 successes' || [[ ! -s "$tmp/g/planner.j
 fi
 expect_error guide_mode "parkrl: error: --controller guide drives the full mode (steering and signed speed), not --mode rarlap" \
   drive --controller guide --mode rarlap
-expect_error controller "parkrl: error: --controller: unknown controller 'human' (known: scripted, planner, guide, random)" drive --controller human
+expect_error controller "parkrl: error: --controller: unknown controller 'human' (known: scripted, planner, guide, replan, standstill, random)" drive --controller human
 expect_error mode "parkrl: error: --mode: unknown mode 'fast' (known: rarlap, full)" drive --mode fast
 expect_error reward "parkrl: error: --reward: unknown reward 'win' (known: gor, dpr, mar, pose)" drive --reward win
 # parkrl alone lists its subcommands (and exits 2: nothing to do).

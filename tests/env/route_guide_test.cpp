@@ -11,17 +11,14 @@
 #include "env/observation.h"
 #include "env/parking_env.h"
 #include "scenario/spec_yaml.h"
+#include "support/spec_env.h"
 #include "test_paths.h"
 
 namespace parkrl {
 namespace {
 
 std::unique_ptr<ParkingEnv> guided_env(const std::string& spec_file, int max_steps, uint64_t seed) {
-  EnvConfig cfg;
-  cfg.observation = ObservationKind::kGuided;
-  cfg.max_steps = max_steps;
-  auto sampler = std::make_shared<GeneratorSampler>(make_generator(load_scenario_spec(test::source_path(spec_file))));
-  return std::make_unique<ParkingEnv>(cfg, sampler, seed);
+  return test::spec_env(ObservationKind::kGuided, spec_file, max_steps, seed);
 }
 
 void expect_within_bounds(const ParkingEnv& env, const std::vector<float>& obs, const std::string& where) {

@@ -57,6 +57,30 @@ TEST(Imitation, ClonesTheGuideThenAddsTheLearnersStates) {
   EXPECT_EQ(imitated_weights(cfg, &again), w) << "same seed, same weights";
 }
 
+// The planner-free setting: the slot observation, labels from a fresh plan
+// at every labelled state, episodes over lanes. The data, and so the
+// weights, do not depend on the thread count.
+TEST(Imitation, TheReplanTeacherOverLanesGivesTheSameWeightsOnAnyThreadCount) {
+  TrainConfig cfg = tiny_imitation_config();
+  cfg.env.observation = ObservationKind::kSlot;
+  cfg.imitation.teacher = ImitationTeacher::kReplan;
+  cfg.imitation.replan_every = 2;
+  cfg.imitation.lanes = 2;
+  cfg.imitation.dagger_episodes = 2;
+  cfg.threads = 1;
+  std::vector<ImitationRound> rounds;
+  const std::vector<float> w = imitated_weights(cfg, &rounds);
+  ASSERT_EQ(rounds.size(), 2u);
+  EXPECT_EQ(rounds[0].parked, 2) << "the replan teacher parks in an empty lot";
+  EXPECT_GT(rounds[0].decisions, 25) << "every second decision is a label";
+  EXPECT_GT(rounds[1].decisions, rounds[0].decisions);
+  cfg.threads = 2;
+  std::vector<ImitationRound> again;
+  EXPECT_EQ(imitated_weights(cfg, &again), w) << "two threads, the same weights";
+  ASSERT_EQ(again.size(), 2u);
+  EXPECT_EQ(again[1].decisions, rounds[1].decisions);
+}
+
 TEST(Imitation, TheLogRoundTripsAndADamagedOneIsLocated) {
   const std::filesystem::path dir = test::temp_dir("imitation_log");
   const std::string file = (dir / "imitation.csv").string();
@@ -90,7 +114,13 @@ TEST(Imitation, ConfigurationErrorsNameTheKey) {
   EXPECT_EQ(parse_train_config("scenario: a.yaml\nimitation: {critic_warmup_steps: 8192}\n", "run.yaml").imitation.critic_warmup_steps,
             8192);
   EXPECT_EQ(test::message_of([] { parse_train_config("scenario: a.yaml\nenv: {observation: seen}\n", "run.yaml"); }),
-            "run.yaml:2: key 'env.observation': must be one of rarlap, ego, guided, found 'seen'");
+            "run.yaml:2: key 'env.observation': must be one of rarlap, ego, guided, slot, found 'seen'");
+  EXPECT_EQ(test::message_of([] { parse_train_config("scenario: a.yaml\nimitation: {teacher: oracle}\n", "run.yaml"); }),
+            "run.yaml:2: key 'imitation.teacher': must be one of auto, replan, standstill, found 'oracle'");
+  EXPECT_EQ(test::message_of([] { parse_train_config("scenario: a.yaml\nimitation: {lanes: 0}\n", "run.yaml"); }),
+            "run.yaml:2: key 'imitation.lanes': must be in [1, 64]");
+  EXPECT_EQ(test::message_of([] { parse_train_config("scenario: a.yaml\nimitation: {replan_every: 101}\n", "run.yaml"); }),
+            "run.yaml:2: key 'imitation.replan_every': must be in [1, 100]");
 }
 
 }  // namespace

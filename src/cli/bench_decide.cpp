@@ -1,0 +1,107 @@
+#include "cli/bench_decide.h"
+
+#include <Eigen/Core>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+
+#include "core/error.h"
+#include "env/checked_generator.h"
+#include "env/observation.h"
+#include "env/parking_env.h"
+#include "plan/hybrid_astar.h"
+#include "scenario/spec_yaml.h"
+#include "scenario/vehicle_presets.h"
+#include "sim/ray_scanner.h"
+#include "trainer/evaluate.h"
+
+namespace parkrl {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+// The nearest-rank quantile.
+double quantile(std::vector<double> v, double q) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const double at = q * static_cast<double>(v.size() - 1) + 0.5;
+  return v[static_cast<size_t>(std::clamp(at, 0.0, static_cast<double>(v.size() - 1)))];
+}
+
+constexpr uint64_t kEvalSeed = 1000;  // parkrl eval's default: the tiers table's scenarios
+
+}  // namespace
+
+int bench_decide(const std::string& checkpoint, const std::vector<std::string>& spec_files, int episodes) {
+  if (checkpoint.empty()) throw InputError("bench decide: --checkpoint RUN is required");
+  if (episodes < 1 || episodes > 10000) {
+    throw InputError("--episodes must be in [1, 10000], found " + std::to_string(episodes));
+  }
+  LoadedPolicy policy = load_policy(checkpoint);
+  const EnvConfig& env_cfg = policy.config.env;
+  if (env_cfg.observation == ObservationKind::kGuided) {
+    throw InputError("bench decide: the checkpoint in " + checkpoint +
+                     " sees the planner's route (observation 'guided'); its decisions include planning");
+  }
+  Eigen::setNbThreads(1);  // one core, as a car's computer would give it
+  std::printf("%-18s %9s %10s %10s %9s %12s %12s %9s\n", "tier", "decisions", "median us", "p99 us", "planned",
+              "plan med ms", "plan p95 ms", "ratio");
+  for (const std::string& file : spec_files) {
+    const ScenarioSpec spec = load_scenario_spec(file);
+    auto sampler = std::make_shared<GeneratorSampler>(make_generator(spec, kEvalSeed));
+    ParkingEnv env(env_cfg, sampler, kEvalSeed);
+    if (env.spec().observation_size != policy.observation_size) {
+      throw InputError("bench decide: '" + file + "' gives " + std::to_string(env.spec().observation_size) +
+                       " observations, the checkpoint in " + checkpoint + " expects " +
+                       std::to_string(policy.observation_size));
+    }
+    RayScanner scanner(ray_layout_preset(env_cfg.sensor.empty() ? spec.sensor : env_cfg.sensor, file));
+    const int obs_n = env.spec().observation_size;
+    const int act_n = env.spec().action_size;
+    std::vector<float> obs(obs_n), timed_obs(obs_n), action(act_n), timed_action(act_n);
+    std::vector<double> previous(act_n, 0.0);
+    Scan scan;
+    std::vector<double> decide_us, plan_ms;
+    int planned = 0;
+    for (int i = 0; i < episodes; ++i) {
+      const uint64_t scenario_seed = eval_scenario_seed(kEvalSeed, i);
+      const Scenario sc = sampler->sample(scenario_seed);
+      env.reset_to(sc, scenario_seed, obs.data());
+      std::fill(previous.begin(), previous.end(), 0.0);
+      StepResult r;
+      while (!r.terminated && !r.truncated) {
+        // A decision as a car makes it: scan, observe, one forward pass.
+        const auto t0 = Clock::now();
+        scanner.scan(env.world(), &scan);
+        const ObservationInput in{&env.world().state(), &env.world().scenario().target, &scan, &env.vehicle(), &env_cfg,
+                                  previous.data(), act_n};
+        build_observation(env_cfg.observation, in, timed_obs.data());
+        policy.agent->act_deterministic(timed_obs.data(), 1, timed_action.data());
+        decide_us.push_back(1e6 * seconds_since(t0));
+        // The env steps on its own observation (its scanner's noise stream).
+        policy.agent->act_deterministic(obs.data(), 1, action.data());
+        for (int a = 0; a < act_n; ++a) previous[a] = std::clamp(action[a], -1.0f, 1.0f);
+        r = env.step(action.data(), obs.data());
+      }
+      // The planner on the same scenario, grid heuristic and buckets included.
+      const auto t0 = Clock::now();
+      const HybridAStar planner(sc, env.vehicle());
+      planned += planner.plan(sc.start).found ? 1 : 0;
+      plan_ms.push_back(1e3 * seconds_since(t0));
+    }
+    const double p99 = quantile(decide_us, 0.99);
+    const double plan_median = quantile(plan_ms, 0.5);
+    std::printf("%-18s %9zu %10.1f %10.1f %8d%% %12.1f %12.1f %8.0fx\n", spec.name.c_str(), decide_us.size(),
+                quantile(decide_us, 0.5), p99, 100 * planned / episodes, plan_median, quantile(plan_ms, 0.95),
+                p99 > 0.0 ? 1e3 * plan_median / p99 : 0.0);
+  }
+  std::printf("(a decision: ray scan, observation and the actor's forward pass on one core; ratio: the planner's "
+              "median over the decision's p99)\n");
+  return 0;
+}
+
+}  // namespace parkrl

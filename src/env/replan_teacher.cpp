@@ -1,0 +1,110 @@
+#include "env/replan_teacher.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "core/error.h"
+#include "env/route_guide.h"
+
+namespace parkrl {
+
+namespace {
+// DAgger labels states far off the driver's first plan.
+constexpr int kDriverReplans = 20;
+}  // namespace
+
+ReplanTeacher::ReplanTeacher(const ReplanTeacherConfig& config) : config_(config) {
+  if (config_.replan_every < 1) throw InputError("replan teacher: replan_every must be >= 1");
+  wide_.max_expansions = config_.planning.max_expansions;
+  wide_.margin_m = config_.planning.margin_m;
+  wide_.slot_margin_m = config_.planning.slot_margin_m;
+  // Budgets are expansion counts, never wall time, so that a label is the
+  // same at any machine load.
+  wide_.max_time_s = std::numeric_limits<double>::infinity();
+  narrow_.max_expansions = config_.planning.max_expansions;
+  narrow_.max_time_s = wide_.max_time_s;
+}
+
+ReplanTeacher::~ReplanTeacher() = default;
+
+void ReplanTeacher::begin(const ParkingEnv& env) {
+  if (env.config().control != ControlMode::kFull) {
+    throw InputError("replan teacher: drives the full control mode (steering and signed speed), not '" +
+                     std::string(to_string(env.config().control)) + "'");
+  }
+  vehicle_ = env.vehicle();
+  scenario_ = &env.world().scenario();
+  wide_planner_ = std::make_unique<HybridAStar>(*scenario_, vehicle_, wide_);
+  narrow_planner_.reset();
+  tracker_ = std::make_unique<PathTracker>(vehicle_, guide_tracker_config());
+  if (!config_.at_standstill) {  // the standstill schedule drives as it labels
+    PlannerDriverConfig driving;
+    driving.planner = wide_;
+    driving.tracker = guide_tracker_config();
+    driving.max_replans = kDriverReplans;
+    driver_ = std::make_unique<PlannerDriver>(driving);
+  }
+  driver_planned_ = false;  // planned when the teacher first drives: DAgger's learner may drive it all
+  has_path_ = false;
+  since_plan_ = 0;
+  plans_ = 0;
+  failed_ = 0;
+  planning_time_s_ = 0.0;
+}
+
+bool ReplanTeacher::plan_from(const VehicleState& state) {
+  ++plans_;
+  PlanResult p = wide_planner_->plan(state.pose);
+  planning_time_s_ += p.time_s;
+  if (!p.found) {
+    if (!narrow_planner_) narrow_planner_ = std::make_unique<HybridAStar>(*scenario_, vehicle_, narrow_);
+    p = narrow_planner_->plan(state.pose);
+    planning_time_s_ += p.time_s;
+  }
+  if (!p.found) ++failed_;
+  tracker_->set_path(p.found ? p.path.poses : std::vector<GearPose>{});
+  return p.found;
+}
+
+TrackerCommand ReplanTeacher::command(const VehicleState& state, double dt_s) {
+  // A fresh path may open with a segment the standing car has already driven
+  // (a few centimetres short of a cusp): the tracker closes it with a stop and
+  // moves on, so ask again until it commands the segment to drive. A stop
+  // that closes nothing (braking, or turning the wheels at a cusp) is the command.
+  TrackerCommand cmd;
+  for (int i = 0; i <= tracker_->segments(); ++i) {
+    const int before = tracker_->segment();
+    cmd = tracker_->command(state.pose, state.speed_m_s, state.steer_rad, dt_s);
+    if (cmd.speed_m_s != 0.0 || cmd.done || tracker_->finished() || tracker_->segment() == before) break;
+  }
+  return cmd;
+}
+
+void ReplanTeacher::drive(const ParkingEnv& env, const float* label, float* action) {
+  if (config_.at_standstill) {
+    std::copy(label, label + env.spec().action_size, action);
+    return;
+  }
+  if (!driver_planned_) driver_->plan(env);
+  driver_planned_ = true;
+  driver_->act(env, action);
+}
+
+bool ReplanTeacher::act(const ParkingEnv& env, float* action) {
+  const VehicleState& s = env.world().state();
+  const bool standing = std::abs(s.speed_m_s) < env.config().standstill_m_s;
+  const bool due = config_.at_standstill ? standing : since_plan_ % config_.replan_every == 0;
+  ++since_plan_;
+  if (due) has_path_ = plan_from(s);
+  if (!has_path_) {
+    command_to_full_action(env.config(), env.vehicle(), s.steer_rad, 0.0, action);
+    return false;
+  }
+  TrackerCommand cmd = command(s, env.config().control_period_s);
+  if (config_.at_standstill && cmd.off_track) cmd.speed_m_s = 0.0;  // stop, then plan from where the car stands
+  command_to_full_action(env.config(), env.vehicle(), cmd.steer_rad, cmd.speed_m_s, action);
+  return config_.at_standstill || due;
+}
+
+}  // namespace parkrl

@@ -1,0 +1,46 @@
+#!/usr/bin/env bash
+# The planner-free parker's tools end to end: a run file with the slot
+# observation and the replan teacher trains; `bench decide` times its
+# decisions beside the planner and refuses a policy that sees the route;
+# `drive --controller replan` drives the teacher.
+. "$(dirname "${BASH_SOURCE[0]}")/common.sh" "$@"
+cd "$src"
+cat > "$tmp/run.yaml" <<YAML
+name: tiny_planner_free
+algo: ppo
+scenario: $src/scenarios/bay_easy.yaml
+env: {control: full, observation: slot, sensor: lidar120, reward: pose, max_steps: 400}
+imitation: {teacher: replan, replan_every: 5, lanes: 2, demo_episodes: 2, epochs: 2}
+ppo: {buffer_size: 256, minibatch_size: 64, epochs: 1, hidden_units: 16}
+envs: 4
+threads: 2
+total_steps: 256
+log_every_steps: 256
+YAML
+if ! "$parkrl" train --config "$tmp/run.yaml" --out "$tmp/run" > "$tmp/log" 2>&1; then
+  echo "FAIL train: $(tail -3 "$tmp/log")"; fail=1
+fi
+if ! grep -Eq "imitation: cloning +2 episodes" "$tmp/log"; then echo "FAIL train: no cloning line: $(cat "$tmp/log")"; fail=1; fi
+out=$("$parkrl" bench decide --checkpoint "$tmp/run" --scenario scenarios/bay_easy.yaml --episodes 1 2>&1)
+code=$?
+row=$(printf '%s\n' "$out" | grep '^bay_easy ')
+if [[ $code -ne 0 || -z "$row" ]]; then echo "FAIL decide: exit $code, '$out'"; fail=1; fi
+# decisions, median and p99 (us), planned share, planner median and p95 (ms), ratio
+if ! printf '%s\n' "$row" | grep -Eq '^bay_easy +[1-9][0-9]* +[0-9.]+ +[0-9.]+ +100% +[0-9.]+ +[0-9.]+ +[0-9]+x$'; then
+  echo "FAIL decide: row '$row'"; fail=1
+fi
+err=$("$parkrl" bench decide --checkpoint models/guided_parker --episodes 1 2>&1 >/dev/null)
+code=$?
+want="parkrl: error: bench decide: the checkpoint in models/guided_parker sees the planner's route (observation 'guided'); its decisions include planning"
+if [[ $code -ne 2 || "$err" != "$want" ]]; then echo "FAIL decide guided: exit $code, got '$err'"; fail=1; fi
+err=$("$parkrl" bench decide 2>&1 >/dev/null)
+if [[ $? -ne 2 || "$err" != "parkrl: error: bench decide: --checkpoint RUN is required" ]]; then echo "FAIL decide alone: '$err'"; fail=1; fi
+out=$("$parkrl" drive --controller replan --replan-every 10 --scenario scenarios/bay_easy.yaml --episodes 1)
+if [[ $? -ne 0 ]] || ! printf '%s\n' "$out" | grep -q 'replans: [1-9][0-9]* searches, 0 found nothing'; then
+  echo "FAIL drive replan: $out"; fail=1
+fi
+err=$("$parkrl" drive --controller replan --replan-every 0 2>&1 >/dev/null)
+if [[ $? -ne 2 || "$err" != "parkrl: error: --replan-every must be in [1, 100], found 0" ]]; then
+  echo "FAIL drive replan-every: '$err'"; fail=1
+fi
+exit $fail
