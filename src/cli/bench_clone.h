@@ -1,8 +1,9 @@
 // parkrl bench clone: how far imitation of the planner gets a policy on one
 // scenario spec. It runs `parkrl train`'s imitation (trainer/imitation.h:
 // the expert's demonstrations cloned into a PPO policy, then DAgger rounds;
-// the expert is the planner driver, the replan teacher with --teacher
-// replan, or with --guided the env's route guide)
+// the expert is the planner driver, the replan teacher with
+// --replan-teacher or --standstill-teacher, or with --guided the env's
+// route guide)
 // and evaluates the policy alone on held-out scenarios with the strict
 // criterion after each round. A measurement; it saves no checkpoint.
 #pragma once

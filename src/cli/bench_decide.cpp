@@ -2,7 +2,6 @@
 
 #include <Eigen/Core>
 
-#include <algorithm>
 #include <chrono>
 #include <cstdio>
 
@@ -15,6 +14,7 @@
 #include "scenario/vehicle_presets.h"
 #include "sim/ray_scanner.h"
 #include "trainer/evaluate.h"
+#include "trainer/stats/stats.h"
 
 namespace parkrl {
 
@@ -23,14 +23,6 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
-
-// The nearest-rank quantile.
-double quantile(std::vector<double> v, double q) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const double at = q * static_cast<double>(v.size() - 1) + 0.5;
-  return v[static_cast<size_t>(std::clamp(at, 0.0, static_cast<double>(v.size() - 1)))];
-}
 
 constexpr uint64_t kEvalSeed = 1000;  // parkrl eval's default: the tiers table's scenarios
 
@@ -63,7 +55,6 @@ int bench_decide(const std::string& checkpoint, const std::vector<std::string>& 
     const int obs_n = env.spec().observation_size;
     const int act_n = env.spec().action_size;
     std::vector<float> obs(obs_n), timed_obs(obs_n), action(act_n), timed_action(act_n);
-    std::vector<double> previous(act_n, 0.0);
     Scan scan;
     std::vector<double> decide_us, plan_ms;
     int planned = 0;
@@ -71,20 +62,18 @@ int bench_decide(const std::string& checkpoint, const std::vector<std::string>& 
       const uint64_t scenario_seed = eval_scenario_seed(kEvalSeed, i);
       const Scenario sc = sampler->sample(scenario_seed);
       env.reset_to(sc, scenario_seed, obs.data());
-      std::fill(previous.begin(), previous.end(), 0.0);
       StepResult r;
       while (!r.terminated && !r.truncated) {
         // A decision as a car makes it: scan, observe, one forward pass.
         const auto t0 = Clock::now();
         scanner.scan(env.world(), &scan);
         const ObservationInput in{&env.world().state(), &env.world().scenario().target, &scan, &env.vehicle(), &env_cfg,
-                                  previous.data(), act_n};
+                                  env.last_action().data(), act_n, &env.last_stop_pose()};
         build_observation(env_cfg.observation, in, timed_obs.data());
         policy.agent->act_deterministic(timed_obs.data(), 1, timed_action.data());
         decide_us.push_back(1e6 * seconds_since(t0));
         // The env steps on its own observation (its scanner's noise stream).
         policy.agent->act_deterministic(obs.data(), 1, action.data());
-        for (int a = 0; a < act_n; ++a) previous[a] = std::clamp(action[a], -1.0f, 1.0f);
         r = env.step(action.data(), obs.data());
       }
       // The planner on the same scenario, grid heuristic and buckets included.
@@ -93,11 +82,12 @@ int bench_decide(const std::string& checkpoint, const std::vector<std::string>& 
       planned += planner.plan(sc.start).found ? 1 : 0;
       plan_ms.push_back(1e3 * seconds_since(t0));
     }
-    const double p99 = quantile(decide_us, 0.99);
-    const double plan_median = quantile(plan_ms, 0.5);
-    std::printf("%-18s %9zu %10.1f %10.1f %8d%% %12.1f %12.1f %8.0fx\n", spec.name.c_str(), decide_us.size(),
-                quantile(decide_us, 0.5), p99, 100 * planned / episodes, plan_median, quantile(plan_ms, 0.95),
-                p99 > 0.0 ? 1e3 * plan_median / p99 : 0.0);
+    const double median = nearest_rank_quantile(decide_us, 0.5);
+    const double p99 = nearest_rank_quantile(decide_us, 0.99);
+    const double plan_median = nearest_rank_quantile(plan_ms, 0.5);
+    const double plan_p95 = nearest_rank_quantile(plan_ms, 0.95);
+    std::printf("%-18s %9zu %10.1f %10.1f %8d%% %12.1f %12.1f %8.0fx\n", spec.name.c_str(), decide_us.size(), median,
+                p99, 100 * planned / episodes, plan_median, plan_p95, p99 > 0.0 ? 1e3 * plan_median / p99 : 0.0);
   }
   std::printf("(a decision: ray scan, observation and the actor's forward pass on one core; ratio: the planner's "
               "median over the decision's p99)\n");

@@ -1,6 +1,5 @@
 #include "cli/bench_plan.h"
 
-#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <random>
@@ -10,17 +9,11 @@
 #include "plan/hybrid_astar.h"
 #include "scenario/spec_yaml.h"
 #include "scenario/vehicle_presets.h"
+#include "trainer/stats/stats.h"
 
 namespace parkrl {
 
 namespace {
-
-double percentile(std::vector<double> v, double q) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const size_t i = static_cast<size_t>(std::clamp(q * static_cast<double>(v.size() - 1) + 0.5, 0.0, static_cast<double>(v.size() - 1)));
-  return v[i];
-}
 
 // Nanoseconds per FootprintChecker::free on random poses of a scenario.
 double check_ns(const Scenario& sc, const VehicleParams& car, double seconds) {
@@ -68,8 +61,8 @@ int bench_plan(const std::vector<std::string>& spec_files, int episodes, double 
       found += r.found ? 1 : 0;
     }
     std::printf("%-20s %8d %7.0f%% %10.1f %10.1f %10.1f %12.0f %12.0f\n", spec.name.c_str(), episodes,
-                100.0 * found / episodes, percentile(ms, 0.5), percentile(ms, 0.95), percentile(ms, 1.0),
-                static_cast<double>(expansions) / episodes, check_ns(last, car, seconds));
+                100.0 * found / episodes, nearest_rank_quantile(ms, 0.5), nearest_rank_quantile(ms, 0.95),
+                nearest_rank_quantile(ms, 1.0), static_cast<double>(expansions) / episodes, check_ns(last, car, seconds));
   }
   std::printf("(planning time includes building the grid heuristic and the collision buckets; one core)\n");
   return 0;

@@ -58,6 +58,7 @@ int run_drive(const DriveConfig& cfg) {
   const bool guide = cfg.controller == "guide";
   const bool replan = cfg.controller == "replan" || cfg.controller == "standstill";  // the replan teacher
   const bool plans = guide || cfg.controller == "planner";  // a Hybrid A* route, with its statistics
+  const bool reports_planning = plans || replan;
   if (cfg.mode != "rarlap" && cfg.mode != "full") {
     throw InputError("--mode: unknown mode '" + cfg.mode + "' (known: rarlap, full)");
   }
@@ -65,7 +66,7 @@ int run_drive(const DriveConfig& cfg) {
   if (cfg.replan_every < 1 || cfg.replan_every > 100) {
     throw InputError("--replan-every must be in [1, 100], found " + std::to_string(cfg.replan_every));
   }
-  if ((plans || replan) && cfg.mode != "full") {
+  if (reports_planning && cfg.mode != "full") {
     throw InputError("--controller " + cfg.controller + " drives the full mode (steering and signed speed), not --mode " +
                      cfg.mode);
   }
@@ -158,7 +159,7 @@ int run_drive(const DriveConfig& cfg) {
   std::printf("drive: %s controller, %s mode, %s reward: %d/%d successes (%.0f %%), %.1f steps per episode\n",
               cfg.controller.c_str(), cfg.mode.c_str(), to_string(reward), successes, cfg.episodes,
               100.0 * successes / cfg.episodes, total_steps / cfg.episodes);
-  if (plans || replan) std::printf("drive: planning %.1f ms per episode\n", 1e3 * planning_s / cfg.episodes);
+  if (reports_planning) std::printf("drive: planning %.1f ms per episode\n", 1e3 * planning_s / cfg.episodes);
   if (out) {
     const EvalMetrics m = compute_metrics(summaries, cfg.seed);
     MetricsContext ctx;
@@ -168,7 +169,7 @@ int run_drive(const DriveConfig& cfg) {
     ctx.control = cfg.mode;
     write_text(out->path() / "metrics.json", metrics_to_json(m, summaries, ctx));
     write_text(out->path() / "metrics.md", metrics_to_markdown(m, ctx));
-    if (plans || replan) {
+    if (reports_planning) {
       const nlohmann::ordered_json stats{{"format", "parkrl.planner_stats.v1"},
                                          {"planning_time_ms_per_episode", 1e3 * planning_s / cfg.episodes}};
       write_text(out->path() / "planner.json", stats.dump() + "\n");

@@ -17,7 +17,7 @@ enum class ObservationKind {
   kRarlap,  // the paper's eq. 1: agent position, target position, rays, distance
   kEgo,     // target pose in the car frame, speed, steering, scaled rays, previous action
   kGuided,  // ego, plus the planner's route ahead of the car (env/route_guide.h)
-  kSlot,    // ego, plus the target slot's corners in the car frame: what a car knows without a planner
+  kSlot,    // ego, plus the slot's corners and the last stop in the car frame: what a car knows without a planner
 };
 enum class RewardKind { kGor, kDpr, kMar, kPose };
 enum class SteerInput { kAngle, kRate };     // full mode: action 0 sets the angle, or its rate

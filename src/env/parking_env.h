@@ -73,6 +73,9 @@ class ParkingEnv {
   // without a guide.
   bool expert_action(float* action) const;
 
+  // The last action, clipped to the bounds (zeros after a reset): what the
+  // observation shows as the previous action.
+  const std::vector<double>& last_action() const { return action_; }
   // The car's pose at the last decision it stood still at (the episode's
   // start at first): the slot layout's memory.
   const Pose2& last_stop_pose() const { return last_stop_; }

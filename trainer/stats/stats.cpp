@@ -108,4 +108,12 @@ double interquartile_mean(std::span<const double> x) {
   return mean(std::span<const double>(v).subspan(cut, v.size() - 2 * cut));
 }
 
+double nearest_rank_quantile(std::span<const double> x, double q) {
+  if (x.empty()) return 0.0;
+  std::vector<double> v(x.begin(), x.end());
+  std::sort(v.begin(), v.end());
+  const double last = static_cast<double>(v.size() - 1);
+  return v[static_cast<size_t>(std::clamp(q * last + 0.5, 0.0, last))];
+}
+
 }  // namespace parkrl

@@ -39,4 +39,7 @@ double cohens_d(std::span<const double> a, std::span<const double> b);
 // floor(n / 4) values cut from each end.
 double interquartile_mean(std::span<const double> x);
 
+// The value at rank round(q (n - 1)) of the sorted x (q in [0, 1]); 0 when empty.
+double nearest_rank_quantile(std::span<const double> x, double q);
+
 }  // namespace parkrl

@@ -106,6 +106,13 @@ TEST(Stats, InterquartileMeanAndBootstrap) {
   EXPECT_DOUBLE_EQ(interquartile_mean(std::vector<double>{100, 1, 2, 3, 4, 5, 6, -100}), (2 + 3 + 4 + 5) / 4.0);
   // n = 3: nothing cut (floor(3 / 4) = 0), as scipy's trim_mean.
   EXPECT_DOUBLE_EQ(interquartile_mean(std::vector<double>{1, 2, 6}), 3.0);
+  // Nearest rank of the sorted values: rank round(q (n - 1)).
+  const std::vector<double> r = {5, 1, 4, 2, 3};
+  EXPECT_EQ(nearest_rank_quantile(r, 0.0), 1.0);
+  EXPECT_EQ(nearest_rank_quantile(r, 0.5), 3.0);
+  EXPECT_EQ(nearest_rank_quantile(r, 0.6), 3.0);  // rank 2.4 -> 2
+  EXPECT_EQ(nearest_rank_quantile(r, 0.99), 5.0);
+  EXPECT_EQ(nearest_rank_quantile(std::vector<double>{}, 0.5), 0.0);
   const std::vector<double> x = {0, 1, 0, 1, 1, 1, 0, 1, 1, 1};
   const Interval a = bootstrap_mean_ci(x, 0.95, 2000, 3), b = bootstrap_mean_ci(x, 0.95, 2000, 3);
   EXPECT_EQ(a.lo, b.lo);  // seeded: the same bytes
