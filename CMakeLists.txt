@@ -73,7 +73,7 @@ function(parkrl_internal_headers target)
   target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/internal)
 endfunction()
 
-# Every folder is a library whose link line states what it may use (DESIGN.md).
+# Every folder is a library whose link line states what it may use (docs/architecture.md).
 add_subdirectory(src/core)
 add_subdirectory(src/sumo)
 add_subdirectory(src/scenario)

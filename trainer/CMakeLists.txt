@@ -1,5 +1,5 @@
 # The learning side, in four libraries whose link lines state the boundaries
-# (DESIGN.md, "Layout"):
+# (docs/architecture.md, "Folders"):
 #   parkrl_rl          rl/     MLP, Adam, PPO, SAC, buffers, communicators: no env
 #   parkrl_run_io      io/     checkpoints, safetensors, TensorBoard, progress.csv
 #   parkrl_eval_stats  stats/  episode metrics, bootstrap, Welch, comparisons

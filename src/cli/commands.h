@@ -1,5 +1,6 @@
 // The parkrl subcommands. Each registers its flags on a CLI11 app and
-// returns the function that runs it (STYLE.md 12: thin mains, one table).
+// returns the function that runs it (thin mains, one table:
+// docs/architecture.md).
 #pragma once
 
 #include <functional>

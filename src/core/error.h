@@ -1,6 +1,6 @@
-// The error types of parkrl (STYLE.md 7): bad user input is an InputError
-// (exit status 2) whose message names the file, line and value; anything else
-// is an internal failure (exit status 1).
+// The error types of parkrl (docs/architecture.md, three kinds of failure):
+// bad user input is an InputError (exit status 2) whose message names the
+// file, line and value; anything else is an internal failure (exit status 1).
 #pragma once
 
 #include <stdexcept>

@@ -2,7 +2,7 @@
 // standard leaves the algorithms of std::*_distribution to the library, so
 // parkrl draws uniforms and normals itself (xoshiro256** on a SplitMix64
 // seed) to give the same bytes on every platform. Not thread-safe: each
-// environment or generator owns its Rng (DESIGN.md, determinism).
+// environment or generator owns its Rng (docs/architecture.md, determinism).
 #pragma once
 
 #include <array>

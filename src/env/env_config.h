@@ -1,6 +1,6 @@
 // EnvConfig: how a ParkingEnv turns actions into controls, what it observes,
-// how it rewards and when an episode ends (STYLE.md 3: one definition struct,
-// units in the names). Plain data; the trainer's YAML sets it.
+// how it rewards and when an episode ends (docs/architecture.md: one definition
+// struct, units in the names). Plain data; the trainer's YAML sets it.
 #pragma once
 
 #include <string>

@@ -1,5 +1,6 @@
 // EnvSpec: the shapes and bounds of an environment's observation and action
-// (EnvPool's spec, STYLE.md 5). Actions outside the bounds are clipped.
+// (EnvPool's spec; the environment contract in
+// docs/architecture.md). Actions outside the bounds are clipped.
 #pragma once
 
 #include <vector>

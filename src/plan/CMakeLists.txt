@@ -1,5 +1,5 @@
 # Planning: collision checking, Reeds-Shepp (OMPL), Hybrid A*, path tracking.
-# No ODE and no env: the plan is made on the Scenario alone (DESIGN.md).
+# No ODE and no env: the plan is made on the Scenario alone (docs/architecture.md).
 add_library(parkrl_plan
   footprint_checker.cpp
   reeds_shepp.cpp

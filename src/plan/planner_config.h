@@ -1,4 +1,4 @@
-// PlannerConfig: the settings of the Hybrid A* parker (STYLE.md 3: one
+// PlannerConfig: the settings of the Hybrid A* parker (docs/architecture.md: one
 // definition struct, units in the names, defaults measured on the tiers in
 // docs/planner.md). Plain data; thread-safe to share.
 #pragma once

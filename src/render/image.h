@@ -1,5 +1,6 @@
 // An 8-bit BGR image as plain bytes, so that headers outside src/render need
-// no OpenCV (DESIGN.md: heavy headers stay in the .cpp files).
+// no OpenCV (docs/architecture.md: heavy headers stay in the .cpp
+// files).
 #pragma once
 
 #include <cstdint>

@@ -1,5 +1,5 @@
-// Scenario: one generated parking problem, an immutable value (STYLE.md 1:
-// spec -> generate() -> model). Everything the simulator, environment and
+// Scenario: one generated parking problem, an immutable value (spec -> generate()
+// -> value, docs/architecture.md). Everything the simulator, environment and
 // renderer need, and nothing of YAML, SUMO or ODE. Thread-safe to share.
 #pragma once
 

@@ -1,5 +1,6 @@
-// VehicleParams: everything the simulator needs to build the ego car (STYLE.md
-// 3: one definition struct, units in the names, defaults = a passenger car).
+// VehicleParams: everything the simulator needs to build the ego car
+// (docs/architecture.md: one definition struct, units in the names,
+// defaults = a passenger car).
 // Plain data; the YAML reader is scenario/vehicle_yaml.h. Thread-safe to share.
 #pragma once
 

@@ -1,4 +1,5 @@
-// SimConfig: the physics and event settings of a World (STYLE.md 3). Plain
+// SimConfig: the physics and event settings of a World (a definition struct,
+// docs/architecture.md). Plain
 // data with defaults; the environment's YAML sets it.
 #pragma once
 

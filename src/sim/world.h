@@ -1,8 +1,8 @@
 // World: one ODE simulation of the ego car among a Scenario's static
-// obstacles (STYLE.md 1: the Scenario and VehicleParams are constant, the
-// World is the mutable state). ODE stays behind the Impl (DESIGN.md: heavy
-// headers only in .cpp files). One World per thread at a time; many Worlds
-// may step in parallel on different threads.
+// obstacles (spec, value, state in docs/architecture.md: the Scenario and
+// VehicleParams are constant, the World is the mutable state). ODE stays
+// behind the Impl (heavy headers only in .cpp files). One World per thread
+// at a time; many Worlds may step in parallel on different threads.
 #pragma once
 
 #include <memory>

@@ -1,4 +1,4 @@
-// Ray scans against boxes at analytic distances (tolerance 1e-9 m, STYLE.md 9).
+// Ray scans against boxes at analytic distances (tolerance 1e-9 m, docs/architecture.md).
 #include "sim/ray_scanner.h"
 
 #include <gtest/gtest.h>

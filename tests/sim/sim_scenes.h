@@ -1,5 +1,5 @@
-// Small hand-built scenes shared by the sim tests and benchmarks (STYLE.md
-// 11): an empty lot, and boxes placed where a test needs them.
+// Small hand-built scenes shared by the sim tests and benchmarks (shared scenes,
+// docs/architecture.md): an empty lot, and boxes placed where a test needs them.
 #pragma once
 
 #include "scenario/scenario.h"

@@ -1,7 +1,7 @@
 // BatchEnv: what the trainers see of an environment - N copies stepped
 // together with auto-reset (the VecEnv contract), actions in [-1, 1]. The
 // parking VecEnv and the probe environments implement it; the trainers know
-// nothing else of the environment (DESIGN.md).
+// nothing else of the environment (docs/architecture.md).
 #pragma once
 
 #include <cstdint>
