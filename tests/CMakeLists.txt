@@ -23,9 +23,11 @@ add_executable(parkrl_tests
   sim/world_test.cpp
   env/reward_test.cpp
   env/parking_env_test.cpp
+  env/action_map_test.cpp
   env/scripted_driver_test.cpp
   trainer/rl/math_test.cpp
   trainer/rl/ppo_test.cpp
+  trainer/rl/gear_head_test.cpp
   trainer/rl/sac_test.cpp
   trainer/io/checkpoint_test.cpp
   trainer/train_test.cpp

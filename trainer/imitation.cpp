@@ -120,11 +120,17 @@ std::vector<ImitationRound> imitate(const TrainConfig& cfg, std::shared_ptr<cons
   const int threads = resolve_threads(cfg.threads);
   auto say = [&](const ImitationRound& r) {
     if (console == nullptr) return;
-    char line[200];
-    std::snprintf(line, sizeof line, "imitation: %-9s %4d episodes, %4d parked, %7d decisions, mse %.4f, %.0f s\n",
+    char line[240];
+    std::snprintf(line, sizeof line, "imitation: %-9s %4d episodes, %4d parked, %7d decisions, mse %.4f, %.0f s",
                   r.round == 0 ? "cloning" : ("DAgger " + std::to_string(r.round)).c_str(), r.episodes, r.parked,
                   r.decisions, r.mse, r.wall_s);
-    *console << line << std::flush;
+    *console << line;
+    if (ppo.gear_head()) {
+      std::snprintf(line, sizeof line, ", gear cross-entropy %.3f, accuracy %.3f", ppo.last_gear_stats().cross_entropy,
+                    ppo.last_gear_stats().accuracy);
+      *console << line;
+    }
+    *console << '\n' << std::flush;
   };
 
   auto t0 = clock::now();

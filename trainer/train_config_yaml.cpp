@@ -69,6 +69,7 @@ void read_ppo(MapReader& r, TrainConfig* cfg) {
            {AdvantageNormalization::kMinibatch, AdvantageNormalization::kBuffer});
   r.choice("entropy_over_actions", p.entropy_over_actions, {EntropyOverActions::kSum, EntropyOverActions::kMean});
   r.choice("normalizer_update", p.normalizer_update, {NormalizerUpdate::kStep, NormalizerUpdate::kRollout});
+  r.choice("actor_head", p.actor_head, {ActorHead::kGaussian, ActorHead::kGear});
   r.boolean("normalize_observations", p.normalize_observations);
   r.number("observation_clip", p.observation_clip);
   r.boolean("scale_rewards", p.scale_rewards);
@@ -201,6 +202,11 @@ TrainConfig parse_train_config(const std::string& text, const std::string& file)
   r.map("ppo", [&](MapReader& p) { read_ppo(p, &cfg); });
   r.map("sac", [&](MapReader& s) { read_sac(s, cfg.sac); });
   r.map("env", [&](MapReader& e) { read_env(e, cfg.env); });
+  cfg.ppo.gear_stand_below = cfg.env.full_stop_deadband;
+  check(cfg.ppo.actor_head != ActorHead::kGear ||
+            (cfg.algo == Algo::kPpo && cfg.env.control == ControlMode::kFull && cfg.env.speed_input == SpeedInput::kSpeed &&
+             cfg.ppo.action_clip == 1.0),
+        r, "ppo", "actor_head: gear drives PPO's full control with speed_input: speed and action_clip: 1");
   r.map("imitation", [&](MapReader& m) {
     ImitationConfig& c = cfg.imitation;
     m.choice("teacher", c.teacher, {ImitationTeacher::kAuto, ImitationTeacher::kReplan, ImitationTeacher::kStandstill});

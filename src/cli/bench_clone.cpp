@@ -66,6 +66,8 @@ int bench_clone(const CloneBenchConfig& c) {
     throw InputError("bench clone: --replan-every must be in [1, 100], --lanes in [1, 64], --threads >= 0");
   }
   cfg.ppo.init_log_std = -0.5;
+  cfg.ppo.actor_head = c.gear_head ? ActorHead::kGear : ActorHead::kGaussian;
+  cfg.ppo.gear_stand_below = cfg.env.full_stop_deadband;
   cfg.imitation.demo_episodes = c.demo_episodes;
   cfg.imitation.epochs = c.epochs;
   cfg.imitation.dagger_rounds = c.dagger_rounds;

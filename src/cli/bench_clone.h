@@ -29,6 +29,7 @@ struct CloneBenchConfig {
   bool replan_teacher = false;  // labels from a fresh plan (env/replan_teacher.h)
   bool standstill_teacher = false;  // ... made whenever the car stands
   int replan_every = 1;
+  bool gear_head = false;  // ppo.actor_head: gear
   int lanes = 1;
   int threads = 1;
 };

@@ -239,6 +239,8 @@ CommandRun add_bench_command(CLI::App& app) {
                "clone: labels from a fresh plan made whenever the car stands");
   app.add_option("--replan-every", cfg->clone.replan_every, "clone: decisions between the replan teacher's plans")
       ->capture_default_str();
+  app.add_flag("--gear-head", cfg->clone.gear_head,
+               "clone: the gear head (a gear classification, a steering and a speed per gear) instead of the Gaussian mean");
   app.add_option("--lanes", cfg->clone.lanes, "clone: envs the episodes are split over")->capture_default_str();
   app.add_option("--dagger-episodes", cfg->clone.dagger_episodes, "clone: learner episodes per DAgger round")
       ->capture_default_str();

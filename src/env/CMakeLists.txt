@@ -2,6 +2,7 @@ add_library(parkrl_env
   scenario_sampler.cpp
   observation.cpp
   reward.cpp
+  action_map.cpp
   parking_env.cpp
   vec_env.cpp
   scripted_driver.cpp

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "core/error.h"
+#include "env/action_map.h"
 #include "env/observation.h"
 #include "env/reward.h"
 #include "env/route_guide.h"
@@ -201,17 +202,14 @@ VehicleControl ParkingEnv::control_from_action() {
     return u;
   }
   if (config_.steer_input == SteerInput::kAngle) {
-    steer_command_rad_ = action_[0] * vehicle_.max_steer_rad;
+    steer_command_rad_ = full_action_steer_rad(vehicle_, action_[0]);
   } else {
     steer_command_rad_ = std::clamp(steer_command_rad_ + action_[0] * vehicle_.steer_rate_rad_s * dt,
                                     -vehicle_.max_steer_rad, vehicle_.max_steer_rad);
   }
   const double a = action_[1];
   if (config_.speed_input == SpeedInput::kSpeed) {
-    // Beyond the dead band the speed grows linearly from 0 to the maximum.
-    const double band = config_.full_stop_deadband;
-    const double mag = std::abs(a) <= band ? 0.0 : (std::abs(a) - band) / (1.0 - band);
-    speed_command_m_s_ = a >= 0.0 ? mag * config_.full_max_speed_m_s : -mag * config_.full_max_reverse_m_s;
+    speed_command_m_s_ = full_action_speed_m_s(config_, a);
   } else {
     speed_command_m_s_ = std::clamp(speed_command_m_s_ + a * config_.full_max_accel_m_s2 * dt,
                                     -config_.full_max_reverse_m_s, config_.full_max_speed_m_s);

@@ -55,20 +55,6 @@ float sign1(bool b) { return b ? 1.0f : -1.0f; }
 
 }  // namespace
 
-void command_to_full_action(const EnvConfig& config, const VehicleParams& vehicle, double steer_rad,
-                            double speed_m_s, float* action) {
-  action[0] = static_cast<float>(std::clamp(steer_rad / vehicle.max_steer_rad, -1.0, 1.0));
-  // Beyond the dead band the env's speed grows linearly: invert that.
-  const double band = config.full_stop_deadband;
-  if (speed_m_s == 0.0) {
-    action[1] = 0.0f;
-  } else if (speed_m_s > 0.0) {
-    action[1] = static_cast<float>(std::clamp(band + (1.0 - band) * speed_m_s / config.full_max_speed_m_s, 0.0, 1.0));
-  } else {
-    action[1] = static_cast<float>(std::clamp(-band + (1.0 - band) * speed_m_s / config.full_max_reverse_m_s, -1.0, 0.0));
-  }
-}
-
 RouteGuide::RouteGuide(const VehicleParams& vehicle, const GuideConfig& config)
     : vehicle_(vehicle), config_(config), tracker_(vehicle, guide_tracker_config()) {
   planner_config_.max_expansions = config.max_expansions;

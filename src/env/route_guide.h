@@ -11,6 +11,7 @@
 
 #include <memory>
 
+#include "env/action_map.h"
 #include "env/env_config.h"
 #include "plan/hybrid_astar.h"
 #include "plan/path_tracker.h"
@@ -65,10 +66,5 @@ class RouteGuide {
 // The tracker settings for a learner's teacher: the planner driver's, but
 // with labels a regressing network can follow (route_guide.cpp says why).
 TrackerConfig guide_tracker_config();
-
-// A command (steering angle, signed speed) as the env's full-mode action,
-// through its stop dead band (env_config.h).
-void command_to_full_action(const EnvConfig& config, const VehicleParams& vehicle, double steer_rad,
-                            double speed_m_s, float* action);
 
 }  // namespace parkrl

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "env/action_map.h"
+
 namespace parkrl {
 
 namespace {
@@ -157,10 +159,7 @@ void ScriptedDriver::act(const ParkingEnv& env, float* action) {
   const double remaining_m = std::max(0, goal_index_ - progress_index_) * kSpacingM;
   const double cruise_m_s = 1.5, decel_m_s2 = 0.6;
   const double v = remaining_m < 0.03 ? 0.0 : std::min(cruise_m_s, std::sqrt(2.0 * decel_m_s2 * remaining_m));
-  action[0] = static_cast<float>(steer / car.max_steer_rad);
-  // Through the env's stop dead band: 0 stops, else band + (1 - band) * share.
-  const double band = cfg.full_stop_deadband;
-  action[1] = v <= 0.0 ? 0.0f : static_cast<float>(std::clamp(band + (1.0 - band) * v / cfg.full_max_speed_m_s, 0.0, 1.0));
+  command_to_full_action(cfg, car, steer, v, action);
 }
 
 }  // namespace parkrl

@@ -2,7 +2,8 @@
 # The planner-free parker's tools end to end: a run file with the slot
 # observation and the replan teacher trains; `bench decide` times its
 # decisions beside the planner and refuses a policy that sees the route;
-# `drive --controller replan` drives the teacher.
+# `drive --controller replan` drives the teacher; a gear-head run trains
+# with the standstill teacher and its checkpoint loads for evaluation.
 . "$(dirname "${BASH_SOURCE[0]}")/common.sh" "$@"
 cd "$src"
 cat > "$tmp/run.yaml" <<YAML
@@ -21,6 +22,16 @@ if ! "$parkrl" train --config "$tmp/run.yaml" --out "$tmp/run" > "$tmp/log" 2>&1
   echo "FAIL train: $(tail -3 "$tmp/log")"; fail=1
 fi
 if ! grep -Eq "imitation: cloning +2 episodes" "$tmp/log"; then echo "FAIL train: no cloning line: $(cat "$tmp/log")"; fail=1; fi
+sed -e 's/teacher: replan, replan_every: 5/teacher: standstill/' -e 's/hidden_units: 16}/hidden_units: 16, actor_head: gear}/' \
+  "$tmp/run.yaml" > "$tmp/gear.yaml"
+if ! "$parkrl" train --config "$tmp/gear.yaml" --out "$tmp/gear" > "$tmp/gear.log" 2>&1; then
+  echo "FAIL train gear: $(tail -3 "$tmp/gear.log")"; fail=1
+fi
+if ! grep -Eq "imitation: cloning .* gear cross-entropy [0-9.]+, accuracy [0-9.]+$" "$tmp/gear.log"; then
+  echo "FAIL train gear: no gear line: $(cat "$tmp/gear.log")"; fail=1
+fi
+out=$("$parkrl" eval --checkpoint "$tmp/gear" --scenario scenarios/bay_easy.yaml --episodes 1 --deterministic 2>&1)
+if [[ $? -ne 0 ]]; then echo "FAIL eval gear: $out"; fail=1; fi
 out=$("$parkrl" bench decide --checkpoint "$tmp/run" --scenario scenarios/bay_easy.yaml --episodes 1 2>&1)
 code=$?
 row=$(printf '%s\n' "$out" | grep '^bay_easy ')

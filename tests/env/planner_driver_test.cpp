@@ -1,6 +1,6 @@
 // The classical parker in the ODE environment: planned paths driven through
 // the env's own actions end parked (strict criterion) in a bay tier and a
-// parallel tier; the action mapping inverts the env's speed dead band; the
+// parallel tier (the action map's own tests: action_map_test.cpp); the
 // feasibility oracle rejects a walled-in target.
 #include "env/planner_driver.h"
 
@@ -46,21 +46,6 @@ int planner_parks(const std::string& spec_file, int episodes) {
 TEST(PlannerDriver, ParksInABayTierWithTheOdeCar) { EXPECT_EQ(planner_parks("scenarios/bay_normal.yaml", 2), 2); }
 
 TEST(PlannerDriver, ParksInAParallelTierWithTheOdeCar) { EXPECT_EQ(planner_parks("scenarios/parallel_normal.yaml", 1), 1); }
-
-TEST(PlannerDriver, ActionsInvertTheEnvsSpeedMapping) {
-  EnvConfig cfg;
-  VehicleParams car;
-  float a[2];
-  for (double v : {-2.0, -0.3, 0.0, 0.2, 1.5, 2.5}) {
-    command_to_full_action(cfg, car, 0.3, v, a);
-    EXPECT_NEAR(a[0], 0.3 / car.max_steer_rad, 1e-6);
-    // The env's mapping (parking_env.cpp): dead band, then linear to the maximum.
-    const double band = cfg.full_stop_deadband;
-    const double mag = std::abs(a[1]) <= band ? 0.0 : (std::abs(a[1]) - band) / (1.0 - band);
-    const double back = a[1] >= 0 ? mag * cfg.full_max_speed_m_s : -mag * cfg.full_max_reverse_m_s;
-    EXPECT_NEAR(back, v, 1e-5) << v;
-  }
-}
 
 TEST(PlannerDriver, RefusesTheRarlapControlMode) {
   auto sampler = std::make_shared<GeneratorSampler>(make_generator(load_scenario_spec(test::source_path("scenarios/rarlap.yaml"))));

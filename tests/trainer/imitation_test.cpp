@@ -121,6 +121,17 @@ TEST(Imitation, ConfigurationErrorsNameTheKey) {
             "run.yaml:2: key 'imitation.lanes': must be in [1, 64]");
   EXPECT_EQ(test::message_of([] { parse_train_config("scenario: a.yaml\nimitation: {replan_every: 101}\n", "run.yaml"); }),
             "run.yaml:2: key 'imitation.replan_every': must be in [1, 100]");
+  EXPECT_EQ(test::message_of([] {
+              parse_train_config("scenario: a.yaml\nenv: {control: rarlap}\nppo: {actor_head: gear}\n", "run.yaml");
+            }),
+            "run.yaml:3: key 'ppo': actor_head: gear drives PPO's full control with speed_input: speed and action_clip: 1");
+  EXPECT_EQ(test::message_of([] { parse_train_config("scenario: a.yaml\nppo: {actor_head: mixture}\n", "run.yaml"); }),
+            "run.yaml:2: key 'ppo.actor_head': must be one of gaussian, gear, found 'mixture'");
+  // The gear head's stand class is the env's stop dead band.
+  const TrainConfig gear = parse_train_config(
+      "scenario: a.yaml\nenv: {control: full, full_stop_deadband: 0.1}\nppo: {actor_head: gear}\n", "run.yaml");
+  EXPECT_EQ(gear.ppo.actor_head, ActorHead::kGear);
+  EXPECT_DOUBLE_EQ(gear.ppo.gear_stand_below, 0.1);
 }
 
 }  // namespace

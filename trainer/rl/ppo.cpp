@@ -12,6 +12,19 @@
 
 namespace parkrl {
 
+namespace {
+
+int actor_outputs(const PpoConfig& config, int action_size) {
+  if (config.actor_head == ActorHead::kGaussian) return action_size;
+  if (action_size != 2) {
+    throw std::invalid_argument("Ppo: the gear head drives [steer, speed] (2 actions), not " + std::to_string(action_size));
+  }
+  return kGearHeadOutputs;
+}
+
+}  // namespace
+
+const char* to_string(ActorHead v) { return v == ActorHead::kGaussian ? "gaussian" : "gear"; }
 const char* to_string(PpoInit v) { return v == PpoInit::kCleanRl ? "cleanrl" : "mlagents"; }
 const char* to_string(NormalizerUpdate v) { return v == NormalizerUpdate::kStep ? "step" : "rollout"; }
 const char* to_string(AdvantageNormalization v) { return v == AdvantageNormalization::kMinibatch ? "minibatch" : "buffer"; }
@@ -22,7 +35,8 @@ Ppo::Ppo(const PpoConfig& config, int observation_size, int action_size, uint64_
       obs_size_(observation_size),
       act_size_(action_size),
       rng_(seed),
-      actor_(mlp_sizes(observation_size, config.hidden_units, config.hidden_layers, action_size), config.activation),
+      actor_(mlp_sizes(observation_size, config.hidden_units, config.hidden_layers, actor_outputs(config, action_size)),
+             config.activation),
       critic_(mlp_sizes(observation_size, config.hidden_units, config.hidden_layers, 1), config.activation),
       obs_rms_(observation_size),
       ret_rms_(1) {
@@ -74,13 +88,37 @@ const Ppo::Matrix& Ppo::actor_mean(const float* raw_obs, int n) {
   return actor_.forward(obs_batch_);
 }
 
+void Ppo::gear_env_action(const Matrix& out, int i, Rng* rng, float* action) const {
+  const float* o = &out(0, i);
+  const float band = static_cast<float>(config_.gear_stand_below);
+  if (rng == nullptr) {
+    gear_action(o, likeliest_gear(o), band, static_cast<const float*>(nullptr), action);
+    return;
+  }
+  float p[3];
+  gear_probabilities(o, p);
+  const double u = rng->uniform01();
+  const GearClass g = u < p[0] ? GearClass::kForward : u < p[0] + p[1] ? GearClass::kStand : GearClass::kReverse;
+  float noise[2];
+  for (int k = 0; k < 2; ++k) noise[k] = std::exp(params_[log_std_offset() + k]) * static_cast<float>(rng->normal());
+  gear_action(o, g, band, noise, action);
+}
+
 void Ppo::act_deterministic(const float* raw_obs, int n, float* actions) {
   const Matrix& mean = actor_mean(raw_obs, n);
+  if (gear_head()) {
+    for (int i = 0; i < n; ++i) gear_env_action(mean, i, nullptr, actions + i * act_size_);
+    return;
+  }
   for (int i = 0; i < n * act_size_; ++i) actions[i] = env_action(mean.data()[i]);
 }
 
 void Ppo::act_sampled(const float* raw_obs, int n, Rng& rng, float* actions) {
   const Matrix& mean = actor_mean(raw_obs, n);
+  if (gear_head()) {
+    for (int i = 0; i < n; ++i) gear_env_action(mean, i, &rng, actions + i * act_size_);
+    return;
+  }
   for (int i = 0; i < n; ++i) {
     for (int k = 0; k < act_size_; ++k) {
       const float sd = std::exp(params_[log_std_offset() + k]);
@@ -133,7 +171,14 @@ PpoUpdateStats Ppo::iterate(BatchEnv& env, double progress, EpisodeStats* episod
     const Matrix& mean = actor_.forward(rollout_obs_);
     const Matrix& value = critic_.forward(rollout_obs_);
     float* act_t = actions_.data() + static_cast<size_t>(t) * n * act_size_;
-    for (int i = 0; i < n; ++i) {
+    for (int i = 0; i < n && gear_head(); ++i) {
+      // No log-probability: the update trains the critic only (ActorHead).
+      gear_env_action(mean, i, &rng_, clipped_actions_.data() + i * act_size_);
+      std::copy_n(clipped_actions_.data() + i * act_size_, act_size_, act_t + i * act_size_);
+      log_probs_[t * n + i] = 0.0f;
+      values_[t * n + i] = value(0, i);
+    }
+    for (int i = 0; i < n && !gear_head(); ++i) {
       for (int k = 0; k < act_size_; ++k) {
         const float a = mean(k, i) + std_dev(k) * static_cast<float>(rng_.normal());
         act_t[i * act_size_ + k] = a;  // stored raw
@@ -242,10 +287,13 @@ PpoUpdateStats Ppo::update(double progress) {
 
       std::fill(grads_.begin(), grads_.end(), 0.0f);
       const Eigen::Map<Eigen::VectorXf> log_std(params_.data() + log_std_offset(), act_size_);
-      mean_mb = actor_.forward(minibatch_obs_);
       PpoPolicyStats ps;
-      const float pl = ppo_policy_loss<float>(mean_mb, log_std, act_mb, old_lp, adv, clip, ent, &dmean, &dlog_std, &ps);
-      if (!actor_frozen_) {
+      float pl = 0.0f;
+      if (!gear_head()) {
+        mean_mb = actor_.forward(minibatch_obs_);
+        pl = ppo_policy_loss<float>(mean_mb, log_std, act_mb, old_lp, adv, clip, ent, &dmean, &dlog_std, &ps);
+      }
+      if (!actor_frozen_ && !gear_head()) {
         actor_.backward(dmean);
         Eigen::Map<Eigen::VectorXf>(grads_.data() + log_std_offset(), act_size_) += dlog_std;
       }
@@ -294,6 +342,7 @@ double Ppo::behaviour_clone(const float* raw_obs, const float* expert_actions, i
   if (config_.normalize_observations) update_synced(obs_rms_, raw_obs, n, *comm_);
   std::vector<float> norm(static_cast<size_t>(n) * obs_size_);
   normalize(raw_obs, norm.data(), n);
+  if (gear_head()) return gear_clone(norm.data(), expert_actions, n, epochs, learning_rate);
   const int m = std::min(config_.minibatch_size, n);
   const int minibatches = std::max(1, n / m);
   std::vector<int> order;
@@ -323,6 +372,38 @@ double Ppo::behaviour_clone(const float* raw_obs, const float* expert_actions, i
   }
   reset_adam();
   return loss;
+}
+
+double Ppo::gear_clone(const float* norm_obs, const float* expert_actions, int n, int epochs, double learning_rate) {
+  const int m = std::min(config_.minibatch_size, n);
+  const int minibatches = std::max(1, n / m);
+  std::vector<int> order;
+  Matrix obs_mb(obs_size_, m), act_mb(act_size_, m), dout;
+  const float band = static_cast<float>(config_.gear_stand_below);
+  for (int epoch = 0; epoch < epochs; ++epoch) {
+    shuffle_order(n, &order);
+    GearCloneStats sum;
+    for (int b = 0; b < minibatches; ++b) {
+      for (int j = 0; j < m; ++j) {
+        const int row = order[b * m + j];
+        obs_mb.col(j) = Eigen::Map<const Eigen::VectorXf>(norm_obs + static_cast<size_t>(row) * obs_size_, obs_size_);
+        act_mb.col(j) = Eigen::Map<const Eigen::VectorXf>(expert_actions + static_cast<size_t>(row) * act_size_, act_size_);
+      }
+      std::fill(grads_.begin(), grads_.end(), 0.0f);
+      GearCloneStats s;
+      gear_clone_loss<float>(actor_.forward(obs_mb), act_mb, band, &dout, &s);
+      sum.cross_entropy += s.cross_entropy / minibatches;
+      sum.accuracy += s.accuracy / minibatches;
+      sum.action_mse += s.action_mse / minibatches;
+      actor_.backward(dout);
+      comm_->mean(grads_.data(), grads_.size());
+      clip_grad_norm(grads_.data(), grads_.size(), config_.max_grad_norm);
+      adam_.step(params_.data(), grads_.data(), learning_rate);
+    }
+    gear_stats_ = sum;
+  }
+  reset_adam();
+  return gear_stats_.action_mse;
 }
 
 }  // namespace parkrl

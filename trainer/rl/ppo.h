@@ -17,6 +17,7 @@
 #include "trainer/rl/adam.h"
 #include "trainer/rl/batch_env.h"
 #include "trainer/rl/communicator.h"
+#include "trainer/rl/gear_head.h"
 #include "trainer/rl/mlp.h"
 #include "trainer/rl/running_stats.h"
 #include "trainer/rl/schedule.h"
@@ -39,6 +40,13 @@ enum class EntropyOverActions { kSum, kMean };
 // normalises the stored raw observations and re-estimates their values
 // with the new statistics (ML-Agents, per trajectory).
 enum class NormalizerUpdate { kStep, kRollout };
+// What the actor's output is. kGaussian: the diagonal Gaussian's mean.
+// kGear: the gear head (trainer/rl/gear_head.h) for full control's
+// [steer, speed]: a gear classification with a steering and a speed per
+// gear, cloned by likelihood. PPO's update has no gradient for it yet: with
+// the gear head the updates train the critic only, the actor keeps its clone.
+enum class ActorHead { kGaussian, kGear };
+const char* to_string(ActorHead v);
 const char* to_string(PpoInit v);
 const char* to_string(NormalizerUpdate v);
 const char* to_string(AdvantageNormalization v);
@@ -73,6 +81,10 @@ struct PpoConfig {
   AdvantageNormalization advantage_normalization = AdvantageNormalization::kMinibatch;
   EntropyOverActions entropy_over_actions = EntropyOverActions::kSum;
   NormalizerUpdate normalizer_update = NormalizerUpdate::kStep;
+  ActorHead actor_head = ActorHead::kGaussian;
+  // The gear head's stand class: speed actions within +-this (the env's
+  // stop dead band, env.full_stop_deadband; not a key of its own).
+  double gear_stand_below = 0.15;
   bool operator==(const PpoConfig&) const = default;
 };
 
@@ -112,7 +124,8 @@ class Ppo {
   // Collects rollout_steps x num_envs transitions (the env must have been
   // reset), then updates. `progress` in [0, 1] drives the schedules.
   PpoUpdateStats iterate(BatchEnv& env, double progress, EpisodeStats* episodes);
-  // Deterministic actions (the mean, mapped as the samples are: clamp(m, -c, c) / c) for raw observations.
+  // Deterministic actions (the mean, mapped as the samples are: clamp(m, -c, c) / c; the gear head: its
+  // likeliest gear's action) for raw observations.
   void act_deterministic(const float* raw_obs, int n, float* actions);
   // Actions sampled from the policy with `rng` (mapped to [-1, 1] by action_clip).
   void act_sampled(const float* raw_obs, int n, Rng& rng, float* actions);
@@ -123,8 +136,14 @@ class Ppo {
   // mean squared error between the policy's mean and the expert's actions
   // (row-major, n rows each; in the environment's [-1, 1], so the mean's
   // target is action_clip times them). The optimiser is reset afterwards, so that
-  // PPO starts with fresh moments. Returns the last epoch's mean loss.
+  // PPO starts with fresh moments. Returns the last epoch's mean loss. With
+  // the gear head, the gears' cross-entropy plus the label gear's squared
+  // errors is minimised, and the returned figure is the squared error of
+  // the deterministic action (comparable with the Gaussian's);
+  // last_gear_stats() holds the last epoch's cross-entropy and accuracy.
   double behaviour_clone(const float* raw_obs, const float* expert_actions, int n, int epochs, double learning_rate);
+  const GearCloneStats& last_gear_stats() const { return gear_stats_; }
+  bool gear_head() const { return config_.actor_head == ActorHead::kGear; }
   // Every action's log standard deviation (construction; after imitation, PPO's exploration).
   void set_log_std(double log_std);
   // While frozen, updates train the critic only: the actor and its log-std
@@ -169,6 +188,11 @@ class Ppo {
   void reset_adam();
   // What the environment receives for a Gaussian sample or mean.
   float env_action(float a) const;
+  // The gear head's env action for column i of `out`: the likeliest gear
+  // and no noise, or (rng given) a gear drawn from its probabilities and
+  // the log-std's noise.
+  void gear_env_action(const Matrix& out, int i, Rng* rng, float* action) const;
+  double gear_clone(const float* norm_obs, const float* expert_actions, int n, int epochs, double learning_rate);
   // Buffer-wide advantage normalisation (over every rank's rollout).
   void normalize_advantages();
   // 0 .. n-1 in an order drawn from the agent's RNG (minibatches).
@@ -196,6 +220,7 @@ class Ppo {
   std::vector<float> step_actions_, clipped_actions_, norm_buf_;
   std::vector<int> order_;
   bool actor_frozen_ = false;
+  GearCloneStats gear_stats_;
 };
 
 }  // namespace parkrl
