@@ -66,9 +66,8 @@ struct GuideConfig {
   int max_expansions = 60000;   // per search; a count, not a time, so that a seed gives the same route
   // The route's clearance to the statics, and in the slot (plan/planner_config.h).
   // Wider than the planner driver's outside the slot, so that a learner's
-  // small errors stay clear; the driver's in the slot: 8 cm there made the
-  // search wander in parallel lots (parallel_normal: 96 % and 297 ms with
-  // 8 cm, 100 % and 42 ms with 5 cm; docs/learned_parker.md).
+  // small errors stay clear; the driver's in the slot, where a wider one
+  // makes the search wander in parallel lots (docs/learned_parker.md).
   double margin_m = 0.2;
   double slot_margin_m = 0.05;
 };

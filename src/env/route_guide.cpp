@@ -22,22 +22,15 @@ constexpr double kFineScaleM = 0.5;
 
 }  // namespace
 
-// The guide's tracker differs from the planner driver's in two settings,
-// both for a learner that imitates it: a regressed speed near the env's stop
-// dead band stalls the car, so the least creeping speed is twice the
-// driver's (its action is well beyond the band); and a segment ends when the
-// car stands within 30 cm of its end, not 3 cm: a regressed speed smears
-// the expert's step from creeping to stopping, and a learner that stops a
-// little short of a cusp would otherwise wait there for ever. A moving car
-// still drives on to 3 cm, as the driver's does: ending its segments 10 cm
-// early left the car 15 deg off at the last cusp of tight parallel slots
-// (parallel_extreme: guide 87 % with 10 cm, 91 % with 3 cm;
-// docs/learned_parker.md). At a cusp it turns the wheels in place while
-// they are more than 0.25 rad (not 0.12) from the wanted angle, for as long
-// as that takes (not at most 1.5 s): the learner cannot see a timer, and
-// labels that switch between "stand" and "reverse" on nearly the same
-// observation regress to a speed inside the stop dead band, where the car
-// stalls. Neither change moves the guide's own success (parallel_extreme 91 %).
+// The guide's tracker differs from the planner driver's where a learner
+// imitates it (docs/learned_parker.md, "Who teaches it", has the
+// measurements): a regressed speed near the env's stop dead band stalls the
+// car, so the least creeping speed is twice the driver's; a regressed stop
+// smears short of a cusp, so a standing car ends its segment within 30 cm
+// of the end (a moving car still drives on to 3 cm, so the last cusp of a
+// tight parallel slot is reached aligned); and the learner cannot see a
+// timer, so at a cusp the wheels turn in place for as long as it takes
+// until they are within 0.25 rad of the wanted angle.
 
 TrackerConfig guide_tracker_config() {
   TrackerConfig c;

@@ -3,9 +3,8 @@
 // actuator lags), plus feedback on the rear axle's lateral and heading error
 // in the frame of the path: kappa = kappa_path - k_lat * e - k_head * gear *
 // psi, which makes e'' + k_head e' + k_lat e = 0 along the driven distance
-// in either gear. (An integral of e, tried against the simulated car's small
-// steady heading offsets on tight arcs, made parallel parking worse.) Speed: cruise, then brake evenly to stop at each cusp and at
-// the goal; at a cusp it waits until the car stands and the wheels point
+// in either gear (no integral term: docs/planner.md says what it did).
+// Speed: cruise, then brake evenly to stop at each cusp and at the goal; at a cusp it waits until the car stands and the wheels point
 // where the next segment needs them. Pure computation, no simulator; one
 // tracker per car (it keeps its progress).
 #pragma once

@@ -116,7 +116,9 @@ TEST(HybridAStar, AWalledInTargetHasNoPathAndSaysSoQuickly) {
   sc.statics.push_back({"w w", StaticKind::kWall, {{-4.4, slot.centre_m.y()}, 0.0, 0.2, 2.8}});
   const PlanResult r = HybridAStar(sc, kCar).plan(sc.start);
   EXPECT_FALSE(r.found);
-  EXPECT_LT(r.time_s, 0.1);
+  // Quickly: the grid heuristic says so before the search expands a node
+  // (a count, not a wall-clock time, so that load and sanitizers cannot fail it).
+  EXPECT_EQ(r.expansions, 0);
   EXPECT_NE(r.why_not.find("cannot be reached"), std::string::npos) << r.why_not;
 }
 

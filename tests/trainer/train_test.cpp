@@ -136,8 +136,9 @@ TEST(TrainConfigTest, TheRarlapPresetIsMlAgentsFaithful) {
 }
 
 // A run file's ppo block is read over its hyperparameters file's: a key it
-// does not set keeps the file's value, a schedule's end included. (Until
-// 2026-12-17 any ppo block reset epsilon's end from 0.1 to 0.)
+// does not set keeps the file's value, a schedule's end included (a bug
+// once reset the clip schedule's end from 0.1 to 0 whenever a ppo block
+// was present).
 TEST(TrainConfigTest, ARunFilesPpoBlockKeepsTheHyperparameterFilesScheduleEnd) {
   const TrainConfig u = load_train_config(test::source_path("scenarios/runs/rarlap_ppo_unclipped.yaml"));
   EXPECT_FALSE(u.ppo.clip_value);
