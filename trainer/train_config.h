@@ -26,15 +26,18 @@ const char* to_string(Algo a);
 enum class ImitationTeacher { kAuto, kReplan, kStandstill };
 const char* to_string(ImitationTeacher t);
 
+// The most envs imitation's episodes may be split over.
+constexpr int kMaxImitationLanes = 64;
+
 // Imitation of the planner before reinforcement learning (trainer/imitation.h):
 // behaviour cloning on the expert's demonstrations, then DAgger rounds. PPO only.
 struct ImitationConfig {
   ImitationTeacher teacher = ImitationTeacher::kAuto;
-  int replan_every = 1;         // kReplan: decisions between fresh plans (labels)
+  int replan_every = 1;         // kReplan: decisions between fresh plans (labels), in [1, kMaxReplanEvery] (env/replan_teacher.h)
   // Episodes are split over this many envs of their own that collect on the
   // run's threads; the data is joined in lane order, so a seed gives the same
   // bytes for any thread count (and 1 lane the single-env stream of before).
-  int lanes = 1;
+  int lanes = 1;                // in [1, kMaxImitationLanes]
   int demo_episodes = 0;        // expert episodes to clone; 0: no imitation
   int epochs = 30;              // over the demonstrations
   int dagger_rounds = 0;

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "core/text_file.h"
+#include "env/replan_teacher.h"
 #include "scenario/yaml_reader.h"
 
 namespace parkrl {
@@ -222,8 +223,10 @@ TrainConfig parse_train_config(const std::string& text, const std::string& file)
     m.number("log_std_after", c.log_std_after);
     m.integer("critic_warmup_steps", c.critic_warmup_steps);
     check(c.demo_episodes >= 0, m, "demo_episodes", "must be >= 0 (0: no imitation)");
-    check(c.replan_every >= 1 && c.replan_every <= 100, m, "replan_every", "must be in [1, 100]");
-    check(c.lanes >= 1 && c.lanes <= 64, m, "lanes", "must be in [1, 64]");
+    check(c.replan_every >= 1 && c.replan_every <= kMaxReplanEvery, m, "replan_every",
+          "must be in [1, " + std::to_string(kMaxReplanEvery) + "]");
+    check(c.lanes >= 1 && c.lanes <= kMaxImitationLanes, m, "lanes",
+          "must be in [1, " + std::to_string(kMaxImitationLanes) + "]");
     check(c.epochs >= 1, m, "epochs", "must be >= 1");
     check(c.dagger_rounds >= 0, m, "dagger_rounds", "must be >= 0");
     check(c.dagger_episodes >= 1, m, "dagger_episodes", "must be >= 1");

@@ -8,6 +8,7 @@
 #include "core/error.h"
 #include "env/checked_generator.h"
 #include "env/parking_env.h"
+#include "env/replan_teacher.h"
 #include "scenario/spec_yaml.h"
 #include "trainer/evaluate.h"
 #include "trainer/imitation.h"
@@ -62,8 +63,10 @@ int bench_clone(const CloneBenchConfig& c) {
   cfg.imitation.replan_every = c.replan_every;
   cfg.imitation.lanes = c.lanes;
   cfg.threads = c.threads;
-  if (c.replan_every < 1 || c.replan_every > 100 || c.lanes < 1 || c.lanes > 64 || c.threads < 0) {
-    throw InputError("bench clone: --replan-every must be in [1, 100], --lanes in [1, 64], --threads >= 0");
+  if (c.replan_every < 1 || c.replan_every > kMaxReplanEvery || c.lanes < 1 || c.lanes > kMaxImitationLanes ||
+      c.threads < 0) {
+    throw InputError("bench clone: --replan-every must be in [1, " + std::to_string(kMaxReplanEvery) + "], --lanes in [1, " +
+                     std::to_string(kMaxImitationLanes) + "], --threads >= 0");
   }
   cfg.ppo.init_log_std = -0.5;
   cfg.ppo.actor_head = c.gear_head ? ActorHead::kGear : ActorHead::kGaussian;

@@ -63,8 +63,9 @@ int run_drive(const DriveConfig& cfg) {
     throw InputError("--mode: unknown mode '" + cfg.mode + "' (known: rarlap, full)");
   }
   if (cfg.episodes < 1) throw InputError("--episodes must be >= 1, found " + std::to_string(cfg.episodes));
-  if (cfg.replan_every < 1 || cfg.replan_every > 100) {
-    throw InputError("--replan-every must be in [1, 100], found " + std::to_string(cfg.replan_every));
+  if (cfg.replan_every < 1 || cfg.replan_every > kMaxReplanEvery) {
+    throw InputError("--replan-every must be in [1, " + std::to_string(kMaxReplanEvery) + "], found " +
+                     std::to_string(cfg.replan_every));
   }
   if (reports_planning && cfg.mode != "full") {
     throw InputError("--controller " + cfg.controller + " drives the full mode (steering and signed speed), not --mode " +

@@ -134,7 +134,7 @@ StepResult ParkingEnv::step(const float* action, float* observation) {
   simulate(control_from_action());
   // 3. Sensors, the route, events, reward, flags.
   scanner_->scan(*world_, &scan_);
-  if (std::abs(world_->state().speed_m_s) < config_.standstill_m_s) last_stop_ = world_->state().pose;
+  if (standing()) last_stop_ = world_->state().pose;
   if (guide_) guide_->update(world_->state(), config_.control_period_s);
   const SimEvents& e = world_->events();
   const bool ray_crash = config_.ray_collision_m >= 0.0 &&
@@ -230,6 +230,8 @@ void ParkingEnv::simulate(const VehicleControl& u) {
 bool ParkingEnv::succeeded(const SimEvents& e) const {
   return config_.control == ControlMode::kRarlap ? e.trigger_touched : e.parked;
 }
+
+bool ParkingEnv::standing() const { return std::abs(world_->state().speed_m_s) < config_.standstill_m_s; }
 
 double ParkingEnv::potential() const {
   const SimEvents& e = world_->events();

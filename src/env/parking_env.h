@@ -76,6 +76,8 @@ class ParkingEnv {
   // The last action, clipped to the bounds (zeros after a reset): what the
   // observation shows as the previous action.
   const std::vector<double>& last_action() const { return action_; }
+  // Whether the car stands still (|speed| below env.standstill_m_s).
+  bool standing() const;
   // The car's pose at the last decision it stood still at (the episode's
   // start at first): the slot layout's memory.
   const Pose2& last_stop_pose() const { return last_stop_; }

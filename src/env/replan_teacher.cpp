@@ -1,8 +1,6 @@
 #include "env/replan_teacher.h"
 
 #include <algorithm>
-#include <cmath>
-#include <limits>
 
 #include "core/error.h"
 #include "env/route_guide.h"
@@ -14,16 +12,9 @@ namespace {
 constexpr int kDriverReplans = 20;
 }  // namespace
 
-ReplanTeacher::ReplanTeacher(const ReplanTeacherConfig& config) : config_(config) {
+ReplanTeacher::ReplanTeacher(const ReplanTeacherConfig& config)
+    : config_(config), planner_(guide_planner_config(config.planning), guide_fallback_config(config.planning)) {
   if (config_.replan_every < 1) throw InputError("replan teacher: replan_every must be >= 1");
-  wide_.max_expansions = config_.planning.max_expansions;
-  wide_.margin_m = config_.planning.margin_m;
-  wide_.slot_margin_m = config_.planning.slot_margin_m;
-  // Budgets are expansion counts, never wall time, so that a label is the
-  // same at any machine load.
-  wide_.max_time_s = std::numeric_limits<double>::infinity();
-  narrow_.max_expansions = config_.planning.max_expansions;
-  narrow_.max_time_s = wide_.max_time_s;
 }
 
 ReplanTeacher::~ReplanTeacher() = default;
@@ -33,14 +24,11 @@ void ReplanTeacher::begin(const ParkingEnv& env) {
     throw InputError("replan teacher: drives the full control mode (steering and signed speed), not '" +
                      std::string(to_string(env.config().control)) + "'");
   }
-  vehicle_ = env.vehicle();
-  scenario_ = &env.world().scenario();
-  wide_planner_ = std::make_unique<HybridAStar>(*scenario_, vehicle_, wide_);
-  narrow_planner_.reset();
-  tracker_ = std::make_unique<PathTracker>(vehicle_, guide_tracker_config());
+  planner_.begin(env.world().scenario(), env.vehicle());
+  tracker_ = std::make_unique<PathTracker>(env.vehicle(), guide_tracker_config());
   if (!config_.at_standstill) {  // the standstill schedule drives as it labels
     PlannerDriverConfig driving;
-    driving.planner = wide_;
+    driving.planner = planner_.first_config();
     driving.tracker = guide_tracker_config();
     driving.max_replans = kDriverReplans;
     driver_ = std::make_unique<PlannerDriver>(driving);
@@ -50,18 +38,11 @@ void ReplanTeacher::begin(const ParkingEnv& env) {
   since_plan_ = 0;
   plans_ = 0;
   failed_ = 0;
-  planning_time_s_ = 0.0;
 }
 
 bool ReplanTeacher::plan_from(const VehicleState& state) {
   ++plans_;
-  PlanResult p = wide_planner_->plan(state.pose);
-  planning_time_s_ += p.time_s;
-  if (!p.found) {
-    if (!narrow_planner_) narrow_planner_ = std::make_unique<HybridAStar>(*scenario_, vehicle_, narrow_);
-    p = narrow_planner_->plan(state.pose);
-    planning_time_s_ += p.time_s;
-  }
+  const PlanResult p = planner_.plan(state.pose);
   if (!p.found) ++failed_;
   tracker_->set_path(p.found ? p.path.poses : std::vector<GearPose>{});
   return p.found;
@@ -93,8 +74,7 @@ void ReplanTeacher::drive(const ParkingEnv& env, const float* label, float* acti
 
 bool ReplanTeacher::act(const ParkingEnv& env, float* action) {
   const VehicleState& s = env.world().state();
-  const bool standing = std::abs(s.speed_m_s) < env.config().standstill_m_s;
-  const bool due = config_.at_standstill ? standing : since_plan_ % config_.replan_every == 0;
+  const bool due = config_.at_standstill ? env.standing() : since_plan_ % config_.replan_every == 0;
   ++since_plan_;
   if (due) has_path_ = plan_from(s);
   if (!has_path_) {

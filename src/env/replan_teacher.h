@@ -23,10 +23,15 @@
 #include "env/demonstrations.h"
 #include "env/env_config.h"
 #include "env/planner_driver.h"
-#include "plan/hybrid_astar.h"
+#include "plan/fallback_planner.h"
 #include "plan/path_tracker.h"
 
 namespace parkrl {
+
+// The most decisions between fresh plans that a run file or flag may ask
+// for (beyond it the labels are the plan-once driver's, which a learner
+// without the route cannot follow).
+constexpr int kMaxReplanEvery = 100;
 
 struct ReplanTeacherConfig {
   // Clearances and the search budget: the route guide's (env_config.h), so
@@ -55,19 +60,14 @@ class ReplanTeacher : public Expert {
   // This episode's searches: how many, how many found nothing, their time.
   int plans() const { return plans_; }
   int failed_plans() const { return failed_; }
-  double planning_time_s() const { return planning_time_s_; }
+  double planning_time_s() const { return planner_.planning_time_s(); }
 
  private:
   bool plan_from(const VehicleState& state);
   TrackerCommand command(const VehicleState& state, double dt_s);
 
   ReplanTeacherConfig config_;
-  PlannerConfig wide_;
-  PlannerConfig narrow_;
-  VehicleParams vehicle_;
-  std::unique_ptr<HybridAStar> wide_planner_;
-  std::unique_ptr<HybridAStar> narrow_planner_;  // built on the first failure of the wide one
-  const Scenario* scenario_ = nullptr;
+  FallbackPlanner planner_;  // the route guide's searches (route_guide.h)
   std::unique_ptr<PathTracker> tracker_;
   std::unique_ptr<PlannerDriver> driver_;
   bool driver_planned_ = false;
@@ -75,7 +75,6 @@ class ReplanTeacher : public Expert {
   int since_plan_ = 0;
   int plans_ = 0;
   int failed_ = 0;
-  double planning_time_s_ = 0.0;
 };
 
 }  // namespace parkrl

@@ -48,40 +48,39 @@ float sign1(bool b) { return b ? 1.0f : -1.0f; }
 
 }  // namespace
 
-RouteGuide::RouteGuide(const VehicleParams& vehicle, const GuideConfig& config)
-    : vehicle_(vehicle), config_(config), tracker_(vehicle, guide_tracker_config()) {
-  planner_config_.max_expansions = config.max_expansions;
-  planner_config_.margin_m = config.margin_m;
-  planner_config_.slot_margin_m = config.slot_margin_m;
-  planner_config_.max_time_s = std::numeric_limits<double>::infinity();  // the count decides
+PlannerConfig guide_planner_config(const GuideConfig& config) {
+  PlannerConfig c;
+  c.max_expansions = config.max_expansions;
+  c.margin_m = config.margin_m;
+  c.slot_margin_m = config.slot_margin_m;
+  c.max_time_s = std::numeric_limits<double>::infinity();  // the count decides
+  return c;
 }
+
+PlannerConfig guide_fallback_config(const GuideConfig& config) {
+  PlannerConfig c;  // the planner driver's clearances
+  c.max_expansions = config.max_expansions;
+  c.max_time_s = std::numeric_limits<double>::infinity();
+  return c;
+}
+
+RouteGuide::RouteGuide(const VehicleParams& vehicle, const GuideConfig& config)
+    : vehicle_(vehicle),
+      config_(config),
+      planner_(guide_planner_config(config), guide_fallback_config(config)),
+      tracker_(vehicle, guide_tracker_config()) {}
 
 RouteGuide::~RouteGuide() = default;
 
 void RouteGuide::begin(const Scenario& scenario, const VehicleState& state, double dt_s) {
-  scenario_ = &scenario;
-  planner_ = std::make_unique<HybridAStar>(scenario, vehicle_, planner_config_);
-  narrow_planner_.reset();
+  planner_.begin(scenario, vehicle_);
   replans_ = 0;
-  planning_time_s_ = 0.0;
   replan(state);
   update(state, dt_s);
 }
 
 void RouteGuide::replan(const VehicleState& state) {
-  plan_ = planner_->plan(state.pose);
-  planning_time_s_ += plan_.time_s;
-  if (!plan_.found) {
-    // Where the wide clearance leaves no way (tight lots), the planner driver's.
-    if (!narrow_planner_) {
-      PlannerConfig narrow;
-      narrow.max_expansions = planner_config_.max_expansions;
-      narrow.max_time_s = planner_config_.max_time_s;
-      narrow_planner_ = std::make_unique<HybridAStar>(*scenario_, vehicle_, narrow);
-    }
-    plan_ = narrow_planner_->plan(state.pose);
-    planning_time_s_ += plan_.time_s;
-  }
+  plan_ = planner_.plan(state.pose);
   tracker_.set_path(plan_.found ? plan_.path.poses : std::vector<GearPose>{});
 }
 

@@ -13,6 +13,7 @@
 
 #include "env/action_map.h"
 #include "env/env_config.h"
+#include "plan/fallback_planner.h"
 #include "plan/hybrid_astar.h"
 #include "plan/path_tracker.h"
 #include "scenario/scenario.h"
@@ -44,27 +45,28 @@ class RouteGuide {
 
   const PlanResult& last_plan() const { return plan_; }
   int replans() const { return replans_; }
-  double planning_time_s() const { return planning_time_s_; }
+  double planning_time_s() const { return planner_.planning_time_s(); }
 
  private:
   void replan(const VehicleState& state);
 
   VehicleParams vehicle_;
   GuideConfig config_;
-  PlannerConfig planner_config_;
-  const Scenario* scenario_ = nullptr;          // the world's, for the episode
-  std::unique_ptr<HybridAStar> planner_;         // with the guide's clearance
-  std::unique_ptr<HybridAStar> narrow_planner_;  // the planner driver's, when that finds nothing
+  FallbackPlanner planner_;  // the guide's clearances; the planner driver's where those leave no way
   PathTracker tracker_;
   PlanResult plan_;
   TrackerCommand command_;
   bool moving_off_route_ = false;
   int replans_ = 0;
-  double planning_time_s_ = 0.0;
 };
 
 // The tracker settings for a learner's teacher: the planner driver's, but
 // with labels a regressing network can follow (route_guide.cpp says why).
 TrackerConfig guide_tracker_config();
+// The guide's searches: its clearances, and the planner driver's where
+// those leave no way; budgets in expansions (no wall clock), so that a seed
+// gives the same route at any load.
+PlannerConfig guide_planner_config(const GuideConfig& config);
+PlannerConfig guide_fallback_config(const GuideConfig& config);
 
 }  // namespace parkrl

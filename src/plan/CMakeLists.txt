@@ -5,6 +5,7 @@ add_library(parkrl_plan
   reeds_shepp.cpp
   grid_heuristic.cpp
   hybrid_astar.cpp
+  fallback_planner.cpp
   path_tracker.cpp
 )
 target_link_libraries(parkrl_plan PUBLIC parkrl_scenario parkrl_core PRIVATE ${OMPL_LIBRARIES})

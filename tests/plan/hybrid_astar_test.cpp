@@ -1,10 +1,15 @@
 // Hybrid A*: paths in an empty lot and into a parallel slot 1.3 car lengths
 // long, "no path" quickly for a walled-in target, and never a path that
 // collides (1000 generated scenarios, every pose re-checked against every
-// static without the acceleration structure).
+// static without the acceleration structure). The fallback planner returns
+// its first search's path when there is one, else its second's.
 #include "plan/hybrid_astar.h"
 
 #include <gtest/gtest.h>
+
+#include <stdexcept>
+
+#include "plan/fallback_planner.h"
 
 #include "env/checked_generator.h"
 #include "scenario/spec_yaml.h"
@@ -141,6 +146,55 @@ TEST(HybridAStar, NeverReturnsACollidingPath) {
   }
   EXPECT_EQ(planned, 1000);
   EXPECT_GT(found, 700);
+}
+
+// A clearance in the slot wider than the slot leaves the goal blocked.
+PlannerConfig blocked_in_the_slot() {
+  PlannerConfig c;
+  c.margin_m = c.slot_margin_m = c.last_resort_slot_margin_m = 0.5;
+  c.max_time_s = 30.0;
+  return c;
+}
+
+PlannerConfig by_expansions() {
+  PlannerConfig c;
+  c.max_time_s = 30.0;  // the expansion limit decides, not the machine's speed
+  return c;
+}
+
+TEST(FallbackPlanner, FallsBackWhereTheFirstSearchFindsNothing) {
+  const Scenario sc = parallel_street(8.0);
+  ASSERT_FALSE(HybridAStar(sc, kCar, blocked_in_the_slot()).plan(sc.start).found);
+  const PlanResult alone = HybridAStar(sc, kCar, by_expansions()).plan(sc.start);
+  ASSERT_TRUE(alone.found) << alone.why_not;
+  FallbackPlanner planner(blocked_in_the_slot(), by_expansions());
+  planner.begin(sc, kCar);
+  const PlanResult r = planner.plan(sc.start);
+  ASSERT_TRUE(r.found) << r.why_not;
+  EXPECT_EQ(r.expansions, alone.expansions);
+  EXPECT_DOUBLE_EQ(r.path.length_m, alone.path.length_m);
+  EXPECT_GE(planner.planning_time_s(), r.time_s);  // both searches' time
+  planner.begin(sc, kCar);
+  EXPECT_EQ(planner.planning_time_s(), 0.0);
+}
+
+TEST(FallbackPlanner, KeepsTheFirstSearchsPath) {
+  const Scenario sc = parallel_street(8.0);
+  PlannerConfig wide = by_expansions();
+  wide.margin_m = 0.2;
+  const PlanResult first = HybridAStar(sc, kCar, wide).plan(sc.start);
+  ASSERT_TRUE(first.found) << first.why_not;
+  FallbackPlanner planner(wide, blocked_in_the_slot());
+  planner.begin(sc, kCar);
+  const PlanResult r = planner.plan(sc.start);
+  EXPECT_EQ(r.expansions, first.expansions);
+  EXPECT_DOUBLE_EQ(r.path.length_m, first.path.length_m);
+  EXPECT_DOUBLE_EQ(planner.planning_time_s(), r.time_s);  // the fallback never ran
+}
+
+TEST(FallbackPlanner, PlansOnlyAfterBegin) {
+  FallbackPlanner planner(by_expansions(), by_expansions());
+  EXPECT_THROW(planner.plan({0.0, 0.0, 0.0}), std::logic_error);
 }
 
 }  // namespace

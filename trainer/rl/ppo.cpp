@@ -171,21 +171,21 @@ PpoUpdateStats Ppo::iterate(BatchEnv& env, double progress, EpisodeStats* episod
     const Matrix& mean = actor_.forward(rollout_obs_);
     const Matrix& value = critic_.forward(rollout_obs_);
     float* act_t = actions_.data() + static_cast<size_t>(t) * n * act_size_;
-    for (int i = 0; i < n && gear_head(); ++i) {
-      // No log-probability: the update trains the critic only (ActorHead).
-      gear_env_action(mean, i, &rng_, clipped_actions_.data() + i * act_size_);
-      std::copy_n(clipped_actions_.data() + i * act_size_, act_size_, act_t + i * act_size_);
-      log_probs_[t * n + i] = 0.0f;
+    for (int i = 0; i < n; ++i) {
       values_[t * n + i] = value(0, i);
-    }
-    for (int i = 0; i < n && !gear_head(); ++i) {
+      if (gear_head()) {
+        // No log-probability: the update trains the critic only (ActorHead).
+        gear_env_action(mean, i, &rng_, clipped_actions_.data() + i * act_size_);
+        std::copy_n(clipped_actions_.data() + i * act_size_, act_size_, act_t + i * act_size_);
+        log_probs_[t * n + i] = 0.0f;
+        continue;
+      }
       for (int k = 0; k < act_size_; ++k) {
         const float a = mean(k, i) + std_dev(k) * static_cast<float>(rng_.normal());
         act_t[i * act_size_ + k] = a;  // stored raw
         clipped_actions_[i * act_size_ + k] = env_action(a);
       }
       log_probs_[t * n + i] = gaussian_log_prob(act_t + i * act_size_, &mean(0, i), log_std.data(), act_size_);
-      values_[t * n + i] = value(0, i);
     }
     env.step(clipped_actions_.data());
     const float* r = env.rewards();
@@ -342,16 +342,17 @@ double Ppo::behaviour_clone(const float* raw_obs, const float* expert_actions, i
   if (config_.normalize_observations) update_synced(obs_rms_, raw_obs, n, *comm_);
   std::vector<float> norm(static_cast<size_t>(n) * obs_size_);
   normalize(raw_obs, norm.data(), n);
-  if (gear_head()) return gear_clone(norm.data(), expert_actions, n, epochs, learning_rate);
   const int m = std::min(config_.minibatch_size, n);
   const int minibatches = std::max(1, n / m);
   std::vector<int> order;
-  Matrix obs_mb(obs_size_, m), act_mb(act_size_, m), dmean(act_size_, m);
+  Matrix obs_mb(obs_size_, m), act_mb(act_size_, m), dout;
   const float target_scale = static_cast<float>(config_.action_clip);  // the mean that env_action maps to the expert's
+  const float band = static_cast<float>(config_.gear_stand_below);
   double loss = 0.0;
   for (int epoch = 0; epoch < epochs; ++epoch) {
     shuffle_order(n, &order);
     loss = 0.0;
+    GearCloneStats gear;
     for (int b = 0; b < minibatches; ++b) {
       for (int j = 0; j < m; ++j) {
         const int row = order[b * m + j];
@@ -359,51 +360,28 @@ double Ppo::behaviour_clone(const float* raw_obs, const float* expert_actions, i
         act_mb.col(j) = Eigen::Map<const Eigen::VectorXf>(expert_actions + static_cast<size_t>(row) * act_size_, act_size_);
       }
       std::fill(grads_.begin(), grads_.end(), 0.0f);
-      const Matrix& mean = actor_.forward(obs_mb);
-      dmean = mean - target_scale * act_mb;
-      loss += dmean.squaredNorm() / (static_cast<double>(m) * act_size_ * target_scale * target_scale);
-      dmean *= 2.0f / (static_cast<float>(m) * act_size_);
-      actor_.backward(dmean);
-      comm_->mean(grads_.data(), grads_.size());
-      clip_grad_norm(grads_.data(), grads_.size(), config_.max_grad_norm);
-      adam_.step(params_.data(), grads_.data(), learning_rate);
-    }
-    loss /= minibatches;
-  }
-  reset_adam();
-  return loss;
-}
-
-double Ppo::gear_clone(const float* norm_obs, const float* expert_actions, int n, int epochs, double learning_rate) {
-  const int m = std::min(config_.minibatch_size, n);
-  const int minibatches = std::max(1, n / m);
-  std::vector<int> order;
-  Matrix obs_mb(obs_size_, m), act_mb(act_size_, m), dout;
-  const float band = static_cast<float>(config_.gear_stand_below);
-  for (int epoch = 0; epoch < epochs; ++epoch) {
-    shuffle_order(n, &order);
-    GearCloneStats sum;
-    for (int b = 0; b < minibatches; ++b) {
-      for (int j = 0; j < m; ++j) {
-        const int row = order[b * m + j];
-        obs_mb.col(j) = Eigen::Map<const Eigen::VectorXf>(norm_obs + static_cast<size_t>(row) * obs_size_, obs_size_);
-        act_mb.col(j) = Eigen::Map<const Eigen::VectorXf>(expert_actions + static_cast<size_t>(row) * act_size_, act_size_);
+      const Matrix& out = actor_.forward(obs_mb);
+      if (gear_head()) {
+        GearCloneStats s;
+        gear_clone_loss<float>(out, act_mb, band, &dout, &s);
+        loss += s.action_mse;
+        gear.cross_entropy += s.cross_entropy;
+        gear.accuracy += s.accuracy;
+      } else {
+        dout = out - target_scale * act_mb;
+        loss += dout.squaredNorm() / (static_cast<double>(m) * act_size_ * target_scale * target_scale);
+        dout *= 2.0f / (static_cast<float>(m) * act_size_);
       }
-      std::fill(grads_.begin(), grads_.end(), 0.0f);
-      GearCloneStats s;
-      gear_clone_loss<float>(actor_.forward(obs_mb), act_mb, band, &dout, &s);
-      sum.cross_entropy += s.cross_entropy / minibatches;
-      sum.accuracy += s.accuracy / minibatches;
-      sum.action_mse += s.action_mse / minibatches;
       actor_.backward(dout);
       comm_->mean(grads_.data(), grads_.size());
       clip_grad_norm(grads_.data(), grads_.size(), config_.max_grad_norm);
       adam_.step(params_.data(), grads_.data(), learning_rate);
     }
-    gear_stats_ = sum;
+    loss /= minibatches;
+    if (gear_head()) gear_stats_ = {gear.cross_entropy / minibatches, gear.accuracy / minibatches, loss};
   }
   reset_adam();
-  return gear_stats_.action_mse;
+  return loss;
 }
 
 }  // namespace parkrl

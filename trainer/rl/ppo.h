@@ -192,7 +192,6 @@ class Ppo {
   // and no noise, or (rng given) a gear drawn from its probabilities and
   // the log-std's noise.
   void gear_env_action(const Matrix& out, int i, Rng* rng, float* action) const;
-  double gear_clone(const float* norm_obs, const float* expert_actions, int n, int epochs, double learning_rate);
   // Buffer-wide advantage normalisation (over every rank's rollout).
   void normalize_advantages();
   // 0 .. n-1 in an order drawn from the agent's RNG (minibatches).
