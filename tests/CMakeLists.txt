@@ -64,7 +64,7 @@ add_test(NAME Layout.InternalHeadersStayInTheirModule
 add_subdirectory(cli)
 add_subdirectory(bench)
 
-# Data-parallel training: mpirun -np 2 on loopback (issue 7).
+# Data-parallel training: mpirun -np 2 on loopback (README.md, data-parallel training).
 if(TARGET MPI::MPI_CXX AND PARKRL_MPI)
   find_program(PARKRL_MPIRUN mpirun)
   add_executable(parkrl_mpi_check mpi/mpi_check.cpp)

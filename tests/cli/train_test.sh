@@ -29,14 +29,14 @@ step=$(grep -o '"step": [0-9]*' "$tmp/run/checkpoint/state.json" | grep -o '[0-9
 "$parkrl" train --resume --out "$tmp/run" --steps $((step + 512)) --threads 1 > "$tmp/log2" 2>&1
 code=$?
 if [[ $code -ne 0 ]] || ! grep -q "done at step" "$tmp/log2"; then echo "FAIL resume: exit $code"; cat "$tmp/log2"; fail=1; fi
-# --help shows the defaults (issue 15).
+# --help shows the defaults, so a user sees what a flag does when left out.
 if ! "$parkrl" eval --help | grep -q -- '--episodes INT=100'; then echo "FAIL help: no default for eval --episodes"; fail=1; fi
 # On --resume the thread count may change (speed only); the seed may not.
 err=$("$parkrl" train --resume --out "$tmp/run" --seed 7 2>&1 >/dev/null)
 code=$?
 want="parkrl: error: --reward, --algo, --seed and --envs cannot change on --resume"
 if [[ $code -ne 2 || "$err" != "$want" ]]; then echo "FAIL resume --seed: exit $code, got '$err'"; fail=1; fi
-# One TensorBoard file however often the run resumes (issue 16).
+# One TensorBoard file however often the run resumes (TensorBoard would plot each file as a run of its own).
 events=$(ls "$tmp/run" | grep -c '^events.out.tfevents')
 if [[ $events -ne 1 ]]; then echo "FAIL resume: $events TensorBoard event files, want 1"; fail=1; fi
 
