@@ -25,6 +25,7 @@ add_executable(parkrl_tests
   env/parking_env_test.cpp
   env/action_map_test.cpp
   env/scripted_driver_test.cpp
+  env/controller_test.cpp
   trainer/rl/math_test.cpp
   trainer/rl/ppo_test.cpp
   trainer/rl/gear_head_test.cpp
@@ -48,6 +49,7 @@ add_executable(parkrl_tests
   trainer/io/progress_log_test.cpp
   trainer/stats/metrics_report_test.cpp
   trainer/stats/comparison_test.cpp
+  trainer/stats/tiers_table_test.cpp
   scenario/occupancy_test.cpp
   render/montage_test.cpp
 )

@@ -3,7 +3,7 @@
 # generate seeded lots from the default SUMO template (bird's-eye previews,
 # SUMO exports) and the paper's scene; evaluate the learned parker (the
 # shipped checkpoint models/guided_parker: the guided observation, imitation
-# of the route's tracker, one PPO update) from the aisle lane of the default lot and
+# of the route's tracker, then PPO) from the aisle lane of the default lot and
 # on every tier beside the planner and the scripted driver; train a short
 # guided run so that learning is seen; drive the Hybrid A* planner; train
 # the pure policy (PPO, ego observation, the reverse curriculum); render
@@ -62,15 +62,26 @@ cd "$root"
 "$parkrl" render --from "$out/eval" --episodes 16 --videos 3 --out "$out/figures" --overwrite
 "$parkrl" render --curves "default=$out/train/progress.csv" --out "$out/curves" --overwrite
 "$parkrl" render --curves "guided_short=$out/guided_short/progress.csv" --out "$out/curves_guided_short" --overwrite
-# 6. The report.
+# 6. The report. Every figure in its prose is read from the artefacts of the
+#    run it describes (metrics.json, imitation.csv, config.yaml), not written in.
+# json_number FILE KEY: a top-level number of a metrics.json (one key per line).
+json_number() { sed -n 's/^ "'"$2"'": \([-0-9.e+]*\),\{0,1\}$/\1/p' "$1" | head -1; }
+# percent X: X (a rate in [0, 1]) in % with no decimals.
+percent() { awk -v x="$1" 'BEGIN { printf "%.0f", 100 * x }'; }
+# imitation_minutes RUN: the imitation's wall time in all, from its imitation.csv.
+imitation_minutes() { tail -n +2 "$1/imitation.csv" | awk -F, '{ s += $6 } END { printf "%.1f", s / 60 }'; }
+model_ppo_steps=$(sed -n 's/^total_steps: \([0-9]*\).*/\1/p' "$model/config.yaml")
+guided_short_success=$(percent "$(json_number "$out/guided_short_eval/metrics.json" success_rate)")
+guided_success=$(percent "$(json_number "$out/guided/metrics.json" success_rate)")
 {
   echo "# parkrl: the default run"
   echo
   echo "## The learned parker parks from the aisle lane (\`scenarios/default.yaml\`: the bay lot half full)"
   echo
   echo "\`$model\`: the \`guided\` observation (the car's own, plus the planner's route ahead of it), imitation of the"
-  echo "route's tracker on every tier (behaviour cloning, then DAgger), then 250,000 steps of PPO, which teach it to park"
-  echo "faster than the planner it imitated (docs/learned_parker.md)."
+  echo "route's tracker on every tier (behaviour cloning, then DAgger; $(imitation_minutes "$model") min), then"
+  echo "${model_ppo_steps:-?} env steps of PPO with the pose reward and its time cost (\`$model/config.yaml\`,"
+  echo "docs/learned_parker.md); the time to park against the planner's is in the tiers section below."
   echo "The policy decides steering and speed at every step; 50 held-out scenarios (seed 1000), deterministic"
   echo "actions, the strict criterion (95 % of the footprint in the slot, within 5 deg, stopped)."
   echo
@@ -99,7 +110,8 @@ cd "$root"
   echo
   echo "\`scenarios/runs/guided_short.yaml\`: imitation rounds (\`guided_short/imitation.csv\`: episodes driven, parked,"
   echo "decisions in the data, the actor's mean squared error), then a short PPO phase; evaluated like the shipped policy."
-  echo "Two minutes of imitation park about half of these scenarios (50 % measured); the shipped run's 10 minutes, 100 %:"
+  echo "Here $(imitation_minutes "$out/guided_short") min of imitation park ${guided_short_success:-?} % of these scenarios; the shipped"
+  echo "run's $(imitation_minutes "$model") min of imitation and its PPO phase, ${guided_success:-?} % (the section above):"
   echo
   echo '| round | episodes | parked | decisions | mse | s |'
   echo '|---|---|---|---|---|---|'

@@ -36,6 +36,7 @@ add_library(parkrl_eval_stats
   stats/metrics.cpp
   stats/metrics_report.cpp
   stats/comparison.cpp
+  stats/tiers_table.cpp
 )
 target_link_libraries(parkrl_eval_stats PUBLIC parkrl_scenario parkrl_run_io PRIVATE nlohmann_json::nlohmann_json Boost::headers)
 target_include_directories(parkrl_eval_stats PUBLIC ${PROJECT_SOURCE_DIR})

@@ -66,7 +66,8 @@ CurriculumSpec parse_curriculum(const std::string& text, const std::string& file
   r.number("focus_share", c.focus_share);
   r.integer("window_episodes", c.window_episodes);
   check(c.focus_share >= 0.0 && c.focus_share <= 1.0, r, "focus_share", "must be in [0, 1]");
-  check(c.window_episodes >= 1, r, "window_episodes", "must be >= 1");
+  check_within(r, "warmup_episodes", c.warmup_episodes, 0, 1e9);
+  check_within(r, "window_episodes", c.window_episodes, 1, 100000);
   const YAML::Node lessons = r.take("lessons");
   if (!lessons || !lessons.IsSequence() || lessons.size() == 0) r.fail(lessons ? lessons : root, "lessons", "must be a non-empty list");
   for (size_t i = 0; i < lessons.size(); ++i) {
@@ -80,14 +81,29 @@ CurriculumSpec parse_curriculum(const std::string& text, const std::string& file
     check(!scenario.empty(), l, "scenario", "is required (a scenario spec file)");
     const std::string spec_path =
         (std::filesystem::path(file).parent_path() / scenario).lexically_normal().string();
-    YAML::Node spec_node = parse_yaml(read_text_file(spec_path), spec_path);
-    if (l.has("set")) spec_node = merged(spec_node, l.take("set"));
-    spec_node["name"] = lesson.name;
-    // Errors in the merged spec name the lesson; relative lot paths resolve
-    // against the spec file's folder.
-    YAML::Emitter emitted;
-    emitted << spec_node;
-    lesson.spec = parse_scenario_spec(emitted.c_str(), spec_path);
+    const std::string spec_text = read_text_file(spec_path);
+    YAML::Node spec_node = parse_yaml(spec_text, spec_path);
+    lesson.spec = parse_scenario_spec(spec_text, spec_path);  // the spec's own errors at its own lines
+    if (l.has("set")) {
+      const YAML::Node set = l.take("set");
+      if (!set.IsMap()) l.fail(set, "set", "must be a mapping of scenario keys to override");
+      spec_node = merged(spec_node, set);
+      spec_node["name"] = lesson.name;
+      // Relative lot paths resolve against the spec file's folder. An
+      // error the override brings in is the curriculum file's, at `set:`
+      // (the merged text's lines are no file's).
+      YAML::Emitter emitted;
+      emitted << spec_node;
+      try {
+        lesson.spec = parse_scenario_spec(emitted.c_str(), spec_path);
+      } catch (const InputError& e) {
+        const std::string what = e.what();
+        const size_t after = what.find(": ", spec_path.size());  // past "spec_path:LINE"
+        throw_input_error(file, set.Mark().line + 1,
+                          "lesson '" + lesson.name + "' set: " + (after == std::string::npos ? what : what.substr(after + 2)));
+      }
+    }
+    lesson.spec.name = lesson.name;
     lesson.spec.file = file + " lesson '" + lesson.name + "' (" + spec_path + ")";
     l.map("completion", [&](MapReader& m) {
       m.choice("measure", lesson.measure, {LessonMeasure::kSuccessRate, LessonMeasure::kReward, LessonMeasure::kProgress});
@@ -95,9 +111,10 @@ CurriculumSpec parse_curriculum(const std::string& text, const std::string& file
       m.integer("min_episodes", lesson.min_episodes);
       m.number("smoothing", lesson.smoothing);
       check(lesson.smoothing >= 0.0 && lesson.smoothing < 1.0, m, "smoothing", "must be in [0, 1)");
-      check(lesson.min_episodes >= 1, m, "min_episodes", "must be >= 1");
+      check_within(m, "min_episodes", lesson.min_episodes, 1, 1000000);
     });
     l.number("target_success", lesson.target_success);
+    check(lesson.target_success >= 0.0 && lesson.target_success <= 1.0, l, "target_success", "must be in [0, 1]");
     l.finish();
     c.lessons.push_back(std::move(lesson));
   }

@@ -6,18 +6,14 @@
 #include "core/json_text.h"
 #include "core/rng.h"
 #include "env/checked_generator.h"
+#include "env/controller.h"
+#include "env/held_out_seeds.h"
 #include "env/parking_env.h"
 #include "env/shot_assist.h"
 #include "trainer/io/checkpoint.h"
 #include "trainer/trainer.h"
 
 namespace parkrl {
-
-namespace {
-// Training draws scenario seeds from Rng::stream(run seed, env id); evaluation
-// from streams of (seed ^ this), which training never uses.
-constexpr uint64_t kEvalDomain = 0xe7a1'5eed'0000'0000ULL;
-}  // namespace
 
 std::vector<EvalEpisode> evaluate(LoadedPolicy& policy, const ScenarioSpec& spec, const EvalOptions& opt) {
   const uint64_t seed = opt.seed;
@@ -30,30 +26,27 @@ std::vector<EvalEpisode> evaluate(LoadedPolicy& policy, const ScenarioSpec& spec
   }
   env.set_recording(true);
   Agent& agent = *policy.agent;
-  Rng action_rng = Rng::stream(seed ^ kEvalDomain, 0xac7'0000ULL);
-  std::vector<float> obs(env.spec().observation_size), action(env.spec().action_size);
+  Rng action_rng = Rng::stream(seed ^ kEvalSeedDomain, 0xac7'0000ULL);
+  std::vector<float> obs(env.spec().observation_size);
   if (opt.shot_assist && policy.config.env.control != ControlMode::kFull) {
     throw InputError("--shot-assist drives the full control mode; the checkpoint in " + policy.run_dir.string() +
                      " was trained in rarlap mode");
   }
-  ShotAssist assist;
+  ObservationPolicy policy_controller([&](const float* o, float* a) {
+    if (opt.deterministic) {
+      agent.act_deterministic(o, 1, a);
+    } else {
+      agent.act_sampled(o, 1, action_rng, a);
+    }
+  });
+  ShotAssisted assisted(policy_controller);
+  Controller& controller = opt.shot_assist ? static_cast<Controller&>(assisted) : policy_controller;
   std::vector<EvalEpisode> out;
   for (int i = 0; i < opt.episodes; ++i) {
     const uint64_t scenario_seed = eval_scenario_seed(seed, i);
     const Scenario sc = sampler->sample(scenario_seed);
     env.reset_to(sc, scenario_seed, obs.data());
-    if (opt.shot_assist) assist.reset(env);
-    StepResult r;
-    while (!r.terminated && !r.truncated) {
-      if (opt.shot_assist && assist.act(env, action.data())) {
-        // the shot drives
-      } else if (opt.deterministic) {
-        agent.act_deterministic(obs.data(), 1, action.data());
-      } else {
-        agent.act_sampled(obs.data(), 1, action_rng, action.data());
-      }
-      r = env.step(action.data(), obs.data());
-    }
+    const StepResult r = rollout(env, controller, obs.data());
     EvalEpisode e;
     e.episode = env.episode();
     e.scenario = sc;
@@ -62,14 +55,10 @@ std::vector<EvalEpisode> evaluate(LoadedPolicy& policy, const ScenarioSpec& spec
     e.out_of_bounds = r.info.out_of_bounds && !r.info.success;
     e.timeout = r.truncated;
     e.steps = r.info.episode_length;
-    e.shot_from_step = opt.shot_assist ? assist.took_over_at_step() : -1;
+    e.shot_from_step = opt.shot_assist ? assisted.assist().took_over_at_step() : -1;
     out.push_back(std::move(e));
   }
   return out;
-}
-
-uint64_t eval_scenario_seed(uint64_t seed, int i) {
-  return Rng::stream(seed ^ kEvalDomain, static_cast<uint64_t>(i)).next_u64();
 }
 
 LoadedPolicy load_policy(const std::filesystem::path& run_dir) {
@@ -92,6 +81,8 @@ LoadedPolicy load_policy(const std::filesystem::path& run_dir) {
   }
   p.agent = make_agent(p.config, p.observation_size, action_size);
   p.agent->restore(ck.tensors, agent_state, weights_file(run_dir), state_file(run_dir));
+  // A CRC proves the bytes are the ones written, not that they are numbers.
+  if (!p.agent->finite()) throw_input_error(weights_file(run_dir), 0, "holds weights that are not finite (NaN or inf)");
   return p;
 }
 

@@ -46,13 +46,8 @@ struct EvalOptions {
   bool shot_assist = false;
 };
 
-// The scenario seed of held-out episode i for evaluation seed `seed`: the
-// same scenarios for `parkrl eval` and `parkrl drive` (policy and built-in
-// controllers meet the same problems), none of them training's.
-uint64_t eval_scenario_seed(uint64_t seed, int i);
-
 // Runs the episodes in the policy's env configuration; scenario seeds are
-// eval_scenario_seed(seed, i). InputError when the scenario gives
+// eval_scenario_seed(seed, i) (env/held_out_seeds.h). InputError when the scenario gives
 // observations of another size than the checkpoint was trained on.
 std::vector<EvalEpisode> evaluate(LoadedPolicy& policy, const ScenarioSpec& spec, const EvalOptions& options);
 

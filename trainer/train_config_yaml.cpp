@@ -2,9 +2,11 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <utility>
 
 #include "core/text_file.h"
 #include "env/replan_teacher.h"
@@ -27,6 +29,24 @@ const char* to_string(Activation a) {
 }
 
 namespace {
+
+// The run file's bounds (docs/input_limits.md, "Run files"): each count
+// bounds the work or memory it asks for; each rate, fraction and scale the
+// range in which it means something. `positive`: the lower bound itself is
+// refused (a learning rate of 0 learns nothing).
+void bounded(MapReader& r, const std::string& key, double value, double lo, double hi, bool positive = false) {
+  if (positive && value == lo) {
+    check(false, r, key, "must be above " + yaml_number(lo) + " (docs/input_limits.md), found " + yaml_number(value));
+  }
+  check_within(r, key, value, lo, hi);
+}
+
+// A whole number read as a double (seeds and step counts beyond int), within [lo, hi].
+int64_t whole(MapReader& r, const std::string& key, double value, double lo, double hi) {
+  check_within(r, key, value, lo, hi);
+  check(value == std::trunc(value), r, key, "must be a whole number, found " + yaml_number(value));
+  return static_cast<int64_t>(value);
+}
 
 std::string resolve(const std::string& file, const std::string& rel) {
   if (rel.empty() || std::filesystem::path(rel).is_absolute()) return rel;
@@ -77,16 +97,27 @@ void read_ppo(MapReader& r, TrainConfig* cfg) {
   r.number("reward_clip", p.reward_clip);
   r.number("init_log_std", p.init_log_std);
   r.number("adam_eps", p.adam_eps);
-  check(cfg->ppo_buffer_size >= 1, r, "buffer_size", "must be >= 1");
+  bounded(r, "buffer_size", cfg->ppo_buffer_size, 1, 1000000);
   check(p.minibatch_size >= 1 && p.minibatch_size <= cfg->ppo_buffer_size, r, "minibatch_size",
         "must be in [1, buffer_size]");
-  check(p.epochs >= 1, r, "epochs", "must be >= 1");
+  bounded(r, "epochs", p.epochs, 1, 1000);
   check(p.gamma > 0.0 && p.gamma <= 1.0, r, "gamma", "must be in (0, 1]");
   check(p.gae_lambda >= 0.0 && p.gae_lambda <= 1.0, r, "gae_lambda", "must be in [0, 1]");
-  check(p.learning_rate.start > 0.0, r, "learning_rate", "must be > 0");
+  bounded(r, "learning_rate", p.learning_rate.start, 0.0, 1.0, true);
+  bounded(r, "learning_rate_end", p.learning_rate.end, 0.0, 1.0);
+  bounded(r, "clip", p.clip.start, 0.0, 10.0, true);
+  bounded(r, "clip_end", p.clip.end, 0.0, 10.0);
+  bounded(r, "entropy_coef", p.entropy_coef.start, 0.0, 1.0);
+  bounded(r, "entropy_coef_end", p.entropy_coef.end, 0.0, 1.0);
+  bounded(r, "value_coef", p.value_coef, 0.0, 1000.0);
+  bounded(r, "max_grad_norm", p.max_grad_norm, 0.0, 1e6);  // 0: no clipping
   check(p.action_clip > 0.0 && p.action_clip <= 10.0, r, "action_clip", "must be in (0, 10]");
-  check(p.observation_clip > 0.0, r, "observation_clip", "must be > 0");
-  check(p.hidden_units >= 1 && p.hidden_layers >= 0, r, "hidden_units", "must be >= 1 (and hidden_layers >= 0)");
+  bounded(r, "observation_clip", p.observation_clip, 0.0, 1e6, true);
+  bounded(r, "reward_clip", p.reward_clip, 0.0, 1e6, true);
+  bounded(r, "init_log_std", p.init_log_std, -10.0, 2.0);
+  bounded(r, "adam_eps", p.adam_eps, 0.0, 1.0, true);
+  bounded(r, "hidden_units", p.hidden_units, 1, 4096);
+  bounded(r, "hidden_layers", p.hidden_layers, 0, 16);
 }
 
 void read_sac(MapReader& r, SacConfig& s) {
@@ -106,11 +137,21 @@ void read_sac(MapReader& r, SacConfig& s) {
   r.number("reward_scale", s.reward_scale);
   r.number("log_std_min", s.log_std_min);
   r.number("log_std_max", s.log_std_max);
-  check(s.learning_rate > 0.0, r, "learning_rate", "must be > 0");
+  bounded(r, "learning_rate", s.learning_rate, 0.0, 1.0, true);
+  bounded(r, "buffer_size", s.buffer_size, 1, 10000000);
   check(s.batch_size >= 1 && s.batch_size <= s.buffer_size, r, "batch_size", "must be in [1, buffer_size]");
+  bounded(r, "batch_size", s.batch_size, 1, 1000000);
+  bounded(r, "learning_starts", s.learning_starts, 0, 10000000);
   check(s.tau > 0.0 && s.tau <= 1.0, r, "tau", "must be in (0, 1]");
-  check(s.steps_per_update > 0.0, r, "steps_per_update", "must be > 0");
-  check(s.init_alpha > 0.0, r, "init_alpha", "must be > 0");
+  check(s.gamma > 0.0 && s.gamma <= 1.0, r, "gamma", "must be in (0, 1]");
+  bounded(r, "steps_per_update", s.steps_per_update, 0.0, 1000.0, true);
+  bounded(r, "init_alpha", s.init_alpha, 0.0, 1000.0, true);
+  bounded(r, "hidden_units", s.hidden_units, 1, 4096);
+  bounded(r, "hidden_layers", s.hidden_layers, 0, 16);
+  bounded(r, "observation_clip", s.observation_clip, 0.0, 1e6, true);
+  bounded(r, "reward_scale", s.reward_scale, 0.0, 1e6, true);
+  bounded(r, "log_std_min", s.log_std_min, -20.0, 5.0);
+  bounded(r, "log_std_max", s.log_std_max, -20.0, 5.0);
   check(s.log_std_min < s.log_std_max, r, "log_std_min", "must be below log_std_max");
 }
 
@@ -143,8 +184,8 @@ void read_env(MapReader& r, EnvConfig& e) {
     check(e.guide.margin_m >= 0.0 && e.guide.margin_m <= 1.0, w, "margin_m", "must be in [0, 1]");
     check(e.guide.slot_margin_m >= 0.0 && e.guide.slot_margin_m <= e.guide.margin_m, w, "slot_margin_m",
           "must be in [0, margin_m]");
-    check(e.guide.max_replans >= 0, w, "max_replans", "must be >= 0");
-    check(e.guide.max_expansions >= 1, w, "max_expansions", "must be >= 1");
+    bounded(w, "max_replans", e.guide.max_replans, 0, 1000);
+    bounded(w, "max_expansions", e.guide.max_expansions, 1, 10000000);
   });
   r.map("rewards", [&](MapReader& w) {
     RewardConfig& c = e.rewards;
@@ -162,21 +203,41 @@ void read_env(MapReader& r, EnvConfig& e) {
     w.number("pose_inside_weight", c.pose_inside_weight);
     w.number("pose_speed_weight_per_m_s", c.pose_speed_weight_per_m_s);
     w.number("pose_shaping_gamma", c.pose_shaping_gamma);
+    const std::pair<const char*, double> weights[] = {
+        {"success", c.success}, {"collision", c.collision}, {"living", c.living},
+        {"dpr_alpha_per_m", c.dpr_alpha_per_m}, {"dpr_beta", c.dpr_beta}, {"mar_zeta", c.mar_zeta},
+        {"pose_success", c.pose_success}, {"pose_collision", c.pose_collision}, {"pose_time_cost", c.pose_time_cost},
+        {"pose_shaping_scale", c.pose_shaping_scale}, {"pose_heading_weight_per_rad", c.pose_heading_weight_per_rad},
+        {"pose_inside_weight", c.pose_inside_weight}, {"pose_speed_weight_per_m_s", c.pose_speed_weight_per_m_s}};
+    for (const auto& [key, value] : weights) bounded(w, key, value, -1e6, 1e6);
+    bounded(w, "pose_shaping_gamma", c.pose_shaping_gamma, 0.0, 1.0);
   });
   r.map("sim", [&](MapReader& s) {
     s.number("step_s", e.sim.step_s);
     s.integer("substeps", e.sim.substeps);
     check(e.sim.step_s > 0.0 && e.sim.step_s <= 0.1, s, "step_s", "must be in (0, 0.1]");
-    check(e.sim.substeps >= 1, s, "substeps", "must be >= 1");
+    bounded(s, "substeps", e.sim.substeps, 1, 1000);
   });
   r.map("parking", [&](MapReader& p) {
     p.number("min_inside_fraction", e.sim.parking.min_inside_fraction);
     p.number("max_heading_error_deg", e.sim.parking.max_heading_error_deg);
     p.number("max_speed_m_s", e.sim.parking.max_speed_m_s);
     p.number("trigger_size_m", e.sim.parking.trigger_size_m);
+    bounded(p, "min_inside_fraction", e.sim.parking.min_inside_fraction, 0.0, 1.0, true);
+    bounded(p, "max_heading_error_deg", e.sim.parking.max_heading_error_deg, 0.0, 180.0, true);
+    bounded(p, "max_speed_m_s", e.sim.parking.max_speed_m_s, 0.0, 50.0);
+    bounded(p, "trigger_size_m", e.sim.parking.trigger_size_m, 0.0, 10.0, true);
   });
-  check(e.max_steps >= 1, r, "max_steps", "must be >= 1");
-  check(e.control_period_s > 0.0, r, "control_period_s", "must be > 0");
+  bounded(r, "max_steps", e.max_steps, 1, 100000);
+  bounded(r, "control_period_s", e.control_period_s, 0.0, 1.0, true);
+  bounded(r, "rarlap_speed_m_s", e.rarlap_speed_m_s, 0.0, 50.0, true);
+  bounded(r, "rarlap_steer_step_rad", e.rarlap_steer_step_rad, 0.0, 1.0, true);
+  bounded(r, "ray_collision_m", e.ray_collision_m, -1.0, 10.0);  // below 0: off
+  bounded(r, "full_max_speed_m_s", e.full_max_speed_m_s, 0.0, 50.0, true);
+  bounded(r, "full_max_reverse_m_s", e.full_max_reverse_m_s, 0.0, 50.0, true);
+  bounded(r, "full_max_accel_m_s2", e.full_max_accel_m_s2, 0.0, 100.0, true);
+  bounded(r, "full_stop_deadband", e.full_stop_deadband, 0.0, 0.9);
+  bounded(r, "max_target_distance_m", e.max_target_distance_m, 0.0, 10000.0, true);
 }
 
 }  // namespace
@@ -222,19 +283,19 @@ TrainConfig parse_train_config(const std::string& text, const std::string& file)
     m.number("learning_rate", c.learning_rate);
     m.number("log_std_after", c.log_std_after);
     m.integer("critic_warmup_steps", c.critic_warmup_steps);
-    check(c.demo_episodes >= 0, m, "demo_episodes", "must be >= 0 (0: no imitation)");
+    bounded(m, "demo_episodes", c.demo_episodes, 0, 100000);  // 0: no imitation
     check(c.replan_every >= 1 && c.replan_every <= kMaxReplanEvery, m, "replan_every",
           "must be in [1, " + std::to_string(kMaxReplanEvery) + "]");
     check(c.lanes >= 1 && c.lanes <= kMaxImitationLanes, m, "lanes",
           "must be in [1, " + std::to_string(kMaxImitationLanes) + "]");
-    check(c.epochs >= 1, m, "epochs", "must be >= 1");
-    check(c.dagger_rounds >= 0, m, "dagger_rounds", "must be >= 0");
-    check(c.dagger_episodes >= 1, m, "dagger_episodes", "must be >= 1");
-    check(c.dagger_epochs >= 1, m, "dagger_epochs", "must be >= 1");
+    bounded(m, "epochs", c.epochs, 1, 1000);
+    bounded(m, "dagger_rounds", c.dagger_rounds, 0, 100);
+    bounded(m, "dagger_episodes", c.dagger_episodes, 1, 100000);
+    bounded(m, "dagger_epochs", c.dagger_epochs, 1, 1000);
     check(c.first_round_beta >= 0.0 && c.first_round_beta <= 1.0, m, "first_round_beta", "must be in [0, 1]");
-    check(c.learning_rate > 0.0, m, "learning_rate", "must be > 0");
+    bounded(m, "learning_rate", c.learning_rate, 0.0, 1.0, true);
     check(c.log_std_after >= -5.0 && c.log_std_after <= 1.0, m, "log_std_after", "must be in [-5, 1]");
-    check(c.critic_warmup_steps >= 0, m, "critic_warmup_steps", "must be >= 0");
+    bounded(m, "critic_warmup_steps", c.critic_warmup_steps, 0, 100000000);
     check(c.demo_episodes == 0 || cfg.algo == Algo::kPpo, m, "demo_episodes", "imitation trains a PPO policy (algo: ppo)");
     check(c.demo_episodes == 0 || cfg.env.control == ControlMode::kFull, m, "demo_episodes",
           "the experts drive the full control mode (env.control: full)");
@@ -254,16 +315,16 @@ TrainConfig parse_train_config(const std::string& text, const std::string& file)
   r.number("checkpoint_every_steps", every);
   r.number("log_every_steps", log);
   r.integer("stats_window_episodes", cfg.stats_window_episodes);
-  cfg.seed = static_cast<uint64_t>(seed);
-  cfg.total_steps = static_cast<int64_t>(total);
-  cfg.checkpoint_every_steps = static_cast<int64_t>(every);
-  cfg.log_every_steps = static_cast<int64_t>(log);
+  // Whole and within bounds before the casts (a cast beyond the range is undefined).
+  cfg.seed = static_cast<uint64_t>(whole(r, "seed", seed, 0, 9007199254740992.0));  // 2^53: exact in a double
+  cfg.total_steps = whole(r, "total_steps", total, 1, 1e12);
+  cfg.checkpoint_every_steps = whole(r, "checkpoint_every_steps", every, 1, 1e12);
+  cfg.log_every_steps = whole(r, "log_every_steps", log, 1, 1e12);
+  bounded(r, "stats_window_episodes", cfg.stats_window_episodes, 1, 100000);
   check(cfg.scenario_file.empty() != cfg.curriculum_file.empty(), r, "scenario",
         "give exactly one of 'scenario' and 'curriculum'");
-  check(cfg.envs >= 1, r, "envs", "must be >= 1");
-  check(cfg.threads >= 0, r, "threads", "must be >= 0 (0: one per core)");
-  check(cfg.total_steps >= 1, r, "total_steps", "must be >= 1");
-  check(cfg.checkpoint_every_steps >= 1, r, "checkpoint_every_steps", "must be >= 1");
+  bounded(r, "envs", cfg.envs, 1, 4096);
+  bounded(r, "threads", cfg.threads, 0, 256);  // 0: one per core
   check(cfg.algo != Algo::kPpo || cfg.ppo_buffer_size % cfg.envs == 0, r, "envs",
         "must divide ppo.buffer_size (" + std::to_string(cfg.ppo_buffer_size) + ")");
   cfg.ppo.rollout_steps = cfg.ppo_buffer_size / cfg.envs;

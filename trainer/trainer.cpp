@@ -118,15 +118,33 @@ TrainConfig checkpoint_config(const fs::path& run_dir, std::string* config_text)
 
 TrainConfig checkpoint_config(const std::string& state_json, const fs::path& run_dir, std::string* config_text) {
   const Json state = Json::parse(state_json);
-  std::string text, file;
+  const std::string where = state_file(run_dir);
+  std::string text, file, format, algo;
   int64_t total_steps = 0;
-  read_state_fields(state_file(run_dir), [&] {
+  read_state_fields(where, [&] {
+    format = state.at("format").get<std::string>();
+    algo = state.at("algo").get<std::string>();
     text = state.at("config_yaml").get<std::string>();
     file = state.at("config_file").get<std::string>();
-    total_steps = integer_at<int64_t>(state, "total_steps", state_file(run_dir));
+    total_steps = integer_at<int64_t>(state, "total_steps", where);
   });
+  if (format != "parkrl.checkpoint.v1") {
+    throw_input_error(where, 0, "format '" + format + "' is not parkrl.checkpoint.v1, the one this parkrl reads");
+  }
   if (config_text != nullptr) *config_text = text;
-  TrainConfig cfg = parse_train_config(text, file);
+  // The embedded run file is parsed as the file it came from (its relative
+  // paths resolve there), but its errors are state.json's: that is the text.
+  TrainConfig cfg;
+  try {
+    cfg = parse_train_config(text, file);
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    const size_t after = what.rfind(file, 0) == 0 ? what.find(": ", file.size()) : std::string::npos;
+    throw_input_error(where, 0, "config_yaml: " + (after == std::string::npos ? what : what.substr(after + 2)));
+  }
+  if (algo != to_string(cfg.algo)) {
+    throw_input_error(where, 0, "algo '" + algo + "' differs from its config_yaml's '" + to_string(cfg.algo) + "'");
+  }
   cfg.total_steps = total_steps;
   return cfg;
 }

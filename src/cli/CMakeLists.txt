@@ -11,6 +11,7 @@ add_library(parkrl_cli_lib
   eval_cmd.cpp
   render_cmd.cpp
   compare_cmd.cpp
+  tiers_cmd.cpp
   plan_cmd.cpp
 )
 target_link_libraries(parkrl_cli_lib PUBLIC parkrl_trainer parkrl_env parkrl_plan parkrl_sim_pcl parkrl_sim parkrl_scenario parkrl_render parkrl_sumo

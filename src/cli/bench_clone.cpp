@@ -7,10 +7,11 @@
 
 #include "core/error.h"
 #include "env/checked_generator.h"
+#include "env/held_out_seeds.h"
+#include "env/controller.h"
 #include "env/parking_env.h"
 #include "env/replan_teacher.h"
 #include "scenario/spec_yaml.h"
-#include "trainer/evaluate.h"
 #include "trainer/imitation.h"
 
 namespace parkrl {
@@ -20,16 +21,13 @@ namespace {
 // The policy alone (deterministic) on held-out scenarios: parked, collisions, timeouts.
 void report(const ImitationRound& round, Ppo& ppo, ParkingEnv& env, const ScenarioSampler& sampler,
             const CloneBenchConfig& c) {
-  std::vector<float> obs(env.spec().observation_size), act(env.spec().action_size);
+  std::vector<float> obs(env.spec().observation_size);
+  ObservationPolicy policy([&](const float* o, float* a) { ppo.act_deterministic(o, 1, a); });
   int parked = 0, collisions = 0, timeouts = 0;
   for (int i = 0; i < c.eval_episodes; ++i) {
     const uint64_t s = eval_scenario_seed(c.seed, i);
     env.reset_to(sampler.sample(s), s, obs.data());
-    StepResult r;
-    while (!r.terminated && !r.truncated) {
-      ppo.act_deterministic(obs.data(), 1, act.data());
-      r = env.step(act.data(), obs.data());
-    }
+    const StepResult r = rollout(env, policy, obs.data());
     parked += r.info.parked ? 1 : 0;
     collisions += r.info.collision || r.info.out_of_bounds ? 1 : 0;
     timeouts += r.truncated ? 1 : 0;
@@ -43,8 +41,11 @@ void report(const ImitationRound& round, Ppo& ppo, ParkingEnv& env, const Scenar
 }  // namespace
 
 int bench_clone(const CloneBenchConfig& c) {
-  if (c.demo_episodes < 1 || c.epochs < 1 || c.dagger_rounds < 0 || c.eval_episodes < 1 || c.max_steps < 1) {
-    throw InputError("bench clone: --episodes, --epochs, --eval-episodes and --max-steps must be >= 1, --dagger >= 0");
+  // The run file's bounds on the same counts (docs/input_limits.md, "Run files").
+  if (c.demo_episodes < 1 || c.demo_episodes > 100000 || c.epochs < 1 || c.epochs > 1000 || c.dagger_rounds < 0 ||
+      c.dagger_rounds > 100 || c.dagger_episodes < 1 || c.dagger_episodes > 100000) {
+    throw InputError("bench clone: --demos must be in [1, 100000], --epochs in [1, 1000], --dagger in [0, 100], "
+                     "--dagger-episodes in [1, 100000]");
   }
   // The imitation of `parkrl train` (trainer/imitation.h) on one spec.
   TrainConfig cfg;

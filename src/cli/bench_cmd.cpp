@@ -197,7 +197,23 @@ int bench_train(const BenchConfig& cfg) {
   return 0;
 }
 
+// The flags' bounds (docs/input_limits.md, "Flags"): a benchmark of no time
+// has no rate, and the counts bound the memory a benchmark allocates.
+void check_bench_flags(const BenchConfig& cfg) {
+  if (!(cfg.seconds > 0.0 && cfg.seconds <= 3600.0)) {
+    throw InputError("--seconds must be in (0, 3600], found " + std::to_string(cfg.seconds));
+  }
+  if (cfg.parked_cars < 0 || cfg.parked_cars > 20000) {
+    throw InputError("--parked-cars must be in [0, 20000], found " + std::to_string(cfg.parked_cars));
+  }
+  if (cfg.envs < 1 || cfg.envs > 4096) throw InputError("--envs must be in [1, 4096], found " + std::to_string(cfg.envs));
+  if (cfg.threads < 0 || cfg.threads > 256) {
+    throw InputError("--threads must be in [0, 256], found " + std::to_string(cfg.threads));
+  }
+}
+
 int run_bench(const BenchConfig& cfg) {
+  check_bench_flags(cfg);
   if (cfg.what == "train") return bench_train(cfg);
   if (cfg.what == "generate") return bench_generate(cfg);
   if (cfg.what == "sim") return bench_sim(cfg);

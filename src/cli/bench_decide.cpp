@@ -7,6 +7,8 @@
 
 #include "core/error.h"
 #include "env/checked_generator.h"
+#include "env/held_out_seeds.h"
+#include "env/controller.h"
 #include "env/observation.h"
 #include "env/parking_env.h"
 #include "plan/hybrid_astar.h"
@@ -25,6 +27,38 @@ using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
 constexpr uint64_t kEvalSeed = 1000;  // parkrl eval's default: the tiers table's scenarios
+
+// The policy as a controller that also times each decision as a car makes
+// it: a ray scan, the observation and one forward pass, on one core. The env
+// steps on its own observation (its scanner's noise stream), so the timed
+// copy changes nothing in the episode.
+class DecisionTimer : public Controller {
+ public:
+  DecisionTimer(LoadedPolicy& policy, const EnvConfig& env_cfg, RayScanner& scanner, std::vector<double>* decide_us)
+      : policy_(policy), env_cfg_(env_cfg), scanner_(scanner), decide_us_(decide_us) {}
+  void reset(const ParkingEnv&) override {}
+  void act(const ParkingEnv& env, const float* observation, float* action) override {
+    const int act_n = env.spec().action_size;
+    timed_obs_.resize(env.spec().observation_size);
+    timed_action_.resize(act_n);
+    const auto t0 = Clock::now();
+    scanner_.scan(env.world(), &scan_);
+    const ObservationInput in{&env.world().state(), &env.world().scenario().target, &scan_, &env.vehicle(), &env_cfg_,
+                              env.last_action().data(), act_n, &env.last_stop_pose()};
+    build_observation(env_cfg_.observation, in, timed_obs_.data());
+    policy_.agent->act_deterministic(timed_obs_.data(), 1, timed_action_.data());
+    decide_us_->push_back(1e6 * seconds_since(t0));
+    policy_.agent->act_deterministic(observation, 1, action);
+  }
+
+ private:
+  LoadedPolicy& policy_;
+  const EnvConfig& env_cfg_;
+  RayScanner& scanner_;
+  Scan scan_;
+  std::vector<float> timed_obs_, timed_action_;
+  std::vector<double>* decide_us_;
+};
 
 }  // namespace
 
@@ -52,30 +86,15 @@ int bench_decide(const std::string& checkpoint, const std::vector<std::string>& 
                        std::to_string(policy.observation_size));
     }
     RayScanner scanner(ray_layout_preset(env_cfg.sensor.empty() ? spec.sensor : env_cfg.sensor, file));
-    const int obs_n = env.spec().observation_size;
-    const int act_n = env.spec().action_size;
-    std::vector<float> obs(obs_n), timed_obs(obs_n), action(act_n), timed_action(act_n);
-    Scan scan;
+    std::vector<float> obs(env.spec().observation_size);
     std::vector<double> decide_us, plan_ms;
+    DecisionTimer timer(policy, env_cfg, scanner, &decide_us);
     int planned = 0;
     for (int i = 0; i < episodes; ++i) {
       const uint64_t scenario_seed = eval_scenario_seed(kEvalSeed, i);
       const Scenario sc = sampler->sample(scenario_seed);
       env.reset_to(sc, scenario_seed, obs.data());
-      StepResult r;
-      while (!r.terminated && !r.truncated) {
-        // A decision as a car makes it: scan, observe, one forward pass.
-        const auto t0 = Clock::now();
-        scanner.scan(env.world(), &scan);
-        const ObservationInput in{&env.world().state(), &env.world().scenario().target, &scan, &env.vehicle(), &env_cfg,
-                                  env.last_action().data(), act_n, &env.last_stop_pose()};
-        build_observation(env_cfg.observation, in, timed_obs.data());
-        policy.agent->act_deterministic(timed_obs.data(), 1, timed_action.data());
-        decide_us.push_back(1e6 * seconds_since(t0));
-        // The env steps on its own observation (its scanner's noise stream).
-        policy.agent->act_deterministic(obs.data(), 1, action.data());
-        r = env.step(action.data(), obs.data());
-      }
+      rollout(env, timer, obs.data());
       // The planner on the same scenario, grid heuristic and buckets included.
       const auto t0 = Clock::now();
       const HybridAStar planner(sc, env.vehicle());

@@ -22,5 +22,6 @@ CommandRun add_eval_command(CLI::App& app);
 CommandRun add_render_command(CLI::App& app);
 CommandRun add_compare_command(CLI::App& app);
 CommandRun add_plan_command(CLI::App& app);
+CommandRun add_tiers_command(CLI::App& app);
 
 }  // namespace parkrl

@@ -17,18 +17,15 @@
 #include "cli/commands.h"
 #include "cli/episode_caption.h"
 #include "core/error.h"
-#include "core/rng.h"
 #include "env/checked_generator.h"
+#include "env/held_out_seeds.h"
 #include "env/parking_env.h"
-#include "env/planner_driver.h"
+#include "env/builtin_controllers.h"
 #include "env/replan_teacher.h"
-#include "env/route_guide.h"
-#include "env/scripted_driver.h"
 #include "render/episode_view.h"
 #include "scenario/episode_json.h"
 #include "scenario/scenario_json.h"
 #include "scenario/spec_yaml.h"
-#include "trainer/evaluate.h"
 #include "trainer/stats/metrics.h"
 #include "trainer/stats/metrics_report.h"
 
@@ -49,27 +46,10 @@ struct DriveConfig {
   bool overwrite = false;
 };
 
-int run_drive(const DriveConfig& cfg) {
-  if (cfg.controller != "scripted" && cfg.controller != "random" && cfg.controller != "planner" && cfg.controller != "guide" &&
-      cfg.controller != "replan" && cfg.controller != "standstill") {
-    throw InputError("--controller: unknown controller '" + cfg.controller +
-                     "' (known: scripted, planner, guide, replan, standstill, random)");
-  }
-  const bool guide = cfg.controller == "guide";
-  const bool replan = cfg.controller == "replan" || cfg.controller == "standstill";  // the replan teacher
-  const bool plans = guide || cfg.controller == "planner";  // a Hybrid A* route, with its statistics
-  const bool reports_planning = plans || replan;
+// The env configuration of the flags (checked), and the controller.
+EnvConfig drive_env_config(const DriveConfig& cfg, const Controller& controller) {
   if (cfg.mode != "rarlap" && cfg.mode != "full") {
     throw InputError("--mode: unknown mode '" + cfg.mode + "' (known: rarlap, full)");
-  }
-  if (cfg.episodes < 1) throw InputError("--episodes must be >= 1, found " + std::to_string(cfg.episodes));
-  if (cfg.replan_every < 1 || cfg.replan_every > kMaxReplanEvery) {
-    throw InputError("--replan-every must be in [1, " + std::to_string(kMaxReplanEvery) + "], found " +
-                     std::to_string(cfg.replan_every));
-  }
-  if (reports_planning && cfg.mode != "full") {
-    throw InputError("--controller " + cfg.controller + " drives the full mode (steering and signed speed), not --mode " +
-                     cfg.mode);
   }
   const bool rarlap = cfg.mode == "rarlap";
   const RewardKind reward = parse_reward_kind(cfg.reward.empty() ? (rarlap ? "mar" : "pose") : cfg.reward, "--reward");
@@ -79,22 +59,67 @@ int run_drive(const DriveConfig& cfg) {
   } else {
     env_cfg.reward = reward;
   }
+  if (controller.plans() && rarlap) {
+    throw InputError("--controller " + cfg.controller + " drives the full mode (steering and signed speed), not --mode " +
+                     cfg.mode);
+  }
   if (cfg.max_steps < 0) throw InputError("--max-steps must be >= 0, found " + std::to_string(cfg.max_steps));
   if (cfg.max_steps > 0) env_cfg.max_steps = cfg.max_steps;
-  if (guide) env_cfg.observation = ObservationKind::kGuided;  // the env plans and tracks its route
-  auto sampler = std::make_shared<GeneratorSampler>(
-      make_generator(load_scenario_spec(cfg.scenario_file)));
+  if (cfg.controller == "guide") env_cfg.observation = ObservationKind::kGuided;  // the env plans and tracks its route
+  return env_cfg;
+}
+
+// Episode `ep`'s files: the episode as JSON and CSV, its scenario, its bird's-eye PNG.
+void write_episode_files(const StagedDir& out, int ep, const Episode& e, const Scenario& scenario,
+                         const std::string& controller) {
+  char name[32];
+  std::snprintf(name, sizeof(name), "episode_%03d", ep);
+  write_text(out.path() / (std::string(name) + ".json"), episode_to_json(e));
+  write_text(out.path() / (std::string(name) + ".csv"), episode_to_csv(e));
+  char scenario_name[32];
+  std::snprintf(scenario_name, sizeof(scenario_name), "scenario_%03d.json", ep);
+  write_text(out.path() / scenario_name, scenario_to_json(scenario));
+  write_png(draw_episode(scenario, e, EpisodeStyle{}, episode_caption(e, controller + "  ")),
+            (out.path() / (std::string(name) + ".png")).string());
+}
+
+// metrics.json and metrics.md (parkrl eval's format), and planner.json for a controller that plans.
+void write_drive_metrics(const StagedDir& out, const DriveConfig& cfg, const std::vector<EpisodeSummary>& summaries,
+                         const Controller& controller, double planning_s) {
+  const EvalMetrics m = compute_metrics(summaries, cfg.seed);
+  MetricsContext ctx;
+  ctx.run = cfg.controller + " controller";
+  ctx.scenario_file = cfg.scenario_file;
+  ctx.seed = cfg.seed;
+  ctx.control = cfg.mode;
+  write_text(out.path() / "metrics.json", metrics_to_json(m, summaries, ctx));
+  write_text(out.path() / "metrics.md", metrics_to_markdown(m, ctx));
+  if (controller.plans()) {
+    const nlohmann::ordered_json stats{{"format", "parkrl.planner_stats.v1"},
+                                       {"planning_time_ms_per_episode", 1e3 * planning_s / cfg.episodes}};
+    write_text(out.path() / "planner.json", stats.dump() + "\n");
+  }
+}
+
+int run_drive(const DriveConfig& cfg) {
+  if (cfg.episodes < 1) throw InputError("--episodes must be >= 1, found " + std::to_string(cfg.episodes));
+  if (cfg.replan_every < 1 || cfg.replan_every > kMaxReplanEvery) {
+    throw InputError("--replan-every must be in [1, " + std::to_string(kMaxReplanEvery) + "], found " +
+                     std::to_string(cfg.replan_every));
+  }
+  BuiltinControllerOptions options;  // the replan teachers' planning: the full mode env's guide settings
+  options.planning = EnvConfig{}.guide;
+  options.replan_every = cfg.replan_every;
+  options.seed = cfg.seed;
+  const std::unique_ptr<Controller> controller = make_builtin_controller(cfg.controller, options);
+  const EnvConfig env_cfg = drive_env_config(cfg, *controller);
+  auto sampler = std::make_shared<GeneratorSampler>(make_generator(load_scenario_spec(cfg.scenario_file)));
   ParkingEnv env(env_cfg, sampler, cfg.seed);
   env.set_recording(true);
-  ScriptedDriver driver;
-  PlannerDriver planner;
-  ReplanTeacher teacher(ReplanTeacherConfig{env_cfg.guide, cfg.replan_every, cfg.controller == "standstill"});
-  Rng random(cfg.seed);
   std::unique_ptr<StagedDir> out;
   if (!cfg.out_dir.empty()) out = std::make_unique<StagedDir>(cfg.out_dir, cfg.overwrite);
 
   std::vector<float> obs(env.spec().observation_size);
-  std::vector<float> action(env.spec().action_size);
   int successes = 0;
   double total_steps = 0.0;
   double planning_s = 0.0;  // the planner's search time, replans included
@@ -103,28 +128,7 @@ int run_drive(const DriveConfig& cfg) {
     // Held-out scenarios, the same that `parkrl eval --seed` draws.
     const uint64_t scenario_seed = eval_scenario_seed(cfg.seed, ep);
     env.reset_to(sampler->sample(scenario_seed), scenario_seed, obs.data());
-    if (cfg.controller == "planner") {
-      planner.plan(env);
-    } else if (replan) {
-      teacher.begin(env);
-    } else if (!guide) {
-      driver.plan(env);
-    }
-    StepResult r;
-    while (!r.terminated && !r.truncated) {
-      if (cfg.controller == "planner") {
-        planner.act(env, action.data());
-      } else if (guide) {
-        env.expert_action(action.data());
-      } else if (replan) {
-        teacher.act(env, action.data());
-      } else if (cfg.controller == "scripted") {
-        driver.act(env, action.data());
-      } else {
-        for (float& a : action) a = static_cast<float>(random.uniform(-1.0, 1.0));
-      }
-      r = env.step(action.data(), obs.data());
-    }
+    const StepResult r = rollout(env, *controller, obs.data());
     const Episode& e = env.episode();
     summaries.push_back(summarize(e));
     successes += r.info.success ? 1 : 0;
@@ -132,49 +136,18 @@ int run_drive(const DriveConfig& cfg) {
     std::printf("episode %3d  seed %20llu  %-13s  %4d steps  return %9.2f  position error %5.2f m  heading error %5.1f deg%s\n",
                 ep, static_cast<unsigned long long>(e.scenario_seed), to_string(e.outcome), r.info.episode_length,
                 e.episode_return, e.final_position_error_m, e.final_heading_error_deg, e.parked ? "  parked" : "");
-    if (plans) {
-      const double plan_s = guide ? env.guide()->planning_time_s() : planner.planning_time_s();
-      const PlanResult& p = guide ? env.guide()->last_plan() : planner.last_plan();
-      planning_s += plan_s;
-      std::printf("             plan: %s, %.1f m, %d cusps, %d expansions, %.1f ms in all, %d replans%s%s\n",
-                  p.found ? "found" : "no path", p.path.length_m, p.path.cusps, p.expansions, 1e3 * plan_s,
-                  guide ? env.guide()->replans() : planner.replans(), p.found ? "" : ": ", p.why_not.c_str());
+    if (controller->plans()) {
+      planning_s += controller->planning_time_s();
+      std::printf("             %s\n", controller->planning_note().c_str());
     }
-    if (replan) {
-      planning_s += teacher.planning_time_s();
-      std::printf("             replans: %d searches, %d found nothing, %.1f ms in all\n", teacher.plans(),
-                  teacher.failed_plans(), 1e3 * teacher.planning_time_s());
-    }
-    if (out) {
-      char name[32];
-      std::snprintf(name, sizeof(name), "episode_%03d", ep);
-      write_text(out->path() / (std::string(name) + ".json"), episode_to_json(e));
-      write_text(out->path() / (std::string(name) + ".csv"), episode_to_csv(e));
-      char scenario_name[32];
-      std::snprintf(scenario_name, sizeof(scenario_name), "scenario_%03d.json", ep);
-      write_text(out->path() / scenario_name, scenario_to_json(env.world().scenario()));
-      write_png(draw_episode(env.world().scenario(), e, EpisodeStyle{}, episode_caption(e, cfg.controller + "  ")),
-                (out->path() / (std::string(name) + ".png")).string());
-    }
+    if (out) write_episode_files(*out, ep, e, env.world().scenario(), cfg.controller);
   }
   std::printf("drive: %s controller, %s mode, %s reward: %d/%d successes (%.0f %%), %.1f steps per episode\n",
-              cfg.controller.c_str(), cfg.mode.c_str(), to_string(reward), successes, cfg.episodes,
+              cfg.controller.c_str(), cfg.mode.c_str(), to_string(env_cfg.reward), successes, cfg.episodes,
               100.0 * successes / cfg.episodes, total_steps / cfg.episodes);
-  if (reports_planning) std::printf("drive: planning %.1f ms per episode\n", 1e3 * planning_s / cfg.episodes);
+  if (controller->plans()) std::printf("drive: planning %.1f ms per episode\n", 1e3 * planning_s / cfg.episodes);
   if (out) {
-    const EvalMetrics m = compute_metrics(summaries, cfg.seed);
-    MetricsContext ctx;
-    ctx.run = cfg.controller + " controller";
-    ctx.scenario_file = cfg.scenario_file;
-    ctx.seed = cfg.seed;
-    ctx.control = cfg.mode;
-    write_text(out->path() / "metrics.json", metrics_to_json(m, summaries, ctx));
-    write_text(out->path() / "metrics.md", metrics_to_markdown(m, ctx));
-    if (reports_planning) {
-      const nlohmann::ordered_json stats{{"format", "parkrl.planner_stats.v1"},
-                                         {"planning_time_ms_per_episode", 1e3 * planning_s / cfg.episodes}};
-      write_text(out->path() / "planner.json", stats.dump() + "\n");
-    }
+    write_drive_metrics(*out, cfg, summaries, *controller, planning_s);
     out->commit();
     std::printf("wrote %s\n", cfg.out_dir.c_str());
   }

@@ -25,8 +25,10 @@ int main(int argc, char** argv) {
   add("eval", "evaluate a trained policy on held-out scenarios", parkrl::add_eval_command);
   add("render", "bird's-eye images, montages, overlays, videos and learning curves", parkrl::add_render_command);
   add("compare", "compare runs: Welch's t, Cohen's d, success differences, IQM", parkrl::add_compare_command);
-  add("drive", "drive a built-in controller (scripted, planner, guide, random) in the environment", parkrl::add_drive_command);
+  add("drive", "drive a built-in controller (scripted, planner, guide, replan, standstill, random) in the environment",
+      parkrl::add_drive_command);
   add("plan", "Hybrid A* paths for generated scenarios (path.json and a bird's-eye PNG)", parkrl::add_plan_command);
+  add("tiers", "the tiers table from tools/benchmark_tiers.sh's outputs (paired time to park)", parkrl::add_tiers_command);
   add("scan", "one range scan of a generated scenario, printed and saved as PCD", parkrl::add_scan_command);
   if (argc == 1) {  // no subcommand: say which there are
     std::cerr << app.help();

@@ -5,6 +5,9 @@ add_library(parkrl_env
   action_map.cpp
   parking_env.cpp
   vec_env.cpp
+  rollout.cpp
+  builtin_controllers.cpp
+  held_out_seeds.cpp
   scripted_driver.cpp
   route_guide.cpp
   planner_driver.cpp

@@ -13,7 +13,7 @@ class PlannerExpert : public Expert {
   explicit PlannerExpert(const PlannerDriverConfig& config) : driver_(config) {}
   void begin(const ParkingEnv& env) override { driver_.plan(env); }
   bool act(const ParkingEnv& env, float* action) override {
-    driver_.act(env, action);
+    driver_.act(env, nullptr, action);
     return true;
   }
 
@@ -28,33 +28,51 @@ class GuideExpert : public Expert {
   bool act(const ParkingEnv& env, float* action) override { return env.expert_action(action); }
 };
 
-// One episode from a reset of `env`: every decision the teacher labels is
+// A teacher's labelled driving: every decision the teacher labels is
 // appended to `obs_out` and `act_out` with the teacher's action (clipped to
 // the bounds); the teacher drives, unless there is a learner, which then
 // drives but where a draw below `beta` hands the decision to the teacher.
-// Returns whether the episode ended parked.
+class LabelledDriving : public Controller {
+ public:
+  LabelledDriving(Expert& teacher, const LearnerAct* learner, double beta, Rng* rng, std::vector<float>* obs_out,
+                  std::vector<float>* act_out)
+      : teacher_(teacher), learner_(learner), beta_(beta), rng_(rng), obs_out_(obs_out), act_out_(act_out) {}
+  void reset(const ParkingEnv& env) override {
+    teacher_.begin(env);
+    label_.assign(env.spec().action_size, 0.0f);
+  }
+  void act(const ParkingEnv& env, const float* observation, float* action) override {
+    const EnvSpec& spec = env.spec();
+    const bool labelled = teacher_.act(env, label_.data());
+    for (int a = 0; a < spec.action_size; ++a) label_[a] = std::clamp(label_[a], spec.action_low[a], spec.action_high[a]);
+    if (labelled) {
+      obs_out_->insert(obs_out_->end(), observation, observation + spec.observation_size);
+      act_out_->insert(act_out_->end(), label_.begin(), label_.end());
+    }
+    if (learner_ == nullptr || rng_->uniform(0.0, 1.0) < beta_) {
+      teacher_.drive(env, label_.data(), action);
+    } else {
+      (*learner_)(observation, action);
+    }
+  }
+
+ private:
+  Expert& teacher_;
+  const LearnerAct* learner_;
+  double beta_;
+  Rng* rng_;
+  std::vector<float>* obs_out_;
+  std::vector<float>* act_out_;
+  std::vector<float> label_;
+};
+
+// One labelled episode from a reset of `env`; returns whether it ended parked.
 bool labelled_episode(ParkingEnv& env, Expert& teacher, const LearnerAct* learner, double beta, Rng* rng,
                       std::vector<float>* obs_out, std::vector<float>* act_out) {
-  const EnvSpec& spec = env.spec();
-  std::vector<float> obs(spec.observation_size), label(spec.action_size), action(spec.action_size);
+  std::vector<float> obs(env.spec().observation_size);
   env.reset(obs.data());
-  teacher.begin(env);
-  StepResult r;
-  while (!r.terminated && !r.truncated) {
-    const bool labelled = teacher.act(env, label.data());
-    for (int a = 0; a < spec.action_size; ++a) label[a] = std::clamp(label[a], spec.action_low[a], spec.action_high[a]);
-    if (labelled) {
-      obs_out->insert(obs_out->end(), obs.begin(), obs.end());
-      act_out->insert(act_out->end(), label.begin(), label.end());
-    }
-    if (learner == nullptr || rng->uniform(0.0, 1.0) < beta) {
-      teacher.drive(env, label.data(), action.data());
-    } else {
-      (*learner)(obs.data(), action.data());
-    }
-    r = env.step(action.data(), obs.data());
-  }
-  return r.info.parked;
+  LabelledDriving driving(teacher, learner, beta, rng, obs_out, act_out);
+  return rollout(env, driving, obs.data()).info.parked;
 }
 
 }  // namespace

@@ -12,6 +12,7 @@
 
 #include "core/rng.h"
 
+#include "env/controller.h"
 #include "env/parking_env.h"
 #include "env/planner_driver.h"
 
@@ -52,7 +53,7 @@ std::unique_ptr<Expert> make_expert(const ParkingEnv& env, const PlannerDriverCo
 void collect_demonstrations(ParkingEnv& env, Expert& expert, int episodes, Demonstrations* out);
 
 // A learner's action for an observation (the policy being cloned).
-using LearnerAct = std::function<void(const float* observation, float* action)>;
+using LearnerAct = ObservationPolicyFn;
 
 // DAgger (Ross, Gordon and Bagnell 2011): `episodes` resets driven by the
 // learner, or by the expert with probability `beta` per decision; every

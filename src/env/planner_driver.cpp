@@ -1,8 +1,18 @@
 #include "env/planner_driver.h"
 
+#include <cstdio>
+
 #include "core/error.h"
 
 namespace parkrl {
+
+std::string describe_plan(const PlanResult& p, double planning_time_s, int replans) {
+  char line[160];
+  std::snprintf(line, sizeof(line), "plan: %s, %.1f m, %d cusps, %d expansions, %.1f ms in all, %d replans%s",
+                p.found ? "found" : "no path", p.path.length_m, p.path.cusps, p.expansions, 1e3 * planning_time_s, replans,
+                p.found ? "" : ": ");
+  return line + (p.found ? std::string() : p.why_not);
+}
 
 PlannerDriver::PlannerDriver(const PlannerDriverConfig& config) : config_(config) {}
 PlannerDriver::~PlannerDriver() = default;
@@ -26,7 +36,7 @@ bool PlannerDriver::replan(const ParkingEnv& env) {
   return last_.found;
 }
 
-void PlannerDriver::act(const ParkingEnv& env, float* action) {
+void PlannerDriver::act(const ParkingEnv& env, const float* /*observation*/, float* action) {
   const VehicleState& s = env.world().state();
   const double dt = env.config().control_period_s;
   if (!last_.found) {

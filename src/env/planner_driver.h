@@ -8,7 +8,9 @@
 #pragma once
 
 #include <memory>
+#include <string>
 
+#include "env/controller.h"
 #include "env/parking_env.h"
 #include "env/route_guide.h"
 #include "plan/hybrid_astar.h"
@@ -22,20 +24,28 @@ struct PlannerDriverConfig {
   int max_replans = 3;
 };
 
-class PlannerDriver {
+// One line on an episode's planning: the last plan (found or why not, its
+// length, cusps and expansions), the search time in all and the replans.
+std::string describe_plan(const PlanResult& last, double planning_time_s, int replans);
+
+class PlannerDriver : public Controller {
  public:
   explicit PlannerDriver(const PlannerDriverConfig& config = {});
-  ~PlannerDriver();
+  ~PlannerDriver() override;
 
   // Plans the env's current episode (call after each reset). Returns whether a path was found.
   bool plan(const ParkingEnv& env);
-  // The action for the env's current state (full mode: steering, speed).
+  void reset(const ParkingEnv& env) override { plan(env); }
+  // The action for the env's current state (full mode: steering, speed),
+  // from the car's state (the observation is not read; it may be null).
   // Without a path it stands still.
-  void act(const ParkingEnv& env, float* action);
+  void act(const ParkingEnv& env, const float* observation, float* action) override;
+
+  bool plans() const override { return true; }
+  double planning_time_s() const override { return planning_time_s_; }
+  std::string planning_note() const override { return describe_plan(last_, planning_time_s_, replans_); }
 
   const PlanResult& last_plan() const { return last_; }
-  // Planning time and expansions of this episode, replans included.
-  double planning_time_s() const { return planning_time_s_; }
   int replans() const { return replans_; }
   bool has_path() const { return last_.found; }
 

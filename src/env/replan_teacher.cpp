@@ -69,7 +69,7 @@ void ReplanTeacher::drive(const ParkingEnv& env, const float* label, float* acti
   }
   if (!driver_planned_) driver_->plan(env);
   driver_planned_ = true;
-  driver_->act(env, action);
+  driver_->act(env, nullptr, action);
 }
 
 bool ReplanTeacher::act(const ParkingEnv& env, float* action) {

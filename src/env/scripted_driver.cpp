@@ -59,7 +59,7 @@ void append_curve(std::vector<Vec2>* path, const Hermite& h) {
 
 }  // namespace
 
-void ScriptedDriver::plan(const ParkingEnv& env) {
+void ScriptedDriver::reset(const ParkingEnv& env) {
   const Scenario& sc = env.world().scenario();
   const VehicleParams& car = env.vehicle();
   const Pose2& start = sc.start;
@@ -109,7 +109,7 @@ void ScriptedDriver::plan(const ParkingEnv& env) {
   steer_command_rad_ = 0.0;
 }
 
-void ScriptedDriver::act(const ParkingEnv& env, float* action) {
+void ScriptedDriver::act(const ParkingEnv& env, const float* /*observation*/, float* action) {
   const VehicleState& s = env.world().state();
   const VehicleParams& car = env.vehicle();
   const EnvConfig& cfg = env.config();

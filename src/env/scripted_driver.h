@@ -8,16 +8,17 @@
 #include <vector>
 
 #include "core/geometry.h"
+#include "env/controller.h"
 #include "env/parking_env.h"
 
 namespace parkrl {
 
-class ScriptedDriver {
+class ScriptedDriver : public Controller {
  public:
-  // Plans the path of the env's current episode (call after each reset).
-  void plan(const ParkingEnv& env);
-  // The action for the env's current state (action_size values).
-  void act(const ParkingEnv& env, float* action);
+  // Plans the path of the env's current episode.
+  void reset(const ParkingEnv& env) override;
+  // The action for the env's current state (it reads the car's state, not the observation).
+  void act(const ParkingEnv& env, const float* observation, float* action) override;
   // The planned path of the body centre: start -> pre-entry pose -> slot centre.
   const std::vector<Vec2>& path_m() const { return path_m_; }
   double max_path_curvature_per_m() const { return max_curvature_per_m_; }

@@ -7,6 +7,7 @@
 
 #include <memory>
 
+#include "env/controller.h"
 #include "env/parking_env.h"
 #include "plan/hybrid_astar.h"
 #include "plan/path_tracker.h"
@@ -39,6 +40,25 @@ class ShotAssist {
   bool driving_ = false;
   int step_ = 0;
   int took_over_at_ = -1;
+};
+
+// A controller with the shot: `inner` drives until a shot is clear, the
+// shot from then on (inner is not asked again in that episode).
+class ShotAssisted : public Controller {
+ public:
+  explicit ShotAssisted(Controller& inner, const ShotAssistConfig& config = {}) : inner_(inner), assist_(config) {}
+  void reset(const ParkingEnv& env) override {
+    assist_.reset(env);
+    inner_.reset(env);
+  }
+  void act(const ParkingEnv& env, const float* observation, float* action) override {
+    if (!assist_.act(env, action)) inner_.act(env, observation, action);
+  }
+  const ShotAssist& assist() const { return assist_; }
+
+ private:
+  Controller& inner_;
+  ShotAssist assist_;
 };
 
 }  // namespace parkrl

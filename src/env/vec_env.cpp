@@ -30,7 +30,9 @@ template <typename F>
 void VecEnv::for_each_env(F&& f) {
   const int n = num_envs();
   std::vector<std::exception_ptr> errors(n);
-#pragma omp parallel for num_threads(threads_) schedule(static)
+  // Dynamic: an env that plans inside step holds only its own thread
+  // (docs/architecture.md, "Threads over envs"); each env writes its own slots.
+#pragma omp parallel for num_threads(threads_) schedule(dynamic, 1)
   for (int i = 0; i < n; ++i) {
     try {
       f(i);

@@ -106,6 +106,124 @@ void record_key_lines(const YAML::Node& node, const std::string& prefix, std::ma
 
 }  // namespace
 
+namespace {
+
+// A list of exactly n finite numbers; `shape` names them in the message
+// (each element is checked as a number, so "[1, x, 0]" names 'x').
+std::vector<double> number_list(MapReader& m, const std::string& key, size_t n, const std::string& shape) {
+  const YAML::Node p = m.node()[key];
+  if (!p.IsSequence() || p.size() != n) m.fail(p, key, "must be " + shape);
+  std::vector<double> v;
+  m.numbers(key, v);
+  return v;
+}
+
+// Slot sizes and their offset from the aisle.
+void read_slots(MapReader& m, SlotVariation& out) {
+  m.range("width_m", out.width_m);
+  m.range("length_m", out.length_m);
+  m.range("aisle_offset_m", out.aisle_offset_m);
+  check(!out.width_m || out.width_m->lo > 0.0, m, "width_m", "must be > 0");
+  check(!out.length_m || out.length_m->lo > 0.0, m, "length_m", "must be > 0");
+  if (out.width_m) check_within(m, "width_m", *out.width_m, 0.0, lim::kMaxSlotWidthM);
+  if (out.length_m) check_within(m, "length_m", *out.length_m, 0.0, lim::kMaxSlotLengthM);
+  check_within(m, "aisle_offset_m", out.aisle_offset_m, -lim::kMaxJitterM, lim::kMaxJitterM);
+}
+
+// Which slots are taken, and how.
+void read_occupancy(MapReader& m, OccupancySpec& out) {
+  m.choice("source", out.source,
+           {OccupancySource::kNone, OccupancySource::kRandom, OccupancySource::kPattern, OccupancySource::kSumo});
+  m.number("probability", out.probability);
+  m.range("count", out.count);
+  m.text("pattern", out.pattern);
+  m.map("demand", [&](MapReader& d) { read_demand(d, out.demand); });
+  check(out.probability >= 0.0 && out.probability <= 1.0, m, "probability", "must be in [0, 1]");
+  check(!out.count || out.count->lo >= 0.0, m, "count", "must be >= 0");
+  if (out.count) check_within(m, "count", *out.count, 0.0, sumo_limits::kMaxSlotsPerLot);
+  check(out.pattern.find_first_not_of("X.?") == std::string::npos, m, "pattern",
+        "may only hold 'X' (occupied), '.' (free) and '?' (random)");
+  check(out.source != OccupancySource::kPattern || !out.pattern.empty(), m, "pattern",
+        "is needed when source is pattern");
+}
+
+// The parked cars' sizes and how they stand in their slots.
+void read_parked_cars(MapReader& m, ParkedCarSpec& out) {
+  m.range("length_m", out.length_m);
+  m.range("width_m", out.width_m);
+  m.number("lateral_jitter_m", out.lateral_jitter_m);
+  m.number("longitudinal_jitter_m", out.longitudinal_jitter_m);
+  m.number("heading_jitter_deg", out.heading_jitter_deg);
+  m.number("flip_probability", out.flip_probability);
+  check(out.length_m.lo > 0.0 && out.width_m.lo > 0.0, m, "length_m", "sizes must be > 0");
+  check(out.flip_probability >= 0.0 && out.flip_probability <= 1.0, m, "flip_probability", "must be in [0, 1]");
+  check_within(m, "length_m", out.length_m, 0.0, lim::kMaxVehicleLengthM);
+  check_within(m, "width_m", out.width_m, 0.0, lim::kMaxVehicleWidthM);
+  check_within(m, "lateral_jitter_m", out.lateral_jitter_m, 0.0, lim::kMaxJitterM);
+  check_within(m, "longitudinal_jitter_m", out.longitudinal_jitter_m, 0.0, lim::kMaxJitterM);
+  check_within(m, "heading_jitter_deg", out.heading_jitter_deg, 0.0, lim::kMaxHeadingDeg);
+}
+
+// Loose obstacles in the lot.
+void read_obstacles(MapReader& m, ObstacleSpec& out) {
+  m.range("count", out.count);
+  m.range("size_m", out.size_m);
+  check(out.count.lo >= 0.0, m, "count", "must be >= 0");
+  check(out.size_m.lo > 0.0, m, "size_m", "must be > 0");
+  check_within(m, "count", out.count, 0.0, lim::kMaxObstacles);
+  check_within(m, "size_m", out.size_m, 0.0, lim::kMaxObstacleSizeM);
+}
+
+// Which free slot the car parks in.
+void read_target(MapReader& m, TargetSpec& out) {
+  m.choice("choose", out.choice, {TargetChoice::kAnyFree, TargetChoice::kNearest, TargetChoice::kId});
+  m.text("id", out.id);
+  check(out.choice != TargetChoice::kId || !out.id.empty(), m, "id", "is needed when choose is id");
+}
+
+// Where the car starts.
+void read_start(MapReader& m, StartSpec& out) {
+  m.choice("mode", out.mode, {StartMode::kLane, StartMode::kFixed, StartMode::kMarker, StartMode::kSlot});
+  m.range("distance_m", out.distance_m);
+  m.range("lateral_m", out.lateral_m);
+  if (m.has("pose")) {
+    const std::vector<double> v = number_list(m, "pose", 3, "[x_m, y_m, heading_deg]");
+    for (int i = 0; i < 2; ++i) check_within(m, "pose", v[i], -lim::kMaxCoordinateM, lim::kMaxCoordinateM);
+    check_within(m, "pose", v[2], -360.0, 360.0);
+    out.pose = {v[0], v[1], deg_to_rad(v[2])};
+  }
+  m.number("position_noise_m", out.position_noise_m);
+  m.number("heading_noise_deg", out.heading_noise_deg);
+  check_within(m, "distance_m", out.distance_m, -lim::kMaxDistanceM, lim::kMaxDistanceM);
+  check_within(m, "lateral_m", out.lateral_m, -lim::kMaxDistanceM, lim::kMaxDistanceM);
+  check_within(m, "position_noise_m", out.position_noise_m, 0.0, lim::kMaxJitterM);
+  check_within(m, "heading_noise_deg", out.heading_noise_deg, 0.0, lim::kMaxHeadingDeg);
+}
+
+// The paper's milestone.
+void read_milestone(MapReader& m, MilestoneSpec& out) {
+  m.choice("mode", out.mode, {MilestoneMode::kAuto, MilestoneMode::kMarker, MilestoneMode::kFixed});
+  if (m.has("point")) {
+    const std::vector<double> v = number_list(m, "point", 2, "[x_m, y_m]");
+    for (int i = 0; i < 2; ++i) check_within(m, "point", v[i], -lim::kMaxCoordinateM, lim::kMaxCoordinateM);
+    out.point_m = {v[0], v[1]};
+  }
+  m.number("radius_m", out.radius_m);
+  check(out.radius_m > 0.0, m, "radius_m", "must be > 0");
+  check_within(m, "radius_m", out.radius_m, 0.0, lim::kMaxDistanceM);
+}
+
+// The planner oracle that rejects scenarios without a path.
+void read_feasibility(MapReader& m, FeasibilitySpec& out) {
+  m.boolean("require_path", out.require_path);
+  m.number("margin_m", out.margin_m);
+  m.integer("max_expansions", out.max_expansions);
+  check(out.margin_m >= 0.0 && out.margin_m <= 0.5, m, "margin_m", "must be in [0, 0.5]");
+  check_within(m, "max_expansions", out.max_expansions, 1, lim::kMaxExpansions);
+}
+
+}  // namespace
+
 ScenarioSpec parse_scenario_spec(const std::string& yaml_text, const std::string& file) {
   const YAML::Node root = parse_yaml(yaml_text, file);
   if (!root || root.IsNull()) throw_input_error(file, 0, "empty scenario file");
@@ -130,111 +248,22 @@ ScenarioSpec parse_scenario_spec(const std::string& yaml_text, const std::string
   resolve(spec.lot.dir);
   resolve(spec.lot.net_file);
   resolve(spec.lot.additional_file);
-  r.map("slots", [&](MapReader& m) {
-    m.range("width_m", spec.slots.width_m);
-    m.range("length_m", spec.slots.length_m);
-    m.range("aisle_offset_m", spec.slots.aisle_offset_m);
-    check(!spec.slots.width_m || spec.slots.width_m->lo > 0.0, m, "width_m", "must be > 0");
-    check(!spec.slots.length_m || spec.slots.length_m->lo > 0.0, m, "length_m", "must be > 0");
-    if (spec.slots.width_m) check_within(m, "width_m", *spec.slots.width_m, 0.0, lim::kMaxSlotWidthM);
-    if (spec.slots.length_m) check_within(m, "length_m", *spec.slots.length_m, 0.0, lim::kMaxSlotLengthM);
-    check_within(m, "aisle_offset_m", spec.slots.aisle_offset_m, -lim::kMaxJitterM, lim::kMaxJitterM);
-  });
-  r.map("occupancy", [&](MapReader& m) {
-    m.choice("source", spec.occupancy.source,
-             {OccupancySource::kNone, OccupancySource::kRandom, OccupancySource::kPattern, OccupancySource::kSumo});
-    m.number("probability", spec.occupancy.probability);
-    m.range("count", spec.occupancy.count);
-    m.text("pattern", spec.occupancy.pattern);
-    m.map("demand", [&](MapReader& d) { read_demand(d, spec.occupancy.demand); });
-    check(spec.occupancy.probability >= 0.0 && spec.occupancy.probability <= 1.0, m, "probability", "must be in [0, 1]");
-    check(!spec.occupancy.count || spec.occupancy.count->lo >= 0.0, m, "count", "must be >= 0");
-    if (spec.occupancy.count) check_within(m, "count", *spec.occupancy.count, 0.0, sumo_limits::kMaxSlotsPerLot);
-    check(spec.occupancy.pattern.find_first_not_of("X.?") == std::string::npos, m, "pattern",
-          "may only hold 'X' (occupied), '.' (free) and '?' (random)");
-    check(spec.occupancy.source != OccupancySource::kPattern || !spec.occupancy.pattern.empty(), m, "pattern",
-          "is needed when source is pattern");
-  });
-  r.map("parked_cars", [&](MapReader& m) {
-    ParkedCarSpec& c = spec.parked_cars;
-    m.range("length_m", c.length_m);
-    m.range("width_m", c.width_m);
-    m.number("lateral_jitter_m", c.lateral_jitter_m);
-    m.number("longitudinal_jitter_m", c.longitudinal_jitter_m);
-    m.number("heading_jitter_deg", c.heading_jitter_deg);
-    m.number("flip_probability", c.flip_probability);
-    check(c.length_m.lo > 0.0 && c.width_m.lo > 0.0, m, "length_m", "sizes must be > 0");
-    check(c.flip_probability >= 0.0 && c.flip_probability <= 1.0, m, "flip_probability", "must be in [0, 1]");
-    check_within(m, "length_m", c.length_m, 0.0, lim::kMaxVehicleLengthM);
-    check_within(m, "width_m", c.width_m, 0.0, lim::kMaxVehicleWidthM);
-    check_within(m, "lateral_jitter_m", c.lateral_jitter_m, 0.0, lim::kMaxJitterM);
-    check_within(m, "longitudinal_jitter_m", c.longitudinal_jitter_m, 0.0, lim::kMaxJitterM);
-    check_within(m, "heading_jitter_deg", c.heading_jitter_deg, 0.0, lim::kMaxHeadingDeg);
-  });
-  r.map("obstacles", [&](MapReader& m) {
-    m.range("count", spec.obstacles.count);
-    m.range("size_m", spec.obstacles.size_m);
-    check(spec.obstacles.count.lo >= 0.0, m, "count", "must be >= 0");
-    check(spec.obstacles.size_m.lo > 0.0, m, "size_m", "must be > 0");
-    check_within(m, "count", spec.obstacles.count, 0.0, lim::kMaxObstacles);
-    check_within(m, "size_m", spec.obstacles.size_m, 0.0, lim::kMaxObstacleSizeM);
-  });
-  r.map("target", [&](MapReader& m) {
-    m.choice("choose", spec.target.choice, {TargetChoice::kAnyFree, TargetChoice::kNearest, TargetChoice::kId});
-    m.text("id", spec.target.id);
-    check(spec.target.choice != TargetChoice::kId || !spec.target.id.empty(), m, "id", "is needed when choose is id");
-  });
-  r.map("start", [&](MapReader& m) {
-    m.choice("mode", spec.start.mode, {StartMode::kLane, StartMode::kFixed, StartMode::kMarker, StartMode::kSlot});
-    m.range("distance_m", spec.start.distance_m);
-    m.range("lateral_m", spec.start.lateral_m);
-    if (m.has("pose")) {
-      const YAML::Node p = m.take("pose");
-      std::vector<double> v;
-      if (!p.IsSequence() || p.size() != 3 || !YAML::convert<std::vector<double>>::decode(p, v)) {
-        m.fail(p, "pose", "must be [x_m, y_m, heading_deg]");
-      }
-      for (int i = 0; i < 2; ++i) check_within(m, "pose", v[i], -lim::kMaxCoordinateM, lim::kMaxCoordinateM);
-      check_within(m, "pose", v[2], -360.0, 360.0);
-      spec.start.pose = {v[0], v[1], deg_to_rad(v[2])};
-    }
-    m.number("position_noise_m", spec.start.position_noise_m);
-    m.number("heading_noise_deg", spec.start.heading_noise_deg);
-    check_within(m, "distance_m", spec.start.distance_m, -lim::kMaxDistanceM, lim::kMaxDistanceM);
-    check_within(m, "lateral_m", spec.start.lateral_m, -lim::kMaxDistanceM, lim::kMaxDistanceM);
-    check_within(m, "position_noise_m", spec.start.position_noise_m, 0.0, lim::kMaxJitterM);
-    check_within(m, "heading_noise_deg", spec.start.heading_noise_deg, 0.0, lim::kMaxHeadingDeg);
-  });
+  r.map("slots", [&](MapReader& m) { read_slots(m, spec.slots); });
+  r.map("occupancy", [&](MapReader& m) { read_occupancy(m, spec.occupancy); });
+  r.map("parked_cars", [&](MapReader& m) { read_parked_cars(m, spec.parked_cars); });
+  r.map("obstacles", [&](MapReader& m) { read_obstacles(m, spec.obstacles); });
+  r.map("target", [&](MapReader& m) { read_target(m, spec.target); });
+  r.map("start", [&](MapReader& m) { read_start(m, spec.start); });
   if (spec.target.choice == TargetChoice::kNearest && spec.start.mode == StartMode::kLane) {
     r.fail(root["target"], "target.choose", "nearest needs start.mode fixed or marker (the start is drawn from the target in lane mode)");
   }
-  r.map("milestone", [&](MapReader& m) {
-    m.choice("mode", spec.milestone.mode, {MilestoneMode::kAuto, MilestoneMode::kMarker, MilestoneMode::kFixed});
-    if (m.has("point")) {
-      const YAML::Node p = m.take("point");
-      std::vector<double> v;
-      if (!p.IsSequence() || p.size() != 2 || !YAML::convert<std::vector<double>>::decode(p, v)) {
-        m.fail(p, "point", "must be [x_m, y_m]");
-      }
-      for (int i = 0; i < 2; ++i) check_within(m, "point", v[i], -lim::kMaxCoordinateM, lim::kMaxCoordinateM);
-      spec.milestone.point_m = {v[0], v[1]};
-    }
-    m.number("radius_m", spec.milestone.radius_m);
-    check(spec.milestone.radius_m > 0.0, m, "radius_m", "must be > 0");
-    check_within(m, "radius_m", spec.milestone.radius_m, 0.0, lim::kMaxDistanceM);
-  });
+  r.map("milestone", [&](MapReader& m) { read_milestone(m, spec.milestone); });
   r.text("vehicle", spec.vehicle);
   r.text("sensor", spec.sensor);
   r.choice("direction", spec.direction, {ParkingDirection::kForward, ParkingDirection::kReverse, ParkingDirection::kEither});
   r.integer("max_attempts", spec.max_attempts);
   check_within(r, "max_attempts", spec.max_attempts, 1, lim::kMaxAttempts);
-  r.map("feasibility", [&](MapReader& m) {
-    m.boolean("require_path", spec.feasibility.require_path);
-    m.number("margin_m", spec.feasibility.margin_m);
-    m.integer("max_expansions", spec.feasibility.max_expansions);
-    check(spec.feasibility.margin_m >= 0.0 && spec.feasibility.margin_m <= 0.5, m, "margin_m", "must be in [0, 0.5]");
-    check_within(m, "max_expansions", spec.feasibility.max_expansions, 1, lim::kMaxExpansions);
-  });
+  r.map("feasibility", [&](MapReader& m) { read_feasibility(m, spec.feasibility); });
   r.finish();
   return spec;
 }

@@ -18,3 +18,6 @@ add_executable(parkrl_bench_plan plan_bench.cpp)
 target_link_libraries(parkrl_bench_plan PRIVATE parkrl_plan benchmark::benchmark_main)
 target_compile_definitions(parkrl_bench_plan PRIVATE PARKRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_include_directories(parkrl_bench_plan PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+
+add_executable(parkrl_bench_sumo sumo_bench.cpp)
+target_link_libraries(parkrl_bench_sumo PRIVATE parkrl_sumo benchmark::benchmark_main)

@@ -34,4 +34,19 @@ if [[ $code -ne 2 || "$err" != "$want" ]]; then echo "FAIL exists: exit $code, g
 if [[ $(stat -c %Y "$tmp/d/episode_000.json") != "$before" || ! -e "$tmp/d/episode_001.json" ]]; then
   echo "FAIL exists: the saved folder was touched"; fail=1
 fi
+# The tiers table from drive outputs laid out as tools/benchmark_tiers.sh lays them.
+for c in scripted planner; do
+  "$parkrl" drive --controller "$c" --scenario scenarios/bay_easy.yaml --episodes 2 --out "$tmp/tiers/bay_easy/$c" >/dev/null
+done
+table=$("$parkrl" tiers --dir "$tmp/tiers" --episodes 2 --seed 1 bay_easy 2>&1)
+code=$?
+if [[ $code -ne 0 ]] || ! grep -q '^| bay_easy | planner | 100 (100-100) | 0 (0-0) | 0 (0-0) |.* ms planning |$' <<<"$table" ||
+   ! grep -q '^| bay_easy | scripted | 100 (100-100) |' "$tmp/tiers/table.md"; then
+  echo "FAIL tiers: exit $code, '$table'"; fail=1
+fi
+err=$("$parkrl" tiers --dir "$tmp/none" bay_easy 2>&1 >/dev/null)
+code=$?
+if [[ $code -ne 2 || "$err" != "parkrl: error: --dir: $tmp/none: not a folder" ]]; then
+  echo "FAIL tiers without a folder: exit $code, '$err'"; fail=1
+fi
 exit $fail

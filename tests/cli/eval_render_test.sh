@@ -50,9 +50,13 @@ check '[[ -s $tmp/render_ck/episode_001.png && -s $tmp/render_ck/montage.png ]]'
 "$parkrl" render --curves "tiny=$tmp/run/progress.csv" "$tmp/run/progress.csv" --out "$tmp/curves" > /dev/null
 check '[[ -s $tmp/curves/learning_curves.png ]]' "learning curves"
 
-# compare: two groups, the table and the test line.
-out=$("$parkrl" compare "a=$tmp/eval/metrics.json" "b=$tmp/eval_b/metrics.json" "c=$tmp/run/progress.csv" --out "$tmp/compare.md")
-check 'grep -q "| a vs b |" "$tmp/compare.md" && grep -q "| a vs c |" "$tmp/compare.md"' "compare table: $out"
+# compare: two groups, the table and the test line; training logs among themselves.
+out=$("$parkrl" compare "a=$tmp/eval/metrics.json" "b=$tmp/eval_b/metrics.json" --out "$tmp/compare.md")
+check 'grep -q "| a vs b |" "$tmp/compare.md"' "compare table: $out"
+out=$("$parkrl" compare "c=$tmp/run/progress.csv" "d=$tmp/run/progress.csv")
+check 'grep -q "| c vs d |" <<<"$out"' "compare training logs: $out"
+err=$(expect_error "$parkrl" compare "a=$tmp/eval/metrics.json" "c=$tmp/run/progress.csv")
+check '[[ "$err" == "parkrl: error: $tmp/run/progress.csv: a training log compared with metrics files ($tmp/eval/metrics.json); compare one kind: metrics.json files or progress.csv files" ]]' "compare of two kinds: '$err'"
 
 # Bad input.
 err=$(expect_error "$parkrl" eval --checkpoint "$tmp/nothing" --scenario "$src/scenarios/rarlap.yaml")

@@ -54,4 +54,17 @@ err=$("$parkrl" drive --controller replan --replan-every 0 2>&1 >/dev/null)
 if [[ $? -ne 2 || "$err" != "parkrl: error: --replan-every must be in [1, 100], found 0" ]]; then
   echo "FAIL drive replan-every: '$err'"; fail=1
 fi
+# Benchmark flags beyond their bounds: one line, exit 2, before any work.
+bench_error() {
+  local want=$1 err code
+  shift
+  err=$("$parkrl" bench "$@" 2>&1 >/dev/null)
+  code=$?
+  if [[ $code -ne 2 || "$err" != "parkrl: error: $want" ]]; then echo "FAIL bench $*: exit $code, '$err'"; fail=1; fi
+}
+bench_error "--seconds must be in (0, 3600], found 0.000000" env --seconds 0
+bench_error "--parked-cars must be in [0, 20000], found -3" sim --parked-cars -3
+bench_error "--envs must be in [1, 4096], found 100000000" env --envs 100000000
+bench_error "bench clone: --demos must be in [1, 100000], --epochs in [1, 1000], --dagger in [0, 100], --dagger-episodes in [1, 100000]" \
+  clone --demos 0
 exit $fail

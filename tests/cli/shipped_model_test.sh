@@ -1,7 +1,11 @@
 #!/usr/bin/env bash
 # The shipped learned parker (models/guided_parker) loads with today's code
 # (its observation layout is the env's) and parks from the aisle lane of an
-# empty lot; a checkpoint whose weights were cut short is a one-line error.
+# empty lot; on held-out scenarios of bay_normal and parallel_normal (a seed
+# the tiers table does not use) it parks at least 18 of 20, where the same
+# env with an untrained network (one PPO update from its initialisation, no
+# imitation) parks fewer than 4: the network, not the route alone, parks.
+# A checkpoint whose weights were cut short is a one-line error.
 . "$(dirname "${BASH_SOURCE[0]}")/common.sh" "$@"
 cd "$src"
 out=$("$parkrl" eval --checkpoint models/guided_parker --scenario scenarios/bay_easy.yaml --episodes 3 --seed 1000 \
@@ -9,6 +13,25 @@ out=$("$parkrl" eval --checkpoint models/guided_parker --scenario scenarios/bay_
 code=$?
 if [[ $code -ne 0 ]] || ! printf '%s\n' "$out" | grep -q 'success 100.00'; then
   echo "FAIL shipped model: exit $code: $out"; fail=1
+fi
+# success_of CHECKPOINT TIER: the eval's success in % (an integer), on 20 episodes of seed 77.
+success_of() {
+  "$parkrl" eval --checkpoint "$1" --scenario "scenarios/$2.yaml" --episodes 20 --seed 77 --deterministic 2>&1 |
+    sed -n 's/.*deterministic actions): success \([0-9]*\)\..*/\1/p'
+}
+for tier in bay_normal parallel_normal; do
+  got=$(success_of models/guided_parker "$tier")
+  if [[ -z "$got" || "$got" -lt 90 ]]; then echo "FAIL shipped model on $tier: ${got:-no result} % of 20"; fail=1; fi
+done
+# The shipped run's network and env, untrained: its config without the imitation block, one PPO update.
+sed -e '/^imitation:/,/^[a-z]/{/^imitation:/d;/^ /d}' -e 's|^curriculum: .*|scenario: '"$src"'/scenarios/bay_normal.yaml|' \
+  -e 's/^envs: .*/envs: 2/' -e 's/^total_steps: .*/total_steps: 1/' -e 's/^checkpoint_every_steps: .*/checkpoint_every_steps: 1/' \
+  -e 's/^log_every_steps: .*/log_every_steps: 1/' models/guided_parker/config.yaml >"$tmp/untrained.yaml"
+if ! "$parkrl" train --config "$tmp/untrained.yaml" --out "$tmp/untrained" >/dev/null 2>&1; then
+  echo "FAIL untrained run: $(cat "$tmp/untrained.yaml")"; fail=1
+else
+  got=$(success_of "$tmp/untrained" bay_normal)
+  if [[ -z "$got" || "$got" -ge 20 ]]; then echo "FAIL untrained network on bay_normal: ${got:-no result} % of 20"; fail=1; fi
 fi
 cp -r models/guided_parker "$tmp/cut"
 truncate -s 1000 "$tmp/cut/checkpoint/model.safetensors"

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # parkrl train end to end: SIGINT writes a checkpoint and exits 0; --resume
 # finishes the run; a truncated checkpoint is refused (exit 2, one line);
-# a diverging run stops with a clear error and keeps its last checkpoint;
+# a learning rate that would diverge is refused when the run file is read;
 # eval reads the checkpoint.
 . "$(dirname "${BASH_SOURCE[0]}")/common.sh" "$@"
 cat > "$tmp/run.yaml" <<YAML
@@ -65,17 +65,13 @@ fi
 err=$("$parkrl" eval --checkpoint "$tmp/broken" --scenario "$src/scenarios/rarlap.yaml" 2>&1 >/dev/null)
 if [[ $? -ne 2 || "$err" != "$want"* ]]; then echo "FAIL eval truncated: got '$err'"; fail=1; fi
 
-# Divergence: a learning rate of 1e30 blows the weights up within a few updates.
-sed -e 's/hidden_units: 16}/hidden_units: 16, learning_rate: 1.0e30}/' -e 's/checkpoint_every_steps: 1000000000/checkpoint_every_steps: 256/' \
-  "$tmp/run.yaml" > "$tmp/nan.yaml"
-err=$("$parkrl" train --config "$tmp/nan.yaml" --out "$tmp/nan" --steps 20000 2>&1 >/dev/null)
+# Divergence (the guard itself is tested in tests/trainer/train_test.cpp):
+# the learning rate that blew the weights up is now refused when read.
+sed -e 's/hidden_units: 16}/hidden_units: 16, learning_rate: 1.0e30}/' "$tmp/run.yaml" > "$tmp/nan.yaml"
+err=$("$parkrl" train --config "$tmp/nan.yaml" --out "$tmp/nan" 2>&1 >/dev/null)
 code=$?
-if [[ $code -ne 1 || "$err" != *"is not finite; training stopped, the last good checkpoint is kept in $tmp/nan/checkpoint" ]]; then
-  echo "FAIL nan: exit $code, got '$err'"; fail=1
-fi
-if ! "$parkrl" eval --checkpoint "$tmp/nan" --scenario "$src/scenarios/rarlap.yaml" --episodes 1 > /dev/null 2>&1; then
-  echo "FAIL nan: the last good checkpoint does not load"; fail=1
-fi
+want="parkrl: error: $tmp/nan.yaml:5: key 'ppo.learning_rate': must be in [0, 1] (docs/input_limits.md), found 1e+30"
+if [[ $code -ne 2 || "$err" != "$want" || -e "$tmp/nan" ]]; then echo "FAIL nan: exit $code, got '$err'"; fail=1; fi
 err=$("$parkrl" train --config "$tmp/run.yaml" --reward win --out "$tmp/bad" 2>&1 >/dev/null)
 if [[ $? -ne 2 || "$err" != "parkrl: error: --reward: unknown reward 'win' (known: gor, dpr, mar, pose)" || -e "$tmp/bad" ]]; then
   echo "FAIL bad reward: got '$err'"; fail=1

@@ -27,16 +27,12 @@ int planner_parks(const std::string& spec_file, int episodes) {
   auto owned = full_env(spec_file, 600, 5);
   ParkingEnv& env = *owned;
   PlannerDriver driver;
-  std::vector<float> obs(env.spec().observation_size), action(env.spec().action_size);
+  std::vector<float> obs(env.spec().observation_size);
   int parked = 0;
   for (int ep = 0; ep < episodes; ++ep) {
     env.reset(obs.data());
-    EXPECT_TRUE(driver.plan(env)) << spec_file << " episode " << ep << ": " << driver.last_plan().why_not;
-    StepResult r;
-    while (!r.terminated && !r.truncated) {
-      driver.act(env, action.data());
-      r = env.step(action.data(), obs.data());
-    }
+    const StepResult r = rollout(env, driver, obs.data());
+    EXPECT_TRUE(driver.has_path()) << spec_file << " episode " << ep << ": " << driver.last_plan().why_not;
     EXPECT_TRUE(r.info.parked) << spec_file << " episode " << ep << " collision " << r.info.collision;
     parked += r.info.parked;
   }
@@ -83,16 +79,18 @@ TEST(CheckedGenerator, TheOracleRejectsAnUnreachableTargetAndTheGeneratorRedraws
 TEST(ShotAssist, TakesOverWhenAShotIsClearAndParks) {
   auto owned = full_env("scenarios/bay_easy.yaml", 600, 3);
   ParkingEnv& env = *owned;
-  std::vector<float> obs(env.spec().observation_size), action(env.spec().action_size);
+  std::vector<float> obs(env.spec().observation_size);
   env.reset(obs.data());
-  ShotAssist assist;
-  assist.reset(env);
-  StepResult r;
-  while (!r.terminated && !r.truncated) {
-    if (!assist.act(env, action.data())) std::fill(action.begin(), action.end(), 0.0f);  // a policy that stands still
-    r = env.step(action.data(), obs.data());
-  }
-  EXPECT_EQ(assist.took_over_at_step(), 0);
+  // A policy that stands still, asked until the shot takes the wheel.
+  int policy_decisions = 0;
+  ObservationPolicy stand([&](const float*, float* a) {
+    ++policy_decisions;
+    std::fill(a, a + env.spec().action_size, 0.0f);
+  });
+  ShotAssisted assisted(stand);
+  const StepResult r = rollout(env, assisted, obs.data());
+  EXPECT_EQ(assisted.assist().took_over_at_step(), 0);
+  EXPECT_EQ(policy_decisions, 0) << "the shot keeps the wheel once it has it";
   EXPECT_TRUE(r.info.parked);
 }
 

@@ -17,16 +17,10 @@ int scripted_successes(const EnvConfig& cfg, const std::string& spec_file, int e
   ParkingEnv env(cfg, sampler, 42);
   ScriptedDriver driver;
   std::vector<float> obs(env.spec().observation_size);
-  std::vector<float> action(env.spec().action_size);
   int successes = 0;
   for (int ep = 0; ep < episodes; ++ep) {
     env.reset(obs.data());
-    driver.plan(env);
-    StepResult r;
-    while (!r.terminated && !r.truncated) {
-      driver.act(env, action.data());
-      r = env.step(action.data(), obs.data());
-    }
+    const StepResult r = rollout(env, driver, obs.data());
     successes += r.info.success;
     if (expect_parked) {
       EXPECT_TRUE(r.info.parked) << spec_file << " episode " << ep;

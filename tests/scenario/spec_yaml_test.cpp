@@ -82,6 +82,13 @@ TEST(SpecYaml, WrongTypeNamesValue) {
             "s.yaml:3: key 'obstacles.count': must be a number, found 'many'");
   EXPECT_EQ(message_of("lot: {dir: x}\ndirection: sideways\n"),
             "s.yaml:2: key 'direction': must be one of forward, reverse, either, found 'sideways'");
+  // A list element that is not a number is named (yaml-cpp's "bad conversion" before).
+  EXPECT_EQ(message_of("lot: {dir: x}\nstart: {mode: fixed, pose: [1, abc, 0]}\n"),
+            "s.yaml:2: key 'start.pose': must be a number, found 'abc'");
+  EXPECT_EQ(message_of("lot: {dir: x}\nmilestone: {point: [1, [2]]}\n"),
+            "s.yaml:2: key 'milestone.point': must be a number, found 'a list'");
+  EXPECT_EQ(message_of("lot: {dir: x}\nstart: {mode: fixed, pose: [1, 2]}\n"),
+            "s.yaml:2: key 'start.pose': must be [x_m, y_m, heading_deg]");
 }
 
 TEST(SpecYaml, MissingLotAndBadRange) {

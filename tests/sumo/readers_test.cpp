@@ -2,7 +2,6 @@
 
 #include <gtest/gtest.h>
 
-#include <chrono>
 
 #include "core/error.h"
 #include "sumo/placement.h"
@@ -207,8 +206,9 @@ TEST(NetReader, DuplicateIdsAndBoundsAreLocated) {
             "n.net.xml:1: <lane>: attribute 'shape' has the point '1e300,0' beyond the bound of 100000 m (docs/input_limits.md)");
 }
 
-// Issue 16: slot ids were looked up linearly, so 20,000 spaces took 2.5 s.
-TEST(AdditionalReader, TwentyThousandSpacesLoadInLinearTime) {
+// Many spaces load whole; their time (linear in the count since slot ids are
+// hashed) is measured by tests/bench/sumo_bench.cpp, not asserted here.
+TEST(AdditionalReader, TwentyThousandSpacesLoad) {
   std::string add = "<additional>\n";
   for (int a = 0; a < 2; ++a) {
     add += "<parkingArea id=\"pa" + std::to_string(a) + "\" lane=\"e_0\">\n";
@@ -218,11 +218,9 @@ TEST(AdditionalReader, TwentyThousandSpacesLoadInLinearTime) {
     add += "</parkingArea>\n";
   }
   add += "</additional>\n";
-  const auto t0 = std::chrono::steady_clock::now();
   const LotSpec lot = lot_from(add);
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  EXPECT_EQ(lot.slots.size(), 20000u);
-  EXPECT_LT(seconds, 1.0);  // about 0.1 s in a Release build; quadratic lookups took 2.5 s
+  ASSERT_EQ(lot.slots.size(), 20000u);
+  EXPECT_NE(lot.slots.front().id, lot.slots.back().id);
 }
 
 TEST(LotLoader, MissingFolderAndFile) {

@@ -112,10 +112,23 @@ TEST(CurriculumTest, BadCurriculaNameTheKey) {
   EXPECT_EQ(test::message_of([&] { parse_curriculum("lessons:\n  - name: a\n    scenario: bay.yaml\n    treshold: 1\n", file); }),
             file + ":4: key 'lessons[0].treshold': is not a known key");
   EXPECT_EQ(test::message_of([&] { parse_curriculum("lessons: []\n", file); }), file + ":1: key 'lessons': must be a non-empty list");
+  // An override's error is the curriculum file's, at its `set:` line.
   EXPECT_EQ(test::message_of([&] {
               parse_curriculum("lessons:\n  - name: a\n    scenario: bay.yaml\n    set: {ocupancy: 1}\n", file);
-            }).find("key 'ocupancy': is not a known key") != std::string::npos,
-            true);
+            }),
+            file + ":4: lesson 'a' set: key 'ocupancy': is not a known key");
+  EXPECT_EQ(test::message_of([&] {
+              parse_curriculum("lessons:\n  - name: a\n    scenario: bay.yaml\n    set:\n      obstacles: {count: 1e9}\n", file);
+            }),
+            file + ":5: lesson 'a' set: key 'obstacles.count': must be in [0, 1000] (docs/input_limits.md), found 1000000000");
+  EXPECT_EQ(test::message_of([&] { parse_curriculum("lessons:\n  - name: a\n    scenario: bay.yaml\n    set: 3\n", file); }),
+            file + ":4: key 'lessons[0].set': must be a mapping of scenario keys to override");
+  EXPECT_EQ(test::message_of([&] {
+              parse_curriculum("lessons:\n  - name: a\n    scenario: bay.yaml\n    target_success: 1.5\n", file);
+            }),
+            file + ":4: key 'lessons[0].target_success': must be in [0, 1]");
+  EXPECT_EQ(test::message_of([&] { parse_curriculum("warmup_episodes: -4\nlessons:\n  - name: a\n    scenario: bay.yaml\n", file); }),
+            file + ":1: key 'warmup_episodes': must be in [0, 1000000000] (docs/input_limits.md), found -4");
   EXPECT_EQ(test::message_of([&] {
               Curriculum c(parse_curriculum(
                   "lessons:\n  - name: a\n    scenario: bay.yaml\n  - name: b\n    scenario: bay.yaml\n    set: {sensor: lidar64}\n",

@@ -108,9 +108,9 @@ TEST(Imitation, ConfigurationErrorsNameTheKey) {
   EXPECT_EQ(test::message_of([&] { parse_train_config(base + "imitation: {demo_episodes: 5}\n", "run.yaml"); }),
             "run.yaml:4: key 'imitation.demo_episodes': imitation trains a PPO policy (algo: ppo)");
   EXPECT_EQ(test::message_of([] { parse_train_config("scenario: a.yaml\nimitation: {dagger_epochs: 0}\n", "run.yaml"); }),
-            "run.yaml:2: key 'imitation.dagger_epochs': must be >= 1");
+            "run.yaml:2: key 'imitation.dagger_epochs': must be in [1, 1000] (docs/input_limits.md), found 0");
   EXPECT_EQ(test::message_of([] { parse_train_config("scenario: a.yaml\nimitation: {critic_warmup_steps: -1}\n", "run.yaml"); }),
-            "run.yaml:2: key 'imitation.critic_warmup_steps': must be >= 0");
+            "run.yaml:2: key 'imitation.critic_warmup_steps': must be in [0, 100000000] (docs/input_limits.md), found -1");
   EXPECT_EQ(parse_train_config("scenario: a.yaml\nimitation: {critic_warmup_steps: 8192}\n", "run.yaml").imitation.critic_warmup_steps,
             8192);
   EXPECT_EQ(test::message_of([] { parse_train_config("scenario: a.yaml\nenv: {observation: seen}\n", "run.yaml"); }),

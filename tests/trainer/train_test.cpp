@@ -7,11 +7,15 @@
 
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <set>
+
+#include <nlohmann/json.hpp>
 
 #include "test_paths.h"
 #include "scenario/spec_yaml.h"
 #include "trainer/curriculum.h"
+#include "env/held_out_seeds.h"
 #include "trainer/evaluate.h"
 #include "trainer/io/checkpoint.h"
 
@@ -95,11 +99,70 @@ TEST(TrainTest, ARunFolderIsNotReplacedWithoutOverwrite) {
   EXPECT_TRUE(fs::exists(temp("keep") / "checkpoint" / "model.safetensors"));
 }
 
+// A diverging run (a learning rate far beyond what a run file may give, set
+// here on the parsed configuration) stops before anything non-finite is
+// saved, says so, and keeps its last good checkpoint, which loads.
+TEST(TrainTest, ADivergingRunStopsAndKeepsItsLastGoodCheckpoint) {
+  const std::string text = tiny_run_yaml("ppo");
+  TrainConfig cfg = parse_train_config(text, test::source_path("scenarios/runs/tiny.yaml"));
+  cfg.ppo.learning_rate = Schedule{Schedule::Kind::kConstant, 1e30, 1e30};
+  cfg.total_steps = 20000;
+  TrainOptions opt;
+  opt.out_dir = temp("diverging");
+  opt.overwrite = true;
+  opt.config_text = text;
+  std::string message;
+  try {
+    train(cfg, opt);
+  } catch (const std::runtime_error& e) {
+    message = e.what();
+  }
+  const std::string tail = "is not finite; training stopped, the last good checkpoint is kept in " +
+                           (temp("diverging") / "checkpoint").string();
+  ASSERT_GE(message.size(), tail.size()) << message;
+  EXPECT_EQ(message.substr(message.size() - tail.size()), tail);
+  const LoadedPolicy policy = load_policy(temp("diverging"));
+  EXPECT_TRUE(policy.agent->finite());
+}
+
+// What a checkpoint holds is checked when it is loaded, not only its bytes:
+// weights that are not numbers (under a valid CRC), a format of another
+// version, an algorithm that is not its configuration's, and a broken
+// configuration inside state.json, which is named as state.json's.
+TEST(TrainTest, ACheckpointsContentIsCheckedWhenLoaded) {
+  const fs::path dir = temp("content");
+  run("ppo", dir);
+  const Checkpoint good = load_checkpoint(dir);
+  const std::string state_file_name = (dir / "checkpoint" / "state.json").string();
+  auto with_state = [&](const std::string& key, const std::function<std::string(std::string)>& change) {
+    nlohmann::json state = nlohmann::json::parse(good.state_json);
+    state[key] = change(state.at(key).get<std::string>());
+    save_checkpoint(dir, good.tensors, state.dump(1));
+    return test::message_of([&] { load_policy(dir); });
+  };
+  EXPECT_EQ(with_state("format", [](std::string) { return "parkrl.checkpoint.v9"; }),
+            state_file_name + ": format 'parkrl.checkpoint.v9' is not parkrl.checkpoint.v1, the one this parkrl reads");
+  EXPECT_EQ(with_state("algo", [](std::string) { return "sac"; }),
+            state_file_name + ": algo 'sac' differs from its config_yaml's 'ppo'");
+  EXPECT_EQ(with_state("config_yaml", [](std::string yaml) { return yaml.replace(yaml.find("name:"), 5, "nmae:"); }),
+            state_file_name + ": config_yaml: key 'nmae': is not a known key");
+  TensorMap poisoned = good.tensors;
+  Tensor& first = poisoned.begin()->second;
+  std::vector<float> values = first.as_f32();
+  values[0] = std::numeric_limits<float>::quiet_NaN();
+  first = Tensor::f32(first.shape, values.data());
+  save_checkpoint(dir, poisoned, good.state_json);
+  EXPECT_EQ(test::message_of([&] { load_policy(dir); }),
+            (dir / "checkpoint" / "model.safetensors").string() + ": holds weights that are not finite (NaN or inf)");
+  save_checkpoint(dir, good.tensors, good.state_json);
+  EXPECT_NO_THROW(load_policy(dir));
+}
+
 TEST(TrainConfigTest, ErrorsNameTheFileLineAndKey) {
   EXPECT_EQ(test::message_of([] { parse_train_config("name: x\nalgo: dqn\nscenario: a.yaml\n", "run.yaml"); }),
             "run.yaml:2: key 'algo': must be one of ppo, sac, found 'dqn'");
   EXPECT_EQ(test::message_of([] { parse_train_config("scenario: a.yaml\nppo: {epochs: 0}\n", "run.yaml"); }),
-            "run.yaml:2: key 'ppo.epochs': must be >= 1");
+            "run.yaml:2: key 'ppo.epochs': must be in [1, 1000] (docs/input_limits.md), found 0");
   EXPECT_EQ(test::message_of([] { parse_train_config("scenario: a.yaml\nppo: {learnig_rate: 1}\n", "run.yaml"); }),
             "run.yaml:2: key 'ppo.learnig_rate': is not a known key");
   EXPECT_EQ(test::message_of([] { parse_train_config("scenario: a.yaml\nenvs: 3\n", "run.yaml"); }),
@@ -114,6 +177,31 @@ TEST(TrainConfigTest, ErrorsNameTheFileLineAndKey) {
             "run.yaml:2: key 'ppo.action_clip': must be in (0, 10]");
   EXPECT_EQ(test::message_of([] { parse_train_config("scenario: a.yaml\nppo: {init: xavier}\n", "run.yaml"); }),
             "run.yaml:2: key 'ppo.init': must be one of cleanrl, mlagents, found 'xavier'");
+  // Every count bounds its work, and values that mean nothing are refused
+  // before any work (docs/input_limits.md, "Run files").
+  const std::pair<std::string, std::string> bounds[] = {
+      {"log_every_steps: 0", "run.yaml:2: key 'log_every_steps': must be in [1, 1000000000000] (docs/input_limits.md), found 0"},
+      {"seed: -1", "run.yaml:2: key 'seed': must be in [0, 9007199254740992] (docs/input_limits.md), found -1"},
+      {"seed: 1.5", "run.yaml:2: key 'seed': must be a whole number, found 1.5"},
+      {"seed: 1e30", "run.yaml:2: key 'seed': must be in [0, 9007199254740992] (docs/input_limits.md), found 1e+30"},
+      {"stats_window_episodes: 0", "run.yaml:2: key 'stats_window_episodes': must be in [1, 100000] (docs/input_limits.md), found 0"},
+      {"ppo: {hidden_units: 1000000}", "run.yaml:2: key 'ppo.hidden_units': must be in [1, 4096] (docs/input_limits.md), found 1000000"},
+      {"ppo: {buffer_size: 2000000000}", "run.yaml:2: key 'ppo.buffer_size': must be in [1, 1000000] (docs/input_limits.md), found 2000000000"},
+      {"ppo: {learning_rate: 1e300}", "run.yaml:2: key 'ppo.learning_rate': must be in [0, 1] (docs/input_limits.md), found 1e+300"},
+      {"ppo: {adam_eps: 0}", "run.yaml:2: key 'ppo.adam_eps': must be above 0 (docs/input_limits.md), found 0"},
+      {"ppo: {clip: -0.2}", "run.yaml:2: key 'ppo.clip': must be in [0, 10] (docs/input_limits.md), found -0.2"},
+      {"ppo: {max_grad_norm: -1}", "run.yaml:2: key 'ppo.max_grad_norm': must be in [0, 1000000] (docs/input_limits.md), found -1"},
+      {"sac: {learning_starts: -5}", "run.yaml:2: key 'sac.learning_starts': must be in [0, 10000000] (docs/input_limits.md), found -5"},
+      {"env: {max_steps: 100000000}", "run.yaml:2: key 'env.max_steps': must be in [1, 100000] (docs/input_limits.md), found 100000000"},
+      {"env: {sim: {substeps: 100000}}", "run.yaml:2: key 'env.sim.substeps': must be in [1, 1000] (docs/input_limits.md), found 100000"},
+      {"env: {control_period_s: 0}", "run.yaml:2: key 'env.control_period_s': must be above 0 (docs/input_limits.md), found 0"},
+      {"env: {parking: {min_inside_fraction: -0.5}}", "run.yaml:2: key 'env.parking.min_inside_fraction': must be in [0, 1] (docs/input_limits.md), found -0.5"},
+      {"imitation: {dagger_rounds: 1000000}", "run.yaml:2: key 'imitation.dagger_rounds': must be in [0, 100] (docs/input_limits.md), found 1000000"},
+      {"envs: 100000", "run.yaml:2: key 'envs': must be in [1, 4096] (docs/input_limits.md), found 100000"},
+  };
+  for (const auto& [line, want] : bounds) {
+    EXPECT_EQ(test::message_of([&] { parse_train_config("scenario: a.yaml\n" + line + "\n", "run.yaml"); }), want) << line;
+  }
   // Every shipped run and hyperparameter file reads.
   for (const auto& f : fs::directory_iterator(test::source_path("scenarios/runs"))) {
     EXPECT_NO_THROW(load_train_config(f.path().string())) << f.path();

@@ -56,8 +56,17 @@ LabelledPath parse_labelled_path(const std::string& arg) {
 
 std::vector<RunGroup> group_run_files(const std::vector<std::string>& args) {
   std::vector<RunGroup> groups;
+  // One kind of sample for all: per-episode returns of an evaluation and the
+  // logged window means of training are different quantities.
+  auto is_log = [](const std::string& path) { return std::filesystem::path(path).extension() == ".csv"; };
+  const std::string first = args.empty() ? std::string() : parse_labelled_path(args.front()).path;
   for (const std::string& arg : args) {
     const LabelledPath run = parse_labelled_path(arg);
+    if (is_log(run.path) != is_log(first)) {
+      throw InputError(run.path + ": a " + (is_log(run.path) ? "training log" : "metrics file") + " compared with " +
+                       (is_log(first) ? "training logs" : "metrics files") + " (" + first +
+                       "); compare one kind: metrics.json files or progress.csv files");
+    }
     MetricsFile f = load_run_file(run.path);
     auto it = std::find_if(groups.begin(), groups.end(), [&](const RunGroup& g) { return g.label == run.label; });
     if (it == groups.end()) {

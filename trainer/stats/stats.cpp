@@ -26,6 +26,12 @@ double sample_std(std::span<const double> x) {
   return std::sqrt(ss / static_cast<double>(x.size() - 1));
 }
 
+Interval normal_mean_ci(std::span<const double> x, double z) {
+  const double m = mean(x);
+  const double half = x.size() < 2 ? 0.0 : z * sample_std(x) / std::sqrt(static_cast<double>(x.size()));
+  return {m - half, m + half};
+}
+
 namespace {
 
 // Percentiles of sorted bootstrap statistics (linear interpolation, as numpy).

@@ -23,6 +23,10 @@ Interval bootstrap_mean_ci(std::span<const double> x, double level, int resample
 Interval bootstrap_difference_ci(std::span<const double> a, std::span<const double> b, double level, int resamples,
                                  uint64_t seed);
 
+// The normal interval of the mean, mean +- z * sd / sqrt(n) (z = 1.96 for
+// 95 %); the mean alone for n < 2.
+Interval normal_mean_ci(std::span<const double> x, double z);
+
 struct WelchTest {
   double t = 0.0;
   double df = 0.0;   // Welch-Satterthwaite degrees of freedom

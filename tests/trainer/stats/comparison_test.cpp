@@ -57,6 +57,15 @@ TEST(Comparison, GroupsPoolTheirRunsAndTheDifferenceHasTheRightSign) {
   EXPECT_NE(md.find("| good vs bad |"), std::string::npos) << md;
 }
 
+TEST(Comparison, AMetricsFileIsNotComparedWithATrainingLog) {
+  const auto dir = test::temp_dir("comparison_kinds");
+  const std::string metrics = write_run(dir / "a", {1, 2});
+  const std::string log = (dir / "b" / "progress.csv").string();
+  EXPECT_EQ(test::message_of([&] { group_run_files({metrics, log}); }),
+            log + ": a training log compared with metrics files (" + metrics +
+                "); compare one kind: metrics.json files or progress.csv files");
+}
+
 TEST(Comparison, AMissingFileIsBadInputNamingIt) {
   const std::string missing = (test::temp_dir("comparison_missing") / "nothing.json").string();
   EXPECT_NE(test::message_of([&] { group_run_files({missing}); }).find(missing), std::string::npos);

@@ -126,5 +126,16 @@ TEST(Stats, InterquartileMeanAndBootstrap) {
   EXPECT_GT(d.lo, 0.0);
 }
 
+TEST(Stats, NormalIntervalOfTheMean) {
+  // mean 2, sd 1 (n - 1), n 4: 2 +- 1.96 / 2.
+  const Interval i = normal_mean_ci(std::vector<double>{1, 2, 2, 3}, 1.96);
+  const double sd = std::sqrt(2.0 / 3.0);
+  EXPECT_NEAR(i.lo, 2.0 - 1.96 * sd / 2.0, 1e-12);
+  EXPECT_NEAR(i.hi, 2.0 + 1.96 * sd / 2.0, 1e-12);
+  const Interval one = normal_mean_ci(std::vector<double>{5}, 1.96);
+  EXPECT_EQ(one.lo, 5.0);
+  EXPECT_EQ(one.hi, 5.0);
+}
+
 }  // namespace
 }  // namespace parkrl

@@ -1,0 +1,28 @@
+// The tiers table (tools/benchmark_tiers.sh): from a folder of `parkrl
+// drive` and `parkrl eval` outputs, one row per tier and controller
+// (success, collision and timeout with their intervals, path, gears, steps,
+// compute), the paired time to park of the policy against the planner, and
+// the oracle's share of scenarios without a path. A tier whose episodes are
+// all the same problem (every controller's episodes identical: a fixed
+// scene such as the paper's) is reported as one scene, without intervals.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace parkrl {
+
+struct TiersTableOptions {
+  std::string dir;                 // DIR/<tier>/<controller>/metrics.json, planner.json; DIR/<tier>/policy_time.json, oracle.log
+  std::vector<std::string> tiers;  // in table order; tiers without outputs are left out
+  int episodes = 100;              // as run (for the header)
+  uint64_t seed = 1000;
+  std::string checkpoint;          // the policy's run folder, empty without one
+  int max_steps = 600;             // the built-in controllers' decision limit
+};
+
+// The Markdown. InputError naming the file for a malformed output.
+std::string tiers_table_markdown(const TiersTableOptions& options);
+
+}  // namespace parkrl
