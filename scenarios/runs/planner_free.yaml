@@ -7,7 +7,8 @@
 # teacher's episodes, then two DAgger rounds on the learner's own; episodes
 # over 4 lanes on both cores. PPO's single update with a tiny learning rate
 # only writes the checkpoint: the measured policy is the imitated one.
-# Measured: it does not park yet (2 % on bay_normal).
+# Measured: it does not park yet (2 % on bay_normal); PPO from a larger clone
+# does (scenarios/runs/planner_free_ppo.yaml, models/planner_free).
 name: planner_free
 algo: ppo
 scenario: ../bay_normal.yaml
