@@ -14,7 +14,7 @@ add_library(parkrl_rl
 target_link_libraries(parkrl_rl PUBLIC parkrl_core Eigen3::Eigen PRIVATE OpenMP::OpenMP_CXX)
 target_include_directories(parkrl_rl PUBLIC ${PROJECT_SOURCE_DIR})
 
-# Data-parallel training over MPI (issue 7): built when MPI is found and
+# Data-parallel training over MPI: built when MPI is found and
 # PARKRL_MPI is on; without it the single-process program is the same.
 if(PARKRL_MPI AND MPI_CXX_FOUND)
   target_sources(parkrl_rl PRIVATE rl/mpi_communicator.cpp)

@@ -82,12 +82,11 @@ CurriculumSpec parse_curriculum(const std::string& text, const std::string& file
     const std::string spec_path =
         (std::filesystem::path(file).parent_path() / scenario).lexically_normal().string();
     const std::string spec_text = read_text_file(spec_path);
-    YAML::Node spec_node = parse_yaml(spec_text, spec_path);
     lesson.spec = parse_scenario_spec(spec_text, spec_path);  // the spec's own errors at its own lines
     if (l.has("set")) {
       const YAML::Node set = l.take("set");
       if (!set.IsMap()) l.fail(set, "set", "must be a mapping of scenario keys to override");
-      spec_node = merged(spec_node, set);
+      YAML::Node spec_node = merged(parse_yaml(spec_text, spec_path), set);
       spec_node["name"] = lesson.name;
       // Relative lot paths resolve against the spec file's folder. An
       // error the override brings in is the curriculum file's, at `set:`
@@ -97,10 +96,7 @@ CurriculumSpec parse_curriculum(const std::string& text, const std::string& file
       try {
         lesson.spec = parse_scenario_spec(emitted.c_str(), spec_path);
       } catch (const InputError& e) {
-        const std::string what = e.what();
-        const size_t after = what.find(": ", spec_path.size());  // past "spec_path:LINE"
-        throw_input_error(file, set.Mark().line + 1,
-                          "lesson '" + lesson.name + "' set: " + (after == std::string::npos ? what : what.substr(after + 2)));
+        throw_input_error(file, set.Mark().line + 1, "lesson '" + lesson.name + "' set: " + unlocated(e.what(), spec_path));
       }
     }
     lesson.spec.name = lesson.name;

@@ -110,7 +110,7 @@ void save_run_checkpoint(const fs::path& run, const TrainConfig& cfg, const std:
   const std::vector<std::string> parts = comm.size() > 1 ? comm.gather(mine, 0) : std::vector<std::string>{};
   if (!comm.root()) return;
   Json state = rank_state(agent, env);
-  state["format"] = "parkrl.checkpoint.v1";
+  state["format"] = kCheckpointFormat;
   state["algo"] = to_string(cfg.algo);
   state["step"] = counters.steps;
   state["total_steps"] = cfg.total_steps;

@@ -28,6 +28,13 @@ const char* to_string(ImitationTeacher t);
 
 // The most envs imitation's episodes may be split over.
 constexpr int kMaxImitationLanes = 64;
+// Bounds that the run file and `parkrl bench`'s flags share (docs/input_limits.md).
+constexpr int kMaxEnvs = 4096;
+constexpr int kMaxThreads = 256;
+constexpr int kMaxDemoEpisodes = 100000;
+constexpr int kMaxImitationEpochs = 1000;
+constexpr int kMaxDaggerRounds = 100;
+constexpr int kMaxDaggerEpisodes = 100000;
 
 // Imitation of the planner before reinforcement learning (trainer/imitation.h):
 // behaviour cloning on the expert's demonstrations, then DAgger rounds. PPO only.

@@ -283,15 +283,15 @@ TrainConfig parse_train_config(const std::string& text, const std::string& file)
     m.number("learning_rate", c.learning_rate);
     m.number("log_std_after", c.log_std_after);
     m.integer("critic_warmup_steps", c.critic_warmup_steps);
-    bounded(m, "demo_episodes", c.demo_episodes, 0, 100000);  // 0: no imitation
+    bounded(m, "demo_episodes", c.demo_episodes, 0, kMaxDemoEpisodes);  // 0: no imitation
     check(c.replan_every >= 1 && c.replan_every <= kMaxReplanEvery, m, "replan_every",
           "must be in [1, " + std::to_string(kMaxReplanEvery) + "]");
     check(c.lanes >= 1 && c.lanes <= kMaxImitationLanes, m, "lanes",
           "must be in [1, " + std::to_string(kMaxImitationLanes) + "]");
-    bounded(m, "epochs", c.epochs, 1, 1000);
-    bounded(m, "dagger_rounds", c.dagger_rounds, 0, 100);
-    bounded(m, "dagger_episodes", c.dagger_episodes, 1, 100000);
-    bounded(m, "dagger_epochs", c.dagger_epochs, 1, 1000);
+    bounded(m, "epochs", c.epochs, 1, kMaxImitationEpochs);
+    bounded(m, "dagger_rounds", c.dagger_rounds, 0, kMaxDaggerRounds);
+    bounded(m, "dagger_episodes", c.dagger_episodes, 1, kMaxDaggerEpisodes);
+    bounded(m, "dagger_epochs", c.dagger_epochs, 1, kMaxImitationEpochs);
     check(c.first_round_beta >= 0.0 && c.first_round_beta <= 1.0, m, "first_round_beta", "must be in [0, 1]");
     bounded(m, "learning_rate", c.learning_rate, 0.0, 1.0, true);
     check(c.log_std_after >= -5.0 && c.log_std_after <= 1.0, m, "log_std_after", "must be in [-5, 1]");
@@ -323,8 +323,8 @@ TrainConfig parse_train_config(const std::string& text, const std::string& file)
   bounded(r, "stats_window_episodes", cfg.stats_window_episodes, 1, 100000);
   check(cfg.scenario_file.empty() != cfg.curriculum_file.empty(), r, "scenario",
         "give exactly one of 'scenario' and 'curriculum'");
-  bounded(r, "envs", cfg.envs, 1, 4096);
-  bounded(r, "threads", cfg.threads, 0, 256);  // 0: one per core
+  bounded(r, "envs", cfg.envs, 1, kMaxEnvs);
+  bounded(r, "threads", cfg.threads, 0, kMaxThreads);  // 0: one per core
   check(cfg.algo != Algo::kPpo || cfg.ppo_buffer_size % cfg.envs == 0, r, "envs",
         "must divide ppo.buffer_size (" + std::to_string(cfg.ppo_buffer_size) + ")");
   cfg.ppo.rollout_steps = cfg.ppo_buffer_size / cfg.envs;

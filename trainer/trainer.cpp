@@ -128,8 +128,8 @@ TrainConfig checkpoint_config(const std::string& state_json, const fs::path& run
     file = state.at("config_file").get<std::string>();
     total_steps = integer_at<int64_t>(state, "total_steps", where);
   });
-  if (format != "parkrl.checkpoint.v1") {
-    throw_input_error(where, 0, "format '" + format + "' is not parkrl.checkpoint.v1, the one this parkrl reads");
+  if (format != kCheckpointFormat) {
+    throw_input_error(where, 0, "format '" + format + "' is not " + kCheckpointFormat + ", the one this parkrl reads");
   }
   if (config_text != nullptr) *config_text = text;
   // The embedded run file is parsed as the file it came from (its relative
@@ -138,9 +138,7 @@ TrainConfig checkpoint_config(const std::string& state_json, const fs::path& run
   try {
     cfg = parse_train_config(text, file);
   } catch (const InputError& e) {
-    const std::string what = e.what();
-    const size_t after = what.rfind(file, 0) == 0 ? what.find(": ", file.size()) : std::string::npos;
-    throw_input_error(where, 0, "config_yaml: " + (after == std::string::npos ? what : what.substr(after + 2)));
+    throw_input_error(where, 0, "config_yaml: " + unlocated(e.what(), file));
   }
   if (algo != to_string(cfg.algo)) {
     throw_input_error(where, 0, "algo '" + algo + "' differs from its config_yaml's '" + to_string(cfg.algo) + "'");

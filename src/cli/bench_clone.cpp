@@ -13,6 +13,7 @@
 #include "env/replan_teacher.h"
 #include "scenario/spec_yaml.h"
 #include "trainer/imitation.h"
+#include "trainer/train_config.h"
 
 namespace parkrl {
 
@@ -42,10 +43,12 @@ void report(const ImitationRound& round, Ppo& ppo, ParkingEnv& env, const Scenar
 
 int bench_clone(const CloneBenchConfig& c) {
   // The run file's bounds on the same counts (docs/input_limits.md, "Run files").
-  if (c.demo_episodes < 1 || c.demo_episodes > 100000 || c.epochs < 1 || c.epochs > 1000 || c.dagger_rounds < 0 ||
-      c.dagger_rounds > 100 || c.dagger_episodes < 1 || c.dagger_episodes > 100000) {
-    throw InputError("bench clone: --demos must be in [1, 100000], --epochs in [1, 1000], --dagger in [0, 100], "
-                     "--dagger-episodes in [1, 100000]");
+  if (c.demo_episodes < 1 || c.demo_episodes > kMaxDemoEpisodes || c.epochs < 1 || c.epochs > kMaxImitationEpochs ||
+      c.dagger_rounds < 0 || c.dagger_rounds > kMaxDaggerRounds || c.dagger_episodes < 1 ||
+      c.dagger_episodes > kMaxDaggerEpisodes) {
+    throw InputError("bench clone: --demos must be in [1, " + std::to_string(kMaxDemoEpisodes) + "], --epochs in [1, " +
+                     std::to_string(kMaxImitationEpochs) + "], --dagger in [0, " + std::to_string(kMaxDaggerRounds) +
+                     "], --dagger-episodes in [1, " + std::to_string(kMaxDaggerEpisodes) + "]");
   }
   // The imitation of `parkrl train` (trainer/imitation.h) on one spec.
   TrainConfig cfg;

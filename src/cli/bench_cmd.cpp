@@ -22,6 +22,7 @@
 #include "scenario/spec_yaml.h"
 #include "scenario/vehicle_presets.h"
 #include "sim/bench_drive.h"
+#include "sumo/input_limits.h"
 #include "trainer/agent.h"
 #include "trainer/parking_batch_env.h"
 #include "trainer/rl/communicator.h"
@@ -203,12 +204,15 @@ void check_bench_flags(const BenchConfig& cfg) {
   if (!(cfg.seconds > 0.0 && cfg.seconds <= 3600.0)) {
     throw InputError("--seconds must be in (0, 3600], found " + std::to_string(cfg.seconds));
   }
-  if (cfg.parked_cars < 0 || cfg.parked_cars > 20000) {
-    throw InputError("--parked-cars must be in [0, 20000], found " + std::to_string(cfg.parked_cars));
+  if (cfg.parked_cars < 0 || cfg.parked_cars > sumo_limits::kMaxSlotsPerLot) {
+    throw InputError("--parked-cars must be in [0, " + std::to_string(sumo_limits::kMaxSlotsPerLot) + "], found " +
+                     std::to_string(cfg.parked_cars));
   }
-  if (cfg.envs < 1 || cfg.envs > 4096) throw InputError("--envs must be in [1, 4096], found " + std::to_string(cfg.envs));
-  if (cfg.threads < 0 || cfg.threads > 256) {
-    throw InputError("--threads must be in [0, 256], found " + std::to_string(cfg.threads));
+  if (cfg.envs < 1 || cfg.envs > kMaxEnvs) {
+    throw InputError("--envs must be in [1, " + std::to_string(kMaxEnvs) + "], found " + std::to_string(cfg.envs));
+  }
+  if (cfg.threads < 0 || cfg.threads > kMaxThreads) {
+    throw InputError("--threads must be in [0, " + std::to_string(kMaxThreads) + "], found " + std::to_string(cfg.threads));
   }
 }
 

@@ -107,8 +107,7 @@ int run_drive(const DriveConfig& cfg) {
     throw InputError("--replan-every must be in [1, " + std::to_string(kMaxReplanEvery) + "], found " +
                      std::to_string(cfg.replan_every));
   }
-  BuiltinControllerOptions options;  // the replan teachers' planning: the full mode env's guide settings
-  options.planning = EnvConfig{}.guide;
+  BuiltinControllerOptions options;  // planning: the env's default guide settings, as the full mode's
   options.replan_every = cfg.replan_every;
   options.seed = cfg.seed;
   const std::unique_ptr<Controller> controller = make_builtin_controller(cfg.controller, options);

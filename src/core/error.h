@@ -18,4 +18,9 @@ std::string located(const std::string& file, int line, const std::string& what);
 
 [[noreturn]] void throw_input_error(const std::string& file, int line, const std::string& what);
 
+// `what` without located()'s "file:line: " (or "file: ") prefix for `file`,
+// for an error found in text that is not that file's (a merged or embedded
+// copy), so that it can be located again where the text came from.
+std::string unlocated(const std::string& what, const std::string& file);
+
 }  // namespace parkrl

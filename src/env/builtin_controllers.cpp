@@ -68,8 +68,7 @@ class RandomController : public Controller {
 
 const char* builtin_controller_names() { return "scripted, planner, guide, replan, standstill, random"; }
 
-std::unique_ptr<Controller> make_builtin_controller(const std::string& name, const BuiltinControllerOptions& options,
-                                                    const std::string& flag) {
+std::unique_ptr<Controller> make_builtin_controller(const std::string& name, const BuiltinControllerOptions& options) {
   if (name == "scripted") return std::make_unique<ScriptedDriver>();
   if (name == "planner") return std::make_unique<PlannerDriver>();
   if (name == "guide") return std::make_unique<GuideTracker>();
@@ -77,7 +76,7 @@ std::unique_ptr<Controller> make_builtin_controller(const std::string& name, con
     return std::make_unique<TeacherLabels>(ReplanTeacherConfig{options.planning, options.replan_every, name == "standstill"});
   }
   if (name == "random") return std::make_unique<RandomController>(options.seed);
-  throw InputError(flag + ": unknown controller '" + name + "' (known: " + builtin_controller_names() + ")");
+  throw InputError("--controller: unknown controller '" + name + "' (known: " + builtin_controller_names() + ")");
 }
 
 }  // namespace parkrl

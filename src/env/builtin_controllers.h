@@ -24,8 +24,7 @@ struct BuiltinControllerOptions {
   uint64_t seed = 1;      // random: the action stream
 };
 
-// InputError naming `flag` for an unknown name.
-std::unique_ptr<Controller> make_builtin_controller(const std::string& name, const BuiltinControllerOptions& options,
-                                                    const std::string& flag = "--controller");
+// InputError naming --controller for an unknown name.
+std::unique_ptr<Controller> make_builtin_controller(const std::string& name, const BuiltinControllerOptions& options);
 
 }  // namespace parkrl

@@ -1,4 +1,4 @@
-# libFuzzer targets (issue 16), built with clang when PARKRL_FUZZ is on:
+# libFuzzer targets, built with clang when PARKRL_FUZZ is on:
 # tools/fuzz.sh configures build-fuzz/ and runs them on tests/fuzz/corpus/.
 foreach(target sumo_readers spec_yaml scenario_json)
   add_executable(fuzz_${target} ${target}_fuzz.cpp)

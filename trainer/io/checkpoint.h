@@ -15,6 +15,9 @@
 
 namespace parkrl {
 
+// state.json's "format": what save writes and load accepts.
+inline constexpr const char* kCheckpointFormat = "parkrl.checkpoint.v1";
+
 struct Checkpoint {
   TensorMap tensors;
   std::string state_json;  // a JSON object
