@@ -17,6 +17,12 @@ namespace parkrl {
 
 std::vector<EvalEpisode> evaluate(LoadedPolicy& policy, const ScenarioSpec& spec, const EvalOptions& opt) {
   const uint64_t seed = opt.seed;
+  const std::string vehicle = policy.config.env.vehicle.empty() ? spec.vehicle : policy.config.env.vehicle;
+  if (!policy.vehicle.empty() && vehicle != policy.vehicle) {
+    throw_input_error(spec.file, spec.line_of("vehicle"),
+                      "key 'vehicle': '" + vehicle + "' is not the vehicle the checkpoint in " +
+                          policy.run_dir.string() + " was trained with ('" + policy.vehicle + "')");
+  }
   auto sampler = std::make_shared<GeneratorSampler>(make_generator(spec, seed));
   ParkingEnv env(policy.config.env, sampler, seed);
   if (env.spec().observation_size != policy.observation_size) {
@@ -73,6 +79,7 @@ LoadedPolicy load_policy(const std::filesystem::path& run_dir) {
     p.observation_size = integer_at<int>(state, "observation_size", state_file(run_dir));
     action_size = integer_at<int>(state, "action_size", state_file(run_dir));
     agent_state = state.at("agent").dump();
+    p.vehicle = state.value("vehicle", std::string());
   });
   // Checked before the networks are allocated: the env's sizes are far smaller.
   if (p.observation_size < 1 || p.observation_size > 100000 || action_size < 1 || action_size > 64) {

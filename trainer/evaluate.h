@@ -34,6 +34,7 @@ struct LoadedPolicy {
   TrainConfig config;
   std::unique_ptr<Agent> agent;
   int observation_size = 0;
+  std::string vehicle;  // the preset it was trained with; empty in checkpoints that predate the field
 };
 LoadedPolicy load_policy(const std::filesystem::path& run_dir);
 
@@ -48,7 +49,8 @@ struct EvalOptions {
 
 // Runs the episodes in the policy's env configuration; scenario seeds are
 // eval_scenario_seed(seed, i) (env/held_out_seeds.h). InputError when the scenario gives
-// observations of another size than the checkpoint was trained on.
+// observations of another size than the checkpoint was trained on, or
+// another vehicle.
 std::vector<EvalEpisode> evaluate(LoadedPolicy& policy, const ScenarioSpec& spec, const EvalOptions& options);
 
 

@@ -5,6 +5,8 @@
 #include <fstream>
 #include <vector>
 
+#include <unistd.h>
+
 #include "core/error.h"
 #include "core/json_text.h"
 #include "trainer/rl/rank_payload.h"
@@ -39,7 +41,27 @@ std::vector<uint64_t> read_env_rng(const Json& state, const std::string& file, i
 
 }  // namespace
 
-ResumePoint prepare_run_folder(const fs::path& run, const TrainOptions& opt, Communicator& comm) {
+NewRunFolder::~NewRunFolder() {
+  if (!pending_) return;
+  std::error_code ignored;
+  fs::remove_all(run_, ignored);
+  if (!set_aside_.empty()) fs::rename(set_aside_, run_, ignored);
+}
+
+void NewRunFolder::start(fs::path run, fs::path set_aside) {
+  run_ = std::move(run);
+  set_aside_ = std::move(set_aside);
+  pending_ = true;
+}
+
+void NewRunFolder::keep() {
+  if (!pending_) return;
+  pending_ = false;
+  std::error_code ignored;
+  if (!set_aside_.empty()) fs::remove_all(set_aside_, ignored);
+}
+
+ResumePoint prepare_run_folder(const fs::path& run, const TrainOptions& opt, Communicator& comm, NewRunFolder* fresh) {
   ResumePoint from;
   std::string folder_error;
   if (comm.root()) {
@@ -57,8 +79,16 @@ ResumePoint prepare_run_folder(const fs::path& run, const TrainOptions& opt, Com
         if (fs::exists(run) && !opt.overwrite) {
           throw InputError(run.string() + ": already exists; choose another --out, pass --overwrite, or --resume it");
         }
-        fs::remove_all(run);
+        // The folder --overwrite replaces waits beside it until the first
+        // checkpoint (a hidden sibling, as staged output folders are).
+        fs::path set_aside;
+        if (fs::exists(run)) {
+          set_aside = run.parent_path() / ("." + run.filename().string() + ".replaced-" + std::to_string(::getpid()));
+          fs::remove_all(set_aside);
+          fs::rename(run, set_aside);
+        }
         fs::create_directories(run);
+        fresh->start(run, set_aside);
         std::ofstream(run / "config.yaml") << opt.config_text;
       }
     } catch (const InputError& e) {
@@ -97,6 +127,38 @@ RunCounters restore_run(const ResumePoint& from, const fs::path& run, int envs, 
   return counters;
 }
 
+Checkpoint load_warm_start(const TrainConfig& cfg) {
+  Checkpoint from = load_checkpoint(cfg.init_from);
+  const TrainConfig was = checkpoint_config(from.state_json, cfg.init_from);
+  const std::string where = state_file(cfg.init_from);
+  auto same = [&](const std::string& what, const std::string& theirs, const std::string& ours) {
+    if (theirs != ours) {
+      throw InputError(where + ": init_from's " + what + " '" + theirs + "' differs from this run's '" + ours + "'");
+    }
+  };
+  same("algo", to_string(was.algo), to_string(cfg.algo));
+  same("env.control", to_string(was.env.control), to_string(cfg.env.control));
+  same("env.observation", to_string(was.env.observation), to_string(cfg.env.observation));
+  same("env.sensor", was.env.sensor, cfg.env.sensor);
+  same("env.steer_input", to_string(was.env.steer_input), to_string(cfg.env.steer_input));
+  same("env.speed_input", to_string(was.env.speed_input), to_string(cfg.env.speed_input));
+  return from;
+}
+
+void apply_warm_start(const Checkpoint& from, const fs::path& init_dir, const std::string& vehicle, Agent& agent) {
+  const std::string file = state_file(init_dir);
+  std::string agent_state, was_vehicle;
+  read_state_fields(file, [&] {
+    const Json state = Json::parse(from.state_json);
+    agent_state = state.at("agent").dump();
+    was_vehicle = state.value("vehicle", std::string());
+  });
+  if (!was_vehicle.empty() && was_vehicle != vehicle) {
+    throw InputError(file + ": init_from's vehicle '" + was_vehicle + "' differs from this run's '" + vehicle + "'");
+  }
+  agent.restore(from.tensors, agent_state, weights_file(init_dir), file);
+}
+
 void save_run_checkpoint(const fs::path& run, const TrainConfig& cfg, const std::string& config_text,
                          const RunCounters& counters, Agent& agent, ParkingBatchEnv& env, Curriculum& curriculum,
                          Communicator& comm) {
@@ -121,6 +183,9 @@ void save_run_checkpoint(const fs::path& run, const TrainConfig& cfg, const std:
   state["action_size"] = env.action_size();
   state["curriculum"] = Json::parse(curriculum.state_json());
   state["lesson"] = curriculum.lesson_name(curriculum.lesson());
+  // The vehicle the policy drove (eval refuses another: its kinematics and
+  // footprint are part of what the policy learned).
+  state["vehicle"] = cfg.env.vehicle.empty() ? curriculum.vehicle_preset() : cfg.env.vehicle;
   std::vector<RankCheckpoint> others;
   for (size_t r = 1; r < parts.size(); ++r) {
     PayloadReader reader(parts[r]);

@@ -73,6 +73,11 @@ struct TrainConfig {
   EnvConfig env;
   std::string scenario_file;    // a ScenarioSpec YAML (absolute or relative to the working folder)
   std::string curriculum_file;  // or a curriculum YAML
+  // A run folder whose checkpoint the new run starts from (fine-tuning on
+  // other scenarios): its weights, normaliser statistics and optimiser
+  // moments; the step counter, schedules and curriculum start afresh. Its
+  // env must observe and act as this run's does. Empty: fresh weights.
+  std::string init_from;
   int envs = 16;
   int threads = 2;
   uint64_t seed = 1;

@@ -306,6 +306,10 @@ TrainConfig parse_train_config(const std::string& text, const std::string& file)
   r.text("curriculum", cfg.curriculum_file);
   cfg.scenario_file = resolve(file, cfg.scenario_file);
   cfg.curriculum_file = resolve(file, cfg.curriculum_file);
+  r.text("init_from", cfg.init_from);
+  cfg.init_from = resolve(file, cfg.init_from);
+  check(cfg.init_from.empty() || !cfg.imitation.enabled(), r, "init_from",
+        "starts from a trained checkpoint: it excludes imitation (imitation.demo_episodes)");
   r.integer("envs", cfg.envs);
   r.integer("threads", cfg.threads);
   double seed = 1.0, total = static_cast<double>(cfg.total_steps), every = static_cast<double>(cfg.checkpoint_every_steps),

@@ -154,8 +154,11 @@ TrainResult train(TrainConfig cfg, const TrainOptions& opt) {
   const int ranks = comm.size();
   std::ostream* con = root ? opt.console : nullptr;
   const fs::path run = opt.out_dir;
-  // 1. The run folder: new, replaced, or resumed from its checkpoint.
-  const ResumePoint resume_from = prepare_run_folder(run, opt, comm);
+  // 1. The warm start, checked before anything is written; the run folder:
+  // new, replaced, or resumed from its checkpoint.
+  const Checkpoint warm = !opt.resume && !cfg.init_from.empty() ? load_warm_start(cfg) : Checkpoint{};
+  NewRunFolder fresh;
+  const ResumePoint resume_from = prepare_run_folder(run, opt, comm, &fresh);
   if (opt.total_steps_override > 0) cfg.total_steps = opt.total_steps_override;
 
   // 2. Environments, curriculum and agent. Rank r > 0 draws its scenarios and
@@ -167,6 +170,11 @@ TrainResult train(TrainConfig cfg, const TrainOptions& opt) {
   ParkingBatchEnv env(std::move(vec));
   auto agent = make_agent(cfg, env.observation_size(), env.action_size());
   agent->set_communicator(&comm);
+  if (!warm.state_json.empty()) {
+    apply_warm_start(warm, cfg.init_from, cfg.env.vehicle.empty() ? curriculum->vehicle_preset() : cfg.env.vehicle,
+                     *agent);
+  }
+  // After the warm start, whose RNG state is rank 0's.
   if (!root) agent->reseed_local(Rng::stream(seed, 0xa9e7ULL).next_u64());
   RunCounters counters;
   if (opt.resume) counters = restore_run(resume_from, run, cfg.envs, *agent, env, *curriculum);
@@ -187,6 +195,7 @@ TrainResult train(TrainConfig cfg, const TrainOptions& opt) {
   // A new run has a loadable checkpoint from the start (the initial
   // weights), so that a divergence always leaves one behind.
   if (!opt.resume) save();
+  fresh.keep();
 
   // 3. The loop: collect and learn, feed the curriculum, check the ranks,
   // log, checkpoint.

@@ -20,7 +20,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// Staging folders to remove if SIGTERM, SIGINT or SIGHUP ends the process.
+// Staging folders to remove if SIGTERM, SIGINT, SIGHUP, SIGQUIT or SIGPIPE
+// (`parkrl drive ... | head -1`) ends the process.
 // A signal handler may only call async-signal-safe functions (POSIX.1-2017,
 // 2.4.3): fork, execve, waitpid, sigaction and raise are; recursive removal
 // with the C++ library is not. So the handler runs `rm -rf` on each
@@ -56,7 +57,7 @@ void remove_staged_and_die(int sig) {
 
 void install_handlers() {
   std::call_once(g_handlers_installed, [] {
-    for (int sig : {SIGTERM, SIGINT, SIGHUP}) {
+    for (int sig : {SIGTERM, SIGINT, SIGHUP, SIGQUIT, SIGPIPE}) {
       struct sigaction old {};
       sigaction(sig, nullptr, &old);
       if (old.sa_handler == SIG_IGN) continue;  // nohup: keep ignoring

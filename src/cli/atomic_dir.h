@@ -2,8 +2,9 @@
 // temporary sibling, commit() renames it into place; a StagedDir that is
 // destroyed uncommitted removes its temporary folder. An existing folder is
 // never touched unless `replace` is set, and then only at commit().
-// SIGTERM, SIGINT and SIGHUP remove the temporary folder too; one left by a
-// killed process (SIGKILL) is swept by the next StagedDir for the same path.
+// SIGTERM, SIGINT, SIGHUP, SIGQUIT and SIGPIPE remove the temporary folder
+// too; one left by a killed process (SIGKILL) is swept by the next StagedDir
+// for the same path.
 #pragma once
 
 #include <filesystem>

@@ -2,12 +2,28 @@
 // (0 ok, 2 bad input, 1 internal failure).
 #include <CLI/CLI.hpp>
 
+#include <filesystem>
 #include <iostream>
 #include <map>
 
 #include "cli/commands.h"
 #include "core/error.h"
 #include "trainer/rl/communicator.h"
+
+namespace {
+
+// "afile/sub: cannot create directories: Not a directory" from the
+// library's "filesystem error: cannot create directories: Not a directory [afile/sub]".
+std::string filesystem_message(const std::filesystem::filesystem_error& e) {
+  std::string what = e.what();
+  const std::string prefix = "filesystem error: ";
+  if (what.rfind(prefix, 0) == 0) what.erase(0, prefix.size());
+  const size_t bracket = what.find(" [");
+  if (bracket != std::string::npos) what.erase(bracket);
+  return e.path1().empty() ? what : e.path1().string() + ": " + what;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"parkrl: learn to park a car in SUMO-defined lots", "parkrl"};
@@ -51,6 +67,12 @@ int main(int argc, char** argv) {
   } catch (const parkrl::InputError& e) {
     std::cerr << "parkrl: error: " << e.what() << "\n";
     parkrl::abort_job(2);  // under MPI: this rank alone may have it
+    return 2;
+  } catch (const std::filesystem::filesystem_error& e) {
+    // A path the user gave that cannot be made or written (a file where a
+    // folder should be, no permission): bad input, named by its path.
+    std::cerr << "parkrl: error: " << filesystem_message(e) << "\n";
+    parkrl::abort_job(2);
     return 2;
   } catch (const std::exception& e) {
     std::cerr << "parkrl: internal error: " << e.what() << "\n";

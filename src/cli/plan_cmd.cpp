@@ -82,28 +82,41 @@ Episode path_as_episode(const Scenario& sc, const PlanResult& r) {
   return e;
 }
 
-// The planner flags within the ranges the planner supports.
+// Upper bounds of the flags: steering samples multiply every expansion's
+// successors; the expansion bound is the feasibility oracle's
+// (scenario specs' max_expansions); a plan per count is written.
+constexpr int kMaxSteerSamples = 101;
+constexpr int kMaxPlanExpansions = 10'000'000;
+constexpr int kMaxPlanCount = 100'000;
+
+// The planner flags within the ranges the planner supports, and bounded
+// above, so that no flag asks for unbounded work or memory
+// (docs/input_limits.md, "Flags").
 void check_planner_flags(const PlannerConfig& p) {
   auto need = [](bool ok, const std::string& flag, double v, const std::string& range) {
     if (!ok) throw InputError(flag + " must be " + range + ", found " + std::to_string(v));
   };
-  need(p.margin_m >= 0.0 && p.margin_m <= 0.5, "--margin", p.margin_m, "in [0, 0.5]");
-  need(p.slot_margin_m >= 0.0 && p.slot_margin_m <= 0.5, "--slot-margin", p.slot_margin_m, "in [0, 0.5]");
-  need(p.xy_resolution_m >= 0.05, "--xy-resolution", p.xy_resolution_m, ">= 0.05");
-  need(p.heading_resolution_deg >= 0.5 && p.heading_resolution_deg <= 90.0, "--heading-resolution",
-       p.heading_resolution_deg, "in [0.5, 90]");
-  need(p.primitive_length_m >= 0.1, "--primitive", p.primitive_length_m, ">= 0.1");
-  need(p.steer_samples >= 1, "--steer-samples", p.steer_samples, ">= 1");
+  auto within = [&](double v, double lo, double hi, const std::string& flag, const std::string& range) {
+    need(v >= lo && v <= hi, flag, v, range);
+  };
+  within(p.margin_m, 0.0, 0.5, "--margin", "in [0, 0.5]");
+  within(p.slot_margin_m, 0.0, 0.5, "--slot-margin", "in [0, 0.5]");
+  within(p.xy_resolution_m, 0.05, 5.0, "--xy-resolution", "in [0.05, 5]");
+  within(p.heading_resolution_deg, 0.5, 90.0, "--heading-resolution", "in [0.5, 90]");
+  within(p.primitive_length_m, 0.1, 10.0, "--primitive", "in [0.1, 10]");
+  within(p.steer_samples, 1, kMaxSteerSamples, "--steer-samples", "in [1, " + std::to_string(kMaxSteerSamples) + "]");
   need(p.steer_limit_fraction > 0.0 && p.steer_limit_fraction <= 1.0, "--steer-fraction", p.steer_limit_fraction, "in (0, 1]");
-  need(p.reverse_cost_factor >= 1.0, "--reverse-cost", p.reverse_cost_factor, ">= 1");
-  need(p.gear_change_cost_m >= 0.0, "--cusp-cost", p.gear_change_cost_m, ">= 0");
-  need(p.heuristic_weight >= 1.0, "--weight", p.heuristic_weight, ">= 1");
-  need(p.max_expansions >= 1, "--max-expansions", p.max_expansions, ">= 1");
-  need(p.max_time_s > 0.0, "--max-time", p.max_time_s, "> 0");
+  within(p.reverse_cost_factor, 1.0, 100.0, "--reverse-cost", "in [1, 100]");
+  within(p.gear_change_cost_m, 0.0, 1000.0, "--cusp-cost", "in [0, 1000]");
+  within(p.heuristic_weight, 1.0, 100.0, "--weight", "in [1, 100]");
+  within(p.max_expansions, 1, kMaxPlanExpansions, "--max-expansions", "in [1, 10000000]");
+  need(p.max_time_s > 0.0 && p.max_time_s <= 3600.0, "--max-time", p.max_time_s, "in (0, 3600]");
 }
 
 int run_plan(const PlanCmdConfig& cfg) {
-  if (cfg.count < 1) throw InputError("--count must be >= 1, found " + std::to_string(cfg.count));
+  if (cfg.count < 1 || cfg.count > kMaxPlanCount) {
+    throw InputError("--count must be in [1, " + std::to_string(kMaxPlanCount) + "], found " + std::to_string(cfg.count));
+  }
   // The feasibility oracle's settings (specs' `feasibility:`) replace the planner flags.
   const PlannerConfig planner = cfg.oracle ? oracle_planner_config(FeasibilitySpec{}) : cfg.planner;
   check_planner_flags(planner);

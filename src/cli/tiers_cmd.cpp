@@ -20,6 +20,7 @@ CommandRun add_tiers_command(CLI::App& app) {
   app.add_option("--episodes", o->episodes, "episodes per tier and controller, as run")->capture_default_str();
   app.add_option("--seed", o->seed, "held-out seed, as run")->capture_default_str();
   app.add_option("--checkpoint", o->checkpoint, "the policy's run folder, as run");
+  app.add_flag("--shot", o->shot, "the policy also ran with the shot (policy_shot/), as run");
   app.add_option("--max-steps", o->max_steps, "the built-in controllers' decision limit, as run")->capture_default_str();
   return [o] {
     if (!std::filesystem::is_directory(o->dir)) throw InputError("--dir: " + o->dir + ": not a folder");

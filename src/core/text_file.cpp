@@ -33,7 +33,7 @@ void write_file_atomic(const std::string& path, const std::function<void(const s
   if (std::rename(tmp.c_str(), path.c_str()) != 0) {
     const std::string why = std::strerror(errno);
     std::remove(tmp.c_str());
-    throw std::runtime_error(path + ": cannot replace file: " + why);
+    throw InputError(path + ": cannot replace file: " + why);
   }
 }
 
@@ -42,7 +42,7 @@ void write_text_file_atomic(const std::string& path, const std::string& text) {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
     out << text;
     out.flush();
-    if (!out) throw std::runtime_error(path + ": cannot write file: " + std::strerror(errno));
+    if (!out) throw InputError(path + ": cannot write file: " + std::strerror(errno));
   });
 }
 

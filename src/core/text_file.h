@@ -12,7 +12,8 @@ namespace parkrl {
 
 std::string read_text_file(const std::string& path);
 
-// std::runtime_error naming the path when the file cannot be written.
+// An InputError naming the path when it cannot be written (a folder there,
+// a file where a folder should be, no permission): the path was given.
 void write_text_file_atomic(const std::string& path, const std::string& text);
 
 // The same for files a library writes itself (PCL, OpenCV): `write` fills

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <optional>
 
 #include "core/error.h"
@@ -18,6 +19,13 @@ LotSpec load_spec_lot(const ScenarioSpec& spec) {
 }
 
 namespace {
+
+// A length for messages: centimetres, as sizes are given.
+std::string format_m(double m) {
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), "%.2f", m);
+  return buf;
+}
 
 // Parallel slots lie within about 25 degrees of their lane (cos 25 deg = 0.906).
 constexpr double kParallelSlotCos = 0.9;
@@ -257,9 +265,14 @@ void place_parked_cars(Scenario& sc, const std::vector<SlotOccupancy>& occupancy
     if (!sc.slots[i].occupied) continue;
     const OrientedBox& slot = sc.slots[i].box;
     const SlotOccupancy& occ = occupancy[i];
-    const double len =
-        std::min(occ.length_m > 0.0 ? occ.length_m : draw(pc.length_m, rng), slot.length_m - kParkedCarSpareM);
-    const double wid = std::min(occ.width_m > 0.0 ? occ.width_m : draw(pc.width_m, rng), slot.width_m - kParkedCarSpareM);
+    // In a slot too small for any car (a SUMO space may be a few cm) the
+    // car shrinks to a post of the spare's size, never to a box ODE refuses.
+    const double len = std::max(
+        kParkedCarSpareM,
+        std::min(occ.length_m > 0.0 ? occ.length_m : draw(pc.length_m, rng), slot.length_m - kParkedCarSpareM));
+    const double wid = std::max(
+        kParkedCarSpareM,
+        std::min(occ.width_m > 0.0 ? occ.width_m : draw(pc.width_m, rng), slot.width_m - kParkedCarSpareM));
     const double room_lat = std::max(0.0, 0.5 * (slot.width_m - wid) - kParkedCarSpareM);
     const double room_lon = std::max(0.0, 0.5 * (slot.length_m - len) - kParkedCarSpareM);
     const double lat = std::min(pc.lateral_jitter_m, room_lat);
@@ -345,6 +358,14 @@ Attempt generate_once(const LotSpec& lot, const ScenarioSpec& spec, const Vehicl
     return result;
   }
   const SlotApproach app = set_target(sc, target);
+  // The strict criterion wants the footprint in the slot: a slot smaller
+  // than the car can never be parked in.
+  if (sc.target.box.length_m < vehicle.length_m || sc.target.box.width_m < vehicle.width_m) {
+    result.why_not = "the target slot (" + format_m(sc.target.box.width_m) + " x " + format_m(sc.target.box.length_m) +
+                     " m) is smaller than the vehicle (" + format_m(vehicle.width_m) + " x " +
+                     format_m(vehicle.length_m) + " m)";
+    return result;
+  }
   // 4. Start pose on the lane or in front of the target.
   result.why_not = place_start_near_target(sc, spec.start, app, rng);
   if (!result.why_not.empty()) return result;

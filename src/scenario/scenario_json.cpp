@@ -30,7 +30,12 @@ Json box(const OrientedBox& b) {
   return {{"centre_m", vec(b.centre_m)}, {"heading_rad", b.heading_rad}, {"length_m", b.length_m}, {"width_m", b.width_m}};
 }
 OrientedBox box(const Json& j) {
-  return {vec(j.at("centre_m")), number(j.at("heading_rad")), number(j.at("length_m")), number(j.at("width_m"))};
+  const OrientedBox b{vec(j.at("centre_m")), number(j.at("heading_rad")), number(j.at("length_m")), number(j.at("width_m"))};
+  if (!(b.length_m > 0.0 && b.width_m > 0.0)) {
+    throw std::invalid_argument("a box of " + j.at("length_m").dump() + " x " + j.at("width_m").dump() +
+                                " m: sizes must be > 0");
+  }
+  return b;
 }
 
 ParkingDirection direction_from(const std::string& s) {

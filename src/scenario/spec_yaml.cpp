@@ -208,6 +208,8 @@ void read_milestone(MapReader& m, MilestoneSpec& out) {
     for (int i = 0; i < 2; ++i) check_within(m, "point", v[i], -lim::kMaxCoordinateM, lim::kMaxCoordinateM);
     out.point_m = {v[0], v[1]};
   }
+  // Without a point a fixed milestone would sit at the origin, silently.
+  check(out.mode != MilestoneMode::kFixed || m.has("point"), m, "mode", "fixed needs a point: [x_m, y_m]");
   m.number("radius_m", out.radius_m);
   check(out.radius_m > 0.0, m, "radius_m", "must be > 0");
   check_within(m, "radius_m", out.radius_m, 0.0, lim::kMaxDistanceM);
@@ -264,6 +266,12 @@ ScenarioSpec parse_scenario_spec(const std::string& yaml_text, const std::string
   r.integer("max_attempts", spec.max_attempts);
   check_within(r, "max_attempts", spec.max_attempts, 1, lim::kMaxAttempts);
   r.map("feasibility", [&](MapReader& m) { read_feasibility(m, spec.feasibility); });
+  // Each within its bound, the two multiply: a scenario's worst case is
+  // every attempt's search run to its end.
+  const double worst_expansions = static_cast<double>(spec.max_attempts) * spec.feasibility.max_expansions;
+  check(!spec.feasibility.require_path || worst_expansions <= lim::kMaxAttemptExpansions, r, "feasibility",
+        "max_attempts x max_expansions must be at most 100000000 (docs/input_limits.md), found " +
+            std::to_string(static_cast<long long>(worst_expansions)));
   r.finish();
   return spec;
 }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "sim/ackermann.h"
 #include "sim/ode_runtime.h"
@@ -99,6 +100,12 @@ void World::Impl::build_statics() {
   }
   for (size_t i = 0; i < n; ++i) {
     const StaticBox& s = scenario.statics[i];
+    // ODE aborts the process on a box it refuses; the generator and the
+    // scenario reader never make one, so this is a bug, reported as one.
+    if (!(s.box.length_m > 0.0 && s.box.width_m > 0.0)) {
+      throw std::logic_error("static '" + s.id + "' has a box of " + std::to_string(s.box.length_m) + " x " +
+                             std::to_string(s.box.width_m) + " m; ODE needs positive sizes");
+    }
     const double h = static_height_m(s.kind, config);
     dGeomID g = static_geoms[i];
     dGeomBoxSetLengths(g, s.box.length_m, s.box.width_m, h);

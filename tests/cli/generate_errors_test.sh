@@ -29,7 +29,7 @@ expect unknown_lane "parkrl: error: $tmp/lot/bay.add.xml:2: <parkingArea>: parki
 printf '<additional>\n  <parkingArea id="pa" lane="aisle_e_0" roadsideCapacity="0"/>\n</additional>\n' > "$tmp/lot/bay.add.xml"
 expect zero_capacity "parkrl: error: $tmp/lot/bay.add.xml:2: <parkingArea>: parkingArea 'pa' has capacity 0 (roadsideCapacity 0 and no <space>)" --scenario "$tmp/ok.yaml"
 
-# Issue 16: one number must not ask for unbounded work (this took > 3 GB).
+# One number must not ask for unbounded work (this took > 3 GB).
 printf '<additional>\n  <parkingArea id="pa" lane="aisle_e_0" roadsideCapacity="2147483647"/>\n</additional>\n' > "$tmp/lot/bay.add.xml"
 expect huge_capacity "parkrl: error: $tmp/lot/bay.add.xml:2: <parkingArea>: attribute 'roadsideCapacity' is 2147483647, beyond the bound of 10000 (docs/input_limits.md)" --scenario "$tmp/ok.yaml"
 printf '<additional>\n  <parkingArea id="p\xff" lane="aisle_e_0" roadsideCapacity="2"/>\n</additional>\n' > "$tmp/lot/bay.add.xml"
@@ -54,11 +54,28 @@ mkdir -p "$tmp/keep" && echo precious > "$tmp/keep/file"
 err=$("$parkrl" generate --scenario "$src/scenarios/bay.yaml" --count 1 --out "$tmp/keep" 2>&1 >/dev/null)
 if [[ $? -ne 2 || "$(cat "$tmp/keep/file")" != precious ]]; then echo "FAIL existing folder: $err"; fail=1; fi
 
-# Issue 16: SIGTERM and SIGHUP (and SIGINT, which a script's background job
-# ignores) remove the staging folder; one left by a killed process is swept
-# by the next run with the same --out.
-for sig in TERM HUP; do
-  "$parkrl" generate --scenario "$src/scenarios/bay.yaml" --count 100000 --out "$tmp/out_sig$sig" >/dev/null 2>&1 &
+# An output path that cannot be written: a file where a folder should be,
+# a folder where a file should be.
+echo file > "$tmp/afile"
+err=$("$parkrl" generate --scenario "$src/scenarios/bay.yaml" --count 1 --out "$tmp/afile/sub" 2>&1 >/dev/null)
+code=$?
+want="parkrl: error: $tmp/afile: cannot create directories: Not a directory"
+if [[ $code -ne 2 || "$err" != "$want" ]]; then echo "FAIL out under a file: exit $code '$err' want '$want'"; fail=1; fi
+mkdir -p "$tmp/adir"
+err=$("$parkrl" scan --scenario "$src/scenarios/bay.yaml" --pcd "$tmp/adir" 2>&1 >/dev/null)
+code=$?
+want="parkrl: error: $tmp/adir: cannot replace file: Is a directory"
+if [[ $code -ne 2 || "$err" != "$want" ]]; then echo "FAIL pcd on a folder: exit $code '$err' want '$want'"; fail=1; fi
+if ls -A "$tmp" | grep -q "adir.tmp"; then echo "FAIL pcd on a folder: temporary left: $(ls -A "$tmp")"; fail=1; fi
+
+# SIGTERM, SIGHUP, SIGQUIT and SIGPIPE (a reader of stdout that closed)
+# remove the staging folder; one left by a killed process is swept by the
+# next run with the same --out. A script's background job starts with
+# SIGINT and SIGQUIT ignored (which parkrl keeps), so env gives them back
+# their default; SIGQUIT's core dump is not wanted here.
+ulimit -c 0
+for sig in TERM HUP QUIT PIPE INT; do
+  env --default-signal "$parkrl" generate --scenario "$src/scenarios/bay.yaml" --count 100000 --out "$tmp/out_sig$sig" >/dev/null 2>&1 &
   pid=$!
   for _ in $(seq 50); do [[ -d "$tmp/.out_sig$sig.tmp-$pid" ]] && break; sleep 0.1; done
   [[ -d "$tmp/.out_sig$sig.tmp-$pid" ]] || { echo "FAIL SIG$sig: no staging folder to test"; fail=1; }

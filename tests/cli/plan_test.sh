@@ -33,8 +33,15 @@ if [[ $? -ne 0 ]] || ! printf '%s\n' "$out" | grep -q 'the planner rejected [0-9
 fi
 expect_error mode "parkrl: error: --controller planner drives the full mode (steering and signed speed), not --mode rarlap" \
   drive --controller planner --mode rarlap
-expect_error count "parkrl: error: --count must be >= 1, found 0" plan --count 0
-expect_error resolution "parkrl: error: --xy-resolution must be >= 0.05, found 0.000000" plan --xy-resolution 0
+expect_error count "parkrl: error: --count must be in [1, 100000], found 0" plan --count 0
+expect_error count_huge "parkrl: error: --count must be in [1, 100000], found 2000000000" plan --count 2000000000
+expect_error resolution "parkrl: error: --xy-resolution must be in [0.05, 5], found 0.000000" plan --xy-resolution 0
+# Counts that multiply the search's work are bounded above, as are the others.
+expect_error steer_samples "parkrl: error: --steer-samples must be in [1, 101], found 100000000.000000" \
+  plan --steer-samples 100000000
+expect_error expansions "parkrl: error: --max-expansions must be in [1, 10000000], found 2000000000.000000" \
+  plan --max-expansions 2000000000
+expect_error max_time "parkrl: error: --max-time must be in (0, 3600], found nan" plan --max-time nan
 sed 's/^direction: forward/direction: forward\nfeasibility: {margin_m: 2}/' scenarios/bay.yaml >"$tmp/bad.yaml"
 line=$(grep -n '^feasibility' "$tmp/bad.yaml" | cut -d: -f1)
 expect_error margin "parkrl: error: $tmp/bad.yaml:$line: key 'feasibility.margin_m': must be in [0, 0.5]" plan --scenario "$tmp/bad.yaml"

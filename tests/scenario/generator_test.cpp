@@ -121,6 +121,15 @@ TEST(Generator, ImpossibleSpecsAreClearErrors) {
   const ScenarioGenerator g(far);
   EXPECT_EQ(message_of([&] { g.generate(1); }),
             far.file + ": no feasible scenario in 5 attempts for seed 1: start distance falls off lane 'aisle_w_0'");
+  // Slots a centimetre a side (once an abort inside ODE, when the parked
+  // cars were drawn smaller than their slots): no slot can hold the car.
+  ScenarioSpec tiny = spec_of("bay");
+  tiny.slots.width_m = Range{0.01, 0.01};
+  tiny.slots.length_m = Range{0.01, 0.01};
+  tiny.max_attempts = 3;
+  EXPECT_EQ(message_of([&] { ScenarioGenerator(tiny).generate(1); }),
+            tiny.file + ": no feasible scenario in 3 attempts for seed 1: the target slot (0.01 x 0.01 m) is smaller "
+                        "than the vehicle (1.90 x 4.60 m)");
 }
 
 TEST(Generator, SumoOccupancyGivesBusyLot) {

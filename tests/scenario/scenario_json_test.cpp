@@ -58,8 +58,9 @@ TEST(ScenarioJson, WrongTypesAreLocatedByLineAndPointer) {
             "d.json:2: column 70: nested deeper than 64 levels");
 }
 
-// Issue 16: a scenario with huge coordinates or numbers is bad input, not an
-// image that OpenCV refuses to allocate later.
+// A scenario with huge coordinates or numbers is bad input, not an image
+// that OpenCV refuses to allocate later; nor is a box of no size one that
+// ODE aborts on.
 TEST(ScenarioJson, HugeNumbersAreBoundedInput) {
   const ScenarioGenerator gen(load_scenario_spec(test::source_path("scenarios/bay.yaml")));
   const std::string text = scenario_to_json(gen.generate(3));
@@ -73,6 +74,11 @@ TEST(ScenarioJson, HugeNumbersAreBoundedInput) {
   };
   EXPECT_EQ(test::message_of([&] { scenario_from_json(with_bounds_min_x("-1e300"), "s.json"); }),
             "s.json: bad scenario: the number -1e+300 is beyond the bound of 100000 (docs/input_limits.md)");
+  std::string flat = text;
+  const size_t width = flat.find("\"width_m\": ", flat.find("\"statics\""));
+  flat.replace(width, flat.find_first_of(",}", width) - width, "\"width_m\": 0");
+  EXPECT_EQ(test::message_of([&] { scenario_from_json(flat, "s.json"); }).substr(0, 41),
+            "s.json: bad scenario: a box of 60.0 x 0 m");
   EXPECT_NE(test::message_of([&] { scenario_from_json(with_bounds_min_x("-90000"), "s.json"); })
                 .find("s.json: the bounds span 9"),
             std::string::npos);

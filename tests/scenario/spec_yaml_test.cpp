@@ -56,7 +56,7 @@ TEST(SpecYaml, FeasibilityKeys) {
             "s.yaml:2: key 'feasibility.max_expansions': must be in [1, 10000000] (docs/input_limits.md), found 0");
 }
 
-// Issue 16: one number must not ask for unbounded work or nonsense sizes.
+// One number must not ask for unbounded work or nonsense sizes.
 TEST(SpecYaml, BoundsNameKeyLineAndBound) {
   EXPECT_EQ(message_of("lot: {dir: x}\nobstacles: {count: 1e9}\n"),
             "s.yaml:2: key 'obstacles.count': must be in [0, 1000] (docs/input_limits.md), found 1000000000");
@@ -66,6 +66,14 @@ TEST(SpecYaml, BoundsNameKeyLineAndBound) {
             "s.yaml:2: key 'start.pose': must be in [-100000, 100000] (docs/input_limits.md), found 1e+300");
   EXPECT_EQ(message_of("lot: {dir: x}\nparked_cars: {length_m: 4, width_m: 40}\n"),
             "s.yaml:2: key 'parked_cars.width_m': must be in [0, 4] (docs/input_limits.md), found 40");
+  // Each within its bound, attempts and the oracle's expansions multiply.
+  EXPECT_EQ(message_of("lot: {dir: x}\nmax_attempts: 100000\nfeasibility: {require_path: true, max_expansions: 10000}\n"),
+            "s.yaml:3: key 'feasibility': max_attempts x max_expansions must be at most 100000000 "
+            "(docs/input_limits.md), found 1000000000");
+  EXPECT_NO_THROW(parse_scenario_spec("lot: {dir: x}\nmax_attempts: 100000\nfeasibility: {max_expansions: 10000}\n", "s.yaml"));
+  // A fixed milestone without its point would sit at the origin.
+  EXPECT_EQ(message_of("lot: {dir: x}\nmilestone: {mode: fixed}\n"),
+            "s.yaml:2: key 'milestone.mode': fixed needs a point: [x_m, y_m]");
 }
 
 TEST(SpecYaml, HugeAndNonFiniteNumbersAreBadInput) {

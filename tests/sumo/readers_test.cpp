@@ -136,7 +136,7 @@ TEST(AdditionalReader, WallsFromRectanglePolys) {
             "t.add.xml:2: <poly>: poly 'bad' of type parkrl.pillar must be a rectangle, its corners are not");
 }
 
-// Issue 16: every count and size from a file has a bound, checked before work.
+// Every count and size from a file has a bound, checked before work.
 TEST(AdditionalReader, BoundsAreCheckedBeforeWork) {
   for (const char* capacity : {"100000", "2147483647", "99999999999"}) {
     EXPECT_EQ(message_of([&] {

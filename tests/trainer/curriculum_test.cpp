@@ -53,7 +53,7 @@ TEST(CurriculumTest, SequentialLessonsAdvanceOnTheirOwnEpisodesAndLogWhy) {
   EXPECT_EQ(again.state_json(), cur.state_json());
 }
 
-// Issue 15: the choices are enums read with MapReader::choice; a wrong one
+// The choices are enums read with MapReader::choice; a wrong one
 // names the file, line, key and the choices.
 TEST(CurriculumTest, ModeAndMeasureAreChoices) {
   const std::string file = test::source_path("scenarios/test_curriculum.yaml");

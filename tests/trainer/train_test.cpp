@@ -99,6 +99,40 @@ TEST(TrainTest, ARunFolderIsNotReplacedWithoutOverwrite) {
   EXPECT_TRUE(fs::exists(temp("keep") / "checkpoint" / "model.safetensors"));
 }
 
+// Bad input that shows only when the first scenarios are drawn (no attempt
+// places the start on the lane) leaves no run folder behind, and the one
+// --overwrite would have replaced keeps its files.
+TEST(TrainTest, BadInputFoundLateLeavesNoFolderAndLosesNone) {
+  const fs::path spec = temp("far_spec.yaml");
+  std::ofstream(spec) << "name: far\nlot: {dir: " << test::source_path("sumo_net/bay")
+                      << "}\ntarget: {choose: any_free}\nstart: {mode: lane, distance_m: [400, 500]}\nmax_attempts: 5\n";
+  const std::string text = "name: far\nalgo: ppo\nscenario: " + spec.string() +
+                           "\nenv: {control: full, observation: ego, max_steps: 50}"
+                           "\nppo: {buffer_size: 64, minibatch_size: 32, epochs: 1, hidden_units: 16}"
+                           "\nenvs: 4\nthreads: 1\ntotal_steps: 128\n";
+  auto far_run = [&](const fs::path& out) {
+    TrainOptions opt;
+    opt.out_dir = out;
+    opt.overwrite = true;
+    opt.config_text = text;
+    train(parse_train_config(text, test::source_path("scenarios/runs/tiny.yaml")), opt);
+  };
+  const fs::path fresh = temp("late_fresh");
+  fs::remove_all(fresh);
+  const std::string why = test::message_of([&] { far_run(fresh); });
+  EXPECT_NE(why.find("no feasible scenario in 5 attempts"), std::string::npos) << why;
+  EXPECT_FALSE(fs::exists(fresh));
+
+  const fs::path kept = temp("late_kept");
+  run("ppo", kept);
+  const std::vector<uint8_t> before = weights_of(kept, "actor.2.weight");
+  EXPECT_NE(test::message_of([&] { far_run(kept); }).find("no feasible scenario in 5 attempts"), std::string::npos);
+  EXPECT_EQ(weights_of(kept, "actor.2.weight"), before);
+  for (const auto& entry : fs::directory_iterator(kept.parent_path())) {
+    EXPECT_EQ(entry.path().filename().string().find(".replaced-"), std::string::npos) << entry.path();
+  }
+}
+
 // A diverging run (a learning rate far beyond what a run file may give, set
 // here on the parsed configuration) stops before anything non-finite is
 // saved, says so, and keeps its last good checkpoint, which loads.
@@ -158,6 +192,36 @@ TEST(TrainTest, ACheckpointsContentIsCheckedWhenLoaded) {
   EXPECT_NO_THROW(load_policy(dir));
 }
 
+// init_from starts a new run from another run's checkpoint: with the actor
+// frozen for the whole run (the critic warm-up) the actor ends as the
+// checkpoint's, not as a fresh initialisation; a checkpoint of another
+// algorithm is refused before the run folder is made.
+TEST(TrainTest, AWarmStartBeginsFromTheCheckpointsWeights) {
+  const fs::path from = temp("warm_from");
+  run("ppo", from);
+  auto warm_run = [&](const std::string& init_dir, const fs::path& out) {
+    std::string text = tiny_run_yaml("ppo") + "init_from: " + init_dir + "\nimitation: {critic_warmup_steps: 100000}\n";
+    text.replace(text.find("seed: 3"), 7, "seed: 4");
+    TrainOptions opt;
+    opt.out_dir = out;
+    opt.overwrite = true;
+    opt.config_text = text;
+    return train(parse_train_config(text, test::source_path("scenarios/runs/tiny.yaml")), opt);
+  };
+  const fs::path warm = temp("warm");
+  EXPECT_EQ(warm_run(from.string(), warm).steps, 512);
+  EXPECT_EQ(weights_of(warm, "actor.2.weight"), weights_of(from, "actor.2.weight"));
+  EXPECT_NE(weights_of(warm, "critic.0.weight"), weights_of(from, "critic.0.weight"));
+
+  const fs::path sac = temp("warm_sac");
+  run("sac", sac);
+  const fs::path refused = temp("warm_refused");
+  fs::remove_all(refused);
+  EXPECT_EQ(test::message_of([&] { warm_run(sac.string(), refused); }),
+            (sac / "checkpoint" / "state.json").string() + ": init_from's algo 'sac' differs from this run's 'ppo'");
+  EXPECT_FALSE(fs::exists(refused));
+}
+
 TEST(TrainConfigTest, ErrorsNameTheFileLineAndKey) {
   EXPECT_EQ(test::message_of([] { parse_train_config("name: x\nalgo: dqn\nscenario: a.yaml\n", "run.yaml"); }),
             "run.yaml:2: key 'algo': must be one of ppo, sac, found 'dqn'");
@@ -177,6 +241,11 @@ TEST(TrainConfigTest, ErrorsNameTheFileLineAndKey) {
             "run.yaml:2: key 'ppo.action_clip': must be in (0, 10]");
   EXPECT_EQ(test::message_of([] { parse_train_config("scenario: a.yaml\nppo: {init: xavier}\n", "run.yaml"); }),
             "run.yaml:2: key 'ppo.init': must be one of cleanrl, mlagents, found 'xavier'");
+  EXPECT_EQ(test::message_of([] {
+              parse_train_config("scenario: a.yaml\nimitation: {demo_episodes: 10}\ninit_from: run\n", "run.yaml");
+            }),
+            "run.yaml:3: key 'init_from': starts from a trained checkpoint: it excludes imitation "
+            "(imitation.demo_episodes)");
   // Every count bounds its work, and values that mean nothing are refused
   // before any work (docs/input_limits.md, "Run files").
   const std::pair<std::string, std::string> bounds[] = {
@@ -250,6 +319,21 @@ TEST(TrainConfigTest, ARunFilesPpoBlockKeepsTheHyperparameterFilesScheduleEnd) {
   std::ofstream(dir / "h.yaml") << "ppo: {clip: 0.3}\n";
   EXPECT_DOUBLE_EQ(with("{clip_schedule: linear}").at(1.0), 0.0);         // newly linear: ML-Agents' end, 0
   fs::remove_all(dir);
+}
+
+// A checkpoint knows the vehicle it drove: another one in the scenario is
+// refused, at the scenario's vehicle key.
+TEST(EvaluateTest, AnotherVehicleThanTheCheckpointsIsRefused) {
+  run("ppo", temp("eval_vehicle"));
+  LoadedPolicy policy = load_policy(temp("eval_vehicle"));
+  EXPECT_EQ(policy.vehicle, "rarlap");
+  ScenarioSpec spec = load_scenario_spec(test::source_path("scenarios/rarlap.yaml"));
+  spec.vehicle = "passenger";
+  EvalOptions opt;
+  opt.episodes = 1;
+  EXPECT_EQ(test::message_of([&] { evaluate(policy, spec, opt); }),
+            spec.file + ":" + std::to_string(spec.line_of("vehicle")) + ": key 'vehicle': 'passenger' is not the vehicle " +
+                "the checkpoint in " + temp("eval_vehicle").string() + " was trained with ('rarlap')");
 }
 
 // Evaluation replays: the same seed gives the same episodes, deterministic

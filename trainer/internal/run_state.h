@@ -23,10 +23,30 @@ struct ResumePoint {
   std::string state_json;
 };
 
+// A new run's folder until its first checkpoint: destroyed before keep(),
+// it removes the folder and puts back the one --overwrite set aside, so
+// that bad input found late (a scenario that no attempt generates) leaves
+// no folder behind and loses none. keep() removes the folder set aside.
+class NewRunFolder {
+ public:
+  NewRunFolder() = default;
+  NewRunFolder(const NewRunFolder&) = delete;
+  NewRunFolder& operator=(const NewRunFolder&) = delete;
+  ~NewRunFolder();
+  void start(std::filesystem::path run, std::filesystem::path set_aside);
+  void keep();
+
+ private:
+  std::filesystem::path run_, set_aside_;
+  bool pending_ = false;
+};
+
 // Rank 0 creates, replaces or checks the run folder (--resume needs the
 // rank count it was written with); an InputError there is every rank's
-// error. On resume every rank returns what it restores from.
-ResumePoint prepare_run_folder(const std::filesystem::path& run, const TrainOptions& options, Communicator& comm);
+// error. On resume every rank returns what it restores from; a new run's
+// folder is `fresh`'s until kept.
+ResumePoint prepare_run_folder(const std::filesystem::path& run, const TrainOptions& options, Communicator& comm,
+                               NewRunFolder* fresh);
 
 struct RunCounters {
   int64_t steps = 0;     // env steps over all ranks
@@ -38,6 +58,16 @@ struct RunCounters {
 // state.json.
 RunCounters restore_run(const ResumePoint& from, const std::filesystem::path& run, int envs, Agent& agent,
                         ParkingBatchEnv& env, Curriculum& curriculum);
+
+// A new run's warm start (TrainConfig::init_from): the checkpoint, refused
+// as bad input, before the run folder is made, when its algorithm, control,
+// observation, sensor or action inputs differ from this run's (the same
+// sizes could mean other things). Every rank loads the same file.
+Checkpoint load_warm_start(const TrainConfig& config);
+// The agent takes the checkpoint's weights, statistics and optimiser state;
+// an InputError when the checkpoint drove another vehicle than `vehicle`.
+void apply_warm_start(const Checkpoint& from, const std::filesystem::path& init_dir, const std::string& vehicle,
+                      Agent& agent);
 
 // Every rank's part goes to rank 0, which writes the checkpoint
 // (io/checkpoint.h). Collective: every rank calls it.

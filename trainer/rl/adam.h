@@ -19,7 +19,9 @@ class Adam {
   Adam() = default;
   Adam(int n, AdamConfig cfg) : cfg_(cfg), m_(n, 0.0f), v_(n, 0.0f) {}
 
-  void step(float* params, const float* grads, double lr) {
+  // Steps parameters [first, n): those before `first` (a frozen part) keep
+  // their values and their moments, which would otherwise move them on.
+  void step(float* params, const float* grads, double lr, size_t first = 0) {
     ++t_;
     const double c1 = 1.0 - std::pow(cfg_.beta1, static_cast<double>(t_));
     const double c2 = 1.0 - std::pow(cfg_.beta2, static_cast<double>(t_));
@@ -28,7 +30,7 @@ class Adam {
     const float inv_c2 = static_cast<float>(1.0 / c2);
     const float eps = static_cast<float>(cfg_.eps);
     const size_t n = m_.size();
-    for (size_t i = 0; i < n; ++i) {
+    for (size_t i = first; i < n; ++i) {
       m_[i] = b1 * m_[i] + (1.0f - b1) * grads[i];
       v_[i] = b2 * v_[i] + (1.0f - b2) * grads[i] * grads[i];
       params[i] -= step_size * m_[i] / (std::sqrt(v_[i] * inv_c2) + eps);

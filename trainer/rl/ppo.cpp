@@ -303,7 +303,8 @@ PpoUpdateStats Ppo::update(double progress) {
       critic_.backward(dvalue_);
       comm_->mean(grads_.data(), grads_.size());  // data-parallel: every rank steps with the mean gradient
       stats.grad_norm += clip_grad_norm(grads_.data(), grads_.size(), config_.max_grad_norm);
-      adam_.step(params_.data(), grads_.data(), lr);
+      // The actor and its log-std come before the critic (critic_offset).
+      adam_.step(params_.data(), grads_.data(), lr, actor_frozen_ ? static_cast<size_t>(critic_offset()) : 0);
 
       stats.policy_loss += pl;
       stats.value_loss += vl;

@@ -20,7 +20,9 @@ namespace {
 namespace fs = std::filesystem;
 using Json = nlohmann::json;
 
-constexpr const char* kControllers[] = {"scripted", "planner", "guide", "policy"};
+// Folder names under DIR/<tier>/; policy_shot is the policy with the
+// Reeds-Shepp shot near the slot (eval --shot-assist), a row of its own.
+constexpr const char* kControllers[] = {"scripted", "planner", "guide", "policy", "policy_shot"};
 
 std::string format(const char* fmt, ...) {
   char buf[512];
@@ -86,8 +88,8 @@ std::string compute_column(const TiersTableOptions& o, const std::string& tier, 
       return format("%.1f ms planning", field(f, [&] { return j->at("planning_time_ms_per_episode").get<double>(); }));
     }
   }
-  if (controller == "policy") {
-    const fs::path f = tier_dir / "policy_time.json";
+  if (controller == "policy" || controller == "policy_shot") {
+    const fs::path f = tier_dir / (controller + "_time.json");
     if (const auto j = read_json(f)) {
       return format("%.1f ms (eval wall)", field(f, [&] { return j->at("wall_ms_per_episode").get<double>(); }));
     }
@@ -184,10 +186,10 @@ std::string tiers_table_markdown(const TiersTableOptions& o) {
     return s;
   };
   std::string md = format("# Tiers: scripted driver, planner, guide%s\n\n", o.checkpoint.empty() ? "" : ", policy");
-  md += format("`tools/benchmark_tiers.sh --episodes %d --seed %llu%s%s`: %d held-out episodes per tier and controller "
-               "(the same\n",
+  md += format("`tools/benchmark_tiers.sh --episodes %d --seed %llu%s%s%s`: %d held-out episodes per tier and "
+               "controller (the same\n",
                o.episodes, static_cast<unsigned long long>(o.seed), o.checkpoint.empty() ? "" : " --checkpoint ",
-               o.checkpoint.c_str(), o.episodes);
+               o.checkpoint.c_str(), o.shot ? " --shot" : "", o.episodes);
   md += "scenarios for each), the strict criterion (95 % of the footprint in the slot, within 5 deg, stopped), the ODE car;\n";
   md += format("built-in controllers get %d decisions (%.0f s), the policy its training episode limit. A tier whose\n",
                o.max_steps, 0.1 * o.max_steps);

@@ -1,10 +1,11 @@
 // The tiers table (tools/benchmark_tiers.sh): from a folder of `parkrl
 // drive` and `parkrl eval` outputs, one row per tier and controller
 // (success, collision and timeout with their intervals, path, gears, steps,
-// compute), the paired time to park of the policy against the planner, and
-// the oracle's share of scenarios without a path. A tier whose episodes are
-// all the same problem (every controller's episodes identical: a fixed
-// scene such as the paper's) is reported as one scene, without intervals.
+// compute; the policy with the Reeds-Shepp shot is a row of its own), the
+// paired time to park of the policy against the planner, and the oracle's
+// share of scenarios without a path. A tier whose episodes are all the same
+// problem (every controller's episodes identical: a fixed scene such as the
+// paper's) is reported as one scene, without intervals.
 #pragma once
 
 #include <cstdint>
@@ -19,6 +20,7 @@ struct TiersTableOptions {
   int episodes = 100;              // as run (for the header)
   uint64_t seed = 1000;
   std::string checkpoint;          // the policy's run folder, empty without one
+  bool shot = false;               // the policy also ran with the shot (DIR/<tier>/policy_shot/)
   int max_steps = 600;             // the built-in controllers' decision limit
 };
 

@@ -23,6 +23,9 @@ inline constexpr double kMaxHeadingDeg = 180.0;
 // Attempts to draw one scenario, and the feasibility oracle's search.
 inline constexpr int kMaxAttempts = 100'000;
 inline constexpr int kMaxExpansions = 10'000'000;
+// Their product: the oracle's worst case for one scenario (minutes, at a
+// few hundred thousand expansions per second).
+inline constexpr double kMaxAttemptExpansions = 1e8;
 // Positions and distances: within the lot's largest extent.
 inline constexpr double kMaxCoordinateM = sumo_limits::kMaxCoordinateM;
 inline constexpr double kMaxDistanceM = sumo_limits::kMaxLotExtentM;

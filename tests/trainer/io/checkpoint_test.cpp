@@ -77,7 +77,7 @@ TEST(SafetensorsTest, TruncatedOrInconsistentFilesAreRefused) {
             "m.safetensors: safetensors: header length 136 runs past the end of the file (truncated?)");
 }
 
-// Issue 16: a state.json field of the wrong type or range names state.json.
+// A state.json field of the wrong type or range names state.json.
 TEST(CheckpointTest, StateFieldsOfTheWrongTypeNameTheStateFile) {
   const fs::path run = fresh_dir("checkpoint_state_types");
   const fs::path state = run / "checkpoint" / "state.json";
@@ -179,7 +179,7 @@ TEST(TensorBoardTest, ScalarsReadBackWithValidCrcs) {
   fs::remove_all(dir);
 }
 
-// Issue 16: each --resume added an event file (28 after 25 resumes).
+// Each --resume added an event file (28 after 25 resumes).
 TEST(TensorBoardTest, ResumeAppendsToOneFileUpToTheCheckpointStep) {
   const fs::path dir = fresh_dir("tb_resume");
   std::string path;

@@ -1,7 +1,8 @@
 // The tiers table from hand-written outputs: the rows and the compute
-// column, the paired time to park over the episodes both parked (the normal
-// interval of stats/), a fixed scene reported once without intervals, the
-// oracle's share, and a malformed output named by its file.
+// column, the policy with the shot as a row of its own, the paired time to
+// park over the episodes both parked (the normal interval of stats/; the
+// policy's, not the shot's), a fixed scene reported once without intervals,
+// the oracle's share, and a malformed output named by its file.
 #include "trainer/stats/tiers_table.h"
 
 #include <gtest/gtest.h>
@@ -37,6 +38,9 @@ TEST(TiersTable, PairsTheEpisodesBothParkedAndCountsAFixedSceneOnce) {
   write(dir / "bay/policy/metrics.json",
         metrics(0.75, R"(["success", "timeout", "success", "success"])", "[90, 600, 80, 100]"));
   write(dir / "bay/policy_time.json", R"({"wall_ms_per_episode": 40.0})");
+  write(dir / "bay/policy_shot/metrics.json",
+        metrics(1.0, R"(["success", "success", "success", "success"])", "[95, 100, 85, 99]"));
+  write(dir / "bay/policy_shot_time.json", R"({"wall_ms_per_episode": 55.5})");
   write(dir / "bay/oracle.log", "seed 1: found\nseed 2: no path (walled in)\nother line\n");
   write(dir / "scene/planner/metrics.json", metrics(1.0, R"(["success", "success"])", "[195, 195]"));
   write(dir / "scene/policy/metrics.json", metrics(1.0, R"(["success", "success"])", "[157, 157]"));
@@ -45,12 +49,16 @@ TEST(TiersTable, PairsTheEpisodesBothParkedAndCountsAFixedSceneOnce) {
   o.tiers = {"bay", "scene", "absent"};
   o.episodes = 4;
   o.checkpoint = "RUN";
+  o.shot = true;
   const std::string md = tiers_table_markdown(o);
-  EXPECT_NE(md.find("--episodes 4 --seed 1000 --checkpoint RUN`"), std::string::npos) << md;
+  EXPECT_NE(md.find("--episodes 4 --seed 1000 --checkpoint RUN --shot`"), std::string::npos) << md;
   EXPECT_NE(md.find("| bay | planner | 75 (50-100) | 0 (0-10) | 25 (0-50) | 12.3 | - | 150 | 12.2 ms planning |"),
             std::string::npos)
       << md;
   EXPECT_NE(md.find("| bay | policy | 75 (50-100) | 0 (0-10) | 25 (0-50) | 12.3 | - | 150 | 40.0 ms (eval wall) |"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("| bay | policy_shot | 100 (50-100) | 0 (0-10) | 25 (0-50) | 12.3 | - | 150 | 55.5 ms (eval wall) |"),
             std::string::npos)
       << md;
   // Episodes 0 and 3 parked under both: differences -10 and -10.
