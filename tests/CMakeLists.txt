@@ -33,6 +33,7 @@ add_executable(parkrl_tests
   trainer/rl/sac_test.cpp
   trainer/io/checkpoint_test.cpp
   trainer/train_test.cpp
+  trainer/run_file_keys_test.cpp
   trainer/curriculum_test.cpp
   trainer/stats/metrics_test.cpp
   trainer/rl/synced_stats_test.cpp
@@ -55,7 +56,7 @@ add_executable(parkrl_tests
   render/montage_test.cpp
 )
 target_include_directories(parkrl_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(parkrl_tests PRIVATE parkrl_test_support parkrl_trainer parkrl_env parkrl_plan parkrl_sim_pcl parkrl_sim parkrl_scenario parkrl_render parkrl_sumo SUMO::libsumocpp nlohmann_json::nlohmann_json GTest::gtest_main)
+target_link_libraries(parkrl_tests PRIVATE parkrl_test_support parkrl_trainer parkrl_env parkrl_plan parkrl_sim_pcl parkrl_sim parkrl_scenario parkrl_render parkrl_sumo SUMO::libsumocpp nlohmann_json::nlohmann_json yaml-cpp GTest::gtest_main)
 target_compile_definitions(parkrl_tests PRIVATE
   PARKRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}" PARKRL_BINARY="$<TARGET_FILE:parkrl>")
 gtest_discover_tests(parkrl_tests PROPERTIES ENVIRONMENT "SUMO_HOME=/usr/share/sumo" DISCOVERY_TIMEOUT 60)

@@ -16,9 +16,18 @@ namespace parkrl {
 std::string read_text_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw_input_error(path, 0, std::string("cannot open file: ") + std::strerror(errno));
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  return buffer.str();
+  // In chunks, so that a device or a pipe (/dev/zero) meets the bound too.
+  std::string text;
+  char chunk[1 << 16];
+  while (in.read(chunk, sizeof(chunk)) || in.gcount() > 0) {
+    text.append(chunk, static_cast<size_t>(in.gcount()));
+    if (text.size() > kMaxTextFileBytes) {
+      throw_input_error(path, 0, "larger than " + std::to_string(kMaxTextFileBytes >> 20) +
+                                     " MiB, the bound of a text input (docs/input_limits.md)");
+    }
+  }
+  if (in.bad()) throw_input_error(path, 0, std::string("cannot read file: ") + std::strerror(errno));
+  return text;
 }
 
 void write_file_atomic(const std::string& path, const std::function<void(const std::string& tmp_path)>& write,

@@ -50,5 +50,12 @@ TEST(TextFile, AFailedLibraryWriteKeepsTheOldFile) {
   EXPECT_EQ(read_text_file(file), "old");
 }
 
+// A text input meets a bound, not the memory: a device that never ends
+// (a run file's path pointing at /dev/zero) is bad input.
+TEST(TextFile, ReadingStopsAtTheBoundOfATextInput) {
+  EXPECT_EQ(test::message_of([] { read_text_file("/dev/zero"); }),
+            "/dev/zero: larger than 64 MiB, the bound of a text input (docs/input_limits.md)");
+}
+
 }  // namespace
 }  // namespace parkrl

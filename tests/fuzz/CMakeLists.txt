@@ -9,3 +9,8 @@ endforeach()
 add_executable(fuzz_checkpoint checkpoint_fuzz.cpp)
 target_link_libraries(fuzz_checkpoint PRIVATE parkrl_run_io)
 target_link_options(fuzz_checkpoint PRIVATE -fsanitize=fuzzer)
+# The run file and curriculum readers (the trainer library: its env and
+# physics are linked, not called).
+add_executable(fuzz_run_file run_file_fuzz.cpp)
+target_link_libraries(fuzz_run_file PRIVATE parkrl_trainer)
+target_link_options(fuzz_run_file PRIVATE -fsanitize=fuzzer)

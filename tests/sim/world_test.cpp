@@ -4,12 +4,14 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/QR>
+#include <ode/ode.h>
 
 #include <cmath>
 #include <thread>
 
 #include "scenario/vehicle_presets.h"
 #include "sim/ackermann.h"
+#include "sim/ode_runtime.h"
 #include "sim/sim_scenes.h"
 
 namespace parkrl {
@@ -259,6 +261,21 @@ TEST(WorldTest, ACarStandingInTheSlotIsParked) {
   world.step(hold);
   EXPECT_FALSE(world.events().parked);
   EXPECT_NEAR(world.events().position_error_m, 1.5, 1e-3);
+}
+
+// ODE aborts the process on an argument it refuses unless its handler
+// does not return: parkrl's throws, so the error reaches parkrl's error
+// path (staging folders removed, exit status 1).
+TEST(OdeRuntimeTest, AnArgumentOdeRefusesThrowsInsteadOfAborting) {
+  ensure_ode_thread();
+  dGeomID box = dCreateBox(nullptr, 1.0, 1.0, 1.0);
+  try {
+    dGeomBoxSetLengths(box, -0.04, 1.0, 1.0);
+    ADD_FAILURE() << "ODE accepted a negative length";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("dGeomBoxSetLengths"), std::string::npos) << e.what();
+  }
+  dGeomDestroy(box);
 }
 
 TEST(AckermannTest, WheelsShareOneTurningCentre) {

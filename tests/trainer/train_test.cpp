@@ -241,6 +241,13 @@ TEST(TrainConfigTest, ErrorsNameTheFileLineAndKey) {
             "run.yaml:2: key 'ppo.action_clip': must be in (0, 10]");
   EXPECT_EQ(test::message_of([] { parse_train_config("scenario: a.yaml\nppo: {init: xavier}\n", "run.yaml"); }),
             "run.yaml:2: key 'ppo.init': must be one of cleanrl, mlagents, found 'xavier'");
+  // Env keys that only the env's construction checked before, located here.
+  EXPECT_EQ(test::message_of([] { parse_train_config("scenario: a.yaml\nenv:\n  sensor: sonar\n", "run.yaml"); }),
+            "run.yaml:3: key 'env.sensor': unknown preset 'sonar' (known: rarlap, lidar64, lidar120)");
+  EXPECT_EQ(test::message_of([] { parse_train_config("scenario: a.yaml\nenv: {vehicle: truck}\n", "run.yaml"); }),
+            "run.yaml:2: key 'env.vehicle': unknown preset 'truck' (known: rarlap, passenger)");
+  EXPECT_EQ(test::message_of([] { parse_train_config("scenario: a.yaml\nenv: {control_period_s: 0.105}\n", "run.yaml"); }),
+            "run.yaml:2: key 'env.control_period_s': must be a whole multiple of sim.step_s (0.02), found 0.105");
   EXPECT_EQ(test::message_of([] {
               parse_train_config("scenario: a.yaml\nimitation: {demo_episodes: 10}\ninit_from: run\n", "run.yaml");
             }),
