@@ -52,6 +52,7 @@ struct HybridAStar::Search {
   std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
   std::unordered_map<uint64_t, int> best;  // lattice cell -> its cheapest node so far
   std::unordered_set<uint64_t> closed;
+  std::vector<GearPose> shot_poses;  // a shot's samples while it is checked
 };
 
 // A candidate analytic expansion: the Reeds-Shepp path (with its final
@@ -217,6 +218,211 @@ PlanResult HybridAStar::shot(const Pose2& start) const {
   return search(start, true, 1.0, std::min(config_.slot_margin_m, config_.margin_m), true);
 }
 
+// What one search fixes before it starts: the lattice, the primitives, the
+// clearances (the start's own, when it stands closer to a static than the
+// margin) and which goals it shoots at.
+struct HybridAStar::Query {
+  bool funnels = false;
+  double slot_margin_m = 0.0;
+  double res_xy = 0.0, res_th = 0.0;
+  int heading_bins = 1;
+  Vec2 origin = Vec2::Zero();
+  std::vector<double> steer_rad;  // the primitives' steering samples
+  double step = 0.0;              // a primitive's arc length
+  // Children are checked coarsely when generated; the few that are expanded
+  // are checked finely first (lazy checking: most children never are).
+  int sub = 1, fine_sub = 1;
+  double start_margin_m = 0.0;
+  Vec2 start_centre = Vec2::Zero();
+};
+
+HybridAStar::Query HybridAStar::make_query(const Pose2& start, bool funnels, double slot_margin_m) const {
+  Query q;
+  q.funnels = funnels;
+  q.slot_margin_m = slot_margin_m;
+  q.res_xy = config_.xy_resolution_m;
+  q.res_th = deg_to_rad(config_.heading_resolution_deg);
+  q.heading_bins = std::max(1, static_cast<int>(std::lround(2.0 * kPi / q.res_th)));
+  q.origin = scenario_.bounds.min_m;
+  const int n_steer = std::max(1, config_.steer_samples);
+  q.steer_rad.resize(static_cast<size_t>(n_steer));
+  for (int k = 0; k < n_steer; ++k) q.steer_rad[k] = n_steer == 1 ? 0.0 : max_steer_rad_ * (-1.0 + 2.0 * k / (n_steer - 1));
+  q.step = config_.primitive_length_m;
+  q.sub = std::max(1, static_cast<int>(std::ceil(q.step / kCoarseCheckM)));
+  q.fine_sub = std::max(1, static_cast<int>(std::ceil(q.step / config_.check_step_m)));
+  // A start already closer to a static than the margin (a car put down by
+  // hand, or stopped after a tracking error) gets the clearance it has
+  // while it is still near where it stands, so that it can drive away.
+  q.start_margin_m = config_.margin_m;
+  while (q.start_margin_m > 0.0 && !checker_.free_with_margin(start, q.start_margin_m)) {
+    q.start_margin_m = q.start_margin_m > 0.02 ? 0.5 * q.start_margin_m : 0.0;
+  }
+  q.start_centre = start.position();
+  return q;
+}
+
+uint64_t HybridAStar::cell_of(const Query& q, const Pose2& rear) const {
+  const uint64_t ix = static_cast<uint64_t>(std::max(0.0, std::floor((rear.x_m - q.origin.x()) / q.res_xy)));
+  const uint64_t iy = static_cast<uint64_t>(std::max(0.0, std::floor((rear.y_m - q.origin.y()) / q.res_xy)));
+  const double th = rear.heading_rad < 0.0 ? rear.heading_rad + 2.0 * kPi : rear.heading_rad;
+  const uint64_t it = static_cast<uint64_t>(std::lround(th / q.res_th)) % static_cast<uint64_t>(q.heading_bins);
+  return (ix << 40) | (iy << 16) | it;
+}
+
+bool HybridAStar::clear(const Query& q, const Pose2& centre) const {
+  if (q.start_margin_m < config_.margin_m && (centre.position() - q.start_centre).norm() < kStartZoneM) {
+    return checker_.free_with_margin(centre, q.start_margin_m);
+  }
+  return pose_free(centre, q.slot_margin_m);
+}
+
+bool HybridAStar::arc_clear(const Query& q, const Search& s, int ni) const {
+  const Search::Node& n = s.nodes[ni];
+  if (n.parent < 0) return true;
+  const Pose2& from = s.nodes[n.parent].rear;
+  const double kappa = std::tan(q.steer_rad[n.steer]) / vehicle_.wheelbase_m;
+  for (int j = 1; j < q.fine_sub; ++j) {
+    if (!clear(q, centre_of(arc_advance(from, kappa, n.gear * q.step * j / q.fine_sub)))) return false;
+  }
+  return true;
+}
+
+// Collision-free shots from a node to a goal: a Reeds-Shepp path to a pose
+// short of the goal, then a straight into it. Checked from the end
+// backwards, where the obstacles are.
+bool HybridAStar::shot_clear(const Query& q, Search& s, const Pose2& from, const Shot& c) const {
+  // A coarse pass first: most shots fail, and fail fast.
+  for (double step_m : {kCoarseCheckM, config_.check_step_m}) {
+    s.shot_poses.clear();
+    rs_sample(from, c.path, radius_m_, step_m, &s.shot_poses);
+    for (auto it = s.shot_poses.rbegin(); it != s.shot_poses.rend(); ++it) {
+      if (!clear(q, centre_of(it->pose))) return false;
+    }
+  }
+  return true;
+}
+
+double HybridAStar::shot_cost(const Search& s, int ni, const Shot& c) const {
+  const Search::Node& node = s.nodes[ni];
+  double cost = 0.0;
+  int gear = node.steer >= 0 ? node.gear : 0;
+  for (const RsSegment& seg : c.path.segments) {
+    const int g = seg.length_m < 0.0 ? -1 : 1;
+    cost += std::abs(seg.length_m) * (g < 0 ? config_.reverse_cost_factor : 1.0);
+    if (gear != 0 && g != gear) cost += config_.gear_change_cost_m;
+    gear = g;
+  }
+  const Goal& goal = goals_[static_cast<size_t>(c.goal)];
+  if (!goal.tail.empty()) {
+    cost += goal.tail_cost_m;
+    if (gear != 0 && goal.tail.front().gear != gear) cost += config_.gear_change_cost_m;
+  }
+  return node.g + cost;
+}
+
+// The cheapest collision-free shot from node `ni` to any goal the query
+// shoots at; per goal, the longest final straight that fits.
+bool HybridAStar::try_shot(const Query& q, Search& s, int ni, Shot* out) const {
+  const Pose2 from = s.nodes[ni].rear;
+  bool any = false;
+  for (size_t gi = 0; gi < goals_.size(); ++gi) {
+    if (!q.funnels && !goals_[gi].tail.empty()) continue;
+    const Pose2& goal = goals_[gi].rear;
+    bool this_goal = false;
+    const bool funnel = !goals_[gi].tail.empty();
+    for (double straight : {config_.final_straight_m, 0.5 * config_.final_straight_m, 0.0}) {
+      if (funnel && straight > 0.0) continue;
+      for (int gear : {1, -1}) {
+        if (straight <= 0.0 && gear < 0) continue;
+        const Pose2 pre{goal.x_m - gear * straight * std::cos(goal.heading_rad),
+                        goal.y_m - gear * straight * std::sin(goal.heading_rad), goal.heading_rad};
+        Shot c;
+        c.path = rs_->path(from, pre);
+        if (straight > 0.0) {
+          c.path.segments.push_back({RsSegmentKind::kStraight, gear * straight});
+          c.path.length_m += straight;
+        }
+        c.goal = static_cast<int>(gi);
+        c.cost = shot_cost(s, ni, c);
+        if (any && c.cost >= out->cost) continue;
+        if (!shot_clear(q, s, from, c)) continue;
+        *out = std::move(c);
+        any = this_goal = true;
+      }
+      if (this_goal) break;  // the longest straight that fits
+    }
+  }
+  return any;
+}
+
+// Node `ni`'s children, one per gear and steering sample, each kept only
+// when its cell has no cheaper node.
+void HybridAStar::expand(const Query& q, Search& s, int ni) const {
+  const Search::Node node = s.nodes[ni];
+  const int n_steer = static_cast<int>(q.steer_rad.size());
+  for (int gear : {1, -1}) {
+    for (int k = 0; k < n_steer; ++k) {
+      const double kappa = std::tan(q.steer_rad[k]) / vehicle_.wheelbase_m;
+      Pose2 r = node.rear;
+      bool free = true;
+      for (int j = 1; j <= q.sub && free; ++j) {
+        r = arc_advance(node.rear, kappa, gear * q.step * j / q.sub);
+        free = clear(q, centre_of(r));
+      }
+      if (!free) continue;
+      const uint64_t ck = cell_of(q, r);
+      if (s.closed.count(ck)) continue;
+      double g = node.g + q.step * (gear < 0 ? config_.reverse_cost_factor : 1.0) +
+                 config_.steer_cost_m_per_m * q.step * std::abs(q.steer_rad[k]) / max_steer_rad_;
+      if (node.steer >= 0) {
+        if (gear != node.gear) g += config_.gear_change_cost_m;
+        g += config_.steer_change_cost_m * std::abs(q.steer_rad[k] - q.steer_rad[node.steer]) / max_steer_rad_;
+      }
+      auto it = s.best.find(ck);
+      if (it != s.best.end() && s.nodes[it->second].g <= g) continue;
+      const double h = heuristic_m(r);
+      if (!std::isfinite(h)) continue;
+      s.nodes.push_back({r, g, ni, gear, k});
+      const int idx = static_cast<int>(s.nodes.size()) - 1;
+      s.best[ck] = idx;
+      s.open.push({g + config_.heuristic_weight * h, idx});
+    }
+  }
+}
+
+// The path: the primitives from the start to the shot's node, then the
+// shot, then the funnel's tail; sampled at path_step_m, as body centres.
+void HybridAStar::write_path(const Query& q, const Search& s, int found_node, const Shot& found,
+                             PlanResult* result) const {
+  std::vector<int> chain;
+  for (int i = found_node; i >= 0; i = s.nodes[i].parent) chain.push_back(i);
+  std::reverse(chain.begin(), chain.end());
+  std::vector<GearPose> rear;
+  rear.push_back({s.nodes[0].rear, chain.size() > 1 ? s.nodes[chain[1]].gear : 1});
+  const double out_step = config_.path_step_m;
+  const int out_sub = std::max(1, static_cast<int>(std::ceil(q.step / out_step)));
+  for (size_t c = 1; c < chain.size(); ++c) {
+    const Search::Node& from = s.nodes[chain[c - 1]];
+    const Search::Node& to = s.nodes[chain[c]];
+    const double kappa = std::tan(q.steer_rad[to.steer]) / vehicle_.wheelbase_m;
+    for (int j = 1; j <= out_sub; ++j) rear.push_back({arc_advance(from.rear, kappa, to.gear * q.step * j / out_sub), to.gear});
+  }
+  rs_sample(s.nodes[found_node].rear, found.path, radius_m_, out_step, &rear);
+  const Goal& reached = goals_[static_cast<size_t>(found.goal)];
+  rear.insert(rear.end(), reached.tail.begin(), reached.tail.end());
+  if (rear.size() > 1 && chain.size() == 1) rear[0].gear = rear[1].gear;
+  result->found = true;
+  result->shot_length_m = found.path.length_m;
+  result->path.goal = reached.heading;
+  result->path.poses.reserve(rear.size());
+  for (const GearPose& r : rear) {
+    const Pose2 c = centre_of(r.pose);
+    result->path.poses.push_back({c, r.gear, !checker_.free(c)});
+  }
+  result->path.length_m = path_length_m(result->path.poses);
+  result->path.cusps = count_cusps(result->path.poses);
+}
+
 PlanResult HybridAStar::search(const Pose2& start, bool funnels, double budget_share, double slot_margin_m,
                                bool shot_only) const {
   using Clock = std::chrono::steady_clock;
@@ -235,120 +441,12 @@ PlanResult HybridAStar::search(const Pose2& start, bool funnels, double budget_s
   const double h0 = heuristic_m(start_rear);
   if (!std::isfinite(h0)) return finish("the goal cannot be reached from the start (the grid search finds no way)");
 
-  const double res_xy = config_.xy_resolution_m;
-  const double res_th = deg_to_rad(config_.heading_resolution_deg);
-  const int heading_bins = std::max(1, static_cast<int>(std::lround(2.0 * kPi / res_th)));
-  const Vec2 origin = scenario_.bounds.min_m;
-  auto cell_of = [&](const Pose2& r) {
-    const uint64_t ix = static_cast<uint64_t>(std::max(0.0, std::floor((r.x_m - origin.x()) / res_xy)));
-    const uint64_t iy = static_cast<uint64_t>(std::max(0.0, std::floor((r.y_m - origin.y()) / res_xy)));
-    const double th = r.heading_rad < 0.0 ? r.heading_rad + 2.0 * kPi : r.heading_rad;
-    const uint64_t it = static_cast<uint64_t>(std::lround(th / res_th)) % static_cast<uint64_t>(heading_bins);
-    return (ix << 40) | (iy << 16) | it;
-  };
-
-  // The primitives: curvatures of the steering samples.
-  const int n_steer = std::max(1, config_.steer_samples);
-  std::vector<double> steer_rad(static_cast<size_t>(n_steer));
-  for (int k = 0; k < n_steer; ++k) steer_rad[k] = n_steer == 1 ? 0.0 : max_steer_rad_ * (-1.0 + 2.0 * k / (n_steer - 1));
-  const double step = config_.primitive_length_m;
-  // Children are checked coarsely when generated; the few that are expanded
-  // are checked finely first (lazy checking: most children never are).
-  const int sub = std::max(1, static_cast<int>(std::ceil(step / kCoarseCheckM)));
-  const int fine_sub = std::max(1, static_cast<int>(std::ceil(step / config_.check_step_m)));
-
-  // A start already closer to a static than the margin (a car put down by
-  // hand, or stopped after a tracking error) gets the clearance it has
-  // while it is still near where it stands, so that it can drive away.
-  double start_margin_m = config_.margin_m;
-  while (start_margin_m > 0.0 && !checker_.free_with_margin(start, start_margin_m)) {
-    start_margin_m = start_margin_m > 0.02 ? 0.5 * start_margin_m : 0.0;
-  }
-  const Vec2 start_centre = start.position();
-  auto clear = [&](const Pose2& centre) {
-    if (start_margin_m < config_.margin_m && (centre.position() - start_centre).norm() < kStartZoneM) {
-      return checker_.free_with_margin(centre, start_margin_m);
-    }
-    return pose_free(centre, slot_margin_m);
-  };
-
+  const Query q = make_query(start, funnels, slot_margin_m);
   Search s;
-  auto arc_clear = [&](const Search::Node& n) {
-    if (n.parent < 0) return true;
-    const Pose2& from = s.nodes[n.parent].rear;
-    const double kappa = std::tan(steer_rad[n.steer]) / vehicle_.wheelbase_m;
-    for (int j = 1; j < fine_sub; ++j) {
-      if (!clear(centre_of(arc_advance(from, kappa, n.gear * step * j / fine_sub)))) return false;
-    }
-    return true;
-  };
   s.nodes.reserve(4096);
   s.nodes.push_back({start_rear, 0.0, -1, 1, -1});
   s.open.push({config_.heuristic_weight * h0, 0});
-  s.best[cell_of(start_rear)] = 0;
-
-  // Collision-free shots from a node to a goal: a Reeds-Shepp path to a
-  // pose short of the goal, then a straight into it. Checked from the end
-  // backwards, where the obstacles are.
-  std::vector<GearPose> shot;
-  auto shot_clear = [&](const Pose2& from, const Shot& c) {
-    // A coarse pass first: most shots fail, and fail fast.
-    for (double step_m : {kCoarseCheckM, config_.check_step_m}) {
-      shot.clear();
-      rs_sample(from, c.path, radius_m_, step_m, &shot);
-      for (auto it = shot.rbegin(); it != shot.rend(); ++it) {
-        if (!clear(centre_of(it->pose))) return false;
-      }
-    }
-    return true;
-  };
-  auto shot_cost = [&](const Search::Node& node, const Shot& c) {
-    double cost = 0.0;
-    int gear = node.steer >= 0 ? node.gear : 0;
-    for (const RsSegment& seg : c.path.segments) {
-      const int g = seg.length_m < 0.0 ? -1 : 1;
-      cost += std::abs(seg.length_m) * (g < 0 ? config_.reverse_cost_factor : 1.0);
-      if (gear != 0 && g != gear) cost += config_.gear_change_cost_m;
-      gear = g;
-    }
-    const Goal& goal = goals_[static_cast<size_t>(c.goal)];
-    if (!goal.tail.empty()) {
-      cost += goal.tail_cost_m;
-      if (gear != 0 && goal.tail.front().gear != gear) cost += config_.gear_change_cost_m;
-    }
-    return node.g + cost;
-  };
-  auto try_shot = [&](const Search::Node& node, Shot* out) {
-    bool any = false;
-    for (size_t gi = 0; gi < goals_.size(); ++gi) {
-      if (!funnels && !goals_[gi].tail.empty()) continue;
-      const Pose2& goal = goals_[gi].rear;
-      bool this_goal = false;
-      const bool funnel = !goals_[gi].tail.empty();
-      for (double straight : {config_.final_straight_m, 0.5 * config_.final_straight_m, 0.0}) {
-        if (funnel && straight > 0.0) continue;
-        for (int gear : {1, -1}) {
-          if (straight <= 0.0 && gear < 0) continue;
-          const Pose2 pre{goal.x_m - gear * straight * std::cos(goal.heading_rad),
-                          goal.y_m - gear * straight * std::sin(goal.heading_rad), goal.heading_rad};
-          Shot c;
-          c.path = rs_->path(node.rear, pre);
-          if (straight > 0.0) {
-            c.path.segments.push_back({RsSegmentKind::kStraight, gear * straight});
-            c.path.length_m += straight;
-          }
-          c.goal = static_cast<int>(gi);
-          c.cost = shot_cost(node, c);
-          if (any && c.cost >= out->cost) continue;
-          if (!shot_clear(node.rear, c)) continue;
-          *out = std::move(c);
-          any = this_goal = true;
-        }
-        if (this_goal) break;  // the longest straight that fits
-      }
-    }
-    return any;
-  };
+  s.best[cell_of(q, start_rear)] = 0;
 
   int found_node = -1;
   Shot found;
@@ -357,15 +455,14 @@ PlanResult HybridAStar::search(const Pose2& start, bool funnels, double budget_s
   while (!s.open.empty()) {
     const auto [f, ni] = s.open.top();
     s.open.pop();
-    const uint64_t key = cell_of(s.nodes[ni].rear);
+    const uint64_t key = cell_of(q, s.nodes[ni].rear);
     if (s.closed.count(key)) continue;
-    if (!arc_clear(s.nodes[ni])) {
+    if (!arc_clear(q, s, ni)) {
       // The cell stays open for another way in.
       if (auto it = s.best.find(key); it != s.best.end() && it->second == ni) s.best.erase(it);
       continue;
     }
     s.closed.insert(key);
-    const Search::Node node = s.nodes[ni];
     ++expansions;
     const bool out_of_time = (expansions & 255) == 0 &&
                              std::chrono::duration<double>(Clock::now() - t0).count() > budget_share * config_.max_time_s;
@@ -374,13 +471,13 @@ PlanResult HybridAStar::search(const Pose2& start, bool funnels, double budget_s
       result.expansions = expansions;
       return finish(out_of_time ? "time limit reached" : "expansion limit reached");
     }
-    // Analytic expansion.
+    // Analytic expansion, more often near the goal.
     double grid_m = GridHeuristic::kUnreached;
-    for (const Goal& g : goals_) grid_m = std::min(grid_m, g.grid->distance_m(node.rear.position()));
+    for (const Goal& g : goals_) grid_m = std::min(grid_m, g.grid->distance_m(s.nodes[ni].rear.position()));
     const int every = grid_m < config_.shot_near_within_m ? config_.shot_every_near : config_.shot_every;
     if (shot_only || expansions % std::max(1, every) == 1 || every == 1) {
       Shot c;
-      if (try_shot(node, &c) && (found_node < 0 || c.cost < found.cost)) {
+      if (try_shot(q, s, ni, &c) && (found_node < 0 || c.cost < found.cost)) {
         found_node = ni;
         found = std::move(c);
         if (refine_left < 0) refine_left = config_.refine_expansions;
@@ -389,67 +486,11 @@ PlanResult HybridAStar::search(const Pose2& start, bool funnels, double budget_s
     if (shot_only) break;
     if (refine_left >= 0 && refine_left-- == 0) break;
     if (found_node >= 0 && f >= found.cost) break;  // nothing left in the heap can be cheaper
-    // Successors.
-    for (int gear : {1, -1}) {
-      for (int k = 0; k < n_steer; ++k) {
-        const double kappa = std::tan(steer_rad[k]) / vehicle_.wheelbase_m;
-        Pose2 q = node.rear;
-        bool free = true;
-        for (int j = 1; j <= sub && free; ++j) {
-          q = arc_advance(node.rear, kappa, gear * step * j / sub);
-          free = clear(centre_of(q));
-        }
-        if (!free) continue;
-        const uint64_t ck = cell_of(q);
-        if (s.closed.count(ck)) continue;
-        double g = node.g + step * (gear < 0 ? config_.reverse_cost_factor : 1.0) +
-                   config_.steer_cost_m_per_m * step * std::abs(steer_rad[k]) / max_steer_rad_;
-        if (node.steer >= 0) {
-          if (gear != node.gear) g += config_.gear_change_cost_m;
-          g += config_.steer_change_cost_m * std::abs(steer_rad[k] - steer_rad[node.steer]) / max_steer_rad_;
-        }
-        auto it = s.best.find(ck);
-        if (it != s.best.end() && s.nodes[it->second].g <= g) continue;
-        const double h = heuristic_m(q);
-        if (!std::isfinite(h)) continue;
-        s.nodes.push_back({q, g, ni, gear, k});
-        const int idx = static_cast<int>(s.nodes.size()) - 1;
-        s.best[ck] = idx;
-        s.open.push({g + config_.heuristic_weight * h, idx});
-      }
-    }
+    expand(q, s, ni);
   }
   result.expansions = expansions;
   if (found_node < 0) return finish(shot_only ? "no collision-free shot from here" : "the search space is exhausted: no collision-free path");
-
-  // The path: the primitives from the start to the shot's node, then the shot.
-  std::vector<int> chain;
-  for (int i = found_node; i >= 0; i = s.nodes[i].parent) chain.push_back(i);
-  std::reverse(chain.begin(), chain.end());
-  std::vector<GearPose> rear;
-  rear.push_back({start_rear, chain.size() > 1 ? s.nodes[chain[1]].gear : 1});
-  const double out_step = config_.path_step_m;
-  const int out_sub = std::max(1, static_cast<int>(std::ceil(step / out_step)));
-  for (size_t c = 1; c < chain.size(); ++c) {
-    const Search::Node& from = s.nodes[chain[c - 1]];
-    const Search::Node& to = s.nodes[chain[c]];
-    const double kappa = std::tan(steer_rad[to.steer]) / vehicle_.wheelbase_m;
-    for (int j = 1; j <= out_sub; ++j) rear.push_back({arc_advance(from.rear, kappa, to.gear * step * j / out_sub), to.gear});
-  }
-  rs_sample(s.nodes[found_node].rear, found.path, radius_m_, out_step, &rear);
-  const Goal& reached = goals_[static_cast<size_t>(found.goal)];
-  rear.insert(rear.end(), reached.tail.begin(), reached.tail.end());
-  if (rear.size() > 1 && chain.size() == 1) rear[0].gear = rear[1].gear;
-  result.found = true;
-  result.shot_length_m = found.path.length_m;
-  result.path.goal = goals_[static_cast<size_t>(found.goal)].heading;
-  result.path.poses.reserve(rear.size());
-  for (const GearPose& r : rear) {
-    const Pose2 c = centre_of(r.pose);
-    result.path.poses.push_back({c, r.gear, !checker_.free(c)});
-  }
-  result.path.length_m = path_length_m(result.path.poses);
-  result.path.cusps = count_cusps(result.path.poses);
+  write_path(q, s, found_node, found, &result);
   return finish("");
 }
 

@@ -14,6 +14,7 @@
 // thread-safe (scratch state), use one planner per thread.
 #pragma once
 
+#include <cstdint>
 #include <memory>
 #include <vector>
 
@@ -63,11 +64,24 @@ class HybridAStar {
   void add_funnels(const Goal& goal);
   struct Search;
   struct Shot;
+  struct Query;
   double heuristic_m(const Pose2& rear) const;
   // One search with or without the funnel goals, within a share of the
   // limits, with the given clearance near the slot.
   // `shot_only`: the start node's shot, no expansion.
   PlanResult search(const Pose2& start, bool funnels, double budget_share, double slot_margin_m, bool shot_only) const;
+  // The search's stages (hybrid_astar.cpp): its settings, a pose's lattice
+  // cell and clearance, a node's arc, shots from a node, a node's
+  // children, and the path of a solution. Nodes are indices into Search.
+  Query make_query(const Pose2& start, bool funnels, double slot_margin_m) const;
+  uint64_t cell_of(const Query& q, const Pose2& rear) const;
+  bool clear(const Query& q, const Pose2& centre) const;
+  bool arc_clear(const Query& q, const Search& s, int node) const;
+  bool shot_clear(const Query& q, Search& s, const Pose2& from, const Shot& shot) const;
+  double shot_cost(const Search& s, int node, const Shot& shot) const;
+  bool try_shot(const Query& q, Search& s, int node, Shot* out) const;
+  void expand(const Query& q, Search& s, int node) const;
+  void write_path(const Query& q, const Search& s, int found_node, const Shot& found, PlanResult* result) const;
   bool pose_free(const Pose2& centre, double slot_margin_m) const;
 
   Scenario scenario_;
