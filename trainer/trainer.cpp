@@ -68,6 +68,28 @@ class EpisodeWindow {
   std::deque<EpisodeEnd> window_;
 };
 
+// A progress.csv row: the loop's counters and rates, the episode window's
+// means, the agent's losses, and each level's recent success rate (the
+// sampled mode decides on these).
+LogRow progress_row(int64_t steps, double wall_s, double rate, int64_t episodes, const EpisodeWindow::Means& means,
+                    const LogRow& agent_log, const Curriculum& curriculum) {
+  LogRow row{{"step", static_cast<double>(steps)},
+             {"wall_s", wall_s},
+             {"steps_per_s", rate},
+             {"episodes", static_cast<double>(episodes)},
+             {"return_mean", means.return_mean},
+             {"success_rate", means.success_rate},
+             {"collision_rate", means.collision_rate},
+             {"length_mean", means.length_mean},
+             {"lesson", static_cast<double>(curriculum.lesson())}};
+  row.insert(row.end(), agent_log.begin(), agent_log.end());
+  if (curriculum.levels() > 1) {
+    const std::vector<double> levels = curriculum.level_success();
+    for (int i = 0; i < curriculum.levels(); ++i) row.push_back({"success_" + curriculum.lesson_name(i), levels[i]});
+  }
+  return row;
+}
+
 // The curriculum decides on rank 0 and the others take its state; returns
 // rank 0's change ("" when none).
 std::string observe_curriculum(Curriculum& curriculum, const std::vector<EpisodeEnd>& ends, double progress,
@@ -229,22 +251,7 @@ TrainResult train(TrainConfig cfg, const TrainOptions& opt) {
         stop_requested || (opt.stop_after_steps > 0 && steps >= opt.stop_after_steps && steps < cfg.total_steps);
     if (steps >= next_log || steps >= cfg.total_steps || stop) {
       next_log += cfg.log_every_steps;
-      LogRow row{{"step", static_cast<double>(steps)},
-                 {"wall_s", wall},
-                 {"steps_per_s", rate},
-                 {"episodes", static_cast<double>(counters.episodes)},
-                 {"return_mean", means.return_mean},
-                 {"success_rate", means.success_rate},
-                 {"collision_rate", means.collision_rate},
-                 {"length_mean", means.length_mean},
-                 {"lesson", static_cast<double>(curriculum->lesson())}};
-      row.insert(row.end(), agent_log.begin(), agent_log.end());
-      // Each level's recent success rate (the sampled mode decides on these).
-      if (curriculum->levels() > 1) {
-        const std::vector<double> levels = curriculum->level_success();
-        for (int i = 0; i < curriculum->levels(); ++i) row.push_back({"success_" + curriculum->lesson_name(i), levels[i]});
-      }
-      report.row(row, steps);
+      report.row(progress_row(steps, wall, rate, counters.episodes, means, agent_log, *curriculum), steps);
       report.line({steps, cfg.total_steps, rate, means.return_mean, means.success_rate, means.collision_rate,
                    curriculum->lesson_name(curriculum->lesson())});
     }
