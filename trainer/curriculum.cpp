@@ -12,7 +12,7 @@
 #include "core/json_text.h"
 #include "core/text_file.h"
 #include "core/rng.h"
-#include "env/checked_generator.h"
+#include "plan/checked_generator.h"
 #include "scenario/spec_yaml.h"
 #include "scenario/yaml_reader.h"
 

@@ -5,7 +5,7 @@
 #include "core/error.h"
 #include "core/json_text.h"
 #include "core/rng.h"
-#include "env/checked_generator.h"
+#include "plan/checked_generator.h"
 #include "env/controller.h"
 #include "env/held_out_seeds.h"
 #include "env/parking_env.h"

@@ -6,7 +6,7 @@
 #include <memory>
 
 #include "core/error.h"
-#include "env/checked_generator.h"
+#include "plan/checked_generator.h"
 #include "env/held_out_seeds.h"
 #include "env/controller.h"
 #include "env/parking_env.h"

@@ -16,7 +16,7 @@
 #include "cli/commands.h"
 #include "core/error.h"
 #include "core/rng.h"
-#include "env/checked_generator.h"
+#include "plan/checked_generator.h"
 #include "env/vec_env.h"
 #include "scenario/generator.h"
 #include "scenario/spec_yaml.h"

@@ -5,7 +5,7 @@
 #include <random>
 
 #include "core/error.h"
-#include "env/checked_generator.h"
+#include "plan/checked_generator.h"
 #include "plan/hybrid_astar.h"
 #include "scenario/spec_yaml.h"
 #include "scenario/vehicle_presets.h"

@@ -17,7 +17,7 @@
 #include "cli/commands.h"
 #include "cli/episode_caption.h"
 #include "core/error.h"
-#include "env/checked_generator.h"
+#include "plan/checked_generator.h"
 #include "env/held_out_seeds.h"
 #include "env/parking_env.h"
 #include "env/builtin_controllers.h"

@@ -13,7 +13,7 @@
 #include "cli/commands.h"
 #include "core/error.h"
 #include "core/rng.h"
-#include "env/checked_generator.h"
+#include "plan/checked_generator.h"
 #include "render/birdseye.h"
 #include "render/montage.h"
 #include "scenario/generator.h"

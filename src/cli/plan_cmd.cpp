@@ -13,7 +13,7 @@
 #include "cli/atomic_dir.h"
 #include "cli/commands.h"
 #include "core/error.h"
-#include "env/checked_generator.h"
+#include "plan/checked_generator.h"
 #include "plan/hybrid_astar.h"
 #include "render/episode_view.h"
 #include "scenario/generator.h"

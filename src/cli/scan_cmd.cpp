@@ -9,7 +9,7 @@
 
 #include "cli/commands.h"
 #include "core/error.h"
-#include "env/checked_generator.h"
+#include "plan/checked_generator.h"
 #include "scenario/generator.h"
 #include "scenario/spec_yaml.h"
 #include "scenario/vehicle_presets.h"

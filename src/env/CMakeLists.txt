@@ -11,7 +11,6 @@ add_library(parkrl_env
   scripted_driver.cpp
   route_guide.cpp
   planner_driver.cpp
-  checked_generator.cpp
   shot_assist.cpp
   demonstrations.cpp
   replan_teacher.cpp

@@ -7,6 +7,7 @@ add_library(parkrl_plan
   hybrid_astar.cpp
   fallback_planner.cpp
   path_tracker.cpp
+  checked_generator.cpp
 )
 target_link_libraries(parkrl_plan PUBLIC parkrl_scenario parkrl_core PRIVATE ${OMPL_LIBRARIES})
 # OMPL's headers (and the Boost they pull in) only inside reeds_shepp.cpp.

@@ -87,7 +87,7 @@ struct MilestoneSpec {
 // Reject scenarios the planner cannot solve (the oracle: Hybrid A* with
 // `margin_m` clearance and at most `max_expansions` per scenario - a count,
 // not a time, so that the same seed gives the same scenario on any machine;
-// installed by env/checked_generator.h), so that a success rate counts
+// installed by plan/checked_generator.h), so that a success rate counts
 // solvable problems.
 struct FeasibilitySpec {
   bool require_path = false;

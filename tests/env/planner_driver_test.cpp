@@ -6,7 +6,7 @@
 
 #include <gtest/gtest.h>
 
-#include "env/checked_generator.h"
+#include "plan/checked_generator.h"
 #include "env/demonstrations.h"
 #include "env/shot_assist.h"
 #include "scenario/spec_yaml.h"

@@ -6,7 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "core/error.h"
-#include "env/checked_generator.h"
+#include "plan/checked_generator.h"
 #include "env/demonstrations.h"
 #include "env/observation.h"
 #include "env/parking_env.h"

@@ -11,7 +11,7 @@
 
 #include "plan/fallback_planner.h"
 
-#include "env/checked_generator.h"
+#include "plan/checked_generator.h"
 #include "scenario/spec_yaml.h"
 #include "scenario/vehicle_presets.h"
 #include "test_paths.h"

@@ -5,7 +5,7 @@
 #include <memory>
 #include <string>
 
-#include "env/checked_generator.h"
+#include "plan/checked_generator.h"
 #include "env/parking_env.h"
 #include "scenario/spec_yaml.h"
 #include "test_paths.h"

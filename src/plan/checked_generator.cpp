@@ -1,4 +1,4 @@
-#include "env/checked_generator.h"
+#include "plan/checked_generator.h"
 
 #include <limits>
 
