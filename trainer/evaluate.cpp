@@ -17,7 +17,7 @@ namespace parkrl {
 
 std::vector<EvalEpisode> evaluate(LoadedPolicy& policy, const ScenarioSpec& spec, const EvalOptions& opt) {
   const uint64_t seed = opt.seed;
-  const std::string vehicle = policy.config.env.vehicle.empty() ? spec.vehicle : policy.config.env.vehicle;
+  const std::string vehicle = driven_vehicle(policy.config.env, spec.vehicle);
   if (!policy.vehicle.empty() && vehicle != policy.vehicle) {
     throw_input_error(spec.file, spec.line_of("vehicle"),
                       "key 'vehicle': '" + vehicle + "' is not the vehicle the checkpoint in " +

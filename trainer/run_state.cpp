@@ -185,7 +185,7 @@ void save_run_checkpoint(const fs::path& run, const TrainConfig& cfg, const std:
   state["lesson"] = curriculum.lesson_name(curriculum.lesson());
   // The vehicle the policy drove (eval refuses another: its kinematics and
   // footprint are part of what the policy learned).
-  state["vehicle"] = cfg.env.vehicle.empty() ? curriculum.vehicle_preset() : cfg.env.vehicle;
+  state["vehicle"] = driven_vehicle(cfg.env, curriculum.vehicle_preset());
   std::vector<RankCheckpoint> others;
   for (size_t r = 1; r < parts.size(); ++r) {
     PayloadReader reader(parts[r]);

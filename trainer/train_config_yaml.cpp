@@ -2,7 +2,6 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -237,19 +236,8 @@ void read_env(MapReader& r, EnvConfig& e) {
   check(std::abs(physics_steps - std::round(physics_steps)) <= 1e-9, r, "control_period_s",
         "must be a whole multiple of sim.step_s (" + yaml_number(e.sim.step_s) + "), found " +
             yaml_number(e.control_period_s));
-  auto known = [](const std::vector<std::string>& names, const std::string& name) {
-    std::string list;
-    for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
-    return std::make_pair(std::find(names.begin(), names.end(), name) != names.end(), list);
-  };
-  if (!e.vehicle.empty()) {
-    const auto [ok, names] = known(vehicle_preset_names(), e.vehicle);
-    check(ok, r, "vehicle", "unknown preset '" + e.vehicle + "' (known: " + names + ")");
-  }
-  if (!e.sensor.empty()) {
-    const auto [ok, names] = known(sensor_preset_names(), e.sensor);
-    check(ok, r, "sensor", "unknown preset '" + e.sensor + "' (known: " + names + ")");
-  }
+  if (!e.vehicle.empty()) vehicle_preset(e.vehicle, r.file(), r.line_of("vehicle"), r.full_key("vehicle"));
+  if (!e.sensor.empty()) check_sensor_preset(e.sensor, r.file(), r.line_of("sensor"), r.full_key("sensor"));
   bounded(r, "rarlap_speed_m_s", e.rarlap_speed_m_s, 0.0, 50.0, true);
   bounded(r, "rarlap_steer_step_rad", e.rarlap_steer_step_rad, 0.0, 1.0, true);
   bounded(r, "ray_collision_m", e.ray_collision_m, -1.0, 10.0);  // below 0: off

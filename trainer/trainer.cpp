@@ -193,8 +193,7 @@ TrainResult train(TrainConfig cfg, const TrainOptions& opt) {
   auto agent = make_agent(cfg, env.observation_size(), env.action_size());
   agent->set_communicator(&comm);
   if (!warm.state_json.empty()) {
-    apply_warm_start(warm, cfg.init_from, cfg.env.vehicle.empty() ? curriculum->vehicle_preset() : cfg.env.vehicle,
-                     *agent);
+    apply_warm_start(warm, cfg.init_from, driven_vehicle(cfg.env, curriculum->vehicle_preset()), *agent);
   }
   // After the warm start, whose RNG state is rank 0's.
   if (!root) agent->reseed_local(Rng::stream(seed, 0xa9e7ULL).next_u64());

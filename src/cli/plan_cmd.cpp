@@ -109,7 +109,7 @@ void check_planner_flags(const PlannerConfig& p) {
   within(p.reverse_cost_factor, 1.0, 100.0, "--reverse-cost", "in [1, 100]");
   within(p.gear_change_cost_m, 0.0, 1000.0, "--cusp-cost", "in [0, 1000]");
   within(p.heuristic_weight, 1.0, 100.0, "--weight", "in [1, 100]");
-  within(p.max_expansions, 1, kMaxPlanExpansions, "--max-expansions", "in [1, 10000000]");
+  within(p.max_expansions, 1, kMaxPlanExpansions, "--max-expansions", "in [1, " + std::to_string(kMaxPlanExpansions) + "]");
   need(p.max_time_s > 0.0 && p.max_time_s <= 3600.0, "--max-time", p.max_time_s, "in (0, 3600]");
 }
 

@@ -110,6 +110,12 @@ struct EnvConfig {
   std::string sensor;   // a preset name overriding the scenario's; empty: the scenario's
 };
 
+// The vehicle preset an env drives: the config's override, else the
+// scenario's (what a checkpoint records and eval checks against).
+inline std::string driven_vehicle(const EnvConfig& config, const std::string& scenario_vehicle) {
+  return config.vehicle.empty() ? scenario_vehicle : config.vehicle;
+}
+
 // The paper's setting: rarlap control, observation and rays; the chosen
 // reward; the ray collision check of its script.
 EnvConfig rarlap_env_config(RewardKind reward);

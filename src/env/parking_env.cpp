@@ -55,7 +55,7 @@ EnvConfig rarlap_env_config(RewardKind reward) {
 ParkingEnv::ParkingEnv(const EnvConfig& config, std::shared_ptr<const ScenarioSampler> sampler, uint64_t seed,
                        uint64_t env_id)
     : config_(config), sampler_(std::move(sampler)), rng_(Rng::stream(seed, env_id)) {
-  vehicle_ = vehicle_preset(config_.vehicle.empty() ? sampler_->vehicle_preset() : config_.vehicle, "env");
+  vehicle_ = vehicle_preset(driven_vehicle(config_, sampler_->vehicle_preset()), "env");
   layout_ = ray_layout_preset(config_.sensor.empty() ? sampler_->sensor_preset() : config_.sensor, "env");
   const double ratio = config_.control_period_s / config_.sim.step_s;
   physics_steps_per_decision_ = static_cast<int>(std::lround(ratio));

@@ -92,11 +92,11 @@ std::vector<std::string> vehicle_preset_names() {
   return names;
 }
 
-VehicleParams vehicle_preset(const std::string& preset, const std::string& file, int line) {
+VehicleParams vehicle_preset(const std::string& preset, const std::string& file, int line, const std::string& key) {
   for (const auto& e : kVehicles) {
     if (preset == e.name) return e.make();
   }
-  throw_input_error(file, line, "key 'vehicle': unknown preset '" + preset + "' (known: " + known_names(kVehicles) + ")");
+  throw_input_error(file, line, "key '" + key + "': unknown preset '" + preset + "' (known: " + known_names(kVehicles) + ")");
 }
 
 VehicleDims vehicle_dims(const std::string& preset, const std::string& file, int line) {
@@ -110,15 +110,15 @@ std::vector<std::string> sensor_preset_names() {
   return names;
 }
 
-RayLayout ray_layout_preset(const std::string& preset, const std::string& file, int line) {
+RayLayout ray_layout_preset(const std::string& preset, const std::string& file, int line, const std::string& key) {
   for (const auto& e : kSensors) {
     if (preset == e.name) return e.make();
   }
-  throw_input_error(file, line, "key 'sensor': unknown preset '" + preset + "' (known: " + known_names(kSensors) + ")");
+  throw_input_error(file, line, "key '" + key + "': unknown preset '" + preset + "' (known: " + known_names(kSensors) + ")");
 }
 
-void check_sensor_preset(const std::string& preset, const std::string& file, int line) {
-  ray_layout_preset(preset, file, line);
+void check_sensor_preset(const std::string& preset, const std::string& file, int line, const std::string& key) {
+  ray_layout_preset(preset, file, line, key);
 }
 
 }  // namespace parkrl

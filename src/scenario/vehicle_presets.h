@@ -12,13 +12,17 @@
 
 namespace parkrl {
 
-// Throws InputError naming `file` and the known names for an unknown preset.
-VehicleParams vehicle_preset(const std::string& preset, const std::string& file, int line = 0);
+// Throws InputError naming `file`, `line`, `key` and the known names for an
+// unknown preset.
+VehicleParams vehicle_preset(const std::string& preset, const std::string& file, int line = 0,
+                             const std::string& key = "vehicle");
 VehicleDims vehicle_dims(const std::string& preset, const std::string& file, int line = 0);
 std::vector<std::string> vehicle_preset_names();
 
-RayLayout ray_layout_preset(const std::string& preset, const std::string& file, int line = 0);
-void check_sensor_preset(const std::string& preset, const std::string& file, int line = 0);
+RayLayout ray_layout_preset(const std::string& preset, const std::string& file, int line = 0,
+                            const std::string& key = "sensor");
+void check_sensor_preset(const std::string& preset, const std::string& file, int line = 0,
+                         const std::string& key = "sensor");
 std::vector<std::string> sensor_preset_names();
 
 // N rays over 360 deg from the body centre, the first straight ahead.

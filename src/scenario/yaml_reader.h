@@ -45,9 +45,15 @@ class MapReader {
   }
 
   [[noreturn]] void fail(const YAML::Node& at, const std::string& key, const std::string& what) const {
-    const std::string full = key.empty() ? path_ : (path_.empty() ? key : path_ + "." + key);
-    throw_input_error(file_, at.Mark().line + 1, "key '" + full + "': " + what);
+    throw_input_error(file_, at.Mark().line + 1, "key '" + full_key(key) + "': " + what);
   }
+  // "a.b" for key "b" of mapping "a": how errors name it.
+  std::string full_key(const std::string& key) const {
+    return key.empty() ? path_ : (path_.empty() ? key : path_ + "." + key);
+  }
+  // The key's line, or its mapping's when it is absent, for errors that a
+  // checker elsewhere raises (a preset's name).
+  int line_of(const std::string& key) const { return (has(key) ? node_[key] : node_).Mark().line + 1; }
 
   bool has(const std::string& key) const { return static_cast<bool>(node_[key]); }
   const YAML::Node& node() const { return node_; }
