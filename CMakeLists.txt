@@ -46,6 +46,15 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_L
   add_compile_options(-Wno-array-bounds)
 endif()
 
+# The Python module (src/python) links every library into one shared
+# object, so they are all position-independent; without semantic
+# interposition GCC inlines across a library's functions as it does without PIC.
+option(PARKRL_PYTHON "build the Python package parkrl (pybind11)" ON)
+if(PARKRL_PYTHON AND NOT PARKRL_FUZZ)
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+  add_compile_options(-fno-semantic-interposition)
+endif()
+
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(pugixml CONFIG REQUIRED)
 find_package(yaml-cpp CONFIG REQUIRED)
@@ -83,6 +92,18 @@ add_subdirectory(src/env)
 add_subdirectory(src/render)
 add_subdirectory(trainer)
 add_subdirectory(src/cli)
+
+# The Python package (docs/python.md): Debian's interpreter, whose
+# dist-packages hold numpy and torch, unless one is named.
+if(PARKRL_PYTHON AND NOT PARKRL_FUZZ)
+  if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(Python3 REQUIRED COMPONENTS Interpreter Development.Module)
+  find_package(pybind11 2.10 CONFIG REQUIRED)
+  set(PARKRL_PYTHON_DIR ${CMAKE_BINARY_DIR}/python)
+  add_subdirectory(src/python)
+endif()
 
 if(PARKRL_FUZZ)
   add_subdirectory(tests/fuzz)

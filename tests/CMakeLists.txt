@@ -65,6 +65,14 @@ gtest_discover_tests(parkrl_tests PROPERTIES ENVIRONMENT "SUMO_HOME=/usr/share/s
 add_test(NAME Layout.InternalHeadersStayInTheirModule
   COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/layout/internal_headers.cmake)
 
+# The ONNX export against a real runtime: OpenCV's dnn module reads the models.
+find_package(OpenCV 4 REQUIRED COMPONENTS dnn)
+add_executable(parkrl_onnx_tests trainer/export/onnx_export_test.cpp)
+target_include_directories(parkrl_onnx_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(parkrl_onnx_tests PRIVATE parkrl_onnx_export parkrl_trainer opencv_dnn GTest::gtest_main)
+target_compile_definitions(parkrl_onnx_tests PRIVATE PARKRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(parkrl_onnx_tests PROPERTIES ENVIRONMENT "SUMO_HOME=/usr/share/sumo" DISCOVERY_TIMEOUT 60)
+
 add_subdirectory(cli)
 add_subdirectory(bench)
 
@@ -79,4 +87,21 @@ if(TARGET MPI::MPI_CXX AND PARKRL_MPI)
       COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi/mpi_test.sh $<TARGET_FILE:parkrl_mpi_check> $<TARGET_FILE:parkrl> ${PROJECT_SOURCE_DIR})
     set_tests_properties(mpi.two_ranks PROPERTIES ENVIRONMENT "SUMO_HOME=/usr/share/sumo" TIMEOUT 300)
   endif()
+endif()
+
+# The Python package (tests/python, unittest): one ctest per file, Debian's
+# interpreter, the build tree's package on the path.
+if(TARGET parkrl_python)
+  foreach(name env vec_env scenarios policy)
+    add_test(NAME python.${name}
+      COMMAND ${Python3_EXECUTABLE} -m unittest -v test_${name}
+      WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
+    set_tests_properties(python.${name} PROPERTIES TIMEOUT 600
+      ENVIRONMENT "PYTHONPATH=${PARKRL_PYTHON_DIR};SUMO_HOME=/usr/share/sumo;PARKRL_BINARY=$<TARGET_FILE:parkrl>")
+  endforeach()
+  # The PyTorch example runs end to end (two updates, two evaluation episodes).
+  add_test(NAME python.example_ppo_torch
+    COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/ppo_torch.py --steps 2048 --eval-episodes 2)
+  set_tests_properties(python.example_ppo_torch PROPERTIES TIMEOUT 600
+    ENVIRONMENT "PYTHONPATH=${PARKRL_PYTHON_DIR};SUMO_HOME=/usr/share/sumo")
 endif()

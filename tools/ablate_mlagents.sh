@@ -19,7 +19,7 @@
 # parkrl's own choices added to the faithful preset (scaled_rewards,
 # no_value_clip), and two combinations that keep the no_value_clip change
 # with epsilon decaying to 0 (unclipped_orthogonal, unclipped_no_clip_end:
-# what the 2026-12-16 runs measured by a bug, docs/rarlap/mlagents_fidelity.md),
+# what earlier runs measured by a bug, docs/rarlap/mlagents_fidelity.md),
 # and unclipped_action_clip (no_value_clip with no_action_clip). A run
 # folder that is complete is kept, so the script can be stopped and started
 # again.

@@ -12,7 +12,9 @@ if [[ ${1:-} == --sanitize ]]; then
   build_dir=${PARKRL_SANITIZE_BUILD_DIR:-$root/build-sanitize}
   san="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g1"
   flags=(-DCMAKE_CXX_FLAGS_RELEASE="-O1 -DNDEBUG" -DCMAKE_CXX_FLAGS="$san" -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined"
-         -DCMAKE_SHARED_LINKER_FLAGS="-fsanitize=address,undefined")
+         -DCMAKE_SHARED_LINKER_FLAGS="-fsanitize=address,undefined"
+         # An instrumented extension module cannot load into an uninstrumented python3.
+         -DPARKRL_PYTHON=OFF)
 fi
 launcher=()
 if command -v ccache >/dev/null; then

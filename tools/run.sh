@@ -56,6 +56,8 @@ cd "$root"
 "$parkrl" eval --checkpoint models/planner_free --scenario scenarios/bay_normal.yaml --episodes 50 --seed 1000 \
   --deterministic --shot-assist --out "$out/planner_free_shot" --images 0 --overwrite
 "$parkrl" render --from "$out/planner_free" --episodes 16 --colour gear --out "$out/figures_planner_free" --overwrite
+#     The same policy as an ONNX model, for runtimes outside parkrl (docs/python.md).
+onnx_line=$("$parkrl" export --checkpoint models/planner_free --onnx "$out/planner_free.onnx")
 # 3. Training the pure policy (the run folder is replaced: the job is the same every time).
 "$parkrl" train --config scenarios/runs/default.yaml --steps "$steps" --out "$out/train" --overwrite
 # 4. Held-out evaluation on the first lesson's lot (the car starts in front of
@@ -143,6 +145,9 @@ planner_free_steps=$(sed -n 's/^total_steps: \([0-9]*\).*/\1/p' models/planner_f
   sed -n '3,$p' "$out/planner_free/metrics.md"
   echo
   echo "![planner-free montage](figures_planner_free/montage.png)"
+  echo
+  echo "As an ONNX model (\`parkrl export\`, its actions checked against OpenCV's ONNX runtime by the tests):"
+  echo "\`${onnx_line#wrote $out/}\`."
   echo
   echo "## The planner parks from the aisle lane (\`scenarios/default.yaml\`: the bay lot half full)"
   echo

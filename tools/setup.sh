@@ -10,6 +10,7 @@ PARKRL_PACKAGES=(
   libeigen3-dev libopencv-dev libode-dev libpcl-dev libboost-dev
   libopenmpi-dev openmpi-bin
   libompl-dev
+  pybind11-dev python3-dev python3-numpy libonnx-dev libprotobuf-dev python3-onnx python3-torch libopenblas0-pthread
   libgtest-dev libgmock-dev libbenchmark-dev
   clang-14 libclang-rt-14-dev
 )

@@ -56,3 +56,11 @@ target_link_libraries(parkrl_trainer PUBLIC parkrl_rl parkrl_run_io parkrl_eval_
   PRIVATE nlohmann_json::nlohmann_json yaml-cpp Boost::headers OpenMP::OpenMP_CXX)
 target_include_directories(parkrl_trainer PUBLIC ${PROJECT_SOURCE_DIR})
 parkrl_internal_headers(parkrl_trainer)  # the loop's own stages (run_state, progress_reporter)
+
+# A trained actor as an ONNX model (export/): ONNX's protobuf classes stay
+# inside this library (Debian's libonnx-dev and libprotobuf-dev).
+find_package(Protobuf REQUIRED)
+find_package(ONNX 1.12 CONFIG REQUIRED)
+add_library(parkrl_onnx_export export/onnx_export.cpp)
+target_link_libraries(parkrl_onnx_export PUBLIC parkrl_trainer PRIVATE onnx onnx_proto)
+target_include_directories(parkrl_onnx_export PUBLIC ${PROJECT_SOURCE_DIR})

@@ -20,17 +20,6 @@ namespace parkrl {
 
 namespace {
 
-// Deep merge: mappings merge key by key, anything else replaces.
-YAML::Node merged(const YAML::Node& base, const YAML::Node& over) {
-  if (!base.IsMap() || !over.IsMap()) return YAML::Clone(over);
-  YAML::Node out = YAML::Clone(base);
-  for (const auto& kv : over) {
-    const std::string key = kv.first.Scalar();
-    out[key] = out[key] ? merged(out[key], kv.second) : YAML::Clone(kv.second);
-  }
-  return out;
-}
-
 std::string fmt(double v) {
   char b[32];
   std::snprintf(b, sizeof(b), "%.3g", v);
@@ -86,7 +75,7 @@ CurriculumSpec parse_curriculum(const std::string& text, const std::string& file
     if (l.has("set")) {
       const YAML::Node set = l.take("set");
       if (!set.IsMap()) l.fail(set, "set", "must be a mapping of scenario keys to override");
-      YAML::Node spec_node = merged(parse_yaml(spec_text, spec_path), set);
+      YAML::Node spec_node = merged_yaml(parse_yaml(spec_text, spec_path), set);
       spec_node["name"] = lesson.name;
       // Relative lot paths resolve against the spec file's folder. An
       // error the override brings in is the curriculum file's, at `set:`

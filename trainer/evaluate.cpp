@@ -73,7 +73,7 @@ LoadedPolicy load_policy(const std::filesystem::path& run_dir) {
   const Checkpoint ck = load_checkpoint(run_dir);  // read and checked once
   p.config = checkpoint_config(ck.state_json, run_dir);
   const nlohmann::json state = nlohmann::json::parse(ck.state_json);
-  int action_size = 0;
+  int& action_size = p.action_size;
   std::string agent_state;
   read_state_fields(state_file(run_dir), [&] {
     p.observation_size = integer_at<int>(state, "observation_size", state_file(run_dir));

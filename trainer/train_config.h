@@ -90,6 +90,9 @@ struct TrainConfig {
 // Paths inside are resolved against the file's folder.
 TrainConfig parse_train_config(const std::string& yaml_text, const std::string& file);
 TrainConfig load_train_config(const std::string& path);
+// Reads a mapping of a run file's `env:` keys (YAML or JSON text) onto
+// `env`, with the run file's checks: the Python module's env overrides.
+void read_env_config(const std::string& yaml_text, const std::string& file, EnvConfig* env);
 // Reads `ppo:` and `sac:` mappings (a hyperparameter file) into `cfg`.
 void read_hyperparameters(const std::string& yaml_text, const std::string& file, TrainConfig* cfg);
 

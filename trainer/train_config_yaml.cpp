@@ -250,6 +250,14 @@ void read_env(MapReader& r, EnvConfig& e) {
 
 }  // namespace
 
+void read_env_config(const std::string& text, const std::string& file, EnvConfig* env) {
+  const YAML::Node node = parse_yaml(text, file);
+  if (node.IsNull()) return;
+  MapReader r(node, file, "env");
+  read_env(r, *env);
+  r.finish();
+}
+
 void read_hyperparameters(const std::string& text, const std::string& file, TrainConfig* cfg) {
   MapReader r(parse_yaml(text, file), file, "");
   r.map("ppo", [&](MapReader& p) { read_ppo(p, cfg); });

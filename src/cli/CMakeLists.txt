@@ -13,8 +13,9 @@ add_library(parkrl_cli_lib
   compare_cmd.cpp
   tiers_cmd.cpp
   plan_cmd.cpp
+  export_cmd.cpp
 )
-target_link_libraries(parkrl_cli_lib PUBLIC parkrl_trainer parkrl_env parkrl_plan parkrl_sim_pcl parkrl_sim parkrl_scenario parkrl_render parkrl_sumo
+target_link_libraries(parkrl_cli_lib PUBLIC parkrl_onnx_export parkrl_trainer parkrl_env parkrl_plan parkrl_sim_pcl parkrl_sim parkrl_scenario parkrl_render parkrl_sumo
   PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json)
 add_executable(parkrl main.cpp)
 target_link_libraries(parkrl PRIVATE parkrl_cli_lib CLI11::CLI11)

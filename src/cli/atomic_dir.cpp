@@ -9,6 +9,7 @@
 #include <mutex>
 #include <stdexcept>
 
+#include <sys/syscall.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -23,9 +24,14 @@ namespace {
 // Staging folders to remove if SIGTERM, SIGINT, SIGHUP, SIGQUIT or SIGPIPE
 // (`parkrl drive ... | head -1`) ends the process.
 // A signal handler may only call async-signal-safe functions (POSIX.1-2017,
-// 2.4.3): fork, execve, waitpid, sigaction and raise are; recursive removal
-// with the C++ library is not. So the handler runs `rm -rf` on each
-// registered folder, then dies of the signal as it would have.
+// 2.4.3): execve, waitpid, sigaction and raise are; recursive removal with
+// the C++ library is not. So the handler runs `rm -rf` on each registered
+// folder, then dies of the signal as it would have. The child is made by
+// the clone system call itself, not glibc's fork(): fork takes malloc's
+// locks and runs the atfork handlers, and a signal that arrives while the
+// process is inside malloc then waits forever on a lock it holds (seen in
+// `generate` killed under load). The handled signals are blocked while the
+// handler runs, so a second one cannot interrupt it.
 constexpr int kMaxStaged = 4;
 std::array<std::atomic<const char*>, kMaxStaged> g_staged{};
 std::once_flag g_handlers_installed;
@@ -34,7 +40,7 @@ void remove_staged_and_die(int sig) {
   for (auto& slot : g_staged) {
     const char* path = slot.load();
     if (path == nullptr) continue;
-    const pid_t child = fork();
+    const pid_t child = static_cast<pid_t>(syscall(SYS_clone, SIGCHLD, nullptr, nullptr, nullptr, nullptr));
     if (child == 0) {
       char rm[] = "/bin/rm", flags[] = "-rf", end_of_options[] = "--";
       char* const argv[] = {rm, flags, end_of_options, const_cast<char*>(path), nullptr};
@@ -55,15 +61,20 @@ void remove_staged_and_die(int sig) {
   raise(sig);
 }
 
+constexpr std::array<int, 5> kHandledSignals{SIGTERM, SIGINT, SIGHUP, SIGQUIT, SIGPIPE};
+
 void install_handlers() {
   std::call_once(g_handlers_installed, [] {
-    for (int sig : {SIGTERM, SIGINT, SIGHUP, SIGQUIT, SIGPIPE}) {
+    sigset_t all_handled;
+    sigemptyset(&all_handled);
+    for (int sig : kHandledSignals) sigaddset(&all_handled, sig);
+    for (int sig : kHandledSignals) {
       struct sigaction old {};
       sigaction(sig, nullptr, &old);
       if (old.sa_handler == SIG_IGN) continue;  // nohup: keep ignoring
       struct sigaction act {};
       act.sa_handler = remove_staged_and_die;
-      sigemptyset(&act.sa_mask);
+      act.sa_mask = all_handled;
       sigaction(sig, &act, nullptr);
     }
   });

@@ -23,5 +23,6 @@ CommandRun add_render_command(CLI::App& app);
 CommandRun add_compare_command(CLI::App& app);
 CommandRun add_plan_command(CLI::App& app);
 CommandRun add_tiers_command(CLI::App& app);
+CommandRun add_export_command(CLI::App& app);
 
 }  // namespace parkrl

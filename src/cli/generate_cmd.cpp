@@ -12,7 +12,7 @@
 #include "cli/atomic_dir.h"
 #include "cli/commands.h"
 #include "core/error.h"
-#include "core/rng.h"
+#include "env/held_out_seeds.h"
 #include "plan/checked_generator.h"
 #include "render/birdseye.h"
 #include "render/montage.h"
@@ -35,9 +35,6 @@ struct GenerateConfig {
   bool overwrite = false;
 };
 
-// The seed of scenario i of a run: independent streams of the run seed.
-uint64_t scenario_seed(uint64_t run_seed, int index) { return Rng::stream(run_seed, static_cast<uint64_t>(index)).next_u64(); }
-
 int run_generate(const GenerateConfig& cfg) {
   namespace fs = std::filesystem;
   const ScenarioSpec spec = load_scenario_spec(cfg.scenario_file);
@@ -57,7 +54,7 @@ int run_generate(const GenerateConfig& cfg) {
   const auto t0 = std::chrono::steady_clock::now();
   int last_percent = -1;
   for (int i = 0; i < cfg.count; ++i) {
-    const Scenario sc = generator.generate(scenario_seed(cfg.seed, i));
+    const Scenario sc = generator.generate(generated_scenario_seed(cfg.seed, i));
     char stem[32];
     std::snprintf(stem, sizeof stem, "scenario_%04d", i);
     write_text(out.path() / (std::string(stem) + ".json"), scenario_to_json(sc));

@@ -45,6 +45,7 @@ int main(int argc, char** argv) {
       parkrl::add_drive_command);
   add("plan", "Hybrid A* paths for generated scenarios (path.json and a bird's-eye PNG)", parkrl::add_plan_command);
   add("tiers", "the tiers table from tools/benchmark_tiers.sh's outputs (paired time to park)", parkrl::add_tiers_command);
+  add("export", "a trained policy as an ONNX model (normaliser, actor, action mapping)", parkrl::add_export_command);
   add("scan", "one range scan of a generated scenario, printed and saved as PCD", parkrl::add_scan_command);
   if (argc == 1) {  // no subcommand: say which there are
     std::cerr << app.help();

@@ -15,4 +15,8 @@ constexpr uint64_t kEvalSeedDomain = 0xe7a1'5eed'0000'0000ULL;
 // The scenario seed of held-out episode i for evaluation seed `seed`.
 uint64_t eval_scenario_seed(uint64_t seed, int i);
 
+// The scenario seed of scenario i of `parkrl generate --seed seed` (and of
+// the Python module's generate()).
+uint64_t generated_scenario_seed(uint64_t seed, int i);
+
 }  // namespace parkrl

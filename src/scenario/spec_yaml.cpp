@@ -280,6 +280,37 @@ ScenarioSpec load_scenario_spec(const std::string& path) {
   return parse_scenario_spec(read_text_file(path), path);
 }
 
+ScenarioSpec load_scenario_spec_with(const std::string& path, const std::string& overrides_yaml,
+                                     const std::string& overrides_name) {
+  const std::string text = read_text_file(path);
+  ScenarioSpec spec = parse_scenario_spec(text, path);
+  const YAML::Node over = parse_yaml(overrides_yaml, overrides_name);
+  if (over.IsNull()) return spec;
+  if (!over.IsMap()) throw_input_error(overrides_name, 0, "must be a mapping of scenario keys to override");
+  YAML::Emitter emitted;
+  emitted << merged_yaml(parse_yaml(text, path), over);
+  ScenarioSpec merged;
+  try {
+    merged = parse_scenario_spec(emitted.c_str(), path);  // lot paths still resolve against the file's folder
+  } catch (const InputError& e) {
+    throw_input_error(overrides_name, 0, unlocated(e.what(), path));
+  }
+  // Later checks (the generator's) name the file's line of a key it gives,
+  // and no line for a key the overrides set: the merged text's lines are
+  // no file's.
+  merged.file = path + " with " + overrides_name;
+  merged.key_lines = spec.key_lines;
+  std::function<void(const YAML::Node&, const std::string&)> mark = [&](const YAML::Node& n, const std::string& prefix) {
+    for (const auto& kv : n) {
+      const std::string key = prefix.empty() ? kv.first.Scalar() : prefix + "." + kv.first.Scalar();
+      merged.key_lines[key] = 0;
+      if (kv.second.IsMap()) mark(kv.second, key);
+    }
+  };
+  mark(over, "");
+  return merged;
+}
+
 namespace {
 void emit_range(YAML::Emitter& out, const char* key, const Range& r) {
   out << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginSeq << r.lo << r.hi << YAML::EndSeq;

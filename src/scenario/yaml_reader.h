@@ -200,4 +200,16 @@ inline YAML::Node parse_yaml(const std::string& text, const std::string& file) {
   }
 }
 
+// Deep merge: mappings merge key by key, anything else replaces (a
+// curriculum lesson's `set:`, the Python module's keyword overrides).
+inline YAML::Node merged_yaml(const YAML::Node& base, const YAML::Node& over) {
+  if (!base.IsMap() || !over.IsMap()) return YAML::Clone(over);
+  YAML::Node out = YAML::Clone(base);
+  for (const auto& kv : over) {
+    const std::string key = kv.first.Scalar();
+    out[key] = out[key] ? merged_yaml(out[key], kv.second) : YAML::Clone(kv.second);
+  }
+  return out;
+}
+
 }  // namespace parkrl

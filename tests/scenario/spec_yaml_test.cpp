@@ -133,5 +133,26 @@ vehicle: rarlap
   EXPECT_EQ(back.vehicle, "rarlap");
 }
 
+// Keyword overrides (the Python module's): deep-merged over the file; an
+// error they bring in names them, and a later check of a key they set
+// names no line of the file.
+TEST(SpecYaml, OverridesMergeOverTheFileAndNameThemselves) {
+  const std::string bay = std::string(PARKRL_SOURCE_DIR) + "/scenarios/bay_normal.yaml";
+  const ScenarioSpec s = load_scenario_spec_with(bay, R"({"occupancy": {"probability": 0.25}, "obstacles": {"count": 0}})", "<kw>");
+  EXPECT_DOUBLE_EQ(s.occupancy.probability, 0.25);
+  EXPECT_EQ(s.occupancy.source, OccupancySource::kRandom);  // the file's, kept by the merge
+  EXPECT_EQ(s.obstacles.count, (Range{0, 0}));
+  EXPECT_EQ(s.line_of("occupancy.probability"), 0);
+  EXPECT_EQ(s.line_of("slots.width_m"), 4);  // the file's line
+  EXPECT_EQ(s.file, bay + " with <kw>");
+  std::string what;
+  try {
+    load_scenario_spec_with(bay, R"({"occupancy": {"probabilty": 0.25}})", "<kw>");
+  } catch (const InputError& e) {
+    what = e.what();
+  }
+  EXPECT_EQ(what, "<kw>: key 'occupancy.probabilty': is not a known key");
+}
+
 }  // namespace
 }  // namespace parkrl

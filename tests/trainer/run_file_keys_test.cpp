@@ -75,5 +75,19 @@ TEST(RunFileKeys, HostileValuesAreTakenOrRefusedAtTheirKey) {
   EXPECT_GT(refused, cases / 2);
 }
 
+// An env: mapping on its own (the Python module's env= overrides): the run
+// file's keys with the run file's checks, on top of the config given.
+TEST(RunFileKeys, AnEnvMappingAloneIsReadWithTheRunFilesChecks) {
+  EnvConfig e;
+  e.max_steps = 123;
+  read_env_config(R"({"observation": "slot", "rewards": {"pose_success": 7}})", "<env>", &e);
+  EXPECT_EQ(e.observation, ObservationKind::kSlot);
+  EXPECT_DOUBLE_EQ(e.rewards.pose_success, 7.0);
+  EXPECT_EQ(e.max_steps, 123);  // untouched
+  EXPECT_EQ(test::message_of([&] { read_env_config("{observaton: slot}", "<env>", &e); }),
+            "<env>:1: key 'env.observaton': is not a known key");
+  EXPECT_EQ(test::message_of([&] { read_env_config("{max_steps: 0}", "<env>", &e); }).rfind("<env>:1: key 'env.max_steps'", 0), 0u);
+}
+
 }  // namespace
 }  // namespace parkrl
