@@ -2,7 +2,10 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cerrno>
+#include <csignal>
 #include <fstream>
+#include <iostream>
 #include <vector>
 
 #include <unistd.h>
@@ -39,6 +42,34 @@ std::vector<uint64_t> read_env_rng(const Json& state, const std::string& file, i
   return rng;
 }
 
+// A process that was killed outright (SIGKILL, a power cut) while its new
+// run replaced `run` leaves the old folder set aside as .NAME.replaced-PID.
+// If the new run never wrote a checkpoint, the old folder comes back (it is
+// the one a checkpoint exists for); otherwise the new run is the run and
+// the set-aside folder goes. Folders of a live process are left alone.
+void recover_set_aside(const fs::path& run, std::ostream& console) {
+  const fs::path parent = run.has_parent_path() ? run.parent_path() : fs::path(".");
+  const std::string prefix = "." + run.filename().string() + ".replaced-";
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(parent, ec)) {
+    const std::string name = entry.path().filename().string();
+    if (name.rfind(prefix, 0) != 0) continue;
+    const std::string digits = name.substr(prefix.size());
+    if (digits.empty() || digits.size() > 9 || digits.find_first_not_of("0123456789") != std::string::npos) continue;
+    const pid_t pid = static_cast<pid_t>(std::stol(digits));
+    if (pid == ::getpid() || ::kill(pid, 0) == 0 || errno != ESRCH) continue;  // alive, or not ours to judge
+    std::error_code ignored;
+    if (!fs::exists(state_file(run))) {
+      fs::remove_all(run, ignored);
+      fs::rename(entry.path(), run, ignored);
+      console << "train: put " << run.string() << " back from " << name << ": the run that was to replace it (pid "
+              << pid << ") ended before its first checkpoint\n";
+    } else {
+      fs::remove_all(entry.path(), ignored);
+    }
+  }
+}
+
 }  // namespace
 
 NewRunFolder::~NewRunFolder() {
@@ -66,6 +97,7 @@ ResumePoint prepare_run_folder(const fs::path& run, const TrainOptions& opt, Com
   std::string folder_error;
   if (comm.root()) {
     try {
+      recover_set_aside(run, opt.console != nullptr ? *opt.console : std::cerr);
       if (opt.resume) {
         from.checkpoint = load_checkpoint(run);
         from.state_json = from.checkpoint.state_json;

@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cerrno>
+#include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -55,6 +57,7 @@ std::vector<uint8_t> weights_of(const fs::path& dir, const std::string& name) {
 fs::path temp(const std::string& name) {
   return fs::temp_directory_path() / ("parkrl_train_" + name + "_" + std::to_string(::getpid()));
 }
+
 
 TEST(TrainTest, SameSeedGivesIdenticalWeights) {
   run("ppo", temp("a"));
@@ -131,6 +134,25 @@ TEST(TrainTest, BadInputFoundLateLeavesNoFolderAndLosesNone) {
   for (const auto& entry : fs::directory_iterator(kept.parent_path())) {
     EXPECT_EQ(entry.path().filename().string().find(".replaced-"), std::string::npos) << entry.path();
   }
+}
+
+// A replacing run killed outright (SIGKILL) before its first checkpoint
+// leaves the old run set aside as .NAME.replaced-PID: the next train on the
+// folder puts it back, whole, and resumes it.
+TEST(TrainTest, ARunSetAsideByAKilledReplacementComesBack) {
+  const fs::path out = temp("set_aside"), whole = temp("set_aside_whole");
+  run("ppo", whole);
+  run("ppo", out, 256);
+  pid_t dead = 999999;
+  while (::kill(dead, 0) == 0 || errno != ESRCH) ++dead;
+  const fs::path aside = out.parent_path() / ("." + out.filename().string() + ".replaced-" + std::to_string(dead));
+  fs::remove_all(aside);
+  fs::rename(out, aside);
+  fs::create_directories(out);
+  std::ofstream(out / "config.yaml") << "the killed run's\n";
+  run("ppo", out, 0, /*resume=*/true);  // the checkpoint at step 256 is back: the resumed run ends as the whole one
+  EXPECT_FALSE(fs::exists(aside));
+  EXPECT_EQ(weights_of(out, "actor.2.weight"), weights_of(whole, "actor.2.weight"));
 }
 
 // A diverging run (a learning rate far beyond what a run file may give, set
