@@ -11,6 +11,7 @@ add_executable(parkrl_tests
   core/rng_test.cpp
   core/text_file_test.cpp
   core/error_test.cpp
+  core/stale_files_test.cpp
   sumo/readers_test.cpp
   sumo/sumo_oracle_test.cpp
   scenario/spec_yaml_test.cpp

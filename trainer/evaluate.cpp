@@ -71,7 +71,7 @@ LoadedPolicy load_policy(const std::filesystem::path& run_dir) {
   LoadedPolicy p;
   p.run_dir = run_dir;
   const Checkpoint ck = load_checkpoint(run_dir);  // read and checked once
-  p.config = checkpoint_config(ck.state_json, run_dir);
+  p.config = checkpoint_config(ck.state_json, run_dir, &p.config_yaml);
   const nlohmann::json state = nlohmann::json::parse(ck.state_json);
   int& action_size = p.action_size;
   std::string agent_state;

@@ -35,6 +35,7 @@ struct LoadedPolicy {
   std::unique_ptr<Agent> agent;
   int observation_size = 0;
   int action_size = 0;
+  std::string config_yaml;  // the run file the checkpoint was trained from
   std::string vehicle;  // the preset it was trained with; empty in checkpoints that predate the field
 };
 LoadedPolicy load_policy(const std::filesystem::path& run_dir);

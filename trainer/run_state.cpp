@@ -2,8 +2,6 @@
 
 #include <nlohmann/json.hpp>
 
-#include <cerrno>
-#include <csignal>
 #include <fstream>
 #include <iostream>
 #include <vector>
@@ -12,6 +10,7 @@
 
 #include "core/error.h"
 #include "core/json_text.h"
+#include "core/stale_files.h"
 #include "trainer/rl/rank_payload.h"
 
 namespace parkrl {
@@ -53,17 +52,14 @@ void recover_set_aside(const fs::path& run, std::ostream& console) {
   std::error_code ec;
   for (const auto& entry : fs::directory_iterator(parent, ec)) {
     const std::string name = entry.path().filename().string();
-    if (name.rfind(prefix, 0) != 0) continue;
-    const std::string digits = name.substr(prefix.size());
-    if (digits.empty() || digits.size() > 9 || digits.find_first_not_of("0123456789") != std::string::npos) continue;
-    const pid_t pid = static_cast<pid_t>(std::stol(digits));
-    if (pid == ::getpid() || ::kill(pid, 0) == 0 || errno != ESRCH) continue;  // alive, or not ours to judge
+    const std::optional<pid_t> pid = pid_in_name(name, prefix, {""});
+    if (!pid || !left_by_dead_process(*pid)) continue;
     std::error_code ignored;
     if (!fs::exists(state_file(run))) {
       fs::remove_all(run, ignored);
       fs::rename(entry.path(), run, ignored);
       console << "train: put " << run.string() << " back from " << name << ": the run that was to replace it (pid "
-              << pid << ") ended before its first checkpoint\n";
+              << *pid << ") ended before its first checkpoint\n";
     } else {
       fs::remove_all(entry.path(), ignored);
     }

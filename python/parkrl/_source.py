@@ -60,6 +60,10 @@ def source(spec, env=None, run=None, checkpoint=None, occupancy_seed=1, **overri
     return o
 
 
+# What a C int holds: the bound the C++ side checks within it names the value.
+_C_INT = (-2**31, 2**31 - 1)
+
+
 def _whole(v, what, lo=0, hi=2**64 - 1):
     if isinstance(v, bool) or not hasattr(v, "__index__"):
         raise _core.InputError(f"{what} must be an integer, found {v!r}")

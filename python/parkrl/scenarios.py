@@ -2,10 +2,11 @@
 bird's-eye drawings (docs/python.md). A scenario is a dict, the scenario
 JSON of `parkrl generate`."""
 import json
+import math
 import os
 
 from . import _core
-from ._source import _number, _whole, resolve_spec, source, tier_names
+from ._source import _C_INT, _number, _whole, resolve_spec, source, tier_names
 
 
 def tiers():
@@ -24,7 +25,7 @@ def generate(spec, seed=0, count=1, *, occupancy_seed=None, **overrides):
     otherwise), with spec keys overridden by keyword."""
     seed = _whole(seed, "seed")
     texts = _core.generate(source(spec, occupancy_seed=seed if occupancy_seed is None else occupancy_seed, **overrides), seed,
-                           _whole(count, "count", 1, 100000))
+                           _whole(count, "count", *_C_INT))  # bounded by the C++ side
     return [json.loads(t) for t in texts]
 
 
@@ -41,8 +42,9 @@ def plan(scenario, max_expansions=None, margin_m=None):
     feasibility oracle's settings (an expansion count, not a time, limits
     it): {"found", "poses" (n x 3: x_m, y_m, heading_rad), "gears" (+1/-1),
     "length_m", "cusps", "expansions", "why_not"}."""
-    return _core.plan(json.dumps(scenario), 0 if max_expansions is None else _whole(max_expansions, "max_expansions", 1, 10_000_000),
-                      -1.0 if margin_m is None else _number(margin_m, "margin_m"))
+    return _core.plan(json.dumps(scenario),
+                      None if max_expansions is None else _whole(max_expansions, "max_expansions", *_C_INT),
+                      None if margin_m is None else _number(margin_m, "margin_m", -math.inf, math.inf))
 
 
 def draw(scenario, episode=None, px_per_m=16.0, caption=""):

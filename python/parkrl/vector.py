@@ -7,7 +7,7 @@ last one of the finished episode, as the C++ VecEnv and Gymnasium 0.29's
 vector envs do."""
 from . import _core
 from ._checks import float_array
-from ._source import _whole, source
+from ._source import _C_INT, _whole, source
 from .spaces import box
 
 
@@ -18,8 +18,8 @@ class VecEnv:
     def __init__(self, spec, num_envs=16, threads=0, *, seed=0, env=None, run=None, checkpoint=None,
                  occupancy_seed=1, **overrides):
         self._source = source(spec, env, run, checkpoint, occupancy_seed, **overrides)
-        self._threads = _whole(threads, "threads", 0, 256)
-        self.num_envs = _whole(num_envs, "num_envs", 1, 4096)
+        self._threads = _whole(threads, "threads", *_C_INT)  # bounded by the C++ VecEnv
+        self.num_envs = _whole(num_envs, "num_envs", *_C_INT)
         self._vec = _core.VecEnv(self._source, self.num_envs, _whole(seed, "seed"), self._threads)
         s = self._vec.spec
         self._action_shape = (self.num_envs, s.action_size)

@@ -2,7 +2,6 @@
 
 #include <array>
 #include <atomic>
-#include <cctype>
 #include <cerrno>
 #include <csignal>
 #include <fstream>
@@ -14,6 +13,7 @@
 #include <unistd.h>
 
 #include "core/error.h"
+#include "core/stale_files.h"
 
 namespace parkrl {
 
@@ -101,15 +101,8 @@ void sweep_stale(const fs::path& parent, const std::string& name) {
   const std::string prefix = "." + name + ".tmp-";
   std::error_code ec;
   for (const auto& entry : fs::directory_iterator(parent, ec)) {
-    const std::string file = entry.path().filename().string();
-    if (file.rfind(prefix, 0) != 0) continue;
-    const std::string rest = file.substr(prefix.size());
-    size_t digits = 0;
-    while (digits < rest.size() && std::isdigit(static_cast<unsigned char>(rest[digits]))) ++digits;
-    if (digits == 0 || (digits != rest.size() && rest.substr(digits) != ".old")) continue;
-    const long pid = std::stol(rest.substr(0, digits));
-    if (pid == static_cast<long>(getpid())) continue;
-    if (kill(static_cast<pid_t>(pid), 0) == 0 || errno != ESRCH) continue;  // alive, or not ours to judge
+    const std::optional<pid_t> pid = pid_in_name(entry.path().filename().string(), prefix, {"", ".old"});
+    if (!pid || !left_by_dead_process(*pid)) continue;
     std::error_code ignored;
     fs::remove_all(entry.path(), ignored);
   }

@@ -13,8 +13,7 @@ EnvSource make_env_source(const EnvSourceOptions& o) {
     throw InputError("give at most one of run= and checkpoint= (both set the env configuration)");
   }
   EnvSource s;
-  s.spec = o.spec_overrides.empty() ? load_scenario_spec(o.spec_path)
-                                    : load_scenario_spec_with(o.spec_path, o.spec_overrides, kSpecOverridesName);
+  s.spec = load_scenario_spec_with(o.spec_path, o.spec_overrides, kSpecOverridesName);
   if (!o.run_file.empty()) s.config = load_train_config(o.run_file).env;
   if (!o.checkpoint.empty()) s.config = checkpoint_config(o.checkpoint).env;
   if (!o.env_overrides.empty()) read_env_config(o.env_overrides, kEnvOverridesName, &s.config);

@@ -9,7 +9,6 @@
 #include "bindings.h"
 #include "trainer/evaluate.h"
 #include "trainer/export/onnx_export.h"
-#include "trainer/trainer.h"
 
 namespace py = pybind11;
 
@@ -19,9 +18,7 @@ namespace {
 
 class Policy {
  public:
-  explicit Policy(const std::string& run_dir) : policy_(load_policy(run_dir)) {
-    checkpoint_config(run_dir, &config_yaml_);
-  }
+  explicit Policy(const std::string& run_dir) : policy_(load_policy(run_dir)) {}
 
   // observations: (n, observation_size) float32 -> (n, action_size).
   py::array_t<float> act(py::array_t<float, py::array::c_style | py::array::forcecast> obs) {
@@ -38,13 +35,12 @@ class Policy {
 
   int observation_size() const { return policy_.observation_size; }
   int action_size() const { return policy_.action_size; }
-  const std::string& config_yaml() const { return config_yaml_; }
+  const std::string& config_yaml() const { return policy_.config_yaml; }
   const std::string& vehicle() const { return policy_.vehicle; }
   std::string algo() const { return to_string(policy_.config.algo); }
 
  private:
   LoadedPolicy policy_;
-  std::string config_yaml_;
 };
 
 }  // namespace

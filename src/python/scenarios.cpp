@@ -7,7 +7,7 @@
 #include <pybind11/stl.h>
 
 #include <algorithm>
-#include <cmath>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -39,9 +39,8 @@ std::vector<std::string> generate(const EnvSourceOptions& o, uint64_t seed, int 
   if (count < 1 || count > kMaxGenerateCount) {
     throw InputError("count must be in [1, " + std::to_string(kMaxGenerateCount) + "], found " + std::to_string(count));
   }
-  const ScenarioSpec spec = o.spec_overrides.empty() ? load_scenario_spec(o.spec_path)
-                                                     : load_scenario_spec_with(o.spec_path, o.spec_overrides, kSpecOverridesName);
-  const auto generator = make_generator(spec, o.occupancy_seed);
+  const auto generator = make_generator(load_scenario_spec_with(o.spec_path, o.spec_overrides, kSpecOverridesName),
+                                        o.occupancy_seed);
   std::vector<std::string> out;
   for (int i = 0; i < count; ++i) out.push_back(scenario_to_json(generator->generate(generated_scenario_seed(seed, i))));
   return out;
@@ -58,20 +57,20 @@ py::dict export_sumo(const std::string& scenario_json, const std::string& dir, c
 }
 
 // The feasibility oracle's planner (a count, not a time, decides: the same
-// scenario gives the same path). max_expansions 0 and margin_m below 0 keep
-// the oracle's; others are bounded as `parkrl plan`'s flags are.
-py::dict plan(const std::string& scenario_json, int max_expansions, double margin_m) {
+// scenario gives the same path); the expansion limit and the clearance the
+// caller gives are bounded as `parkrl plan`'s flags are.
+py::dict plan(const std::string& scenario_json, std::optional<int> max_expansions, std::optional<double> margin_m) {
   PlannerConfig config = oracle_planner_config(FeasibilitySpec{});
-  if (max_expansions != 0) {
-    if (max_expansions < 1 || max_expansions > 10'000'000) {
-      throw InputError("max_expansions must be in [1, 10000000], found " + std::to_string(max_expansions));
+  if (max_expansions) {
+    if (*max_expansions < 1 || *max_expansions > 10'000'000) {
+      throw InputError("max_expansions must be in [1, 10000000], found " + std::to_string(*max_expansions));
     }
-    config.max_expansions = max_expansions;
+    config.max_expansions = *max_expansions;
   }
-  if (margin_m >= 0.0 || std::isnan(margin_m)) {
-    if (!(margin_m <= 0.5)) throw InputError("margin_m must be in [0, 0.5], found " + std::to_string(margin_m));
-    config.margin_m = margin_m;
-    config.slot_margin_m = std::min(config.slot_margin_m, margin_m);
+  if (margin_m) {
+    if (!(*margin_m >= 0.0 && *margin_m <= 0.5)) throw InputError("margin_m must be in [0, 0.5], found " + std::to_string(*margin_m));
+    config.margin_m = *margin_m;
+    config.slot_margin_m = std::min(config.slot_margin_m, *margin_m);
   }
   const Scenario sc = scenario_from_json(scenario_json, kScenarioArg);
   PlanResult r;
@@ -114,7 +113,7 @@ py::array_t<uint8_t> draw(const std::string& scenario_json, const std::string& e
 void bind_scenarios(py::module_& m) {
   m.def("generate", &generate, py::arg("source"), py::arg("seed"), py::arg("count"));
   m.def("export_sumo", &export_sumo, py::arg("scenario_json"), py::arg("dir"), py::arg("stem"));
-  m.def("plan", &plan, py::arg("scenario_json"), py::arg("max_expansions"), py::arg("margin_m"));
+  m.def("plan", &plan, py::arg("scenario_json"), py::arg("max_expansions") = py::none(), py::arg("margin_m") = py::none());
   m.def("draw", &draw, py::arg("scenario_json"), py::arg("episode_json") = "", py::arg("px_per_m") = 16.0,
         py::arg("caption") = "");
   m.def("eval_scenario_seed", &eval_scenario_seed, py::arg("seed"), py::arg("episode"));

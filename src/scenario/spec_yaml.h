@@ -12,7 +12,7 @@ namespace parkrl {
 ScenarioSpec parse_scenario_spec(const std::string& yaml_text, const std::string& file);
 ScenarioSpec load_scenario_spec(const std::string& path);
 // The spec in `path` with `overrides_yaml` (a YAML or JSON mapping of spec
-// keys, deep-merged as a curriculum lesson's `set:` is) on top. The file's
+// keys, deep-merged as a curriculum lesson's `set:` is; empty: none) on top. The file's
 // own errors name the file; an error the overrides bring in names
 // `overrides_name` (line 0: the merged text's lines are no file's).
 ScenarioSpec load_scenario_spec_with(const std::string& path, const std::string& overrides_yaml,
