@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Runs libFuzzer targets on their seed corpus (tests/fuzz/corpus/TARGET):
 #   tools/fuzz.sh TARGET|all [SECONDS=30]
-# TARGET: sumo_readers | spec_yaml | scenario_json | checkpoint | run_file. Builds with
+# TARGET: sumo_readers | spec_yaml | scenario_json | checkpoint | run_file | cli_flags. Builds with
 # clang-14 (ASan + UBSan + coverage) into build-fuzz/. A target fails on any
 # exception other than InputError, a crash, a sanitizer report, a timeout of
 # 10 s per input or 2 GB of memory: the input is saved as
@@ -14,7 +14,7 @@ set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 target=${1:?usage: tools/fuzz.sh TARGET|all [SECONDS]}
 seconds=${2:-30}
-all=(sumo_readers spec_yaml scenario_json checkpoint run_file)
+all=(sumo_readers spec_yaml scenario_json checkpoint run_file cli_flags)
 if [[ $target == all ]]; then targets=("${all[@]}"); else targets=("$target"); fi
 . "$root/tools/setup.sh"
 build=${PARKRL_FUZZ_BUILD_DIR:-$root/build-fuzz}

@@ -35,6 +35,9 @@ constexpr int kMaxDemoEpisodes = 100000;
 constexpr int kMaxImitationEpochs = 1000;
 constexpr int kMaxDaggerRounds = 100;
 constexpr int kMaxDaggerEpisodes = 100000;
+constexpr int kMaxEpisodeSteps = 100000;  // env.max_steps, drive --max-steps
+constexpr int64_t kMaxSeed = int64_t{1} << 53;  // exact in a double (YAML numbers are read as doubles)
+constexpr int64_t kMaxTotalSteps = 1'000'000'000'000;
 
 // Imitation of the planner before reinforcement learning (trainer/imitation.h):
 // behaviour cloning on the expert's demonstrations, then DAgger rounds. PPO only.

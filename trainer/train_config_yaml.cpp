@@ -229,7 +229,7 @@ void read_env(MapReader& r, EnvConfig& e) {
     bounded(p, "max_speed_m_s", e.sim.parking.max_speed_m_s, 0.0, 50.0);
     bounded(p, "trigger_size_m", e.sim.parking.trigger_size_m, 0.0, 10.0, true);
   });
-  bounded(r, "max_steps", e.max_steps, 1, 100000);
+  bounded(r, "max_steps", e.max_steps, 1, kMaxEpisodeSteps);
   bounded(r, "control_period_s", e.control_period_s, 0.0, 1.0, true);
   // Checked here, where the values are, not when the first env is built.
   const double physics_steps = e.control_period_s / e.sim.step_s;
@@ -336,8 +336,8 @@ TrainConfig parse_train_config(const std::string& text, const std::string& file)
   r.number("log_every_steps", log);
   r.integer("stats_window_episodes", cfg.stats_window_episodes);
   // Whole and within bounds before the casts (a cast beyond the range is undefined).
-  cfg.seed = static_cast<uint64_t>(whole(r, "seed", seed, 0, 9007199254740992.0));  // 2^53: exact in a double
-  cfg.total_steps = whole(r, "total_steps", total, 1, 1e12);
+  cfg.seed = static_cast<uint64_t>(whole(r, "seed", seed, 0, static_cast<double>(kMaxSeed)));
+  cfg.total_steps = whole(r, "total_steps", total, 1, static_cast<double>(kMaxTotalSteps));
   cfg.checkpoint_every_steps = whole(r, "checkpoint_every_steps", every, 1, 1e12);
   cfg.log_every_steps = whole(r, "log_every_steps", log, 1, 1e12);
   bounded(r, "stats_window_episodes", cfg.stats_window_episodes, 1, 100000);

@@ -1,4 +1,6 @@
 add_library(parkrl_cli_lib
+  app.cpp
+  flag_checks.cpp
   atomic_dir.cpp
   generate_cmd.cpp
   bench_cmd.cpp

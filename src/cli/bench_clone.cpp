@@ -41,7 +41,7 @@ void report(const ImitationRound& round, Ppo& ppo, ParkingEnv& env, const Scenar
 
 }  // namespace
 
-int bench_clone(const CloneBenchConfig& c) {
+void check_clone_flags(const CloneBenchConfig& c) {
   // The run file's bounds on the same counts (docs/input_limits.md, "Run files").
   if (c.demo_episodes < 1 || c.demo_episodes > kMaxDemoEpisodes || c.epochs < 1 || c.epochs > kMaxImitationEpochs ||
       c.dagger_rounds < 0 || c.dagger_rounds > kMaxDaggerRounds || c.dagger_episodes < 1 ||
@@ -50,12 +50,19 @@ int bench_clone(const CloneBenchConfig& c) {
                      std::to_string(kMaxImitationEpochs) + "], --dagger in [0, " + std::to_string(kMaxDaggerRounds) +
                      "], --dagger-episodes in [1, " + std::to_string(kMaxDaggerEpisodes) + "]");
   }
-  // The imitation of `parkrl train` (trainer/imitation.h) on one spec.
-  TrainConfig cfg;
-  cfg.env.max_steps = c.max_steps;  // full control, pose reward: the default run's
   if (c.observation != "ego" && c.observation != "slot") {
     throw InputError("bench clone: --observation must be ego or slot, found '" + c.observation + "'");
   }
+  if (c.replan_every < 1 || c.replan_every > kMaxReplanEvery || c.lanes < 1 || c.lanes > kMaxImitationLanes) {
+    throw InputError("bench clone: --replan-every must be in [1, " + std::to_string(kMaxReplanEvery) + "], --lanes in [1, " +
+                     std::to_string(kMaxImitationLanes) + "]");
+  }
+}
+
+int bench_clone(const CloneBenchConfig& c) {
+  // The imitation of `parkrl train` (trainer/imitation.h) on one spec.
+  TrainConfig cfg;
+  cfg.env.max_steps = c.max_steps;  // full control, pose reward: the default run's
   const bool slot = c.observation == "slot";
   cfg.env.observation = c.guided ? ObservationKind::kGuided : slot ? ObservationKind::kSlot : ObservationKind::kEgo;
   cfg.env.sensor = c.sensor;
@@ -67,11 +74,6 @@ int bench_clone(const CloneBenchConfig& c) {
   cfg.imitation.replan_every = c.replan_every;
   cfg.imitation.lanes = c.lanes;
   cfg.threads = c.threads;
-  if (c.replan_every < 1 || c.replan_every > kMaxReplanEvery || c.lanes < 1 || c.lanes > kMaxImitationLanes ||
-      c.threads < 0) {
-    throw InputError("bench clone: --replan-every must be in [1, " + std::to_string(kMaxReplanEvery) + "], --lanes in [1, " +
-                     std::to_string(kMaxImitationLanes) + "], --threads >= 0");
-  }
   cfg.ppo.init_log_std = -0.5;
   cfg.ppo.actor_head = c.gear_head ? ActorHead::kGear : ActorHead::kGaussian;
   cfg.ppo.gear_stand_below = cfg.env.full_stop_deadband;

@@ -34,6 +34,9 @@ struct CloneBenchConfig {
   int threads = 1;
 };
 
+// The flags' bounds (the run file's on the same counts); throws InputError.
+void check_clone_flags(const CloneBenchConfig& config);
+// Runs the benchmark of flags already checked.
 int bench_clone(const CloneBenchConfig& config);
 
 }  // namespace parkrl

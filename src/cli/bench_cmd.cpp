@@ -14,6 +14,7 @@
 #include "cli/bench_decide.h"
 #include "cli/bench_plan.h"
 #include "cli/commands.h"
+#include "cli/flag_checks.h"
 #include "core/error.h"
 #include "core/rng.h"
 #include "plan/checked_generator.h"
@@ -41,6 +42,7 @@ struct BenchConfig {
   int envs = 16;         // env
   bool envs_set = false; // train: --envs given
   int threads = 2;       // env
+  bool threads_set = false;  // clone: --threads given (clone's default is 1)
   std::vector<std::string> tiers = {"scenarios/bay_easy.yaml", "scenarios/bay_normal.yaml", "scenarios/bay_complex.yaml",
                                     "scenarios/angled.yaml", "scenarios/parallel_normal.yaml",
                                     "scenarios/parallel_complex.yaml", "scenarios/parallel_extreme.yaml"};  // plan
@@ -214,10 +216,16 @@ void check_bench_flags(const BenchConfig& cfg) {
   if (cfg.threads < 0 || cfg.threads > kMaxThreads) {
     throw InputError("--threads must be in [0, " + std::to_string(kMaxThreads) + "], found " + std::to_string(cfg.threads));
   }
+  require_flag_in("--episodes", cfg.episodes, 1, kMaxEpisodesFlag);
+  if (cfg.what == "clone") check_clone_flags(cfg.clone);
+  if (cfg.what == "decide" && cfg.checkpoint.empty()) throw InputError("bench decide: --checkpoint RUN is required");
+  static const char* const kKnown[] = {"generate", "sim", "env", "train", "plan", "clone", "decide"};
+  if (std::find(std::begin(kKnown), std::end(kKnown), cfg.what) == std::end(kKnown)) {
+    throw InputError("bench: unknown benchmark '" + cfg.what + "' (known: generate, sim, env, train, plan, clone, decide)");
+  }
 }
 
 int run_bench(const BenchConfig& cfg) {
-  check_bench_flags(cfg);
   if (cfg.what == "train") return bench_train(cfg);
   if (cfg.what == "generate") return bench_generate(cfg);
   if (cfg.what == "sim") return bench_sim(cfg);
@@ -233,9 +241,10 @@ int run_bench(const BenchConfig& cfg) {
   if (cfg.what == "clone") {
     CloneBenchConfig c = cfg.clone;
     if (cfg.scenario_set) c.scenario_file = cfg.scenario_file;
+    if (cfg.threads_set) c.threads = cfg.threads;
     return bench_clone(c);
   }
-  throw InputError("bench: unknown benchmark '" + cfg.what + "' (known: generate, sim, env, train, plan, clone, decide)");
+  return 1;  // check_bench_flags knows every benchmark
 }
 
 }  // namespace
@@ -272,7 +281,8 @@ CommandRun add_bench_command(CLI::App& app) {
       ->each([cfg](const std::string&) { cfg->envs_set = true; });
   app.add_option("--threads", cfg->threads, "env, clone: threads")
       ->capture_default_str()
-      ->each([cfg](const std::string& v) { cfg->clone.threads = std::stoi(v); });
+      ->each([cfg](const std::string&) { cfg->threads_set = true; });
+  app.parse_complete_callback([cfg] { check_bench_flags(*cfg); });
   return [cfg] { return run_bench(*cfg); };
 }
 

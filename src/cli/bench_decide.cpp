@@ -63,10 +63,6 @@ class DecisionTimer : public Controller {
 }  // namespace
 
 int bench_decide(const std::string& checkpoint, const std::vector<std::string>& spec_files, int episodes) {
-  if (checkpoint.empty()) throw InputError("bench decide: --checkpoint RUN is required");
-  if (episodes < 1 || episodes > 10000) {
-    throw InputError("--episodes must be in [1, 10000], found " + std::to_string(episodes));
-  }
   LoadedPolicy policy = load_policy(checkpoint);
   const EnvConfig& env_cfg = policy.config.env;
   if (env_cfg.observation == ObservationKind::kGuided) {

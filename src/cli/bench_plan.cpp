@@ -38,7 +38,6 @@ double check_ns(const Scenario& sc, const VehicleParams& car, double seconds) {
 }  // namespace
 
 int bench_plan(const std::vector<std::string>& spec_files, int episodes, double seconds) {
-  if (episodes < 1) throw InputError("--episodes must be >= 1, found " + std::to_string(episodes));
   std::printf("%-20s %8s %8s %10s %10s %10s %12s %12s\n", "tier", "plans", "found", "median ms", "p95 ms", "max ms",
               "expansions", "check ns");
   for (const std::string& file : spec_files) {

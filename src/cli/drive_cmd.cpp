@@ -15,6 +15,7 @@
 
 #include "cli/atomic_dir.h"
 #include "cli/commands.h"
+#include "cli/flag_checks.h"
 #include "cli/episode_caption.h"
 #include "core/error.h"
 #include "plan/checked_generator.h"
@@ -22,6 +23,7 @@
 #include "env/parking_env.h"
 #include "env/builtin_controllers.h"
 #include "env/replan_teacher.h"
+#include "trainer/train_config.h"
 #include "render/episode_view.h"
 #include "scenario/episode_json.h"
 #include "scenario/scenario_json.h"
@@ -48,9 +50,6 @@ struct DriveConfig {
 
 // The env configuration of the flags (checked), and the controller.
 EnvConfig drive_env_config(const DriveConfig& cfg, const Controller& controller) {
-  if (cfg.mode != "rarlap" && cfg.mode != "full") {
-    throw InputError("--mode: unknown mode '" + cfg.mode + "' (known: rarlap, full)");
-  }
   const bool rarlap = cfg.mode == "rarlap";
   const RewardKind reward = parse_reward_kind(cfg.reward.empty() ? (rarlap ? "mar" : "pose") : cfg.reward, "--reward");
   EnvConfig env_cfg;
@@ -63,7 +62,6 @@ EnvConfig drive_env_config(const DriveConfig& cfg, const Controller& controller)
     throw InputError("--controller " + cfg.controller + " drives the full mode (steering and signed speed), not --mode " +
                      cfg.mode);
   }
-  if (cfg.max_steps < 0) throw InputError("--max-steps must be >= 0, found " + std::to_string(cfg.max_steps));
   if (cfg.max_steps > 0) env_cfg.max_steps = cfg.max_steps;
   if (cfg.controller == "guide") env_cfg.observation = ObservationKind::kGuided;  // the env plans and tracks its route
   return env_cfg;
@@ -101,12 +99,17 @@ void write_drive_metrics(const StagedDir& out, const DriveConfig& cfg, const std
   }
 }
 
-int run_drive(const DriveConfig& cfg) {
-  if (cfg.episodes < 1) throw InputError("--episodes must be >= 1, found " + std::to_string(cfg.episodes));
-  if (cfg.replan_every < 1 || cfg.replan_every > kMaxReplanEvery) {
-    throw InputError("--replan-every must be in [1, " + std::to_string(kMaxReplanEvery) + "], found " +
-                     std::to_string(cfg.replan_every));
+// The counts' bounds (docs/input_limits.md, "Flags").
+void check_drive_flags(const DriveConfig& cfg) {
+  require_flag_in("--episodes", cfg.episodes, 1, kMaxEpisodesFlag);
+  require_flag_in("--max-steps", cfg.max_steps, 0, kMaxEpisodeSteps);
+  require_flag_in("--replan-every", cfg.replan_every, 1, kMaxReplanEvery);
+  if (cfg.mode != "rarlap" && cfg.mode != "full") {
+    throw InputError("--mode: unknown mode '" + cfg.mode + "' (known: rarlap, full)");
   }
+}
+
+int run_drive(const DriveConfig& cfg) {
   BuiltinControllerOptions options;  // planning: the env's default guide settings, as the full mode's
   options.replan_every = cfg.replan_every;
   options.seed = cfg.seed;
@@ -168,6 +171,7 @@ CommandRun add_drive_command(CLI::App& app) {
   app.add_option("--replan-every", cfg->replan_every, "replan: decisions between fresh plans")->capture_default_str();
   app.add_option("--out", cfg->out_dir, "write episodes (JSON, CSV) and images here");
   app.add_flag("--overwrite", cfg->overwrite, "replace an existing --out folder");
+  app.parse_complete_callback([cfg] { check_drive_flags(*cfg); });
   return [cfg] { return run_drive(*cfg); };
 }
 

@@ -10,6 +10,7 @@
 
 #include "cli/atomic_dir.h"
 #include "cli/commands.h"
+#include "cli/flag_checks.h"
 #include "cli/episode_caption.h"
 #include "core/error.h"
 #include "render/episode_view.h"
@@ -45,8 +46,6 @@ std::string print_estimate(const Estimate& e, double scale) {
 }
 
 int run_eval(const EvalFlags& f) {
-  if (f.episodes < 1) throw InputError("--episodes must be >= 1, found " + std::to_string(f.episodes));
-  if (f.images < 0) throw InputError("--images must be >= 0, found " + std::to_string(f.images));
   LoadedPolicy policy = load_policy(f.run_dir);
   const ScenarioSpec spec = load_scenario_spec(f.scenario_file);
   std::unique_ptr<StagedDir> out;
@@ -142,6 +141,10 @@ CommandRun add_eval_command(CLI::App& app) {
   app.add_flag("--overwrite", f->overwrite, "replace an existing --out folder");
   app.add_flag("--shot-assist", f->shot_assist,
                "HOPE's hybrid: a collision-free Reeds-Shepp shot to the target, once there is one, drives the rest");
+  app.parse_complete_callback([f] {
+    require_flag_in("--episodes", f->episodes, 1, kMaxEpisodesFlag);
+    require_flag_in("--images", f->images, 0, kMaxEpisodesFlag);
+  });
   return [f] { return run_eval(*f); };
 }
 

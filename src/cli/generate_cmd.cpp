@@ -11,6 +11,7 @@
 
 #include "cli/atomic_dir.h"
 #include "cli/commands.h"
+#include "cli/flag_checks.h"
 #include "core/error.h"
 #include "env/held_out_seeds.h"
 #include "plan/checked_generator.h"
@@ -38,7 +39,6 @@ struct GenerateConfig {
 int run_generate(const GenerateConfig& cfg) {
   namespace fs = std::filesystem;
   const ScenarioSpec spec = load_scenario_spec(cfg.scenario_file);
-  if (cfg.count < 1) throw InputError("--count must be >= 1, found " + std::to_string(cfg.count));
   const auto generator_ptr = make_generator(spec, cfg.seed);
   const ScenarioGenerator& generator = *generator_ptr;
   StagedDir out(cfg.out_dir, cfg.overwrite);
@@ -109,6 +109,7 @@ CommandRun add_generate_command(CLI::App& app) {
   app.add_flag("--export-sumo", cfg->export_sumo, "also write each scenario as SUMO files");
   app.add_flag("--preview", cfg->preview, "draw a bird's-eye PNG of each scenario and a montage");
   app.add_flag("--overwrite", cfg->overwrite, "replace an existing output folder");
+  app.parse_complete_callback([cfg] { require_flag_in("--count", cfg->count, 1, kMaxCountFlag); });
   return [cfg] { return run_generate(*cfg); };
 }
 

@@ -12,6 +12,7 @@
 
 #include "cli/atomic_dir.h"
 #include "cli/commands.h"
+#include "cli/flag_checks.h"
 #include "core/error.h"
 #include "plan/checked_generator.h"
 #include "plan/hybrid_astar.h"
@@ -84,10 +85,9 @@ Episode path_as_episode(const Scenario& sc, const PlanResult& r) {
 
 // Upper bounds of the flags: steering samples multiply every expansion's
 // successors; the expansion bound is the feasibility oracle's
-// (scenario specs' max_expansions); a plan per count is written.
+// (scenario specs' max_expansions). --count's bound is cli/flag_checks.h's.
 constexpr int kMaxSteerSamples = 101;
 constexpr int kMaxPlanExpansions = 10'000'000;
-constexpr int kMaxPlanCount = 100'000;
 
 // The planner flags within the ranges the planner supports, and bounded
 // above, so that no flag asks for unbounded work or memory
@@ -114,12 +114,8 @@ void check_planner_flags(const PlannerConfig& p) {
 }
 
 int run_plan(const PlanCmdConfig& cfg) {
-  if (cfg.count < 1 || cfg.count > kMaxPlanCount) {
-    throw InputError("--count must be in [1, " + std::to_string(kMaxPlanCount) + "], found " + std::to_string(cfg.count));
-  }
   // The feasibility oracle's settings (specs' `feasibility:`) replace the planner flags.
   const PlannerConfig planner = cfg.oracle ? oracle_planner_config(FeasibilitySpec{}) : cfg.planner;
-  check_planner_flags(planner);
   const auto generator = make_generator(load_scenario_spec(cfg.scenario_file));
   std::unique_ptr<StagedDir> out;
   if (!cfg.out_dir.empty()) out = std::make_unique<StagedDir>(cfg.out_dir, cfg.overwrite);
@@ -179,6 +175,10 @@ CommandRun add_plan_command(CLI::App& app) {
   app.add_option("--weight", cfg->planner.heuristic_weight, "heuristic weight")->capture_default_str();
   app.add_option("--steer-fraction", cfg->planner.steer_limit_fraction, "share of the steering limit planned with")
       ->capture_default_str();
+  app.parse_complete_callback([cfg] {
+    require_flag_in("--count", cfg->count, 1, kMaxCountFlag);
+    if (!cfg->oracle) check_planner_flags(cfg->planner);
+  });
   return [cfg] { return run_plan(*cfg); };
 }
 

@@ -12,6 +12,7 @@
 
 #include "cli/atomic_dir.h"
 #include "cli/commands.h"
+#include "cli/flag_checks.h"
 #include "cli/episode_caption.h"
 #include "core/error.h"
 #include "core/text_file.h"
@@ -107,18 +108,25 @@ int render_curves(const RenderFlags& f) {
   return 0;
 }
 
-int run_render(const RenderFlags& f) {
+void check_render_flags(const RenderFlags& f) {
   const int modes = !f.from_dir.empty() + !f.run_dir.empty() + !f.curves.empty();
   if (modes != 1) throw InputError("give exactly one of --from DIR, --checkpoint RUN (with --scenario) or --curves CSV...");
   if (f.colour != "speed" && f.colour != "gear") throw InputError("--colour must be speed or gear, found '" + f.colour + "'");
-  if (f.episodes < 1) throw InputError("--episodes must be >= 1, found " + std::to_string(f.episodes));
+  require_flag_in("--episodes", f.episodes, 1, kMaxEpisodesFlag);
   if (f.out_dir.empty()) throw InputError("--out DIR is required");
+  if (!f.run_dir.empty() && f.scenario_file.empty()) throw InputError("--checkpoint needs --scenario");
+  // A margin beyond a lot's size shows the whole lot; a video player shows
+  // no more than 120 frames per second.
+  require_flag_within("--zoom", f.zoom_margin_m, 0.0, 1000.0);
+  if (!(f.fps > 0.0 && f.fps <= 120.0)) throw InputError("--fps must be in (0, 120], found " + std::to_string(f.fps));
+}
+
+int run_render(const RenderFlags& f) {
   if (!f.curves.empty()) return render_curves(f);
   std::vector<Drawn> drawn;
   if (!f.from_dir.empty()) {
     drawn = read_episode_folder(f.from_dir, f.episodes);
   } else {
-    if (f.scenario_file.empty()) throw InputError("--checkpoint needs --scenario");
     LoadedPolicy policy = load_policy(f.run_dir);
     const ScenarioSpec spec = load_scenario_spec(f.scenario_file);
     for (EvalEpisode& e : evaluate(policy, spec, {f.episodes, f.seed, f.deterministic})) {
@@ -184,6 +192,7 @@ CommandRun add_render_command(CLI::App& app) {
   app.add_option("--fps", f->fps, "frames per second of the animations")->capture_default_str();
   app.add_option("--columns", f->montage_columns, "montage columns")->capture_default_str();
   app.add_flag("--overwrite", f->overwrite, "replace an existing --out folder");
+  app.parse_complete_callback([f] { check_render_flags(*f); });
   return [f] { return run_render(*f); };
 }
 

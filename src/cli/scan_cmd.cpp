@@ -8,7 +8,9 @@
 #include <memory>
 
 #include "cli/commands.h"
+#include "cli/flag_checks.h"
 #include "core/error.h"
+#include "core/geometry.h"
 #include "plan/checked_generator.h"
 #include "scenario/generator.h"
 #include "scenario/spec_yaml.h"
@@ -32,6 +34,9 @@ struct ScanConfig {
   double steer_rad = 0.0;
   std::string pcd_file;
 };
+
+constexpr int kMaxScanDriveSteps = 1'000'000;
+constexpr double kMaxScanSpeedMS = 50.0;
 
 bool is_yaml_path(const std::string& s) { return s.ends_with(".yaml") || s.ends_with(".yml"); }
 
@@ -78,6 +83,13 @@ CommandRun add_scan_command(CLI::App& app) {
   app.add_option("--speed", cfg->speed_m_s, "target speed while driving (m/s)")->capture_default_str();
   app.add_option("--steer", cfg->steer_rad, "steering angle while driving (rad)")->capture_default_str();
   app.add_option("--pcd", cfg->pcd_file, "write the hit points as a PCD file");
+  app.parse_complete_callback([cfg] {
+    // Physics steps are cheap (docs/input_limits.md, "Flags"); the controls
+    // within what a car can be asked (the vehicle clamps to its own limits).
+    require_flag_in("--drive-steps", cfg->drive_steps, 0, kMaxScanDriveSteps);
+    require_flag_within("--speed", cfg->speed_m_s, -kMaxScanSpeedMS, kMaxScanSpeedMS);
+    require_flag_within("--steer", cfg->steer_rad, -kPi, kPi);
+  });
   return [cfg] { return run_scan(*cfg); };
 }
 

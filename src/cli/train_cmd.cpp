@@ -9,9 +9,11 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 #include "cli/commands.h"
+#include "cli/flag_checks.h"
 #include "core/error.h"
 #include "core/text_file.h"
 #include "trainer/rl/communicator.h"
@@ -28,42 +30,55 @@ struct TrainFlags {
   std::string config_file;
   std::string algo;
   std::string reward;
-  int64_t seed = -1;
-  int64_t steps = 0;
-  int envs = 0;
-  int threads = -1;
+  // Unset: the run file's (or the checkpoint's) value.
+  std::optional<int64_t> seed;
+  std::optional<int64_t> steps;
+  std::optional<int> envs;
+  std::optional<int> threads;
   std::string out_dir;
   bool resume = false;
   bool overwrite = false;
 };
 
+// The run file's bounds on the same keys (docs/input_limits.md), named by
+// flag: the flags are checked here, before the run file is read.
+void check_train_flags(const TrainFlags& f) {
+  if (f.resume) {
+    if (!f.reward.empty() || !f.algo.empty() || f.seed || f.envs) {
+      throw InputError("--reward, --algo, --seed and --envs cannot change on --resume");
+    }
+    if (f.out_dir.empty()) throw InputError("--resume needs --out (the run folder to continue)");
+  } else if (f.config_file.empty()) {
+    throw InputError("--config is required (a run YAML, e.g. scenarios/runs/rarlap_ppo.yaml)");
+  }
+  if (!f.reward.empty()) parse_reward_kind(f.reward, "--reward");
+  if (!f.algo.empty() && f.algo != "ppo" && f.algo != "sac") {
+    throw InputError("--algo: unknown algorithm '" + f.algo + "' (known: ppo, sac)");
+  }
+  if (f.seed) require_flag_in("--seed", *f.seed, 0, kMaxSeed);
+  if (f.steps) require_flag_in("--steps", *f.steps, 1, kMaxTotalSteps);
+  if (f.envs) require_flag_in("--envs", *f.envs, 1, kMaxEnvs);
+  if (f.threads) require_flag_in("--threads", *f.threads, 0, kMaxThreads);
+}
+
 int run_train(const TrainFlags& f) {
   TrainConfig cfg;
   std::string text;
   if (f.resume) {
-    if (!f.reward.empty() || !f.algo.empty() || f.seed >= 0 || f.envs > 0) {
-      throw InputError("--reward, --algo, --seed and --envs cannot change on --resume");
-    }
-    if (f.out_dir.empty()) throw InputError("--resume needs --out (the run folder to continue)");
     cfg = checkpoint_config(f.out_dir, &text);
     // The thread count changes speed only, never bytes (the determinism tests).
-    if (f.threads >= 0) cfg.threads = f.threads;
+    if (f.threads) cfg.threads = *f.threads;
   } else {
-    if (f.config_file.empty()) throw InputError("--config is required (a run YAML, e.g. scenarios/runs/rarlap_ppo.yaml)");
     text = read_text_file(f.config_file);
     // Flags become part of the saved configuration, so that --resume and
     // eval see exactly what ran.
-    if (!f.reward.empty()) parse_reward_kind(f.reward, "--reward");
-    if (!f.algo.empty() && f.algo != "ppo" && f.algo != "sac") {
-      throw InputError("--algo: unknown algorithm '" + f.algo + "' (known: ppo, sac)");
-    }
     std::string extra;
     if (!f.algo.empty()) extra += "\nalgo: " + f.algo;
     if (!f.reward.empty()) extra += "\nreward: " + f.reward;
-    if (f.seed >= 0) extra += "\nseed: " + std::to_string(f.seed);
-    if (f.envs > 0) extra += "\nenvs: " + std::to_string(f.envs);
-    if (f.threads >= 0) extra += "\nthreads: " + std::to_string(f.threads);
-    if (f.steps > 0) extra += "\ntotal_steps: " + std::to_string(f.steps);
+    if (f.seed) extra += "\nseed: " + std::to_string(*f.seed);
+    if (f.envs) extra += "\nenvs: " + std::to_string(*f.envs);
+    if (f.threads) extra += "\nthreads: " + std::to_string(*f.threads);
+    if (f.steps) extra += "\ntotal_steps: " + std::to_string(*f.steps);
     if (!extra.empty()) {
       // The overrides replace the file's top-level keys in the saved text.
       std::string merged;
@@ -88,13 +103,13 @@ int run_train(const TrainFlags& f) {
     std::printf("train: %s, %s, %s reward, %d envs on %d threads%s, %lld steps -> %s\n", cfg.name.c_str(),
                 to_string(cfg.algo), to_string(cfg.env.reward), cfg.envs, cfg.threads,
                 comm.size() > 1 ? (" per rank, " + std::to_string(comm.size()) + " MPI ranks").c_str() : "",
-                static_cast<long long>(f.steps > 0 ? f.steps : cfg.total_steps), out.c_str());
+                static_cast<long long>(f.steps.value_or(cfg.total_steps)), out.c_str());
   }
   TrainOptions opt;
   opt.out_dir = out;
   opt.resume = f.resume;
   opt.overwrite = f.overwrite;
-  opt.total_steps_override = f.resume ? f.steps : 0;
+  opt.total_steps_override = f.resume ? f.steps.value_or(0) : 0;
   opt.stop = &g_stop;
   opt.console = &std::cout;
   opt.config_text = text;
@@ -124,6 +139,7 @@ CommandRun add_train_command(CLI::App& app) {
   app.add_option("--out", f->out_dir, "run folder (default runs/<name>)");
   app.add_flag("--resume", f->resume, "continue the run folder from its checkpoint");
   app.add_flag("--overwrite", f->overwrite, "replace an existing run folder");
+  app.parse_complete_callback([f] { check_train_flags(*f); });
   return [f] { return run_train(*f); };
 }
 

@@ -363,6 +363,10 @@ void World::reset(const Pose2& start) {
 }
 
 void World::step(const VehicleControl& control) {
+  if (!std::isfinite(control.steer_rad) || !std::isfinite(control.speed_m_s) || !std::isfinite(control.torque_n_m) ||
+      !std::isfinite(control.brake)) {
+    throw std::invalid_argument("World::step: a non-finite control");
+  }
   ensure_ode_thread();  // a pool may move a World between threads
   Impl& m = *impl_;
   const double dt = m.config.step_s / m.config.substeps;

@@ -28,7 +28,10 @@ class World {
   // The car at rest at `start` (body centre, heading), steering centred,
   // forward gear, time 0. Cheap: bodies are moved, nothing is rebuilt.
   void reset(const Pose2& start);
-  // Advances SimConfig::step_s with the control held.
+  // Advances SimConfig::step_s with the control held. A non-finite control
+  // is refused (std::invalid_argument): it would reach ODE as a NaN body
+  // state, and ODE's error thrown from inside a step leaves its threading
+  // in a state whose destructor fails again.
   void step(const VehicleControl& control);
 
   const VehicleState& state() const;

@@ -14,3 +14,8 @@ target_link_options(fuzz_checkpoint PRIVATE -fsanitize=fuzzer)
 add_executable(fuzz_run_file run_file_fuzz.cpp)
 target_link_libraries(fuzz_run_file PRIVATE parkrl_trainer)
 target_link_options(fuzz_run_file PRIVATE -fsanitize=fuzzer)
+# The command line's parsing and flag checks (the CLI library: the commands
+# are built, not run).
+add_executable(fuzz_cli_flags cli_flags_fuzz.cpp)
+target_link_libraries(fuzz_cli_flags PRIVATE parkrl_cli_lib CLI11::CLI11)
+target_link_options(fuzz_cli_flags PRIVATE -fsanitize=fuzzer)

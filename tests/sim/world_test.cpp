@@ -3,6 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
+#include <stdexcept>
+
 #include <Eigen/QR>
 #include <ode/ode.h>
 
@@ -57,6 +60,20 @@ TEST(WorldTest, DrivesStraightWithinOneCentimetreOver50Metres) {
   EXPECT_LT(max_lateral_m, 0.01);
   EXPECT_NEAR(world.state().speed_m_s, 3.0, 0.05);  // the speed controller holds 3 m/s within 5 cm/s
   EXPECT_EQ(world.state().gear, Gear::kForward);
+}
+
+TEST(WorldTest, ANonFiniteControlIsRefusedAndTheWorldDrivesOn) {
+  const VehicleParams car = vehicle_preset("passenger", "test");
+  World world(test::empty_scene(), car);
+  world.reset({0.0, 0.0, 0.0});
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THROW(world.step(speed(nan)), std::invalid_argument);
+  VehicleControl steer = speed(1.0);
+  steer.steer_rad = std::numeric_limits<double>::infinity();
+  EXPECT_THROW(world.step(steer), std::invalid_argument);
+  for (int i = 0; i < 50; ++i) world.step(speed(2.0));  // refused before ODE saw it: the state is intact
+  EXPECT_GT(world.state().pose.x_m, 0.5);
+  EXPECT_TRUE(std::isfinite(world.state().pose.y_m));
 }
 
 TEST(WorldTest, ReversesWhenTheSpeedIsNegative) {
