@@ -43,6 +43,7 @@ add_executable(parkrl_tests
   plan/reeds_shepp_test.cpp
   plan/footprint_checker_test.cpp
   plan/hybrid_astar_test.cpp
+  plan/route_planner_test.cpp
   plan/path_tracker_test.cpp
   env/planner_driver_test.cpp
   env/route_guide_test.cpp

@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "core/error.h"
+#include "env/action_map.h"
 
 namespace parkrl {
 
@@ -22,34 +23,20 @@ bool PlannerDriver::plan(const ParkingEnv& env) {
     throw InputError("the planner controller drives the full control mode (steering and signed speed), not '" +
                      std::string(to_string(env.config().control)) + "'");
   }
-  planner_ = std::make_unique<HybridAStar>(env.world().scenario(), env.vehicle(), config_.planner);
-  tracker_ = std::make_unique<PathTracker>(env.vehicle(), config_.tracker);
-  planning_time_s_ = 0.0;
-  replans_ = 0;
-  return replan(env);
+  route_ = std::make_unique<RoutePlanner>(env.vehicle(), config_);  // this env's car
+  route_->begin(env.world().scenario());
+  return route_->plan(env.world().state().pose);
 }
 
-bool PlannerDriver::replan(const ParkingEnv& env) {
-  last_ = planner_->plan(env.world().state().pose);
-  planning_time_s_ += last_.time_s;
-  if (last_.found) tracker_->set_path(last_.path.poses);
-  return last_.found;
+const PlanResult& PlannerDriver::last_plan() const {
+  static const PlanResult kNone;
+  return route_ ? route_->last_plan() : kNone;
 }
 
 void PlannerDriver::act(const ParkingEnv& env, const float* /*observation*/, float* action) {
   const VehicleState& s = env.world().state();
-  const double dt = env.config().control_period_s;
-  if (!last_.found) {
-    command_to_full_action(env.config(), env.vehicle(), 0.0, 0.0, action);
-    return;
-  }
-  TrackerCommand cmd = tracker_->command(s.pose, s.speed_m_s, s.steer_rad, dt);
-  if (cmd.slow_to_replan && replans_ < config_.max_replans) {
-    ++replans_;
-    if (replan(env)) cmd = tracker_->command(s.pose, s.speed_m_s, s.steer_rad, dt);
-  } else if (cmd.off_track && replans_ < config_.max_replans) {
-    cmd.speed_m_s = 0.0;  // stop first, then plan from a standing car
-  }
+  const TrackerCommand cmd = route_ ? route_->command(s.pose, s.speed_m_s, s.steer_rad, env.config().control_period_s)
+                                    : TrackerCommand{};
   command_to_full_action(env.config(), env.vehicle(), cmd.steer_rad, cmd.speed_m_s, action);
 }
 

@@ -1,8 +1,7 @@
 // PlannerDriver: the classical parker in the environment. At each reset it
-// plans with Hybrid A* (plan/hybrid_astar.h) from the car's pose to the
-// target, then drives the path through the env's own `full` action space
-// with the PathTracker; when the tracking error passes the tracker's bound
-// it plans again from where the car is (at most `max_replans` times). The
+// plans a route (plan/route_planner.h: Hybrid A*, tracking, replans from
+// where the car is when it leaves the route) from the car's pose to the
+// target, and drives it through the env's own `full` action space. The
 // baseline of the tiers table and the teacher of learned parkers. One driver
 // per env; not thread-safe.
 #pragma once
@@ -12,17 +11,13 @@
 
 #include "env/controller.h"
 #include "env/parking_env.h"
-#include "env/route_guide.h"
-#include "plan/hybrid_astar.h"
-#include "plan/path_tracker.h"
+#include "plan/route_planner.h"
 
 namespace parkrl {
 
-struct PlannerDriverConfig {
-  PlannerConfig planner;
-  TrackerConfig tracker;
-  int max_replans = 3;
-};
+// The driver's settings are its route planner's: `parkrl plan`'s search
+// (no fallback), the default tracker, 3 replans.
+using PlannerDriverConfig = RoutePlannerConfig;
 
 // One line on an episode's planning: the last plan (found or why not, its
 // length, cusps and expansions), the search time in all and the replans.
@@ -42,22 +37,16 @@ class PlannerDriver : public Controller {
   void act(const ParkingEnv& env, const float* observation, float* action) override;
 
   bool plans() const override { return true; }
-  double planning_time_s() const override { return planning_time_s_; }
-  std::string planning_note() const override { return describe_plan(last_, planning_time_s_, replans_); }
+  double planning_time_s() const override { return route_ ? route_->planning_time_s() : 0.0; }
+  std::string planning_note() const override { return describe_plan(last_plan(), planning_time_s(), replans()); }
 
-  const PlanResult& last_plan() const { return last_; }
-  int replans() const { return replans_; }
-  bool has_path() const { return last_.found; }
+  const PlanResult& last_plan() const;
+  int replans() const { return route_ ? route_->replans() : 0; }
+  bool has_path() const { return route_ && route_->has_route(); }
 
  private:
-  bool replan(const ParkingEnv& env);
-
   PlannerDriverConfig config_;
-  std::unique_ptr<HybridAStar> planner_;
-  std::unique_ptr<PathTracker> tracker_;
-  PlanResult last_;
-  double planning_time_s_ = 0.0;
-  int replans_ = 0;
+  std::unique_ptr<RoutePlanner> route_;  // made at each plan, for the env's vehicle
 };
 
 }  // namespace parkrl

@@ -12,8 +12,7 @@ namespace {
 constexpr int kDriverReplans = 20;
 }  // namespace
 
-ReplanTeacher::ReplanTeacher(const ReplanTeacherConfig& config)
-    : config_(config), planner_(guide_planner_config(config.planning), guide_fallback_config(config.planning)) {
+ReplanTeacher::ReplanTeacher(const ReplanTeacherConfig& config) : config_(config) {
   if (config_.replan_every < 1) throw InputError("replan teacher: replan_every must be >= 1");
 }
 
@@ -24,12 +23,14 @@ void ReplanTeacher::begin(const ParkingEnv& env) {
     throw InputError("replan teacher: drives the full control mode (steering and signed speed), not '" +
                      std::string(to_string(env.config().control)) + "'");
   }
-  planner_.begin(env.world().scenario(), env.vehicle());
-  tracker_ = std::make_unique<PathTracker>(env.vehicle(), guide_tracker_config());
+  RoutePlannerConfig labelling = guide_route_config(config_.planning);
+  labelling.max_replans = 0;
+  route_ = std::make_unique<RoutePlanner>(env.vehicle(), labelling);
+  route_->begin(env.world().scenario());
   if (!config_.at_standstill) {  // the standstill schedule drives as it labels
     PlannerDriverConfig driving;
-    driving.planner = planner_.first_config();
-    driving.tracker = guide_tracker_config();
+    driving.planner = labelling.planner;
+    driving.tracker = labelling.tracker;
     driving.max_replans = kDriverReplans;
     driver_ = std::make_unique<PlannerDriver>(driving);
   }
@@ -42,10 +43,9 @@ void ReplanTeacher::begin(const ParkingEnv& env) {
 
 bool ReplanTeacher::plan_from(const VehicleState& state) {
   ++plans_;
-  const PlanResult p = planner_.plan(state.pose);
-  if (!p.found) ++failed_;
-  tracker_->set_path(p.found ? p.path.poses : std::vector<GearPose>{});
-  return p.found;
+  const bool found = route_->plan(state.pose);
+  if (!found) ++failed_;
+  return found;
 }
 
 TrackerCommand ReplanTeacher::command(const VehicleState& state, double dt_s) {
@@ -54,10 +54,11 @@ TrackerCommand ReplanTeacher::command(const VehicleState& state, double dt_s) {
   // moves on, so ask again until it commands the segment to drive. A stop
   // that closes nothing (braking, or turning the wheels at a cusp) is the command.
   TrackerCommand cmd;
-  for (int i = 0; i <= tracker_->segments(); ++i) {
-    const int before = tracker_->segment();
-    cmd = tracker_->command(state.pose, state.speed_m_s, state.steer_rad, dt_s);
-    if (cmd.speed_m_s != 0.0 || cmd.done || tracker_->finished() || tracker_->segment() == before) break;
+  const PathTracker& tracker = route_->tracker();
+  for (int i = 0; i <= tracker.segments(); ++i) {
+    const int before = tracker.segment();
+    cmd = route_->command(state.pose, state.speed_m_s, state.steer_rad, dt_s);
+    if (cmd.speed_m_s != 0.0 || cmd.done || tracker.finished() || tracker.segment() == before) break;
   }
   return cmd;
 }

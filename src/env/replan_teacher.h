@@ -23,8 +23,7 @@
 #include "env/demonstrations.h"
 #include "env/env_config.h"
 #include "env/planner_driver.h"
-#include "plan/fallback_planner.h"
-#include "plan/path_tracker.h"
+#include "plan/route_planner.h"
 
 namespace parkrl {
 
@@ -60,15 +59,17 @@ class ReplanTeacher : public Expert {
   // This episode's searches: how many, how many found nothing, their time.
   int plans() const { return plans_; }
   int failed_plans() const { return failed_; }
-  double planning_time_s() const { return planner_.planning_time_s(); }
+  double planning_time_s() const { return route_ ? route_->planning_time_s() : 0.0; }
 
  private:
   bool plan_from(const VehicleState& state);
   TrackerCommand command(const VehicleState& state, double dt_s);
 
   ReplanTeacherConfig config_;
-  FallbackPlanner planner_;  // the route guide's searches (route_guide.h)
-  std::unique_ptr<PathTracker> tracker_;
+  // The route guide's searches and tracker (route_guide.h), without its
+  // replans: the teacher plans on its own schedule. Made at each begin, for
+  // the env's vehicle.
+  std::unique_ptr<RoutePlanner> route_;
   std::unique_ptr<PlannerDriver> driver_;
   bool driver_planned_ = false;
   bool has_path_ = false;

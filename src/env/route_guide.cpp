@@ -64,51 +64,37 @@ PlannerConfig guide_fallback_config(const GuideConfig& config) {
   return c;
 }
 
+RoutePlannerConfig guide_route_config(const GuideConfig& config) {
+  RoutePlannerConfig c;
+  c.planner = guide_planner_config(config);
+  c.fallback = guide_fallback_config(config);
+  c.tracker = guide_tracker_config();
+  c.max_replans = config.max_replans;
+  return c;
+}
+
 RouteGuide::RouteGuide(const VehicleParams& vehicle, const GuideConfig& config)
-    : vehicle_(vehicle),
-      config_(config),
-      planner_(guide_planner_config(config), guide_fallback_config(config)),
-      tracker_(vehicle, guide_tracker_config()) {}
+    : vehicle_(vehicle), route_(vehicle, guide_route_config(config)) {}
 
 RouteGuide::~RouteGuide() = default;
 
 void RouteGuide::begin(const Scenario& scenario, const VehicleState& state, double dt_s) {
-  planner_.begin(scenario, vehicle_);
-  replans_ = 0;
-  replan(state);
+  route_.begin(scenario);
+  route_.plan(state.pose);
   update(state, dt_s);
 }
 
-void RouteGuide::replan(const VehicleState& state) {
-  plan_ = planner_.plan(state.pose);
-  tracker_.set_path(plan_.found ? plan_.path.poses : std::vector<GearPose>{});
-}
-
 void RouteGuide::update(const VehicleState& state, double dt_s) {
-  moving_off_route_ = false;
-  if (!plan_.found) {
-    command_ = TrackerCommand{};
-    return;
-  }
-  command_ = tracker_.command(state.pose, state.speed_m_s, state.steer_rad, dt_s);
-  if (!command_.off_track || replans_ >= config_.max_replans) return;
-  if (command_.slow_to_replan) {
-    ++replans_;
-    replan(state);
-    command_ = plan_.found ? tracker_.command(state.pose, state.speed_m_s, state.steer_rad, dt_s) : TrackerCommand{};
-  } else {
-    moving_off_route_ = true;
-  }
+  command_ = route_.command(state.pose, state.speed_m_s, state.steer_rad, dt_s);
 }
-
-double RouteGuide::expert_speed_m_s() const { return moving_off_route_ || !plan_.found ? 0.0 : command_.speed_m_s; }
 
 void RouteGuide::write_features(const Pose2& car_centre, float* out) const {
   std::fill(out, out + kGuideFeatureCount, 0.0f);
   int k = 0;
-  out[k++] = sign1(plan_.found);
-  if (!plan_.found) return;
-  const PathTracker::Preview p = tracker_.preview();
+  out[k++] = sign1(route_.has_route());
+  if (!route_.has_route()) return;
+  const PathTracker& tracker = route_.tracker();
+  const PathTracker::Preview p = tracker.preview();
   out[k++] = static_cast<float>(p.gear);
   out[k++] = sign1(p.last_segment);
   out[k++] = sign1(p.tight_ahead);
@@ -118,7 +104,7 @@ void RouteGuide::write_features(const Pose2& car_centre, float* out) const {
   const double c = std::cos(rear.heading_rad);
   const double s = std::sin(rear.heading_rad);
   for (double ahead_m : kAheadM) {
-    const Pose2 q = tracker_.rear_ahead(ahead_m);
+    const Pose2 q = tracker.rear_ahead(ahead_m);
     const double dx = q.x_m - rear.x_m;
     const double dy = q.y_m - rear.y_m;
     const double dpsi = wrap_angle_rad(q.heading_rad - rear.heading_rad);

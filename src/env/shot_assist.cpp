@@ -1,6 +1,6 @@
 #include "env/shot_assist.h"
 
-#include "env/planner_driver.h"
+#include "env/action_map.h"
 
 namespace parkrl {
 
@@ -8,8 +8,12 @@ ShotAssist::ShotAssist(const ShotAssistConfig& config) : config_(config) {}
 ShotAssist::~ShotAssist() = default;
 
 void ShotAssist::reset(const ParkingEnv& env) {
-  planner_ = std::make_unique<HybridAStar>(env.world().scenario(), env.vehicle(), config_.planner);
-  tracker_ = std::make_unique<PathTracker>(env.vehicle(), config_.tracker);
+  RoutePlannerConfig route;
+  route.planner = config_.planner;
+  route.tracker = config_.tracker;
+  route.max_replans = 0;  // a shot is driven as it is
+  route_ = std::make_unique<RoutePlanner>(env.vehicle(), route);
+  route_->begin(env.world().scenario());
   driving_ = false;
   step_ = 0;
   took_over_at_ = -1;
@@ -18,16 +22,14 @@ void ShotAssist::reset(const ParkingEnv& env) {
 bool ShotAssist::act(const ParkingEnv& env, float* action) {
   const VehicleState& s = env.world().state();
   if (!driving_ && step_ % config_.check_every_steps == 0) {
-    const PlanResult r = planner_->shot(s.pose);
-    if (r.found) {
-      tracker_->set_path(r.path.poses);
+    if (route_->shoot(s.pose)) {
       driving_ = true;
       took_over_at_ = step_;
     }
   }
   ++step_;
   if (!driving_) return false;
-  const TrackerCommand cmd = tracker_->command(s.pose, s.speed_m_s, s.steer_rad, env.config().control_period_s);
+  const TrackerCommand cmd = route_->command(s.pose, s.speed_m_s, s.steer_rad, env.config().control_period_s);
   command_to_full_action(env.config(), env.vehicle(), cmd.steer_rad, cmd.speed_m_s, action);
   return true;
 }

@@ -1,16 +1,16 @@
 // ShotAssist: HOPE's hybrid of a policy and Reeds-Shepp curves. Every few
-// decisions it asks the planner for a collision-free Reeds-Shepp shot (plain
-// or into a funnel) from the car's pose to the target; once one exists the
-// PathTracker drives it to the end and the policy no longer acts. One per
-// env; not thread-safe.
+// decisions it asks the route planner (plan/route_planner.h) for a
+// collision-free Reeds-Shepp shot (plain or into a funnel) from the car's
+// pose to the target; once one exists the route planner drives it to the
+// end, without replans, and the policy no longer acts. One per env; not
+// thread-safe.
 #pragma once
 
 #include <memory>
 
 #include "env/controller.h"
 #include "env/parking_env.h"
-#include "plan/hybrid_astar.h"
-#include "plan/path_tracker.h"
+#include "plan/route_planner.h"
 
 namespace parkrl {
 
@@ -35,8 +35,7 @@ class ShotAssist {
 
  private:
   ShotAssistConfig config_;
-  std::unique_ptr<HybridAStar> planner_;
-  std::unique_ptr<PathTracker> tracker_;
+  std::unique_ptr<RoutePlanner> route_;  // made at each reset, for the env's vehicle
   bool driving_ = false;
   int step_ = 0;
   int took_over_at_ = -1;

@@ -6,6 +6,7 @@ add_library(parkrl_plan
   grid_heuristic.cpp
   hybrid_astar.cpp
   fallback_planner.cpp
+  route_planner.cpp
   path_tracker.cpp
   checked_generator.cpp
 )

@@ -4,7 +4,7 @@
 
 namespace parkrl {
 
-FallbackPlanner::FallbackPlanner(const PlannerConfig& first, const PlannerConfig& fallback)
+FallbackPlanner::FallbackPlanner(const PlannerConfig& first, const std::optional<PlannerConfig>& fallback)
     : first_config_(first), fallback_config_(fallback) {}
 
 FallbackPlanner::~FallbackPlanner() = default;
@@ -21,9 +21,16 @@ PlanResult FallbackPlanner::plan(const Pose2& start) {
   if (!first_) throw std::logic_error("FallbackPlanner::plan before begin");
   PlanResult p = first_->plan(start);
   planning_time_s_ += p.time_s;
-  if (p.found) return p;
-  if (!fallback_) fallback_ = std::make_unique<HybridAStar>(*scenario_, vehicle_, fallback_config_);
+  if (p.found || !fallback_config_) return p;
+  if (!fallback_) fallback_ = std::make_unique<HybridAStar>(*scenario_, vehicle_, *fallback_config_);
   p = fallback_->plan(start);
+  planning_time_s_ += p.time_s;
+  return p;
+}
+
+PlanResult FallbackPlanner::shot(const Pose2& start) {
+  if (!first_) throw std::logic_error("FallbackPlanner::shot before begin");
+  PlanResult p = first_->shot(start);
   planning_time_s_ += p.time_s;
   return p;
 }

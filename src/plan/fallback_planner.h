@@ -1,11 +1,12 @@
 // FallbackPlanner: Hybrid A* with a first configuration and, where that
-// finds no path, a second one (the route guide and the replan teacher plan
-// with wide clearances and fall back to the planner driver's narrow ones).
-// The second search is built on its first need, since most lots never need
-// it. One per car; not thread-safe.
+// finds no path, an optional second one (the route guide and the replan
+// teacher plan with wide clearances and fall back to the planner driver's
+// narrow ones). The second search is built on its first need, since most
+// lots never need it. One per car; not thread-safe.
 #pragma once
 
 #include <memory>
+#include <optional>
 
 #include "plan/hybrid_astar.h"
 #include "plan/planner_config.h"
@@ -16,21 +17,25 @@ namespace parkrl {
 
 class FallbackPlanner {
  public:
-  FallbackPlanner(const PlannerConfig& first, const PlannerConfig& fallback);
+  FallbackPlanner(const PlannerConfig& first, const std::optional<PlannerConfig>& fallback);
   ~FallbackPlanner();
 
   // A new episode on `scenario` (kept by reference until the next begin:
   // the fallback search is built from it on its first need); the planning
   // time starts again at 0.
   void begin(const Scenario& scenario, const VehicleParams& vehicle);
-  // The first configuration's result if it found a path, else the fallback's.
+  // The first configuration's result if it found a path, else the fallback's
+  // (or the first's failure, without a fallback).
   PlanResult plan(const Pose2& start);
+  // The first configuration's Reeds-Shepp shot alone (HybridAStar::shot).
+  PlanResult shot(const Pose2& start);
   // Both searches' time since begin().
   double planning_time_s() const { return planning_time_s_; }
   const PlannerConfig& first_config() const { return first_config_; }
 
  private:
-  PlannerConfig first_config_, fallback_config_;
+  PlannerConfig first_config_;
+  std::optional<PlannerConfig> fallback_config_;
   const Scenario* scenario_ = nullptr;
   VehicleParams vehicle_;
   std::unique_ptr<HybridAStar> first_, fallback_;

@@ -1,0 +1,72 @@
+// RoutePlanner: a route to the target slot, tracked, and planned again from
+// the car when it leaves it. The one implementation of plan, track and
+// replan, for every controller that drives a planned route: the route guide
+// (env/route_guide.h), the planner driver (env/planner_driver.h) and the
+// shot assist (env/shot_assist.h). Its rules:
+// - a route is searched with the first configuration, and with the fallback
+//   where that finds none (FallbackPlanner), or is a Reeds-Shepp shot alone;
+// - when the tracker finds the car off the route, the command is a stop
+//   (the tracker's steering kept) until the car is slow enough to plan from
+//   (TrackerConfig::replan_below_m_s), then a route from where it stands: at
+//   most `max_replans` per episode, beyond which the car tracks the route it
+//   has;
+// - without a route (none found, or a replan that found none) the command
+//   is a stop with the wheels centred, until the next episode: a standing
+//   car would only plan the same search again.
+// Settings by value; one per car; not thread-safe.
+#pragma once
+
+#include <optional>
+
+#include "plan/fallback_planner.h"
+#include "plan/path_tracker.h"
+#include "plan/planner_config.h"
+#include "scenario/scenario.h"
+#include "scenario/vehicle_params.h"
+
+namespace parkrl {
+
+struct RoutePlannerConfig {
+  PlannerConfig planner;
+  std::optional<PlannerConfig> fallback;  // a second search where the first finds no path
+  TrackerConfig tracker;
+  int max_replans = 3;
+};
+
+class RoutePlanner {
+ public:
+  RoutePlanner(const VehicleParams& vehicle, const RoutePlannerConfig& config);
+  ~RoutePlanner();
+
+  // A new episode on `scenario` (kept by reference until the next begin):
+  // no route yet, the replans and the planning time back at 0.
+  void begin(const Scenario& scenario);
+  // A route from the body-centre pose `from` by search; whether one was found.
+  bool plan(const Pose2& from);
+  // A route by the first configuration's Reeds-Shepp shot alone (plain or
+  // into a funnel); the route is unchanged when there is none.
+  bool shoot(const Pose2& from);
+  // The command for the car's state (the rules above); may replan.
+  TrackerCommand command(const Pose2& pose_centre, double speed_m_s, double steer_rad, double dt_s);
+  // Whether the last command was a stop before a replan (off the route, too fast to plan from).
+  bool stopping_to_replan() const { return stopping_to_replan_; }
+
+  bool has_route() const { return last_.found; }
+  // The last search's or shot's result (a failed shot leaves it as it was).
+  const PlanResult& last_plan() const { return last_; }
+  int replans() const { return replans_; }
+  double planning_time_s() const { return planner_.planning_time_s(); }
+  const PathTracker& tracker() const { return tracker_; }
+  const RoutePlannerConfig& config() const { return config_; }
+
+ private:
+  RoutePlannerConfig config_;
+  VehicleParams vehicle_;
+  FallbackPlanner planner_;
+  PathTracker tracker_;
+  PlanResult last_;
+  int replans_ = 0;
+  bool stopping_to_replan_ = false;
+};
+
+}  // namespace parkrl
