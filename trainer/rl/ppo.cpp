@@ -135,10 +135,8 @@ void Ppo::values(const float* raw_obs, int n, float* out) {
   std::copy(v.data(), v.data() + n, out);
 }
 
-PpoUpdateStats Ppo::iterate(BatchEnv& env, double progress, EpisodeStats* episodes) {
-  const int n = env.num_envs();
-  const int t_max = config_.rollout_steps;
-  rows_ = t_max * n;
+void Ppo::resize_rollout(int n) {
+  rows_ = config_.rollout_steps * n;
   obs_.resize(static_cast<size_t>(rows_) * obs_size_);
   actions_.resize(static_cast<size_t>(rows_) * act_size_);
   log_probs_.resize(rows_);
@@ -151,12 +149,83 @@ PpoUpdateStats Ppo::iterate(BatchEnv& env, double progress, EpisodeStats* episod
   step_actions_.resize(static_cast<size_t>(n) * act_size_);
   clipped_actions_.resize(step_actions_.size());
   running_returns_.resize(n, 0.0);
+  if (config_.normalize_observations && config_.normalizer_update != NormalizerUpdate::kStep) raw_obs_.resize(obs_.size());
+}
+
+void Ppo::act_in_rollout(int t, int n, const Matrix& mean, const Matrix& value) {
   const Eigen::Map<const Eigen::VectorXf> log_std(params_.data() + log_std_offset(), act_size_);
   const Eigen::VectorXf std_dev = log_std.array().exp();
+  float* act_t = actions_.data() + static_cast<size_t>(t) * n * act_size_;
+  for (int i = 0; i < n; ++i) {
+    values_[t * n + i] = value(0, i);
+    if (gear_head()) {
+      // No log-probability: the update trains the critic only (ActorHead).
+      gear_env_action(mean, i, &rng_, clipped_actions_.data() + i * act_size_);
+      std::copy_n(clipped_actions_.data() + i * act_size_, act_size_, act_t + i * act_size_);
+      log_probs_[t * n + i] = 0.0f;
+      continue;
+    }
+    for (int k = 0; k < act_size_; ++k) {
+      const float a = mean(k, i) + std_dev(k) * static_cast<float>(rng_.normal());
+      act_t[i * act_size_ + k] = a;  // stored raw
+      clipped_actions_[i * act_size_ + k] = env_action(a);
+    }
+    log_probs_[t * n + i] = gaussian_log_prob(act_t + i * act_size_, &mean(0, i), log_std.data(), act_size_);
+  }
+}
+
+void Ppo::record_step(int t, const BatchEnv& env, EpisodeStats* episodes) {
+  const int n = env.num_envs();
+  const float* r = env.rewards();
+  // Over several ranks, the return statistics take this step's returns of
+  // every rank before any reward is scaled (one process: one at a time).
+  const bool synced_scaling = config_.scale_rewards && comm_->size() > 1;
+  if (synced_scaling) {
+    for (int i = 0; i < n; ++i) running_returns_[i] = running_returns_[i] * config_.gamma + r[i];
+    update_synced(ret_rms_, running_returns_.data(), n, *comm_);
+  }
   std::vector<float> final_value(1);
+  for (int i = 0; i < n; ++i) {
+    const bool terminated = env.terminated()[i], truncated = env.truncated()[i];
+    double reward = r[i];
+    if (config_.scale_rewards) {
+      if (!synced_scaling) {
+        running_returns_[i] = running_returns_[i] * config_.gamma + reward;
+        ret_rms_.update_one(running_returns_[i]);
+      }
+      reward = std::clamp(reward / std::sqrt(ret_rms_.var()[0] + 1e-8), -config_.reward_clip, config_.reward_clip);
+    }
+    if (truncated && !terminated) {
+      // The episode did not end, it was cut: bootstrap V(final observation).
+      values(env.final_observation(i), 1, final_value.data());
+      reward += config_.gamma * final_value[0];
+    }
+    rewards_[t * n + i] = static_cast<float>(reward);
+    dones_[t * n + i] = (terminated || truncated) ? 1.0f : 0.0f;
+    if (terminated || truncated) {
+      running_returns_[i] = 0.0;
+      if (episodes != nullptr) episodes->add(env.episode_end(i));
+    }
+  }
+}
+
+void Ppo::renormalize_rollout() {
+  // ML-Agents: the normaliser learns from the trajectory, then the values
+  // for GAE and value clipping are estimated again with it. (Truncated
+  // episodes keep the bootstrap of the statistics they were cut with.)
+  update_synced(obs_rms_, raw_obs_.data(), rows_, *comm_);
+  normalize(raw_obs_.data(), obs_.data(), rows_);
+  rollout_obs_ = Eigen::Map<const Matrix>(obs_.data(), obs_size_, rows_);
+  const Matrix& v = critic_.forward(rollout_obs_);
+  std::copy(v.data(), v.data() + rows_, values_.data());
+}
+
+PpoUpdateStats Ppo::iterate(BatchEnv& env, double progress, EpisodeStats* episodes) {
+  const int n = env.num_envs();
+  const int t_max = config_.rollout_steps;
+  resize_rollout(n);
   const bool learn_per_step = config_.normalize_observations && config_.normalizer_update == NormalizerUpdate::kStep;
   const bool learn_per_rollout = config_.normalize_observations && !learn_per_step;
-  if (learn_per_rollout) raw_obs_.resize(obs_.size());
 
   // 1. Roll out: observe, act, step; rewards scaled, truncations bootstrapped.
   for (int t = 0; t < t_max; ++t) {
@@ -170,65 +239,11 @@ PpoUpdateStats Ppo::iterate(BatchEnv& env, double progress, EpisodeStats* episod
     rollout_obs_ = Eigen::Map<const Matrix>(obs_t, obs_size_, n);
     const Matrix& mean = actor_.forward(rollout_obs_);
     const Matrix& value = critic_.forward(rollout_obs_);
-    float* act_t = actions_.data() + static_cast<size_t>(t) * n * act_size_;
-    for (int i = 0; i < n; ++i) {
-      values_[t * n + i] = value(0, i);
-      if (gear_head()) {
-        // No log-probability: the update trains the critic only (ActorHead).
-        gear_env_action(mean, i, &rng_, clipped_actions_.data() + i * act_size_);
-        std::copy_n(clipped_actions_.data() + i * act_size_, act_size_, act_t + i * act_size_);
-        log_probs_[t * n + i] = 0.0f;
-        continue;
-      }
-      for (int k = 0; k < act_size_; ++k) {
-        const float a = mean(k, i) + std_dev(k) * static_cast<float>(rng_.normal());
-        act_t[i * act_size_ + k] = a;  // stored raw
-        clipped_actions_[i * act_size_ + k] = env_action(a);
-      }
-      log_probs_[t * n + i] = gaussian_log_prob(act_t + i * act_size_, &mean(0, i), log_std.data(), act_size_);
-    }
+    act_in_rollout(t, n, mean, value);
     env.step(clipped_actions_.data());
-    const float* r = env.rewards();
-    // Over several ranks, the return statistics take this step's returns of
-    // every rank before any reward is scaled (one process: one at a time).
-    const bool synced_scaling = config_.scale_rewards && comm_->size() > 1;
-    if (synced_scaling) {
-      for (int i = 0; i < n; ++i) running_returns_[i] = running_returns_[i] * config_.gamma + r[i];
-      update_synced(ret_rms_, running_returns_.data(), n, *comm_);
-    }
-    for (int i = 0; i < n; ++i) {
-      const bool terminated = env.terminated()[i], truncated = env.truncated()[i];
-      double reward = r[i];
-      if (config_.scale_rewards) {
-        if (!synced_scaling) {
-          running_returns_[i] = running_returns_[i] * config_.gamma + reward;
-          ret_rms_.update_one(running_returns_[i]);
-        }
-        reward = std::clamp(reward / std::sqrt(ret_rms_.var()[0] + 1e-8), -config_.reward_clip, config_.reward_clip);
-      }
-      if (truncated && !terminated) {
-        // The episode did not end, it was cut: bootstrap V(final observation).
-        values(env.final_observation(i), 1, final_value.data());
-        reward += config_.gamma * final_value[0];
-      }
-      rewards_[t * n + i] = static_cast<float>(reward);
-      dones_[t * n + i] = (terminated || truncated) ? 1.0f : 0.0f;
-      if (terminated || truncated) {
-        running_returns_[i] = 0.0;
-        if (episodes != nullptr) episodes->add(env.episode_end(i));
-      }
-    }
+    record_step(t, env, episodes);
   }
-  if (learn_per_rollout) {
-    // ML-Agents: the normaliser learns from the trajectory, then the values
-    // for GAE and value clipping are estimated again with it. (Truncated
-    // episodes keep the bootstrap of the statistics they were cut with.)
-    update_synced(obs_rms_, raw_obs_.data(), rows_, *comm_);
-    normalize(raw_obs_.data(), obs_.data(), rows_);
-    rollout_obs_ = Eigen::Map<const Matrix>(obs_.data(), obs_size_, rows_);
-    const Matrix& v = critic_.forward(rollout_obs_);
-    std::copy(v.data(), v.data() + rows_, values_.data());
-  }
+  if (learn_per_rollout) renormalize_rollout();
   values(env.observations(), n, last_values_.data());
 
   // 2. GAE(lambda).

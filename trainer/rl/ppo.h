@@ -184,6 +184,14 @@ class Ppo {
   // The actor's mean for raw observations (normalised first).
   const Matrix& actor_mean(const float* raw_obs, int n);
   PpoUpdateStats update(double progress);
+  // iterate()'s stages: the rollout buffers for n envs; step t's actions
+  // (sampled) and values; step t's rewards (scaled, truncations
+  // bootstrapped) and episode ends; the per-rollout normaliser's update
+  // and the values estimated again with it.
+  void resize_rollout(int n);
+  void act_in_rollout(int t, int n, const Matrix& mean, const Matrix& value);
+  void record_step(int t, const BatchEnv& env, EpisodeStats* episodes);
+  void renormalize_rollout();
   // A fresh optimiser for every parameter (construction, and after cloning).
   void reset_adam();
   // What the environment receives for a Gaussian sample or mean.
