@@ -132,6 +132,111 @@ bool check_ranks(Communicator& comm, Agent& agent, const LogRow& agent_log, bool
   return flags[1] != 0.0;
 }
 
+// What a run trains: its curriculum, its environments, its agent and the
+// counters it resumes from.
+struct TrainingSession {
+  std::shared_ptr<Curriculum> curriculum;
+  std::unique_ptr<ParkingBatchEnv> env;
+  std::unique_ptr<Agent> agent;
+  RunCounters counters;
+};
+
+// Environments, curriculum and agent, warm-started, resumed or imitated.
+// Rank r > 0 draws its scenarios and its action noise from streams of
+// (seed, rank); rank 0 from the seed, as one process does.
+TrainingSession start_session(const TrainConfig& cfg, const TrainOptions& opt, Communicator& comm, const Checkpoint& warm,
+                              const ResumePoint& resume_from) {
+  const fs::path run = opt.out_dir;
+  const bool root = comm.root();
+  TrainingSession s;
+  s.curriculum = make_curriculum(cfg);
+  const uint64_t seed = rank_seed(cfg.seed, comm.rank());
+  s.env = std::make_unique<ParkingBatchEnv>(std::make_unique<VecEnv>(cfg.env, s.curriculum, cfg.envs, seed, cfg.threads));
+  s.agent = make_agent(cfg, s.env->observation_size(), s.env->action_size());
+  s.agent->set_communicator(&comm);
+  if (!warm.state_json.empty()) {
+    apply_warm_start(warm, cfg.init_from, driven_vehicle(cfg.env, s.curriculum->vehicle_preset()), *s.agent);
+  }
+  // After the warm start, whose RNG state is rank 0's.
+  if (!root) s.agent->reseed_local(Rng::stream(seed, 0xa9e7ULL).next_u64());
+  if (opt.resume) s.counters = restore_run(resume_from, run, cfg.envs, *s.agent, *s.env, *s.curriculum);
+  if (!opt.resume && cfg.imitation.enabled()) {
+    // Every rank computes the same warm start (same seed, same data).
+    const std::vector<ImitationRound> rounds =
+        imitate(cfg, s.curriculum, *s.agent->ppo(), cfg.seed, root ? opt.console : nullptr);
+    if (root) write_imitation_log((run / "imitation.csv").string(), rounds);
+  }
+  s.agent->broadcast_weights(comm);  // identical weights on every rank from the start
+  s.env->reset();
+  return s;
+}
+
+// A checkpoint, then fresh episodes: a resumed run continues exactly.
+void save_and_restart_episodes(const TrainConfig& cfg, const TrainOptions& opt, Communicator& comm, TrainingSession& s) {
+  save_run_checkpoint(opt.out_dir, cfg, opt.config_text, s.counters, *s.agent, *s.env, *s.curriculum, comm);
+  s.env->reset();
+  s.agent->on_env_reset();
+}
+
+// Collect and learn, feed the curriculum, check the ranks, log, checkpoint;
+// until the steps are done or a stop is asked for.
+TrainResult train_loop(const TrainConfig& cfg, const TrainOptions& opt, Communicator& comm, TrainingSession& s,
+                       ProgressReporter& report) {
+  using clock = std::chrono::steady_clock;
+  const int ranks = comm.size();
+  RunCounters& counters = s.counters;
+  Curriculum& curriculum = *s.curriculum;
+  TrainResult result;
+  EpisodeWindow window(cfg.stats_window_episodes);
+  const auto t0 = clock::now();
+  const int64_t start_steps = counters.steps;
+  int64_t next_log = (counters.steps / cfg.log_every_steps + 1) * cfg.log_every_steps;
+  int64_t next_checkpoint = (counters.steps / cfg.checkpoint_every_steps + 1) * cfg.checkpoint_every_steps;
+  LogRow agent_log;
+  while (counters.steps < cfg.total_steps) {
+    const double progress = static_cast<double>(counters.steps) / cfg.total_steps;
+    EpisodeStats eps;
+    counters.steps += ranks * s.agent->iterate(*s.env, counters.steps, progress, &eps, &agent_log);
+    // Every rank's finished episodes, in rank order, on every rank.
+    if (ranks > 1) eps.ends = decode_episode_ends(comm.all_gather(encode_episode_ends(eps.ends)));
+    counters.episodes += static_cast<int64_t>(eps.ends.size());
+    window.add(eps.ends);
+    const std::string change = observe_curriculum(curriculum, eps.ends, progress, comm);
+    if (!change.empty()) report.curriculum_change(counters.steps, change);
+    const bool stop_requested =
+        check_ranks(comm, *s.agent, agent_log, opt.stop != nullptr && opt.stop->load(), counters.steps, opt.out_dir);
+    const int64_t steps = counters.steps;
+    const EpisodeWindow::Means means = window.means();
+    result.return_mean = means.return_mean;
+    result.success_rate = means.success_rate;
+    result.collision_rate = means.collision_rate;
+    const double wall = std::chrono::duration<double>(clock::now() - t0).count();
+    const double rate = (steps - start_steps) / std::max(wall, 1e-9);
+    const bool stop =
+        stop_requested || (opt.stop_after_steps > 0 && steps >= opt.stop_after_steps && steps < cfg.total_steps);
+    if (steps >= next_log || steps >= cfg.total_steps || stop) {
+      next_log += cfg.log_every_steps;
+      report.row(progress_row(steps, wall, rate, counters.episodes, means, agent_log, curriculum), steps);
+      report.line({steps, cfg.total_steps, rate, means.return_mean, means.success_rate, means.collision_rate,
+                   curriculum.lesson_name(curriculum.lesson())});
+    }
+    if (steps >= next_checkpoint || steps >= cfg.total_steps || stop) {
+      next_checkpoint += cfg.checkpoint_every_steps;
+      save_and_restart_episodes(cfg, opt, comm, s);
+    }
+    if (stop) {
+      result.interrupted = true;
+      break;
+    }
+  }
+  result.steps = counters.steps;
+  result.wall_s = std::chrono::duration<double>(clock::now() - t0).count();
+  result.steps_per_s = (counters.steps - start_steps) / std::max(result.wall_s, 1e-9);
+  result.episodes = counters.episodes;
+  result.lesson = curriculum.lesson_name(curriculum.lesson());
+  return result;
+}
+
 }  // namespace
 
 TrainConfig checkpoint_config(const fs::path& run_dir, std::string* config_text) {
@@ -170,11 +275,7 @@ TrainConfig checkpoint_config(const std::string& state_json, const fs::path& run
 }
 
 TrainResult train(TrainConfig cfg, const TrainOptions& opt) {
-  using clock = std::chrono::steady_clock;
   Communicator& comm = opt.comm != nullptr ? *opt.comm : single_process();
-  const bool root = comm.root();
-  const int ranks = comm.size();
-  std::ostream* con = root ? opt.console : nullptr;
   const fs::path run = opt.out_dir;
   // 1. The warm start, checked before anything is written; the run folder:
   // new, replaced, or resumed from its checkpoint.
@@ -182,93 +283,15 @@ TrainResult train(TrainConfig cfg, const TrainOptions& opt) {
   NewRunFolder fresh;
   const ResumePoint resume_from = prepare_run_folder(run, opt, comm, &fresh);
   if (opt.total_steps_override > 0) cfg.total_steps = opt.total_steps_override;
-
-  // 2. Environments, curriculum and agent. Rank r > 0 draws its scenarios and
-  // its action noise from streams of (seed, rank); rank 0 from the seed, as
-  // one process does.
-  auto curriculum = make_curriculum(cfg);
-  const uint64_t seed = rank_seed(cfg.seed, comm.rank());
-  auto vec = std::make_unique<VecEnv>(cfg.env, curriculum, cfg.envs, seed, cfg.threads);
-  ParkingBatchEnv env(std::move(vec));
-  auto agent = make_agent(cfg, env.observation_size(), env.action_size());
-  agent->set_communicator(&comm);
-  if (!warm.state_json.empty()) {
-    apply_warm_start(warm, cfg.init_from, driven_vehicle(cfg.env, curriculum->vehicle_preset()), *agent);
-  }
-  // After the warm start, whose RNG state is rank 0's.
-  if (!root) agent->reseed_local(Rng::stream(seed, 0xa9e7ULL).next_u64());
-  RunCounters counters;
-  if (opt.resume) counters = restore_run(resume_from, run, cfg.envs, *agent, env, *curriculum);
-  if (!opt.resume && cfg.imitation.enabled()) {
-    // Every rank computes the same warm start (same seed, same data).
-    const std::vector<ImitationRound> rounds = imitate(cfg, curriculum, *agent->ppo(), cfg.seed, con);
-    if (root) write_imitation_log((run / "imitation.csv").string(), rounds);
-  }
-  agent->broadcast_weights(comm);  // identical weights on every rank from the start
-  env.reset();
-  ProgressReporter report(root, run, opt.resume, counters.steps, opt.console);
-  auto save = [&] {
-    save_run_checkpoint(run, cfg, opt.config_text, counters, *agent, env, *curriculum, comm);
-    // Exact resumption: every checkpoint starts fresh episodes.
-    env.reset();
-    agent->on_env_reset();
-  };
+  // 2. What it trains.
+  TrainingSession session = start_session(cfg, opt, comm, warm, resume_from);
+  ProgressReporter report(comm.root(), run, opt.resume, session.counters.steps, opt.console);
   // A new run has a loadable checkpoint from the start (the initial
   // weights), so that a divergence always leaves one behind.
-  if (!opt.resume) save();
+  if (!opt.resume) save_and_restart_episodes(cfg, opt, comm, session);
   fresh.keep();
-
-  // 3. The loop: collect and learn, feed the curriculum, check the ranks,
-  // log, checkpoint.
-  TrainResult result;
-  EpisodeWindow window(cfg.stats_window_episodes);
-  const auto t0 = clock::now();
-  const int64_t start_steps = counters.steps;
-  int64_t next_log = (counters.steps / cfg.log_every_steps + 1) * cfg.log_every_steps;
-  int64_t next_checkpoint = (counters.steps / cfg.checkpoint_every_steps + 1) * cfg.checkpoint_every_steps;
-  LogRow agent_log;
-  while (counters.steps < cfg.total_steps) {
-    const double progress = static_cast<double>(counters.steps) / cfg.total_steps;
-    EpisodeStats eps;
-    counters.steps += ranks * agent->iterate(env, counters.steps, progress, &eps, &agent_log);
-    // Every rank's finished episodes, in rank order, on every rank.
-    if (ranks > 1) eps.ends = decode_episode_ends(comm.all_gather(encode_episode_ends(eps.ends)));
-    counters.episodes += static_cast<int64_t>(eps.ends.size());
-    window.add(eps.ends);
-    const std::string change = observe_curriculum(*curriculum, eps.ends, progress, comm);
-    if (!change.empty()) report.curriculum_change(counters.steps, change);
-    const bool stop_requested =
-        check_ranks(comm, *agent, agent_log, opt.stop != nullptr && opt.stop->load(), counters.steps, run);
-    const int64_t steps = counters.steps;
-    const EpisodeWindow::Means means = window.means();
-    result.return_mean = means.return_mean;
-    result.success_rate = means.success_rate;
-    result.collision_rate = means.collision_rate;
-    const double wall = std::chrono::duration<double>(clock::now() - t0).count();
-    const double rate = (steps - start_steps) / std::max(wall, 1e-9);
-    const bool stop =
-        stop_requested || (opt.stop_after_steps > 0 && steps >= opt.stop_after_steps && steps < cfg.total_steps);
-    if (steps >= next_log || steps >= cfg.total_steps || stop) {
-      next_log += cfg.log_every_steps;
-      report.row(progress_row(steps, wall, rate, counters.episodes, means, agent_log, *curriculum), steps);
-      report.line({steps, cfg.total_steps, rate, means.return_mean, means.success_rate, means.collision_rate,
-                   curriculum->lesson_name(curriculum->lesson())});
-    }
-    if (steps >= next_checkpoint || steps >= cfg.total_steps || stop) {
-      next_checkpoint += cfg.checkpoint_every_steps;
-      save();
-    }
-    if (stop) {
-      result.interrupted = true;
-      break;
-    }
-  }
-  result.steps = counters.steps;
-  result.wall_s = std::chrono::duration<double>(clock::now() - t0).count();
-  result.steps_per_s = (counters.steps - start_steps) / std::max(result.wall_s, 1e-9);
-  result.episodes = counters.episodes;
-  result.lesson = curriculum->lesson_name(curriculum->lesson());
-  return result;
+  // 3. The loop.
+  return train_loop(cfg, opt, comm, session, report);
 }
 
 }  // namespace parkrl
