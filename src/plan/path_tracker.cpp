@@ -50,6 +50,48 @@ void PathTracker::set_path(const std::vector<GearPose>& path) {
   }
 }
 
+int PathTracker::advance_progress(const Segment& seg, const Pose2& rear) {
+  // The nearest path pose, searched forwards within a few metres.
+  const int n = static_cast<int>(seg.rear.size());
+  int best = progress_;
+  double best_d = (seg.rear[static_cast<size_t>(best)].position() - rear.position()).squaredNorm();
+  for (int i = progress_ + 1; i < std::min(n, progress_ + 120); ++i) {
+    const double d = (seg.rear[static_cast<size_t>(i)].position() - rear.position()).squaredNorm();
+    if (d < best_d) best_d = d, best = i;
+  }
+  progress_ = best;
+  return best;
+}
+
+double PathTracker::steer_command(const Segment& seg, double driven_m, double speed_m_s, double lateral_m,
+                                  double heading_rad) const {
+  // Feed-forward curvature ahead plus the error feedback.
+  const int n = static_cast<int>(seg.rear.size());
+  const double preview_s_m = driven_m + config_.preview_m + std::abs(speed_m_s) * config_.preview_s;
+  const int j = static_cast<int>(std::lower_bound(seg.s_m.begin(), seg.s_m.end(), preview_s_m) - seg.s_m.begin());
+  const double kappa_path = seg.kappa[static_cast<size_t>(std::min(j, n - 1))];
+  const double kappa = kappa_path - config_.k_lateral_per_m2 * lateral_m - config_.k_heading_per_m * seg.gear * heading_rad;
+  return std::clamp(std::atan(vehicle_.wheelbase_m * kappa), -vehicle_.max_steer_rad, vehicle_.max_steer_rad);
+}
+
+double PathTracker::cruise_speed(const Segment& seg, int best, double driven_m, double remaining_m, double steer_rad) const {
+  const bool last = current_ + 1 == static_cast<int>(segments_.size());
+  const int n = static_cast<int>(seg.rear.size());
+  double cruise = seg.gear > 0 ? config_.cruise_forward_m_s : config_.cruise_reverse_m_s;
+  if (last && remaining_m < config_.final_approach_within_m) cruise = std::min(cruise, config_.final_approach_m_s);
+  if (tight_ahead(seg)) cruise = std::min(cruise, config_.tight_m_s);
+  // Slow enough that the rate-limited steering reaches each coming angle in time.
+  for (int i = best; i < n && seg.s_m[static_cast<size_t>(i)] <= driven_m + config_.steer_lookahead_m; i += 2) {
+    const double want = std::atan(vehicle_.wheelbase_m * seg.kappa[static_cast<size_t>(i)]);
+    const double change = std::abs(want - steer_rad);
+    if (change < 1e-3) continue;
+    const double room_m = seg.s_m[static_cast<size_t>(i)] - driven_m + config_.preview_m;
+    cruise = std::min(cruise, std::max(config_.creep_m_s, vehicle_.steer_rate_rad_s * room_m / change));
+  }
+  // Braking to the segment's end.
+  return std::min(cruise, std::max(config_.creep_m_s, std::sqrt(2.0 * config_.decel_m_s2 * remaining_m)));
+}
+
 TrackerCommand PathTracker::command(const Pose2& pose_centre, double speed_m_s, double steer_rad, double dt_s) {
   TrackerCommand cmd;
   if (finished()) {
@@ -59,16 +101,8 @@ TrackerCommand PathTracker::command(const Pose2& pose_centre, double speed_m_s, 
     return cmd;
   }
   const Segment& seg = segments_[static_cast<size_t>(current_)];
-  const int n = static_cast<int>(seg.rear.size());
   const Pose2 rear = rear_of(pose_centre);
-  // Progress: the nearest path pose, searched forwards within a few metres.
-  int best = progress_;
-  double best_d = (seg.rear[static_cast<size_t>(best)].position() - rear.position()).squaredNorm();
-  for (int i = progress_ + 1; i < std::min(n, progress_ + 120); ++i) {
-    const double d = (seg.rear[static_cast<size_t>(i)].position() - rear.position()).squaredNorm();
-    if (d < best_d) best_d = d, best = i;
-  }
-  progress_ = best;
+  const int best = advance_progress(seg, rear);
   const Pose2& p = seg.rear[static_cast<size_t>(best)];
   const Vec2 t = heading_dir(p.heading_rad);
   const Vec2 d = rear.position() - p.position();
@@ -84,15 +118,9 @@ TrackerCommand PathTracker::command(const Pose2& pose_centre, double speed_m_s, 
   cmd.off_track = std::abs(e) > config_.off_track_lateral_m ||
                   std::abs(psi) > deg_to_rad(config_.off_track_heading_deg);
   cmd.slow_to_replan = cmd.off_track && std::abs(speed_m_s) < config_.replan_below_m_s;
+  cmd.steer_rad = steer_command(seg, driven_m, speed_m_s, e, psi);
 
-  // Steering: feed-forward curvature ahead plus the error feedback.
-  const double preview_s_m = driven_m + config_.preview_m + std::abs(speed_m_s) * config_.preview_s;
-  const int j = static_cast<int>(std::lower_bound(seg.s_m.begin(), seg.s_m.end(), preview_s_m) - seg.s_m.begin());
-  const double kappa_path = seg.kappa[static_cast<size_t>(std::min(j, n - 1))];
-  const double kappa = kappa_path - config_.k_lateral_per_m2 * e - config_.k_heading_per_m * seg.gear * psi;
-  cmd.steer_rad = std::clamp(std::atan(vehicle_.wheelbase_m * kappa), -vehicle_.max_steer_rad, vehicle_.max_steer_rad);
-
-  // Speed.
+  // The segment's end: stop there, and move to the next once standing.
   const bool last = current_ + 1 == static_cast<int>(segments_.size());
   const bool standing = std::abs(speed_m_s) < config_.standstill_m_s;
   // Short segments (the wiggles out of a tight slot) are driven to the end.
@@ -111,18 +139,7 @@ TrackerCommand PathTracker::command(const Pose2& pose_centre, double speed_m_s, 
     }
     return cmd;
   }
-  double cruise = seg.gear > 0 ? config_.cruise_forward_m_s : config_.cruise_reverse_m_s;
-  if (last && remaining_m < config_.final_approach_within_m) cruise = std::min(cruise, config_.final_approach_m_s);
-  if (tight_ahead(seg)) cruise = std::min(cruise, config_.tight_m_s);
-  // Slow enough that the rate-limited steering reaches each coming angle in time.
-  for (int i = best; i < n && seg.s_m[static_cast<size_t>(i)] <= driven_m + config_.steer_lookahead_m; i += 2) {
-    const double want = std::atan(vehicle_.wheelbase_m * seg.kappa[static_cast<size_t>(i)]);
-    const double change = std::abs(want - steer_rad);
-    if (change < 1e-3) continue;
-    const double room_m = seg.s_m[static_cast<size_t>(i)] - driven_m + config_.preview_m;
-    cruise = std::min(cruise, std::max(config_.creep_m_s, vehicle_.steer_rate_rad_s * room_m / change));
-  }
-  const double v = std::min(cruise, std::max(config_.creep_m_s, std::sqrt(2.0 * config_.decel_m_s2 * remaining_m)));
+  const double v = cruise_speed(seg, best, driven_m, remaining_m, steer_rad);
   // At a segment's start, turn the wheels before rolling (the arcs after a cusp start at full lock).
   const bool at_start = driven_m < 0.2 && std::abs(speed_m_s) < config_.standstill_m_s;
   if (at_start && std::abs(cmd.steer_rad - steer_rad) > config_.steer_ready_rad && waited_s_ < config_.max_steer_wait_s) {

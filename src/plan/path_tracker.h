@@ -92,6 +92,12 @@ class PathTracker {
   Pose2 rear_of(const Pose2& centre) const;
   // A slot-margin pose within tight_lookahead_m beyond the progress.
   bool tight_ahead(const Segment& seg) const;
+  // command()'s stages: the progress along the segment (the nearest path
+  // pose ahead); the steering for the errors; the speed the segment allows
+  // (cruise, final approach, tight poses, the steering's rate, braking).
+  int advance_progress(const Segment& seg, const Pose2& rear);
+  double steer_command(const Segment& seg, double driven_m, double speed_m_s, double lateral_m, double heading_rad) const;
+  double cruise_speed(const Segment& seg, int best, double driven_m, double remaining_m, double steer_rad) const;
 
   VehicleParams vehicle_;
   TrackerConfig config_;
