@@ -4,7 +4,7 @@
 # SUMO exports) and the paper's scene; evaluate the learned parker (the
 # shipped checkpoint models/guided_parker: the guided observation, imitation
 # of the route's tracker, then PPO) from the aisle lane of the default lot and
-# the planner-free parker (models/planner_free) on bay_normal, and
+# the planner-free parker (models/planner_free_longer) on bay_normal, and
 # on every tier beside the planner and the scripted driver; train a short
 # guided run so that learning is seen; drive the Hybrid A* planner; train
 # the pure policy (PPO, ego observation, the reverse curriculum); render
@@ -49,15 +49,15 @@ cd "$root"
 "$parkrl" train --config scenarios/runs/guided_short.yaml --out "$out/guided_short" --overwrite
 "$parkrl" eval --checkpoint "$out/guided_short" --scenario scenarios/default.yaml --episodes 50 --seed 1000 --deterministic \
   --out "$out/guided_short_eval" --images 0 --overwrite
-# 2e. The planner-free parker (models/planner_free: no planner when it decides)
-#     on bay_normal, the tier it was trained on, alone and with HOPE's shot.
-"$parkrl" eval --checkpoint models/planner_free --scenario scenarios/bay_normal.yaml --episodes 50 --seed 1000 \
+# 2e. The planner-free parker (models/planner_free_longer: no planner when it
+#     decides) on bay_normal, the tier it was trained on, alone and with HOPE's shot.
+"$parkrl" eval --checkpoint models/planner_free_longer --scenario scenarios/bay_normal.yaml --episodes 50 --seed 1000 \
   --deterministic --out "$out/planner_free" --images 0 --overwrite
-"$parkrl" eval --checkpoint models/planner_free --scenario scenarios/bay_normal.yaml --episodes 50 --seed 1000 \
+"$parkrl" eval --checkpoint models/planner_free_longer --scenario scenarios/bay_normal.yaml --episodes 50 --seed 1000 \
   --deterministic --shot-assist --out "$out/planner_free_shot" --images 0 --overwrite
 "$parkrl" render --from "$out/planner_free" --episodes 16 --colour gear --out "$out/figures_planner_free" --overwrite
 #     The same policy as an ONNX model, for runtimes outside parkrl (docs/python.md).
-onnx_line=$("$parkrl" export --checkpoint models/planner_free --onnx "$out/planner_free.onnx")
+onnx_line=$("$parkrl" export --checkpoint models/planner_free_longer --onnx "$out/planner_free.onnx")
 # 3. Training the pure policy (the run folder is replaced: the job is the same every time).
 "$parkrl" train --config scenarios/runs/default.yaml --steps "$steps" --out "$out/train" --overwrite
 # 4. Held-out evaluation on the first lesson's lot (the car starts in front of
@@ -86,6 +86,7 @@ guided_success=$(percent "$(json_number "$out/guided/metrics.json" success_rate)
 planner_free_success=$(percent "$(json_number "$out/planner_free/metrics.json" success_rate)")
 planner_free_shot_success=$(percent "$(json_number "$out/planner_free_shot/metrics.json" success_rate)")
 planner_free_steps=$(sed -n 's/^total_steps: \([0-9]*\).*/\1/p' models/planner_free/config.yaml)
+planner_free_longer_steps=$(sed -n 's/^total_steps: \([0-9]*\).*/\1/p' models/planner_free_longer/config.yaml)
 {
   echo "# parkrl: the default run"
   echo
@@ -134,11 +135,12 @@ planner_free_steps=$(sed -n 's/^total_steps: \([0-9]*\).*/\1/p' models/planner_f
   echo
   echo "![guided short curves](curves_guided_short/learning_curves.png)"
   echo
-  echo "## The planner-free parker (\`models/planner_free\`: no planner when it decides)"
+  echo "## The planner-free parker (\`models/planner_free_longer\`: no planner when it decides)"
   echo
   echo "The \`slot\` observation (its own state, a 120-ray lidar, the target slot's corners from the map, the pose it"
   echo "last stood at), behaviour cloning of the standstill teacher ($(imitation_minutes models/planner_free) min), then"
-  echo "${planner_free_steps:-?} env steps of PPO with the pose reward on bay_normal (docs/planner_free_parker.md)."
+  echo "${planner_free_steps:-?} env steps of PPO with the pose reward on bay_normal (\`models/planner_free\`), then"
+  echo "${planner_free_longer_steps:-?} more at half the learning rate (docs/planner_free_parker.md)."
   echo "50 held-out scenarios of bay_normal (seed 1000), deterministic actions, the strict criterion:"
   echo "${planner_free_success:-?} % parked alone, ${planner_free_shot_success:-?} % with HOPE's Reeds-Shepp shot (\`--shot-assist\`):"
   echo

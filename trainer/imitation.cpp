@@ -56,7 +56,7 @@ std::unique_ptr<Expert> make_teacher(const TrainConfig& cfg, const ParkingEnv& e
     t.at_standstill = cfg.imitation.teacher == ImitationTeacher::kStandstill;
     return std::make_unique<ReplanTeacher>(t);
   }
-  PlannerDriverConfig planner;
+  PlannerDriverConfig planner = planner_driver_config();
   planner.max_replans = 20;  // DAgger: the planner driver labels states far off its first plan
   return make_expert(env, planner);
 }

@@ -47,7 +47,7 @@ class Expert {
 
 // The env's route guide when it has one (observation `guided`), else a
 // planner driver with `planner`.
-std::unique_ptr<Expert> make_expert(const ParkingEnv& env, const PlannerDriverConfig& planner = {});
+std::unique_ptr<Expert> make_expert(const ParkingEnv& env, const PlannerDriverConfig& planner = planner_driver_config());
 
 // Drives `episodes` resets of `env` with `expert`, appending the parked ones to `out`.
 void collect_demonstrations(ParkingEnv& env, Expert& expert, int episodes, Demonstrations* out);

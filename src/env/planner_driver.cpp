@@ -1,6 +1,7 @@
 #include "env/planner_driver.h"
 
 #include <cstdio>
+#include <limits>
 
 #include "core/error.h"
 #include "env/action_map.h"
@@ -13,6 +14,12 @@ std::string describe_plan(const PlanResult& p, double planning_time_s, int repla
                 p.found ? "found" : "no path", p.path.length_m, p.path.cusps, p.expansions, 1e3 * planning_time_s, replans,
                 p.found ? "" : ": ");
   return line + (p.found ? std::string() : p.why_not);
+}
+
+PlannerDriverConfig planner_driver_config() {
+  PlannerDriverConfig c;
+  c.planner.max_time_s = std::numeric_limits<double>::infinity();
+  return c;
 }
 
 PlannerDriver::PlannerDriver(const PlannerDriverConfig& config) : config_(config) {}

@@ -15,9 +15,12 @@
 
 namespace parkrl {
 
-// The driver's settings are its route planner's: `parkrl plan`'s search
-// (no fallback), the default tracker, 3 replans.
+// The driver's settings are its route planner's.
 using PlannerDriverConfig = RoutePlannerConfig;
+// The planner row's: `parkrl plan`'s search bounded by its expansion count
+// alone (no wall clock, so that a seed drives the same episodes at any load
+// and any --jobs), no fallback, the default tracker, 3 replans.
+PlannerDriverConfig planner_driver_config();
 
 // One line on an episode's planning: the last plan (found or why not, its
 // length, cusps and expansions), the search time in all and the replans.
@@ -25,7 +28,7 @@ std::string describe_plan(const PlanResult& last, double planning_time_s, int re
 
 class PlannerDriver : public Controller {
  public:
-  explicit PlannerDriver(const PlannerDriverConfig& config = {});
+  explicit PlannerDriver(const PlannerDriverConfig& config = planner_driver_config());
   ~PlannerDriver() override;
 
   // Plans the env's current episode (call after each reset). Returns whether a path was found.

@@ -5,8 +5,8 @@
 # the tiers table does not use) it parks at least 18 of 20, where the same
 # env with an untrained network (one PPO update from its initialisation, no
 # imitation) parks fewer than 4: the network, not the route alone, parks.
-# The planner-free parker (models/planner_free) parks at least 14 of those 20
-# bay_normal scenarios (18 measured) without a planner. A checkpoint whose
+# The planner-free parker (models/planner_free_longer) parks at least 17 of
+# those 20 bay_normal scenarios (20 measured) without a planner. A checkpoint whose
 # weights were cut short is a one-line error.
 . "$(dirname "${BASH_SOURCE[0]}")/common.sh" "$@"
 cd "$src"
@@ -25,8 +25,8 @@ for tier in bay_normal parallel_normal; do
   got=$(success_of models/guided_parker "$tier")
   if [[ -z "$got" || "$got" -lt 90 ]]; then echo "FAIL shipped model on $tier: ${got:-no result} % of 20"; fail=1; fi
 done
-got=$(success_of models/planner_free bay_normal)
-if [[ -z "$got" || "$got" -lt 70 ]]; then echo "FAIL planner-free model on bay_normal: ${got:-no result} % of 20"; fail=1; fi
+got=$(success_of models/planner_free_longer bay_normal)
+if [[ -z "$got" || "$got" -lt 85 ]]; then echo "FAIL planner-free model on bay_normal: ${got:-no result} % of 20"; fail=1; fi
 # The shipped run's network and env, untrained: its config without the imitation block, one PPO update.
 sed -e '/^imitation:/,/^[a-z]/{/^imitation:/d;/^ /d}' -e 's|^curriculum: .*|scenario: '"$src"'/scenarios/bay_normal.yaml|' \
   -e 's/^envs: .*/envs: 2/' -e 's/^total_steps: .*/total_steps: 1/' -e 's/^checkpoint_every_steps: .*/checkpoint_every_steps: 1/' \
