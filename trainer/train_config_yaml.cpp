@@ -156,6 +156,65 @@ void read_sac(MapReader& r, SacConfig& s) {
   check(s.log_std_min < s.log_std_max, r, "log_std_min", "must be below log_std_max");
 }
 
+// env.guide: the route guide's replans, budget and clearances.
+void read_guide(MapReader& w, GuideConfig& g) {
+  w.integer("max_replans", g.max_replans);
+  w.integer("max_expansions", g.max_expansions);
+  w.number("margin_m", g.margin_m);
+  w.number("slot_margin_m", g.slot_margin_m);
+  check(g.margin_m >= 0.0 && g.margin_m <= 1.0, w, "margin_m", "must be in [0, 1]");
+  check(g.slot_margin_m >= 0.0 && g.slot_margin_m <= g.margin_m, w, "slot_margin_m",
+        "must be in [0, margin_m]");
+  bounded(w, "max_replans", g.max_replans, 0, 1000);
+  bounded(w, "max_expansions", g.max_expansions, 1, 10000000);
+}
+
+// env.rewards: every weight within +-1e6, the shaping's discount in [0, 1].
+void read_rewards(MapReader& w, RewardConfig& c) {
+  w.number("success", c.success);
+  w.number("collision", c.collision);
+  w.number("living", c.living);
+  w.number("dpr_alpha_per_m", c.dpr_alpha_per_m);
+  w.number("dpr_beta", c.dpr_beta);
+  w.number("mar_zeta", c.mar_zeta);
+  w.number("pose_success", c.pose_success);
+  w.number("pose_collision", c.pose_collision);
+  w.number("pose_time_cost", c.pose_time_cost);
+  w.number("pose_shaping_scale", c.pose_shaping_scale);
+  w.number("pose_heading_weight_per_rad", c.pose_heading_weight_per_rad);
+  w.number("pose_inside_weight", c.pose_inside_weight);
+  w.number("pose_speed_weight_per_m_s", c.pose_speed_weight_per_m_s);
+  w.number("pose_shaping_gamma", c.pose_shaping_gamma);
+  const std::pair<const char*, double> weights[] = {
+      {"success", c.success}, {"collision", c.collision}, {"living", c.living},
+      {"dpr_alpha_per_m", c.dpr_alpha_per_m}, {"dpr_beta", c.dpr_beta}, {"mar_zeta", c.mar_zeta},
+      {"pose_success", c.pose_success}, {"pose_collision", c.pose_collision}, {"pose_time_cost", c.pose_time_cost},
+      {"pose_shaping_scale", c.pose_shaping_scale}, {"pose_heading_weight_per_rad", c.pose_heading_weight_per_rad},
+      {"pose_inside_weight", c.pose_inside_weight}, {"pose_speed_weight_per_m_s", c.pose_speed_weight_per_m_s}};
+  for (const auto& [key, value] : weights) bounded(w, key, value, -1e6, 1e6);
+  bounded(w, "pose_shaping_gamma", c.pose_shaping_gamma, 0.0, 1.0);
+}
+
+// env.sim: the physics step and its substeps.
+void read_sim(MapReader& s, SimConfig& sim) {
+  s.number("step_s", sim.step_s);
+  s.integer("substeps", sim.substeps);
+  check(sim.step_s > 0.0 && sim.step_s <= 0.1, s, "step_s", "must be in (0, 0.1]");
+  bounded(s, "substeps", sim.substeps, 1, 1000);
+}
+
+// env.parking: the strict criterion's thresholds.
+void read_parking(MapReader& p, ParkingCriteria& c) {
+  p.number("min_inside_fraction", c.min_inside_fraction);
+  p.number("max_heading_error_deg", c.max_heading_error_deg);
+  p.number("max_speed_m_s", c.max_speed_m_s);
+  p.number("trigger_size_m", c.trigger_size_m);
+  bounded(p, "min_inside_fraction", c.min_inside_fraction, 0.0, 1.0, true);
+  bounded(p, "max_heading_error_deg", c.max_heading_error_deg, 0.0, 180.0, true);
+  bounded(p, "max_speed_m_s", c.max_speed_m_s, 0.0, 50.0);
+  bounded(p, "trigger_size_m", c.trigger_size_m, 0.0, 10.0, true);
+}
+
 void read_env(MapReader& r, EnvConfig& e) {
   r.choice("control", e.control, {ControlMode::kRarlap, ControlMode::kFull});
   r.choice("observation", e.observation, {ObservationKind::kRarlap, ObservationKind::kEgo, ObservationKind::kGuided, ObservationKind::kSlot});
@@ -177,58 +236,10 @@ void read_env(MapReader& r, EnvConfig& e) {
   check(e.standstill_m_s > 0.0 && e.standstill_m_s <= 1.0, r, "standstill_m_s", "must be in (0, 1]");
   r.text("vehicle", e.vehicle);
   r.text("sensor", e.sensor);
-  r.map("guide", [&](MapReader& w) {
-    w.integer("max_replans", e.guide.max_replans);
-    w.integer("max_expansions", e.guide.max_expansions);
-    w.number("margin_m", e.guide.margin_m);
-    w.number("slot_margin_m", e.guide.slot_margin_m);
-    check(e.guide.margin_m >= 0.0 && e.guide.margin_m <= 1.0, w, "margin_m", "must be in [0, 1]");
-    check(e.guide.slot_margin_m >= 0.0 && e.guide.slot_margin_m <= e.guide.margin_m, w, "slot_margin_m",
-          "must be in [0, margin_m]");
-    bounded(w, "max_replans", e.guide.max_replans, 0, 1000);
-    bounded(w, "max_expansions", e.guide.max_expansions, 1, 10000000);
-  });
-  r.map("rewards", [&](MapReader& w) {
-    RewardConfig& c = e.rewards;
-    w.number("success", c.success);
-    w.number("collision", c.collision);
-    w.number("living", c.living);
-    w.number("dpr_alpha_per_m", c.dpr_alpha_per_m);
-    w.number("dpr_beta", c.dpr_beta);
-    w.number("mar_zeta", c.mar_zeta);
-    w.number("pose_success", c.pose_success);
-    w.number("pose_collision", c.pose_collision);
-    w.number("pose_time_cost", c.pose_time_cost);
-    w.number("pose_shaping_scale", c.pose_shaping_scale);
-    w.number("pose_heading_weight_per_rad", c.pose_heading_weight_per_rad);
-    w.number("pose_inside_weight", c.pose_inside_weight);
-    w.number("pose_speed_weight_per_m_s", c.pose_speed_weight_per_m_s);
-    w.number("pose_shaping_gamma", c.pose_shaping_gamma);
-    const std::pair<const char*, double> weights[] = {
-        {"success", c.success}, {"collision", c.collision}, {"living", c.living},
-        {"dpr_alpha_per_m", c.dpr_alpha_per_m}, {"dpr_beta", c.dpr_beta}, {"mar_zeta", c.mar_zeta},
-        {"pose_success", c.pose_success}, {"pose_collision", c.pose_collision}, {"pose_time_cost", c.pose_time_cost},
-        {"pose_shaping_scale", c.pose_shaping_scale}, {"pose_heading_weight_per_rad", c.pose_heading_weight_per_rad},
-        {"pose_inside_weight", c.pose_inside_weight}, {"pose_speed_weight_per_m_s", c.pose_speed_weight_per_m_s}};
-    for (const auto& [key, value] : weights) bounded(w, key, value, -1e6, 1e6);
-    bounded(w, "pose_shaping_gamma", c.pose_shaping_gamma, 0.0, 1.0);
-  });
-  r.map("sim", [&](MapReader& s) {
-    s.number("step_s", e.sim.step_s);
-    s.integer("substeps", e.sim.substeps);
-    check(e.sim.step_s > 0.0 && e.sim.step_s <= 0.1, s, "step_s", "must be in (0, 0.1]");
-    bounded(s, "substeps", e.sim.substeps, 1, 1000);
-  });
-  r.map("parking", [&](MapReader& p) {
-    p.number("min_inside_fraction", e.sim.parking.min_inside_fraction);
-    p.number("max_heading_error_deg", e.sim.parking.max_heading_error_deg);
-    p.number("max_speed_m_s", e.sim.parking.max_speed_m_s);
-    p.number("trigger_size_m", e.sim.parking.trigger_size_m);
-    bounded(p, "min_inside_fraction", e.sim.parking.min_inside_fraction, 0.0, 1.0, true);
-    bounded(p, "max_heading_error_deg", e.sim.parking.max_heading_error_deg, 0.0, 180.0, true);
-    bounded(p, "max_speed_m_s", e.sim.parking.max_speed_m_s, 0.0, 50.0);
-    bounded(p, "trigger_size_m", e.sim.parking.trigger_size_m, 0.0, 10.0, true);
-  });
+  r.map("guide", [&](MapReader& w) { read_guide(w, e.guide); });
+  r.map("rewards", [&](MapReader& w) { read_rewards(w, e.rewards); });
+  r.map("sim", [&](MapReader& s) { read_sim(s, e.sim); });
+  r.map("parking", [&](MapReader& p) { read_parking(p, e.sim.parking); });
   bounded(r, "max_steps", e.max_steps, 1, kMaxEpisodeSteps);
   bounded(r, "control_period_s", e.control_period_s, 0.0, 1.0, true);
   // Checked here, where the values are, not when the first env is built.
@@ -265,6 +276,39 @@ void read_hyperparameters(const std::string& text, const std::string& file, Trai
   r.finish();
 }
 
+// imitation: the teacher, the counts of demonstrations, epochs and DAgger
+// rounds within their bounds; a PPO policy in the full control mode.
+void read_imitation(MapReader& m, Algo algo, ControlMode control, ImitationConfig& c) {
+  m.choice("teacher", c.teacher, {ImitationTeacher::kAuto, ImitationTeacher::kReplan, ImitationTeacher::kStandstill});
+  m.integer("replan_every", c.replan_every);
+  m.integer("lanes", c.lanes);
+  m.integer("demo_episodes", c.demo_episodes);
+  m.integer("epochs", c.epochs);
+  m.integer("dagger_rounds", c.dagger_rounds);
+  m.integer("dagger_episodes", c.dagger_episodes);
+  m.integer("dagger_epochs", c.dagger_epochs);
+  m.number("first_round_beta", c.first_round_beta);
+  m.number("learning_rate", c.learning_rate);
+  m.number("log_std_after", c.log_std_after);
+  m.integer("critic_warmup_steps", c.critic_warmup_steps);
+  bounded(m, "demo_episodes", c.demo_episodes, 0, kMaxDemoEpisodes);  // 0: no imitation
+  check(c.replan_every >= 1 && c.replan_every <= kMaxReplanEvery, m, "replan_every",
+        "must be in [1, " + std::to_string(kMaxReplanEvery) + "]");
+  check(c.lanes >= 1 && c.lanes <= kMaxImitationLanes, m, "lanes",
+        "must be in [1, " + std::to_string(kMaxImitationLanes) + "]");
+  bounded(m, "epochs", c.epochs, 1, kMaxImitationEpochs);
+  bounded(m, "dagger_rounds", c.dagger_rounds, 0, kMaxDaggerRounds);
+  bounded(m, "dagger_episodes", c.dagger_episodes, 1, kMaxDaggerEpisodes);
+  bounded(m, "dagger_epochs", c.dagger_epochs, 1, kMaxImitationEpochs);
+  check(c.first_round_beta >= 0.0 && c.first_round_beta <= 1.0, m, "first_round_beta", "must be in [0, 1]");
+  bounded(m, "learning_rate", c.learning_rate, 0.0, 1.0, true);
+  check(c.log_std_after >= -5.0 && c.log_std_after <= 1.0, m, "log_std_after", "must be in [-5, 1]");
+  bounded(m, "critic_warmup_steps", c.critic_warmup_steps, 0, 100000000);
+  check(c.demo_episodes == 0 || algo == Algo::kPpo, m, "demo_episodes", "imitation trains a PPO policy (algo: ppo)");
+  check(c.demo_episodes == 0 || control == ControlMode::kFull, m, "demo_episodes",
+        "the experts drive the full control mode (env.control: full)");
+}
+
 TrainConfig parse_train_config(const std::string& text, const std::string& file) {
   MapReader r(parse_yaml(text, file), file, "");
   TrainConfig cfg;
@@ -285,37 +329,7 @@ TrainConfig parse_train_config(const std::string& text, const std::string& file)
             (cfg.algo == Algo::kPpo && cfg.env.control == ControlMode::kFull && cfg.env.speed_input == SpeedInput::kSpeed &&
              cfg.ppo.action_clip == 1.0),
         r, "ppo", "actor_head: gear drives PPO's full control with speed_input: speed and action_clip: 1");
-  r.map("imitation", [&](MapReader& m) {
-    ImitationConfig& c = cfg.imitation;
-    m.choice("teacher", c.teacher, {ImitationTeacher::kAuto, ImitationTeacher::kReplan, ImitationTeacher::kStandstill});
-    m.integer("replan_every", c.replan_every);
-    m.integer("lanes", c.lanes);
-    m.integer("demo_episodes", c.demo_episodes);
-    m.integer("epochs", c.epochs);
-    m.integer("dagger_rounds", c.dagger_rounds);
-    m.integer("dagger_episodes", c.dagger_episodes);
-    m.integer("dagger_epochs", c.dagger_epochs);
-    m.number("first_round_beta", c.first_round_beta);
-    m.number("learning_rate", c.learning_rate);
-    m.number("log_std_after", c.log_std_after);
-    m.integer("critic_warmup_steps", c.critic_warmup_steps);
-    bounded(m, "demo_episodes", c.demo_episodes, 0, kMaxDemoEpisodes);  // 0: no imitation
-    check(c.replan_every >= 1 && c.replan_every <= kMaxReplanEvery, m, "replan_every",
-          "must be in [1, " + std::to_string(kMaxReplanEvery) + "]");
-    check(c.lanes >= 1 && c.lanes <= kMaxImitationLanes, m, "lanes",
-          "must be in [1, " + std::to_string(kMaxImitationLanes) + "]");
-    bounded(m, "epochs", c.epochs, 1, kMaxImitationEpochs);
-    bounded(m, "dagger_rounds", c.dagger_rounds, 0, kMaxDaggerRounds);
-    bounded(m, "dagger_episodes", c.dagger_episodes, 1, kMaxDaggerEpisodes);
-    bounded(m, "dagger_epochs", c.dagger_epochs, 1, kMaxImitationEpochs);
-    check(c.first_round_beta >= 0.0 && c.first_round_beta <= 1.0, m, "first_round_beta", "must be in [0, 1]");
-    bounded(m, "learning_rate", c.learning_rate, 0.0, 1.0, true);
-    check(c.log_std_after >= -5.0 && c.log_std_after <= 1.0, m, "log_std_after", "must be in [-5, 1]");
-    bounded(m, "critic_warmup_steps", c.critic_warmup_steps, 0, 100000000);
-    check(c.demo_episodes == 0 || cfg.algo == Algo::kPpo, m, "demo_episodes", "imitation trains a PPO policy (algo: ppo)");
-    check(c.demo_episodes == 0 || cfg.env.control == ControlMode::kFull, m, "demo_episodes",
-          "the experts drive the full control mode (env.control: full)");
-  });
+  r.map("imitation", [&](MapReader& m) { read_imitation(m, cfg.algo, cfg.env.control, cfg.imitation); });
   // `reward:` at the top overrides env.reward (what `parkrl train --reward` writes).
   r.choice("reward", cfg.env.reward, {RewardKind::kGor, RewardKind::kDpr, RewardKind::kMar, RewardKind::kPose});
   r.text("scenario", cfg.scenario_file);
