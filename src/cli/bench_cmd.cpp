@@ -206,16 +206,9 @@ void check_bench_flags(const BenchConfig& cfg) {
   if (!(cfg.seconds > 0.0 && cfg.seconds <= 3600.0)) {
     throw InputError("--seconds must be in (0, 3600], found " + std::to_string(cfg.seconds));
   }
-  if (cfg.parked_cars < 0 || cfg.parked_cars > sumo_limits::kMaxSlotsPerLot) {
-    throw InputError("--parked-cars must be in [0, " + std::to_string(sumo_limits::kMaxSlotsPerLot) + "], found " +
-                     std::to_string(cfg.parked_cars));
-  }
-  if (cfg.envs < 1 || cfg.envs > kMaxEnvs) {
-    throw InputError("--envs must be in [1, " + std::to_string(kMaxEnvs) + "], found " + std::to_string(cfg.envs));
-  }
-  if (cfg.threads < 0 || cfg.threads > kMaxThreads) {
-    throw InputError("--threads must be in [0, " + std::to_string(kMaxThreads) + "], found " + std::to_string(cfg.threads));
-  }
+  require_flag_in("--parked-cars", cfg.parked_cars, 0, sumo_limits::kMaxSlotsPerLot);
+  require_flag_in("--envs", cfg.envs, 1, kMaxEnvs);
+  require_flag_in("--threads", cfg.threads, 0, kMaxThreads);
   require_flag_in("--episodes", cfg.episodes, 1, kMaxEpisodesFlag);
   if (cfg.what == "clone") check_clone_flags(cfg.clone);
   if (cfg.what == "decide" && cfg.checkpoint.empty()) throw InputError("bench decide: --checkpoint RUN is required");

@@ -10,8 +10,6 @@ namespace parkrl {
 // Episodes of eval, drive, render and the benchmarks: each is kept whole
 // (its steps, its scenario) until the metrics are written.
 constexpr int kMaxEpisodesFlag = 10'000;
-// Scenarios of generate and plan: a file (and an image) each.
-constexpr int kMaxCountFlag = 100'000;
 
 // Throws InputError "FLAG must be in [LO, HI], found V".
 void require_flag_in(const std::string& flag, long long value, long long lo, long long hi);

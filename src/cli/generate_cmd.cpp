@@ -109,7 +109,7 @@ CommandRun add_generate_command(CLI::App& app) {
   app.add_flag("--export-sumo", cfg->export_sumo, "also write each scenario as SUMO files");
   app.add_flag("--preview", cfg->preview, "draw a bird's-eye PNG of each scenario and a montage");
   app.add_flag("--overwrite", cfg->overwrite, "replace an existing output folder");
-  app.parse_complete_callback([cfg] { require_flag_in("--count", cfg->count, 1, kMaxCountFlag); });
+  app.parse_complete_callback([cfg] { require_flag_in("--count", cfg->count, 1, kMaxGeneratedScenarios); });
   return [cfg] { return run_generate(*cfg); };
 }
 

@@ -14,6 +14,7 @@
 #include "cli/commands.h"
 #include "cli/flag_checks.h"
 #include "core/error.h"
+#include "env/held_out_seeds.h"
 #include "plan/checked_generator.h"
 #include "plan/hybrid_astar.h"
 #include "render/episode_view.h"
@@ -85,7 +86,7 @@ Episode path_as_episode(const Scenario& sc, const PlanResult& r) {
 
 // Upper bounds of the flags: steering samples multiply every expansion's
 // successors; the expansion bound is the feasibility oracle's
-// (scenario specs' max_expansions). --count's bound is cli/flag_checks.h's.
+// (scenario specs' max_expansions). --count's bound is env/held_out_seeds.h's.
 constexpr int kMaxSteerSamples = 101;
 constexpr int kMaxPlanExpansions = 10'000'000;
 
@@ -176,7 +177,7 @@ CommandRun add_plan_command(CLI::App& app) {
   app.add_option("--steer-fraction", cfg->planner.steer_limit_fraction, "share of the steering limit planned with")
       ->capture_default_str();
   app.parse_complete_callback([cfg] {
-    require_flag_in("--count", cfg->count, 1, kMaxCountFlag);
+    require_flag_in("--count", cfg->count, 1, kMaxGeneratedScenarios);
     if (!cfg->oracle) check_planner_flags(cfg->planner);
   });
   return [cfg] { return run_plan(*cfg); };

@@ -18,5 +18,8 @@ uint64_t eval_scenario_seed(uint64_t seed, int i);
 // The scenario seed of scenario i of `parkrl generate --seed seed` (and of
 // the Python module's generate()).
 uint64_t generated_scenario_seed(uint64_t seed, int i);
+// The most scenarios one call generates (`parkrl generate --count`,
+// `parkrl plan --count`, the Python module's generate()): a file each.
+constexpr int kMaxGeneratedScenarios = 100'000;
 
 }  // namespace parkrl

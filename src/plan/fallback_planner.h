@@ -31,7 +31,6 @@ class FallbackPlanner {
   PlanResult shot(const Pose2& start);
   // Both searches' time since begin().
   double planning_time_s() const { return planning_time_s_; }
-  const PlannerConfig& first_config() const { return first_config_; }
 
  private:
   PlannerConfig first_config_;

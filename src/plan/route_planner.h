@@ -57,7 +57,6 @@ class RoutePlanner {
   int replans() const { return replans_; }
   double planning_time_s() const { return planner_.planning_time_s(); }
   const PathTracker& tracker() const { return tracker_; }
-  const RoutePlannerConfig& config() const { return config_; }
 
  private:
   RoutePlannerConfig config_;

@@ -31,13 +31,11 @@ namespace parkrl::python {
 
 namespace {
 
-// As `parkrl generate --count`: bounded, so no call asks for unbounded work.
-constexpr int kMaxGenerateCount = 100000;
 constexpr const char* kScenarioArg = "<scenario argument>";
 
 std::vector<std::string> generate(const EnvSourceOptions& o, uint64_t seed, int count) {
-  if (count < 1 || count > kMaxGenerateCount) {
-    throw InputError("count must be in [1, " + std::to_string(kMaxGenerateCount) + "], found " + std::to_string(count));
+  if (count < 1 || count > kMaxGeneratedScenarios) {  // as `parkrl generate --count`
+    throw InputError("count must be in [1, " + std::to_string(kMaxGeneratedScenarios) + "], found " + std::to_string(count));
   }
   const auto generator = make_generator(load_scenario_spec_with(o.spec_path, o.spec_overrides, kSpecOverridesName),
                                         o.occupancy_seed);
