@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <string>
 
 #include "env/env_config.h"
@@ -81,6 +82,9 @@ struct TrainConfig {
   // moments; the step counter, schedules and curriculum start afresh. Its
   // env must observe and act as this run's does. Empty: fresh weights.
   std::string init_from;
+  // PPO's policy log std after the warm start (more exploration for the new
+  // scenarios or dynamics); NaN: the checkpoint's.
+  double init_from_log_std = std::numeric_limits<double>::quiet_NaN();
   int envs = 16;
   int threads = 2;
   uint64_t seed = 1;

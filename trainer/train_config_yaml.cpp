@@ -215,6 +215,29 @@ void read_parking(MapReader& p, ParkingCriteria& c) {
   bounded(p, "trigger_size_m", c.trigger_size_m, 0.0, 10.0, true);
 }
 
+// env.action_mask: the speed cap from the sensed rays (env/action_mask.h).
+void read_action_mask(MapReader& m, ActionMaskConfig& c) {
+  m.boolean("enabled", c.enabled);
+  m.number("margin_m", c.margin_m);
+  m.number("brake_m_s2", c.brake_m_s2);
+  m.number("horizon_m", c.horizon_m);
+  m.number("step_m", c.step_m);
+  m.boolean("redirect", c.redirect);
+  m.number("min_travel_m", c.min_travel_m);
+  m.integer("arcs", c.arcs);
+  m.number("redirect_speed_m_s", c.redirect_speed_m_s);
+  bounded(m, "min_travel_m", c.min_travel_m, 0.0, 10.0);
+  bounded(m, "arcs", c.arcs, 1, 1001);
+  bounded(m, "redirect_speed_m_s", c.redirect_speed_m_s, 0.0, 50.0, true);
+  bounded(m, "margin_m", c.margin_m, 0.0, 2.0);
+  bounded(m, "brake_m_s2", c.brake_m_s2, 0.0, 100.0, true);
+  bounded(m, "horizon_m", c.horizon_m, 0.0, 50.0, true);
+  bounded(m, "step_m", c.step_m, 0.001, 1.0);
+  // Each sample checks every ray's hit: a decision's cost.
+  check(c.horizon_m / c.step_m <= 10000.0, m, "horizon_m", "over step_m must be at most 10,000 samples, found " +
+                                                                yaml_number(c.horizon_m / c.step_m));
+}
+
 void read_env(MapReader& r, EnvConfig& e) {
   r.choice("control", e.control, {ControlMode::kRarlap, ControlMode::kFull});
   r.choice("observation", e.observation, {ObservationKind::kRarlap, ObservationKind::kEgo, ObservationKind::kGuided, ObservationKind::kSlot});
@@ -237,6 +260,7 @@ void read_env(MapReader& r, EnvConfig& e) {
   r.text("vehicle", e.vehicle);
   r.text("sensor", e.sensor);
   r.map("guide", [&](MapReader& w) { read_guide(w, e.guide); });
+  r.map("action_mask", [&](MapReader& m) { read_action_mask(m, e.action_mask); });
   r.map("rewards", [&](MapReader& w) { read_rewards(w, e.rewards); });
   r.map("sim", [&](MapReader& s) { read_sim(s, e.sim); });
   r.map("parking", [&](MapReader& p) { read_parking(p, e.sim.parking); });
@@ -340,6 +364,11 @@ TrainConfig parse_train_config(const std::string& text, const std::string& file)
   cfg.init_from = resolve(file, cfg.init_from);
   check(cfg.init_from.empty() || !cfg.imitation.enabled(), r, "init_from",
         "starts from a trained checkpoint: it excludes imitation (imitation.demo_episodes)");
+  r.number("init_from_log_std", cfg.init_from_log_std);
+  if (!std::isnan(cfg.init_from_log_std)) {
+    check(!cfg.init_from.empty() && cfg.algo == Algo::kPpo, r, "init_from_log_std", "needs init_from and algo: ppo");
+    bounded(r, "init_from_log_std", cfg.init_from_log_std, -5.0, 1.0);
+  }
   r.integer("envs", cfg.envs);
   r.integer("threads", cfg.threads);
   double seed = 1.0, total = static_cast<double>(cfg.total_steps), every = static_cast<double>(cfg.checkpoint_every_steps),

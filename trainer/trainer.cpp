@@ -156,6 +156,7 @@ TrainingSession start_session(const TrainConfig& cfg, const TrainOptions& opt, C
   s.agent->set_communicator(&comm);
   if (!warm.state_json.empty()) {
     apply_warm_start(warm, cfg.init_from, driven_vehicle(cfg.env, s.curriculum->vehicle_preset()), *s.agent);
+    if (!std::isnan(cfg.init_from_log_std) && s.agent->ppo()) s.agent->ppo()->set_log_std(cfg.init_from_log_std);
   }
   // After the warm start, whose RNG state is rank 0's.
   if (!root) s.agent->reseed_local(Rng::stream(seed, 0xa9e7ULL).next_u64());

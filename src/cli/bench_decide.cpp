@@ -9,6 +9,8 @@
 #include "plan/checked_generator.h"
 #include "env/held_out_seeds.h"
 #include "env/controller.h"
+#include "env/action_map.h"
+#include "env/action_mask.h"
 #include "env/observation.h"
 #include "env/parking_env.h"
 #include "plan/hybrid_astar.h"
@@ -47,6 +49,13 @@ class DecisionTimer : public Controller {
                               env.last_action().data(), act_n, &env.last_stop_pose()};
     build_observation(env_cfg_.observation, in, timed_obs_.data());
     policy_.agent->act_deterministic(timed_obs_.data(), 1, timed_action_.data());
+    if (env_cfg_.action_mask.enabled && act_n == 2) {  // the mask is part of a masked policy's decision
+      const VehicleState& now = env.world().state();
+      masked_speed_m_s_ = masked_command(scan_, env.vehicle(), env_cfg_.action_mask, now.steer_rad, now.speed_m_s,
+                                         full_action_steer_rad(env.vehicle(), timed_action_[0]),
+                                         full_action_speed_m_s(env_cfg_, timed_action_[1]), env_cfg_.control_period_s)
+                              .speed_m_s;
+    }
     decide_us_->push_back(1e6 * seconds_since(t0));
     policy_.agent->act_deterministic(observation, 1, action);
   }
@@ -57,6 +66,7 @@ class DecisionTimer : public Controller {
   RayScanner& scanner_;
   Scan scan_;
   std::vector<float> timed_obs_, timed_action_;
+  volatile double masked_speed_m_s_ = 0.0;  // kept, so the timed mask is not optimised away
   std::vector<double>* decide_us_;
 };
 
@@ -104,7 +114,8 @@ int bench_decide(const std::string& checkpoint, const std::vector<std::string>& 
     std::printf("%-18s %9zu %10.1f %10.1f %8d%% %12.1f %12.1f %8.0fx\n", spec.name.c_str(), decide_us.size(), median,
                 p99, 100 * planned / episodes, plan_median, plan_p95, p99 > 0.0 ? 1e3 * plan_median / p99 : 0.0);
   }
-  std::printf("(a decision: ray scan, observation and the actor's forward pass on one core; ratio: the planner's "
+  std::printf("(a decision: ray scan, observation, the actor's forward pass and the action mask if the run has one, on one "
+              "core; ratio: the planner's "
               "median over the decision's p99)\n");
   return 0;
 }

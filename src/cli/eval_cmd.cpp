@@ -37,6 +37,8 @@ struct EvalFlags {
   int images = 16;
   bool overwrite = false;
   bool shot_assist = false;
+  bool action_mask = false;
+  bool mask_redirect = false;
 };
 
 std::string print_estimate(const Estimate& e, double scale) {
@@ -45,15 +47,10 @@ std::string print_estimate(const Estimate& e, double scale) {
   return b;
 }
 
-int run_eval(const EvalFlags& f) {
-  LoadedPolicy policy = load_policy(f.run_dir);
-  const ScenarioSpec spec = load_scenario_spec(f.scenario_file);
-  std::unique_ptr<StagedDir> out;
-  if (!f.out_dir.empty()) out = std::make_unique<StagedDir>(f.out_dir, f.overwrite);
-  const std::vector<EvalEpisode> eps = evaluate(policy, spec, {f.episodes, f.seed, f.deterministic, f.shot_assist});
-  std::vector<EpisodeSummary> summaries;
-  for (const EvalEpisode& e : eps) summaries.push_back(summarize(e.episode));
-  const EvalMetrics m = compute_metrics(summaries, f.seed);
+// What the report says of the run: the flags, and its training time when
+// its logs can tell (a courtesy: a log without rows yet, a run that stopped
+// before its first log line, leaves it unknown).
+MetricsContext eval_context(const EvalFlags& f, const LoadedPolicy& policy) {
   MetricsContext ctx;
   ctx.run = f.run_dir;
   ctx.scenario_file = f.scenario_file;
@@ -62,8 +59,6 @@ int run_eval(const EvalFlags& f) {
   ctx.control = policy.config.env.control == ControlMode::kRarlap ? "rarlap" : "full";
   const std::filesystem::path log = std::filesystem::path(f.run_dir) / "progress.csv";
   if (std::filesystem::exists(log)) {
-    // The training time is a courtesy: a log without rows yet (a run that
-    // stopped before its first log line) leaves it unknown.
     try {
       const TrainingTime t = training_time(read_progress_log(log));
       ctx.training_steps = t.steps;
@@ -75,52 +70,78 @@ int run_eval(const EvalFlags& f) {
   if (std::filesystem::exists(imitation_log)) {
     try {
       for (const ImitationRound& r : read_imitation_log(imitation_log.string())) ctx.imitation_wall_s += r.wall_s;
-    } catch (const InputError&) {  // a courtesy, as the training time
+    } catch (const InputError&) {
       ctx.imitation_wall_s = 0.0;
     }
   }
-  std::printf("eval: %s on %s, %d held-out episodes (seed %llu, %s actions): success %s %%, collision %s %%, "
-              "out of bounds %.1f %%, timeout %.1f %%; final distance %.2f m, heading error %.1f deg, %.0f steps, return %.1f\n",
-              f.run_dir.c_str(), spec.name.c_str(), f.episodes, static_cast<unsigned long long>(f.seed),
-              f.deterministic ? "deterministic" : "sampled", print_estimate(m.success_rate, 100).c_str(),
-              print_estimate(m.collision_rate, 100).c_str(), 100 * m.out_of_bounds_rate.value, 100 * m.timeout_rate.value,
-              m.final_distance_m.value, m.final_heading_error_deg.value, m.steps.value, m.episode_return.value);
-  if (f.shot_assist) {
-    int shots = 0, shot_successes = 0, successes = 0;
-    for (const EvalEpisode& e : eps) {
-      shots += e.shot_from_step >= 0 ? 1 : 0;
-      shot_successes += e.shot_from_step >= 0 && e.success ? 1 : 0;
-      successes += e.success ? 1 : 0;
-    }
-    std::printf("eval: the shot took over in %d of %d episodes and finished %d of the %d successes\n", shots, f.episodes,
-                shot_successes, successes);
-    if (out) {
-      const nlohmann::ordered_json stats{{"format", "parkrl.shot_assist.v1"},
-                                         {"episodes", f.episodes},
-                                         {"shot_took_over", shots},
-                                         {"successes", successes},
-                                         {"successes_finished_by_shot", shot_successes}};
-      write_text(out->path() / "shot_assist.json", stats.dump() + "\n");
+  return ctx;
+}
+
+// How often HOPE's shot took over and finished: printed, and written beside the metrics.
+void report_shot_assist(const EvalFlags& f, const std::vector<EvalEpisode>& eps, StagedDir* out) {
+  int shots = 0, shot_successes = 0, successes = 0;
+  for (const EvalEpisode& e : eps) {
+    shots += e.shot_from_step >= 0 ? 1 : 0;
+    shot_successes += e.shot_from_step >= 0 && e.success ? 1 : 0;
+    successes += e.success ? 1 : 0;
+  }
+  std::printf("eval: the shot took over in %d of %d episodes and finished %d of the %d successes\n", shots, f.episodes,
+              shot_successes, successes);
+  if (!out) return;
+  const nlohmann::ordered_json stats{{"format", "parkrl.shot_assist.v1"},
+                                     {"episodes", f.episodes},
+                                     {"shot_took_over", shots},
+                                     {"successes", successes},
+                                     {"successes_finished_by_shot", shot_successes}};
+  write_text(out->path() / "shot_assist.json", stats.dump() + "\n");
+}
+
+// The metrics, every episode (JSON, CSV, its scenario) and the first images' PNGs.
+void write_eval_files(const EvalFlags& f, const std::vector<EvalEpisode>& eps, const EvalMetrics& m,
+                      const std::vector<EpisodeSummary>& summaries, const MetricsContext& ctx, StagedDir& out) {
+  write_text(out.path() / "metrics.json", metrics_to_json(m, summaries, ctx));
+  write_text(out.path() / "metrics.md", metrics_to_markdown(m, ctx));
+  const std::filesystem::path dir = out.path() / "episodes";
+  std::filesystem::create_directories(dir);
+  for (size_t i = 0; i < eps.size(); ++i) {
+    char name[32];
+    std::snprintf(name, sizeof(name), "%03zu", i);
+    write_text(dir / ("episode_" + std::string(name) + ".json"), episode_to_json(eps[i].episode));
+    write_text(dir / ("episode_" + std::string(name) + ".csv"), episode_to_csv(eps[i].episode));
+    write_text(dir / ("scenario_" + std::string(name) + ".json"), scenario_to_json(eps[i].scenario));
+    if (static_cast<int>(i) < f.images) {
+      EpisodeStyle style;
+      style.view.window_m = episode_window(eps[i].scenario, eps[i].episode, 6.0);
+      write_png(draw_episode(eps[i].scenario, eps[i].episode, style, episode_caption(eps[i].episode)),
+                (out.path() / ("episode_" + std::string(name) + ".png")).string());
     }
   }
+}
+
+int run_eval(const EvalFlags& f) {
+  LoadedPolicy policy = load_policy(f.run_dir);
+  if (f.action_mask || f.mask_redirect) policy.config.env.action_mask.enabled = true;
+  if (f.mask_redirect) policy.config.env.action_mask.redirect = true;
+  const ScenarioSpec spec = load_scenario_spec(f.scenario_file);
+  std::unique_ptr<StagedDir> out;
+  if (!f.out_dir.empty()) out = std::make_unique<StagedDir>(f.out_dir, f.overwrite);
+  const std::vector<EvalEpisode> eps = evaluate(policy, spec, {f.episodes, f.seed, f.deterministic, f.shot_assist});
+  std::vector<EpisodeSummary> summaries;
+  for (const EvalEpisode& e : eps) summaries.push_back(summarize(e.episode));
+  const EvalMetrics m = compute_metrics(summaries, f.seed);
+  const MetricsContext ctx = eval_context(f, policy);
+  std::printf("eval: %s on %s, %d held-out episodes (seed %llu, %s actions%s): success %s %%, collision %s %%, "
+              "out of bounds %.1f %%, timeout %.1f %%; final distance %.2f m, heading error %.1f deg, %.0f steps, return %.1f\n",
+              f.run_dir.c_str(), spec.name.c_str(), f.episodes, static_cast<unsigned long long>(f.seed),
+              f.deterministic ? "deterministic" : "sampled", !policy.config.env.action_mask.enabled ? ""
+              : policy.config.env.action_mask.redirect                      ? ", action mask with redirects"
+                                                                            : ", action mask",
+              print_estimate(m.success_rate, 100).c_str(), print_estimate(m.collision_rate, 100).c_str(),
+              100 * m.out_of_bounds_rate.value, 100 * m.timeout_rate.value, m.final_distance_m.value,
+              m.final_heading_error_deg.value, m.steps.value, m.episode_return.value);
+  if (f.shot_assist) report_shot_assist(f, eps, out.get());
   if (out) {
-    write_text(out->path() / "metrics.json", metrics_to_json(m, summaries, ctx));
-    write_text(out->path() / "metrics.md", metrics_to_markdown(m, ctx));
-    std::filesystem::create_directories(out->path() / "episodes");
-    for (size_t i = 0; i < eps.size(); ++i) {
-      char name[32];
-      std::snprintf(name, sizeof(name), "%03zu", i);
-      const std::filesystem::path dir = out->path() / "episodes";
-      write_text(dir / ("episode_" + std::string(name) + ".json"), episode_to_json(eps[i].episode));
-      write_text(dir / ("episode_" + std::string(name) + ".csv"), episode_to_csv(eps[i].episode));
-      write_text(dir / ("scenario_" + std::string(name) + ".json"), scenario_to_json(eps[i].scenario));
-      if (static_cast<int>(i) < f.images) {
-        EpisodeStyle style;
-        style.view.window_m = episode_window(eps[i].scenario, eps[i].episode, 6.0);
-        write_png(draw_episode(eps[i].scenario, eps[i].episode, style, episode_caption(eps[i].episode)),
-                  (out->path() / ("episode_" + std::string(name) + ".png")).string());
-      }
-    }
+    write_eval_files(f, eps, m, summaries, ctx, *out);
     out->commit();
     std::printf("wrote %s (metrics.md, metrics.json, episodes/)\n", f.out_dir.c_str());
   }
@@ -139,6 +160,12 @@ CommandRun add_eval_command(CLI::App& app) {
   app.add_option("--out", f->out_dir, "write metrics.json, metrics.md, episodes/ and images here");
   app.add_option("--images", f->images, "bird's-eye PNGs of the first N episodes")->capture_default_str();
   app.add_flag("--overwrite", f->overwrite, "replace an existing --out folder");
+  app.add_flag("--action-mask", f->action_mask,
+               "HOPE's action mask from the rays: the speed capped to what the car can brake from within the sensed "
+               "free travel (env.action_mask, on for this evaluation)");
+  app.add_flag("--mask-redirect", f->mask_redirect,
+               "the action mask, and a blocked command becomes the nearest free arc of either gear "
+               "(env.action_mask.redirect)");
   app.add_flag("--shot-assist", f->shot_assist,
                "HOPE's hybrid: a collision-free Reeds-Shepp shot to the target, once there is one, drives the rest");
   app.parse_complete_callback([f] {

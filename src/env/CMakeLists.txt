@@ -3,6 +3,7 @@ add_library(parkrl_env
   observation.cpp
   reward.cpp
   action_map.cpp
+  action_mask.cpp
   parking_env.cpp
   vec_env.cpp
   rollout.cpp

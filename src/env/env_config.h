@@ -72,6 +72,23 @@ struct GuideConfig {
   double slot_margin_m = 0.05;
 };
 
+// HOPE's action mask from the ray ranges (env/action_mask.h), on full
+// control: the commanded speed is capped to what the car can brake from
+// within the free travel that the sensed hits leave along its arc; with
+// `redirect`, a command whose arc is blocked becomes the nearest arc (of
+// `arcs` steering angles, either gear) that is not, as HOPE's mask does.
+struct ActionMaskConfig {
+  bool enabled = false;
+  double margin_m = 0.1;     // the footprint's inflation against the sensed hits
+  double brake_m_s2 = 2.5;   // the deceleration the cap assumes (the speed servo's, with room)
+  double horizon_m = 2.5;    // how far along the arc it looks
+  double step_m = 0.05;      // the arc's sampling
+  bool redirect = false;
+  double min_travel_m = 0.3;        // an arc with less free travel is blocked
+  int arcs = 21;                    // steering angles per gear that a blocked command may become
+  double redirect_speed_m_s = 0.8;  // the speed of a redirected command, at most
+};
+
 struct EnvConfig {
   ControlMode control = ControlMode::kFull;
   ObservationKind observation = ObservationKind::kEgo;
@@ -105,6 +122,7 @@ struct EnvConfig {
   double standstill_m_s = 0.05;
   RewardConfig rewards;
   GuideConfig guide;  // observation: guided
+  ActionMaskConfig action_mask;
   SimConfig sim;
   std::string vehicle;  // a preset name overriding the scenario's; empty: the scenario's
   std::string sensor;   // a preset name overriding the scenario's; empty: the scenario's

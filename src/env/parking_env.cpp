@@ -6,6 +6,7 @@
 
 #include "core/error.h"
 #include "env/action_map.h"
+#include "env/action_mask.h"
 #include "env/observation.h"
 #include "env/reward.h"
 #include "env/route_guide.h"
@@ -213,6 +214,13 @@ VehicleControl ParkingEnv::control_from_action() {
   } else {
     speed_command_m_s_ = std::clamp(speed_command_m_s_ + a * config_.full_max_accel_m_s2 * dt,
                                     -config_.full_max_reverse_m_s, config_.full_max_speed_m_s);
+  }
+  if (config_.action_mask.enabled) {
+    const VehicleState& now = world_->state();
+    const MaskedCommand m = masked_command(scan_, vehicle_, config_.action_mask, now.steer_rad, now.speed_m_s,
+                                           steer_command_rad_, speed_command_m_s_, dt);
+    steer_command_rad_ = m.steer_rad;
+    speed_command_m_s_ = m.speed_m_s;
   }
   u.steer_rad = steer_command_rad_;
   u.speed_m_s = speed_command_m_s_;

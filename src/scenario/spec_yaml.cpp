@@ -315,24 +315,8 @@ namespace {
 void emit_range(YAML::Emitter& out, const char* key, const Range& r) {
   out << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginSeq << r.lo << r.hi << YAML::EndSeq;
 }
-}  // namespace
-
-std::string scenario_spec_to_yaml(const ScenarioSpec& spec) {
-  YAML::Emitter out;
-  out.SetDoublePrecision(17);
-  out << YAML::BeginMap;
-  out << YAML::Key << "name" << YAML::Value << spec.name;
-  out << YAML::Key << "lot" << YAML::Value << YAML::BeginMap;
-  if (!spec.lot.dir.empty()) out << YAML::Key << "dir" << YAML::Value << spec.lot.dir;
-  if (!spec.lot.net_file.empty()) out << YAML::Key << "net_file" << YAML::Value << spec.lot.net_file;
-  if (!spec.lot.additional_file.empty()) out << YAML::Key << "additional_file" << YAML::Value << spec.lot.additional_file;
-  out << YAML::EndMap;
-  out << YAML::Key << "slots" << YAML::Value << YAML::BeginMap;
-  if (spec.slots.width_m) emit_range(out, "width_m", *spec.slots.width_m);
-  if (spec.slots.length_m) emit_range(out, "length_m", *spec.slots.length_m);
-  emit_range(out, "aisle_offset_m", spec.slots.aisle_offset_m);
-  out << YAML::EndMap;
-  const OccupancySpec& o = spec.occupancy;
+// occupancy: its source and probability, and the SUMO demand of a traffic run.
+void emit_occupancy(YAML::Emitter& out, const OccupancySpec& o) {
   out << YAML::Key << "occupancy" << YAML::Value << YAML::BeginMap;
   out << YAML::Key << "source" << YAML::Value << to_string(o.source);
   out << YAML::Key << "probability" << YAML::Value << o.probability;
@@ -353,6 +337,25 @@ std::string scenario_spec_to_yaml(const ScenarioSpec& spec) {
         << YAML::Value << t.probability << YAML::EndMap;
   }
   out << YAML::EndSeq << YAML::EndMap << YAML::EndMap;
+}
+}  // namespace
+
+std::string scenario_spec_to_yaml(const ScenarioSpec& spec) {
+  YAML::Emitter out;
+  out.SetDoublePrecision(17);
+  out << YAML::BeginMap;
+  out << YAML::Key << "name" << YAML::Value << spec.name;
+  out << YAML::Key << "lot" << YAML::Value << YAML::BeginMap;
+  if (!spec.lot.dir.empty()) out << YAML::Key << "dir" << YAML::Value << spec.lot.dir;
+  if (!spec.lot.net_file.empty()) out << YAML::Key << "net_file" << YAML::Value << spec.lot.net_file;
+  if (!spec.lot.additional_file.empty()) out << YAML::Key << "additional_file" << YAML::Value << spec.lot.additional_file;
+  out << YAML::EndMap;
+  out << YAML::Key << "slots" << YAML::Value << YAML::BeginMap;
+  if (spec.slots.width_m) emit_range(out, "width_m", *spec.slots.width_m);
+  if (spec.slots.length_m) emit_range(out, "length_m", *spec.slots.length_m);
+  emit_range(out, "aisle_offset_m", spec.slots.aisle_offset_m);
+  out << YAML::EndMap;
+  emit_occupancy(out, spec.occupancy);
   const ParkedCarSpec& c = spec.parked_cars;
   out << YAML::Key << "parked_cars" << YAML::Value << YAML::BeginMap;
   emit_range(out, "length_m", c.length_m);

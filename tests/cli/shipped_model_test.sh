@@ -19,7 +19,7 @@ fi
 # success_of CHECKPOINT TIER: the eval's success in % (an integer), on 20 episodes of seed 77.
 success_of() {
   "$parkrl" eval --checkpoint "$1" --scenario "scenarios/$2.yaml" --episodes 20 --seed 77 --deterministic 2>&1 |
-    sed -n 's/.*deterministic actions): success \([0-9]*\)\..*/\1/p'
+    sed -n 's/.*deterministic actions[^)]*): success \([0-9]*\)\..*/\1/p'
 }
 for tier in bay_normal parallel_normal; do
   got=$(success_of models/guided_parker "$tier")

@@ -254,6 +254,29 @@ PpoUpdateStats Ppo::iterate(BatchEnv& env, double progress, EpisodeStats* episod
   return update(progress);
 }
 
+namespace {
+
+// 1 - Var(returns - values) / Var(returns) over the buffer: how much of the
+// returns the values the rollout used explain (0 when the returns are constant).
+double explained_variance(const float* returns, const float* values, int rows) {
+  double mr = 0.0, mres = 0.0;
+  for (int i = 0; i < rows; ++i) {
+    mr += returns[i];
+    mres += returns[i] - values[i];
+  }
+  mr /= rows;
+  mres /= rows;
+  double var_r = 0.0, var_res = 0.0;
+  for (int i = 0; i < rows; ++i) {
+    var_r += (returns[i] - mr) * (returns[i] - mr);
+    const double res = returns[i] - values[i] - mres;
+    var_res += res * res;
+  }
+  return var_r > 0.0 ? 1.0 - var_res / var_r : 0.0;
+}
+
+}  // namespace
+
 void Ppo::normalize_advantages() {
   // ML-Agents: (A - mean) / (std + 1e-10) over the update buffer, population std.
   double moments[3] = {0.0, 0.0, static_cast<double>(rows_)};
@@ -334,21 +357,7 @@ PpoUpdateStats Ppo::update(double progress) {
   stats.clip_fraction /= updates;
   stats.grad_norm /= updates;
   stats.entropy = gaussian_entropy<float>(Eigen::Map<const Eigen::VectorXf>(params_.data() + log_std_offset(), act_size_));
-  // Explained variance of the values the rollout used.
-  double mr = 0.0, mres = 0.0;
-  for (int i = 0; i < rows_; ++i) {
-    mr += returns_[i];
-    mres += returns_[i] - values_[i];
-  }
-  mr /= rows_;
-  mres /= rows_;
-  double var_r = 0.0, var_res = 0.0;
-  for (int i = 0; i < rows_; ++i) {
-    var_r += (returns_[i] - mr) * (returns_[i] - mr);
-    const double res = returns_[i] - values_[i] - mres;
-    var_res += res * res;
-  }
-  stats.explained_variance = var_r > 0.0 ? 1.0 - var_res / var_r : 0.0;
+  stats.explained_variance = explained_variance(returns_.data(), values_.data(), rows_);
   return stats;
 }
 

@@ -1,0 +1,46 @@
+// HOPE's action mask, from the sensed rays alone (no map, no planner): how far
+// the car can drive along the arc of a steering angle before its footprint,
+// inflated by a margin, comes too close to a sensed hit, and the command
+// that this leaves. HOPE scores 42 discrete arcs this way (21 steering
+// angles, two gears; docs/peers.md) and picks a feasible one; parkrl's
+// actions are continuous, so the mask caps the commanded arc's speed and,
+// with `redirect`, replaces a blocked arc by the nearest free one. Pure;
+// thread-safe.
+#pragma once
+
+#include "env/env_config.h"
+#include "scenario/vehicle_params.h"
+#include "sim/scan.h"
+
+namespace parkrl {
+
+// The arc length (m, in [0, horizon_m]) that the rear axle can travel with
+// the single-track angle `steer_rad`, forwards (direction > 0) or backwards
+// (direction < 0), before the footprint's clearance to the scan's hits (in
+// the car frame, the body centre at the origin) falls below the margin, or
+// below the clearance it starts with when that is already smaller (so a car
+// close to an obstacle may still drive away from it or along it). Rays that
+// hit nothing do not count.
+double free_travel_m(const Scan& scan, const VehicleParams& vehicle, double steer_rad, double direction,
+                     const ActionMaskConfig& mask);
+
+struct MaskedCommand {
+  double steer_rad = 0.0;
+  double speed_m_s = 0.0;  // signed; 0: a stop
+  bool redirected = false;  // another arc than the commanded one
+};
+
+// What the mask makes of the command (steer_rad, speed_m_s) with the car at
+// (current_steer_rad, current_speed_m_s). The free travel of an arc is the
+// lesser of the actuator's current angle's arc and the commanded one's (the
+// wheels take time to turn). The speed keeps its sign and is capped at
+// sqrt(2 brake (free - |current speed| period)); below 0.05 m/s it is a
+// stop. With `redirect`, an arc with less than min_travel_m free becomes the
+// nearest free one (the steering's share of full lock apart, a gear change
+// counting as 2) at no more than redirect_speed_m_s, or a stop if none is
+// free. A stop is always allowed.
+MaskedCommand masked_command(const Scan& scan, const VehicleParams& vehicle, const ActionMaskConfig& mask,
+                             double current_steer_rad, double current_speed_m_s, double steer_rad, double speed_m_s,
+                             double period_s);
+
+}  // namespace parkrl

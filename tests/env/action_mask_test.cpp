@@ -1,0 +1,149 @@
+// The action mask from the rays: free travel along an arc against sensed
+// hits, the speed cap it gives, and the env that drives with it.
+#include "env/action_mask.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "env/parking_env.h"
+#include "scenario/spec_yaml.h"
+#include "test_paths.h"
+
+namespace parkrl {
+namespace {
+
+// A scan whose hits are the given car-frame points (the body centre at the origin).
+Scan scan_of(const std::vector<Vec2>& hits) {
+  Scan s;
+  s.max_range_m = 10.0;
+  for (const Vec2& p : hits) {
+    s.point_car_m.emplace_back(p.x(), p.y(), 0.5);
+    s.range_m.push_back(p.norm());
+    s.hit_static.push_back(0);
+  }
+  // A ray that hit nothing: its end point must not count.
+  s.point_car_m.emplace_back(1.0, 0.0, 0.5);
+  s.range_m.push_back(10.0);
+  s.hit_static.push_back(-1);
+  return s;
+}
+
+// A wall across the car's path, `gap_m` ahead of the front bumper.
+std::vector<Vec2> wall_ahead(const VehicleParams& v, double gap_m) {
+  std::vector<Vec2> pts;
+  for (double y = -3.0; y <= 3.0; y += 0.05) pts.emplace_back(0.5 * v.length_m + gap_m, y);
+  return pts;
+}
+
+// The masked speed of a command from a car with its wheels at `current_steer_rad`.
+double masked_speed(const Scan& scan, const VehicleParams& v, const ActionMaskConfig& mask, double current_steer_rad,
+                    double steer_rad, double current_speed_m_s, double speed_m_s) {
+  return masked_command(scan, v, mask, current_steer_rad, current_speed_m_s, steer_rad, speed_m_s, 0.1).speed_m_s;
+}
+
+TEST(ActionMaskTest, FreeTravelStopsTheMarginShortOfAWallAhead) {
+  const VehicleParams v;
+  const ActionMaskConfig mask;  // margin 0.1 m, sampled every 0.05 m
+  const Scan wall = scan_of(wall_ahead(v, 1.0));
+  EXPECT_NEAR(free_travel_m(wall, v, 0.0, +1.0, mask), 0.9, mask.step_m + 1e-9);
+  EXPECT_DOUBLE_EQ(free_travel_m(wall, v, 0.0, -1.0, mask), mask.horizon_m);  // backwards: nothing
+  EXPECT_DOUBLE_EQ(free_travel_m(scan_of({}), v, 0.3, +1.0, mask), mask.horizon_m);
+}
+
+TEST(ActionMaskTest, TheSpeedCapIsWhatTheCarCanBrakeFromWithinTheFreeTravel) {
+  const VehicleParams v;
+  const ActionMaskConfig mask;
+  const Scan wall = scan_of(wall_ahead(v, 1.0));
+  const double cap = masked_speed(wall, v, mask, 0.0, 0.0, 0.0, 2.5);
+  EXPECT_NEAR(cap, std::sqrt(2.0 * mask.brake_m_s2 * 0.9), 0.1);
+  EXPECT_LT(cap, 2.5);
+  // A slow command within the cap passes; backwards is free; a stop stays a stop.
+  EXPECT_DOUBLE_EQ(masked_speed(wall, v, mask, 0.0, 0.0, 0.0, 0.5), 0.5);
+  EXPECT_DOUBLE_EQ(masked_speed(wall, v, mask, 0.0, 0.0, 0.0, -2.5), -2.5);
+  EXPECT_DOUBLE_EQ(masked_speed(wall, v, mask, 0.0, 0.0, 0.0, 0.0), 0.0);
+  // Moving at 2 m/s already eats 0.2 m of the travel within the decision.
+  EXPECT_LT(masked_speed(wall, v, mask, 0.0, 0.0, 2.0, 2.5), cap - 0.1);
+  // Inside the margin: a stop.
+  EXPECT_DOUBLE_EQ(masked_speed(scan_of(wall_ahead(v, 0.05)), v, mask, 0.0, 0.0, 0.0, 2.5), 0.0);
+}
+
+TEST(ActionMaskTest, ACarBesideAnObstacleMayDriveAlongItButNotTurnIntoIt) {
+  const VehicleParams v;
+  const ActionMaskConfig mask;
+  // A parked car's side 5 cm off the left flank, over the whole length.
+  std::vector<Vec2> side;
+  for (double x = -2.0; x <= 2.0; x += 0.1) side.emplace_back(x, 0.5 * v.width_m + 0.05);
+  const Scan scan = scan_of(side);
+  EXPECT_DOUBLE_EQ(free_travel_m(scan, v, 0.0, +1.0, mask), mask.horizon_m);
+  EXPECT_LT(free_travel_m(scan, v, +v.max_steer_rad, +1.0, mask), 0.2);  // full lock to the left
+  EXPECT_DOUBLE_EQ(masked_speed(scan, v, mask, 0.0, +v.max_steer_rad, 0.0, 1.0), 0.0);
+  // The commanded angle is not reached at once: the actuator's own arc counts too.
+  EXPECT_DOUBLE_EQ(masked_speed(scan, v, mask, +v.max_steer_rad, 0.0, 0.0, 1.0), 0.0);
+}
+
+TEST(ActionMaskTest, ARedirectTakesTheNearestFreeArcAndTheOtherGearLast) {
+  const VehicleParams v;
+  ActionMaskConfig mask;
+  mask.redirect = true;
+  // A wall 0.05 m ahead: every forward arc is blocked, so the command reverses, at the redirect speed.
+  const Scan wall = scan_of(wall_ahead(v, 0.05));
+  MaskedCommand m = masked_command(wall, v, mask, 0.0, 0.0, 0.2, 2.0, 0.1);
+  EXPECT_TRUE(m.redirected);
+  EXPECT_DOUBLE_EQ(m.speed_m_s, -mask.redirect_speed_m_s);
+  EXPECT_NEAR(m.steer_rad, 0.2, v.max_steer_rad / (mask.arcs - 1));  // the nearest of the 21 angles
+  // A free arc is left as it is.
+  m = masked_command(scan_of({}), v, mask, 0.0, 0.0, 0.2, 2.0, 0.1);
+  EXPECT_FALSE(m.redirected);
+  EXPECT_DOUBLE_EQ(m.speed_m_s, 2.0);
+  EXPECT_DOUBLE_EQ(m.steer_rad, 0.2);
+  // A car beside the left flank, wheels straight, asking for full lock left: a forward arc further right.
+  std::vector<Vec2> side;
+  for (double x = -2.0; x <= 2.0; x += 0.1) side.emplace_back(x, 0.5 * v.width_m + 0.05);
+  m = masked_command(scan_of(side), v, mask, 0.0, 0.0, v.max_steer_rad, 1.0, 0.1);
+  EXPECT_TRUE(m.redirected);
+  EXPECT_GT(m.speed_m_s, 0.0);
+  EXPECT_LT(m.steer_rad, v.max_steer_rad);
+  EXPECT_GE(free_travel_m(scan_of(side), v, m.steer_rad, +1.0, mask), mask.min_travel_m);
+  // Boxed in front and back: a stop.
+  std::vector<Vec2> box = wall_ahead(v, 0.05);
+  for (double y = -3.0; y <= 3.0; y += 0.05) box.emplace_back(-0.5 * v.length_m - 0.05, y);
+  m = masked_command(scan_of(box), v, mask, 0.0, 0.0, 0.0, 1.0, 0.1);
+  EXPECT_DOUBLE_EQ(m.speed_m_s, 0.0);
+  // Without redirect the blocked command is a stop.
+  mask.redirect = false;
+  EXPECT_DOUBLE_EQ(masked_speed(wall, v, mask, 0.0, 0.2, 0.0, 2.0), 0.0);
+}
+
+TEST(ActionMaskTest, TheEnvWithTheMaskDrivesFullSpeedAtFullLockWithoutACrash) {
+  const auto sampler = std::make_shared<GeneratorSampler>(
+      std::make_shared<const ScenarioGenerator>(load_scenario_spec(test::source_path("scenarios/bay.yaml"))));
+  const float go[2] = {1.0f, 1.0f};
+  for (const int mode : {0, 1, 2}) {  // no mask, the speed cap, the cap and redirects
+    const bool masked = mode > 0;
+    EnvConfig cfg;
+    cfg.max_steps = 300;
+    cfg.sensor = "lidar120";
+    cfg.action_mask.enabled = masked;
+    cfg.action_mask.redirect = mode == 2;
+    ParkingEnv env(cfg, sampler, 3);
+    std::vector<float> obs(env.spec().observation_size);
+    env.reset(obs.data());
+    const Pose2 start = env.world().state().pose;
+    StepResult r;
+    double farthest_m = 0.0;
+    for (int i = 0; i < cfg.max_steps && !r.terminated && !r.truncated; ++i) {
+      r = env.step(go, obs.data());
+      farthest_m = std::max(farthest_m, (env.world().state().pose.position() - start.position()).norm());
+    }
+    // Unmasked, this is the crash of ParkingEnvTest; masked, the car moves and stops short.
+    EXPECT_EQ(r.info.collision, !masked) << "mode " << mode;
+    if (masked) {
+      EXPECT_TRUE(r.truncated);
+      EXPECT_GT(farthest_m, 1.0);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace parkrl
