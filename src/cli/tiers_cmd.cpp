@@ -21,6 +21,8 @@ CommandRun add_tiers_command(CLI::App& app) {
   app.add_option("--seed", o->seed, "held-out seed, as run")->capture_default_str();
   app.add_option("--checkpoint", o->checkpoint, "the policy's run folder, as run");
   app.add_flag("--shot", o->shot, "the policy also ran with the shot (policy_shot/), as run");
+  app.add_option("--planner-free", o->planner_free, "the planner-free policy's run folder (planner_free/), as run");
+  app.add_option("--planner-free-flags", o->planner_free_flags, "the eval flags it ran with, as run");
   app.add_option("--max-steps", o->max_steps, "the built-in controllers' decision limit, as run")->capture_default_str();
   return [o] {
     if (!std::filesystem::is_directory(o->dir)) throw InputError("--dir: " + o->dir + ": not a folder");

@@ -35,7 +35,8 @@ struct MaskedCommand {
 // lesser of the actuator's current angle's arc and the commanded one's (the
 // wheels take time to turn). The speed keeps its sign and is capped at
 // sqrt(2 brake (free - |current speed| period)); below 0.05 m/s it is a
-// stop. With `redirect`, an arc with less than min_travel_m free becomes the
+// stop. With `redirect`, an arc with less free travel than both
+// min_travel_m and what the commanded speed needs to brake becomes the
 // nearest free one (the steering's share of full lock apart, a gear change
 // counting as 2) at no more than redirect_speed_m_s, or a stop if none is
 // free. A stop is always allowed.

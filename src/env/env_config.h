@@ -84,7 +84,7 @@ struct ActionMaskConfig {
   double horizon_m = 2.5;    // how far along the arc it looks
   double step_m = 0.05;      // the arc's sampling
   bool redirect = false;
-  double min_travel_m = 0.3;        // an arc with less free travel is blocked
+  double min_travel_m = 0.3;        // an arc with less (and less than its speed needs) is blocked
   int arcs = 21;                    // steering angles per gear that a blocked command may become
   double redirect_speed_m_s = 0.8;  // the speed of a redirected command, at most
 };

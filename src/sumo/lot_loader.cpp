@@ -90,6 +90,50 @@ OrientedBox rectangle_from_poly(const RawPoly& poly, const std::string& file) {
   return {centre, std::atan2(e1.y(), e1.x()), e1.norm(), e0.norm()};
 }
 
+// The lot's walls, curbs and pillars (polys of parkrl's types; others are
+// decoration) and its markers.
+void add_statics(const AdditionalContent& additional, const std::string& additional_file, LotSpec* out) {
+  LotSpec& lot = *out;
+  for (const RawPoly& poly : additional.polys) {
+    StaticKind kind;
+    if (poly.type == "parkrl.wall") {
+      kind = StaticKind::kWall;
+    } else if (poly.type == "parkrl.curb") {
+      kind = StaticKind::kCurb;
+    } else if (poly.type == "parkrl.pillar") {
+      kind = StaticKind::kPillar;
+    } else {
+      continue;  // decoration, not an obstacle
+    }
+    lot.walls.push_back({poly.id, kind, rectangle_from_poly(poly, additional_file)});
+  }
+  for (const MarkerSpec& m : additional.markers) {
+    if (m.type.rfind("parkrl.", 0) == 0) lot.markers.push_back(m);
+  }
+}
+
+// Everything the lot holds, with a metre around it, within the lot extent's bound.
+void set_bounds(const std::string& additional_file, LotSpec* out) {
+  LotSpec& lot = *out;
+  lot.bounds = Bounds2::empty();
+  for (const LaneSpec& lane : lot.lanes) {
+    for (const OrientedBox& strip : polyline_strips(lane.shape_m, lane.width_m)) lot.bounds.expand(strip);
+  }
+  for (const SlotSpec& s : lot.slots) lot.bounds.expand(s.box);
+  for (const StaticBox& w : lot.walls) lot.bounds.expand(w.box);
+  for (const MarkerSpec& m : lot.markers) lot.bounds.expand(m.position_m);
+  constexpr double kMargin_m = 1.0;
+  lot.bounds.min_m -= Vec2(kMargin_m, kMargin_m);
+  lot.bounds.max_m += Vec2(kMargin_m, kMargin_m);
+  const Vec2 extent = lot.bounds.max_m - lot.bounds.min_m;
+  if (extent.x() > sumo_limits::kMaxLotExtentM || extent.y() > sumo_limits::kMaxLotExtentM) {
+    throw_input_error(additional_file, 0,
+                      "the lot spans " + std::to_string(static_cast<long>(extent.x())) + " x " +
+                          std::to_string(static_cast<long>(extent.y())) + " m (lanes, slots and polys), beyond the bound of " +
+                          std::to_string(static_cast<long>(sumo_limits::kMaxLotExtentM)) + " m a side (docs/input_limits.md)");
+  }
+}
+
 }  // namespace
 
 LotSpec build_lot(std::string name, std::vector<LaneSpec> lanes, const AdditionalContent& additional,
@@ -150,40 +194,8 @@ LotSpec build_lot(std::string name, std::vector<LaneSpec> lanes, const Additiona
   }
   if (lot.slots.empty()) throw_input_error(additional_file, 0, "the lot has no parkingArea with spaces");
 
-  for (const RawPoly& poly : additional.polys) {
-    StaticKind kind;
-    if (poly.type == "parkrl.wall") {
-      kind = StaticKind::kWall;
-    } else if (poly.type == "parkrl.curb") {
-      kind = StaticKind::kCurb;
-    } else if (poly.type == "parkrl.pillar") {
-      kind = StaticKind::kPillar;
-    } else {
-      continue;  // decoration, not an obstacle
-    }
-    lot.walls.push_back({poly.id, kind, rectangle_from_poly(poly, additional_file)});
-  }
-  for (const MarkerSpec& m : additional.markers) {
-    if (m.type.rfind("parkrl.", 0) == 0) lot.markers.push_back(m);
-  }
-
-  lot.bounds = Bounds2::empty();
-  for (const LaneSpec& lane : lot.lanes) {
-    for (const OrientedBox& strip : polyline_strips(lane.shape_m, lane.width_m)) lot.bounds.expand(strip);
-  }
-  for (const SlotSpec& s : lot.slots) lot.bounds.expand(s.box);
-  for (const StaticBox& w : lot.walls) lot.bounds.expand(w.box);
-  for (const MarkerSpec& m : lot.markers) lot.bounds.expand(m.position_m);
-  constexpr double kMargin_m = 1.0;
-  lot.bounds.min_m -= Vec2(kMargin_m, kMargin_m);
-  lot.bounds.max_m += Vec2(kMargin_m, kMargin_m);
-  const Vec2 extent = lot.bounds.max_m - lot.bounds.min_m;
-  if (extent.x() > sumo_limits::kMaxLotExtentM || extent.y() > sumo_limits::kMaxLotExtentM) {
-    throw_input_error(additional_file, 0,
-                      "the lot spans " + std::to_string(static_cast<long>(extent.x())) + " x " +
-                          std::to_string(static_cast<long>(extent.y())) + " m (lanes, slots and polys), beyond the bound of " +
-                          std::to_string(static_cast<long>(sumo_limits::kMaxLotExtentM)) + " m a side (docs/input_limits.md)");
-  }
+  add_statics(additional, additional_file, &lot);
+  set_bounds(additional_file, &lot);
   return lot;
 }
 

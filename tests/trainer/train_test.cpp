@@ -7,6 +7,7 @@
 
 #include <cerrno>
 #include <csignal>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -234,6 +235,16 @@ TEST(TrainTest, AWarmStartBeginsFromTheCheckpointsWeights) {
   EXPECT_EQ(warm_run(from.string(), warm).steps, 512);
   EXPECT_EQ(weights_of(warm, "actor.2.weight"), weights_of(from, "actor.2.weight"));
   EXPECT_NE(weights_of(warm, "critic.0.weight"), weights_of(from, "critic.0.weight"));
+  // init_from_log_std replaces the checkpoint's exploration (the actor frozen, it stays).
+  const fs::path wider = temp("warm_wider");
+  EXPECT_EQ(warm_run(from.string() + "\ninit_from_log_std: -1.25", wider).steps, 512);
+  const std::vector<uint8_t> log_std = weights_of(wider, "log_std");
+  ASSERT_GE(log_std.size(), sizeof(float));
+  float first = 0.0f;
+  std::memcpy(&first, log_std.data(), sizeof(float));
+  EXPECT_FLOAT_EQ(first, -1.25f);
+  EXPECT_NE(log_std, weights_of(from, "log_std"));
+  EXPECT_EQ(weights_of(wider, "actor.2.weight"), weights_of(from, "actor.2.weight"));
 
   const fs::path sac = temp("warm_sac");
   run("sac", sac);
@@ -275,6 +286,8 @@ TEST(TrainConfigTest, ErrorsNameTheFileLineAndKey) {
             }),
             "run.yaml:3: key 'init_from': starts from a trained checkpoint: it excludes imitation "
             "(imitation.demo_episodes)");
+  EXPECT_EQ(test::message_of([] { parse_train_config("scenario: a.yaml\ninit_from_log_std: -1\n", "run.yaml"); }),
+            "run.yaml:2: key 'init_from_log_std': needs init_from and algo: ppo");
   // Every count bounds its work, and values that mean nothing are refused
   // before any work (docs/input_limits.md, "Run files").
   const std::pair<std::string, std::string> bounds[] = {

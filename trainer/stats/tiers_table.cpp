@@ -2,6 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdarg>
 #include <cstdio>
@@ -21,8 +22,11 @@ namespace fs = std::filesystem;
 using Json = nlohmann::json;
 
 // Folder names under DIR/<tier>/; policy_shot is the policy with the
-// Reeds-Shepp shot near the slot (eval --shot-assist), a row of its own.
-constexpr const char* kControllers[] = {"scripted", "planner", "guide", "policy", "policy_shot"};
+// Reeds-Shepp shot near the slot (eval --shot-assist), a row of its own;
+// planner_free(_shot) a second, planner-free policy.
+constexpr const char* kControllers[] = {"scripted", "planner", "guide", "policy", "policy_shot", "planner_free",
+                                        "planner_free_shot"};
+constexpr const char* kEvaluated[] = {"policy", "policy_shot", "planner_free", "planner_free_shot"};
 
 std::string format(const char* fmt, ...) {
   char buf[512];
@@ -88,7 +92,7 @@ std::string compute_column(const TiersTableOptions& o, const std::string& tier, 
       return format("%.1f ms planning", field(f, [&] { return j->at("planning_time_ms_per_episode").get<double>(); }));
     }
   }
-  if (controller == "policy" || controller == "policy_shot") {
+  if (std::find(std::begin(kEvaluated), std::end(kEvaluated), controller) != std::end(kEvaluated)) {
     const fs::path f = tier_dir / (controller + "_time.json");
     if (const auto j = read_json(f)) {
       return format("%.1f ms (eval wall)", field(f, [&] { return j->at("wall_ms_per_episode").get<double>(); }));
@@ -185,11 +189,16 @@ std::string tiers_table_markdown(const TiersTableOptions& o) {
     for (const std::string& l : lines) s += l + "\n";
     return s;
   };
-  std::string md = format("# Tiers: scripted driver, planner, guide%s\n\n", o.checkpoint.empty() ? "" : ", policy");
-  md += format("`tools/benchmark_tiers.sh --episodes %d --seed %llu%s%s%s`: %d held-out episodes per tier and "
+  std::string md = format("# Tiers: scripted driver, planner, guide%s%s\n\n", o.checkpoint.empty() ? "" : ", policy",
+                          o.planner_free.empty() ? "" : ", planner-free policy");
+  const std::string planner_free_args =
+      o.planner_free.empty() ? ""
+                             : " --planner-free " + o.planner_free +
+                                   (o.planner_free_flags.empty() ? "" : " --planner-free-flags \"" + o.planner_free_flags + "\"");
+  md += format("`tools/benchmark_tiers.sh --episodes %d --seed %llu%s%s%s%s`: %d held-out episodes per tier and "
                "controller (the same\n",
                o.episodes, static_cast<unsigned long long>(o.seed), o.checkpoint.empty() ? "" : " --checkpoint ",
-               o.checkpoint.c_str(), o.shot ? " --shot" : "", o.episodes);
+               o.checkpoint.c_str(), planner_free_args.c_str(), o.shot ? " --shot" : "", o.episodes);
   md += "scenarios for each), the strict criterion (95 % of the footprint in the slot, within 5 deg, stopped), the ODE car;\n";
   md += format("built-in controllers get %d decisions (%.0f s), the policy its training episode limit. A tier whose\n",
                o.max_steps, 0.1 * o.max_steps);

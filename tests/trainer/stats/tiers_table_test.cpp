@@ -41,6 +41,9 @@ TEST(TiersTable, PairsTheEpisodesBothParkedAndCountsAFixedSceneOnce) {
   write(dir / "bay/policy_shot/metrics.json",
         metrics(1.0, R"(["success", "success", "success", "success"])", "[95, 100, 85, 99]"));
   write(dir / "bay/policy_shot_time.json", R"({"wall_ms_per_episode": 55.5})");
+  write(dir / "bay/planner_free/metrics.json",
+        metrics(0.5, R"(["success", "timeout", "timeout", "success"])", "[90, 600, 600, 100]"));
+  write(dir / "bay/planner_free_time.json", R"({"wall_ms_per_episode": 20.0})");
   write(dir / "bay/oracle.log", "seed 1: found\nseed 2: no path (walled in)\nother line\n");
   write(dir / "scene/planner/metrics.json", metrics(1.0, R"(["success", "success"])", "[195, 195]"));
   write(dir / "scene/policy/metrics.json", metrics(1.0, R"(["success", "success"])", "[157, 157]"));
@@ -50,8 +53,15 @@ TEST(TiersTable, PairsTheEpisodesBothParkedAndCountsAFixedSceneOnce) {
   o.episodes = 4;
   o.checkpoint = "RUN";
   o.shot = true;
+  o.planner_free = "FREE";
+  o.planner_free_flags = "--mask-redirect";
   const std::string md = tiers_table_markdown(o);
-  EXPECT_NE(md.find("--episodes 4 --seed 1000 --checkpoint RUN --shot`"), std::string::npos) << md;
+  EXPECT_NE(md.find("--episodes 4 --seed 1000 --checkpoint RUN --planner-free FREE --planner-free-flags \"--mask-redirect\" --shot`"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("| bay | planner_free | 50 (50-100) | 0 (0-10) | 25 (0-50) | 12.3 | - | 150 | 20.0 ms (eval wall) |"),
+            std::string::npos)
+      << md;
   EXPECT_NE(md.find("| bay | planner | 75 (50-100) | 0 (0-10) | 25 (0-50) | 12.3 | - | 150 | 12.2 ms planning |"),
             std::string::npos)
       << md;
