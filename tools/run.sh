@@ -4,7 +4,8 @@
 # SUMO exports) and the paper's scene; evaluate the learned parker (the
 # shipped checkpoint models/guided_parker: the guided observation, imitation
 # of the route's tracker, then PPO) from the aisle lane of the default lot and
-# the planner-free parker (models/planner_free_longer) on bay_normal, and
+# the planner-free parker (models/planner_free_longer) on bay_normal, it and
+# the masked one on bay_complex, and the learned parker
 # on every tier beside the planner and the scripted driver; train a short
 # guided run so that learning is seen; drive the Hybrid A* planner; train
 # the pure policy (PPO, ego observation, the reverse curriculum); render
@@ -56,6 +57,12 @@ cd "$root"
 "$parkrl" eval --checkpoint models/planner_free_longer --scenario scenarios/bay_normal.yaml --episodes 50 --seed 1000 \
   --deterministic --shot-assist --out "$out/planner_free_shot" --images 0 --overwrite
 "$parkrl" render --from "$out/planner_free" --episodes 16 --colour gear --out "$out/figures_planner_free" --overwrite
+# 2f. The narrow bays (bay_complex) without and with HOPE's action mask from the rays
+#     (models/planner_free_masked_explore: the mask was on in its training).
+for run in planner_free_longer planner_free_masked_explore; do
+  "$parkrl" eval --checkpoint "models/$run" --scenario scenarios/bay_complex.yaml --episodes 50 --seed 1000 \
+    --deterministic --out "$out/${run}_bay_complex" --images 0 --overwrite
+done
 #     The same policy as an ONNX model, for runtimes outside parkrl (docs/python.md).
 onnx_line=$("$parkrl" export --checkpoint models/planner_free_longer --onnx "$out/planner_free.onnx")
 # 3. Training the pure policy (the run folder is replaced: the job is the same every time).
@@ -85,6 +92,8 @@ guided_short_success=$(percent "$(json_number "$out/guided_short_eval/metrics.js
 guided_success=$(percent "$(json_number "$out/guided/metrics.json" success_rate)")
 planner_free_success=$(percent "$(json_number "$out/planner_free/metrics.json" success_rate)")
 planner_free_shot_success=$(percent "$(json_number "$out/planner_free_shot/metrics.json" success_rate)")
+# rate_of RUN KEY: a rate of RUN's bay_complex evaluation, in %.
+rate_of() { percent "$(json_number "$out/${1}_bay_complex/metrics.json" "$2")"; }
 planner_free_steps=$(sed -n 's/^total_steps: \([0-9]*\).*/\1/p' models/planner_free/config.yaml)
 planner_free_longer_steps=$(sed -n 's/^total_steps: \([0-9]*\).*/\1/p' models/planner_free_longer/config.yaml)
 {
@@ -147,6 +156,12 @@ planner_free_longer_steps=$(sed -n 's/^total_steps: \([0-9]*\).*/\1/p' models/pl
   sed -n '3,$p' "$out/planner_free/metrics.md"
   echo
   echo "![planner-free montage](figures_planner_free/montage.png)"
+  echo
+  echo "On the narrow bays of bay_complex (50 held-out scenarios, seed 1000), which it was not trained on, it parks"
+  echo "$(rate_of planner_free_longer success_rate) % and collides in $(rate_of planner_free_longer collision_rate) %. With HOPE's action mask from the rays in the loop"
+  echo "(\`env.action_mask\`: the speed capped to what the car can brake from within the free travel its lidar senses,"
+  echo "a blocked command redirected to the nearest free arc; \`models/planner_free_masked_explore\`, trained on from it over"
+  echo "the bay tiers, the last run with wider exploration) it parks $(rate_of planner_free_masked_explore success_rate) % and collides in $(rate_of planner_free_masked_explore collision_rate) %; the rest time out."
   echo
   echo "As an ONNX model (\`parkrl export\`, its actions checked against OpenCV's ONNX runtime by the tests):"
   echo "\`${onnx_line#wrote $out/}\`."
