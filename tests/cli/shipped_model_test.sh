@@ -28,11 +28,11 @@ for tier in bay_normal parallel_normal; do
 done
 got=$(success_of models/planner_free_longer bay_normal)
 if [[ -z "$got" || "$got" -lt 85 ]]; then echo "FAIL planner-free model on bay_normal: ${got:-no result} % of 20"; fail=1; fi
-# The masked planner-free parker (models/planner_free_masked_explore: HOPE's action mask from the rays) parks at
+# The masked planner-free parker (models/planner_free_masked_explore_longer: HOPE's action mask from the rays) parks at
 # least 16 of those 20 (18 measured) and drives into nothing on 20 bay_complex scenarios (0 measured).
-got=$(success_of models/planner_free_masked_explore bay_normal)
+got=$(success_of models/planner_free_masked_explore_longer bay_normal)
 if [[ -z "$got" || "$got" -lt 80 ]]; then echo "FAIL masked planner-free model on bay_normal: ${got:-no result} % of 20"; fail=1; fi
-collisions=$("$parkrl" eval --checkpoint models/planner_free_masked_explore --scenario scenarios/bay_complex.yaml --episodes 20 \
+collisions=$("$parkrl" eval --checkpoint models/planner_free_masked_explore_longer --scenario scenarios/bay_complex.yaml --episodes 20 \
   --seed 77 --deterministic 2>&1 | sed -n 's/.*, collision \([0-9]*\)\..*/\1/p')
 if [[ "$collisions" != 0 ]]; then echo "FAIL masked planner-free model on bay_complex: ${collisions:-no result} % collisions"; fail=1; fi
 # The shipped run's network and env, untrained: its config without the imitation block, one PPO update.

@@ -106,8 +106,8 @@ TEST(VecEnvTest, AutoResetKeepsTheFinalObservation) {
 }
 
 // Runs 8 envs for 300 steps with seeded random actions; returns everything observed.
-std::vector<float> vec_trace(int threads) {
-  VecEnv vec(EnvConfig{}, sampler_for("scenarios/bay.yaml"), 8, 21, threads);
+std::vector<float> vec_trace(int threads, const EnvConfig& cfg = {}) {
+  VecEnv vec(cfg, sampler_for("scenarios/bay.yaml"), 8, 21, threads);
   vec.reset();
   const int n = vec.num_envs();
   std::vector<float> actions(n * vec.spec().action_size);
@@ -127,6 +127,18 @@ TEST(VecEnvTest, OneAndTwoThreadsGiveIdenticalResults) {
   const std::vector<float> two = vec_trace(2);
   ASSERT_EQ(one.size(), two.size());
   EXPECT_TRUE(one == two);
+  // With the action mask from the rays (its redirects included), as the masked parkers train.
+  EnvConfig masked;
+  masked.sensor = "lidar120";
+  masked.action_mask.enabled = true;
+  masked.action_mask.redirect = true;
+  const std::vector<float> masked_one = vec_trace(1, masked);
+  EXPECT_TRUE(masked_one == vec_trace(2, masked));
+  EXPECT_FALSE(masked_one == vec_trace(1, [&] {
+    EnvConfig unmasked = masked;
+    unmasked.action_mask.enabled = false;
+    return unmasked;
+  }()));  // the mask acts within these 300 random steps
 }
 
 TEST(VecEnvTest, RecordsFinishedEpisodes) {
