@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "core/geometry.h"
 
@@ -43,36 +44,26 @@ double min_clearance_m(const Scan& scan, const Pose2& at, double half_length_m, 
   return best;
 }
 
-}  // namespace
+// The clearance below which the footprint counts as blocked: the margin, or
+// the car's clearance now when that is already smaller. The same for every
+// arc of a decision, so computed once.
+double blocked_below_m(const Scan& scan, const VehicleParams& vehicle, const ActionMaskConfig& mask) {
+  return std::min(mask.margin_m, min_clearance_m(scan, {0.0, 0.0, 0.0}, 0.5 * vehicle.length_m, 0.5 * vehicle.width_m) - 1e-3);
+}
 
-double free_travel_m(const Scan& scan, const VehicleParams& vehicle, double steer_rad, double direction,
-                     const ActionMaskConfig& mask) {
+// free_travel_m with its threshold given and its horizon at most `horizon_m`.
+double travel_m(const Scan& scan, const VehicleParams& vehicle, const ActionMaskConfig& mask, double floor_m,
+                double steer_rad, double direction, double horizon_m) {
   const double half_length = 0.5 * vehicle.length_m, half_width = 0.5 * vehicle.width_m;
   const double k = std::tan(std::clamp(steer_rad, -vehicle.max_steer_rad, vehicle.max_steer_rad)) / vehicle.wheelbase_m;
   const double sign = direction >= 0.0 ? 1.0 : -1.0;
-  const double start = min_clearance_m(scan, {0.0, 0.0, 0.0}, half_length, half_width);
-  const double floor = std::min(mask.margin_m, start - 1e-3);
-  const int samples = static_cast<int>(std::ceil(mask.horizon_m / mask.step_m));
+  const int samples = static_cast<int>(std::ceil(horizon_m / mask.step_m));
   for (int i = 1; i <= samples; ++i) {
-    const double d = std::min(i * mask.step_m, mask.horizon_m);
-    if (min_clearance_m(scan, pose_along_arc(sign * d, k, vehicle.wheelbase_m), half_length, half_width) < floor)
+    const double d = std::min(i * mask.step_m, horizon_m);
+    if (min_clearance_m(scan, pose_along_arc(sign * d, k, vehicle.wheelbase_m), half_length, half_width) < floor_m)
       return (i - 1) * mask.step_m;
   }
-  return mask.horizon_m;
-}
-
-namespace {
-
-// The free travel of an arc for a command in `direction`, looked at as far
-// as `needed_m`: the commanded angle's arc and the actuator's current one's.
-double arc_travel_m(const Scan& scan, const VehicleParams& vehicle, const ActionMaskConfig& mask, double current_steer_rad,
-                    double steer_rad, double direction, double needed_m) {
-  ActionMaskConfig needed = mask;
-  needed.horizon_m = std::min(mask.horizon_m, needed_m);
-  double free = free_travel_m(scan, vehicle, steer_rad, direction, needed);
-  if (free > 0.0 && steer_rad != current_steer_rad)
-    free = std::min(free, free_travel_m(scan, vehicle, current_steer_rad, direction, needed));
-  return free;
+  return horizon_m;
 }
 
 // The speed the car can brake from within `free_m`, this decision's travel
@@ -85,32 +76,55 @@ double speed_cap_m_s(const ActionMaskConfig& mask, double free_m, double current
 
 }  // namespace
 
+double free_travel_m(const Scan& scan, const VehicleParams& vehicle, double steer_rad, double direction,
+                     const ActionMaskConfig& mask) {
+  return travel_m(scan, vehicle, mask, blocked_below_m(scan, vehicle, mask), steer_rad, direction, mask.horizon_m);
+}
+
 MaskedCommand masked_command(const Scan& scan, const VehicleParams& vehicle, const ActionMaskConfig& mask,
                              double current_steer_rad, double current_speed_m_s, double steer_rad, double speed_m_s,
                              double period_s) {
   MaskedCommand out{steer_rad, 0.0, false};
   if (speed_m_s == 0.0) return out;
+  const double floor = blocked_below_m(scan, vehicle, mask);
+  // The free travel of an arc looked at as far as `needed_m`: the lesser of
+  // its own and the actuator's current angle's (`current_m`, asked for only
+  // when it can matter).
+  auto arc_travel_m = [&](double arc_rad, double direction, double needed_m, auto&& current_m) {
+    const double horizon = std::min(mask.horizon_m, needed_m);
+    const double free = travel_m(scan, vehicle, mask, floor, arc_rad, direction, horizon);
+    return free > 0.0 && arc_rad != current_steer_rad ? std::min(free, current_m(horizon)) : free;
+  };
   const double direction = speed_m_s > 0.0 ? 1.0 : -1.0;
   const double drift_m = std::abs(current_speed_m_s) * period_s;
   // Only the travel that the commanded speed needs is looked at.
   const double needed_m = speed_m_s * speed_m_s / (2.0 * mask.brake_m_s2) + drift_m + mask.step_m;
-  const double free = arc_travel_m(scan, vehicle, mask, current_steer_rad, steer_rad, direction,
-                                   mask.redirect ? std::max(needed_m, mask.min_travel_m + mask.step_m) : needed_m);
+  const double free = arc_travel_m(steer_rad, direction,
+                                   mask.redirect ? std::max(needed_m, mask.min_travel_m + mask.step_m) : needed_m,
+                                   [&](double horizon) {
+                                     return travel_m(scan, vehicle, mask, floor, current_steer_rad, direction, horizon);
+                                   });
   if (!mask.redirect || free >= std::min(needed_m, mask.min_travel_m)) {
     out.speed_m_s = direction * std::min(std::abs(speed_m_s), speed_cap_m_s(mask, free, current_speed_m_s, period_s));
     return out;
   }
-  // Blocked: the nearest free arc, either gear.
+  // Blocked: the nearest free arc, either gear. The actuator's current arc
+  // is the same for every candidate of a gear: computed once per gear.
   const double slow = std::min(std::abs(speed_m_s), mask.redirect_speed_m_s);
   const double slow_needed_m = std::max(slow * slow / (2.0 * mask.brake_m_s2) + drift_m, mask.min_travel_m) + mask.step_m;
   double best_cost = std::numeric_limits<double>::infinity();
   for (const double gear : {direction, -direction}) {
+    std::optional<double> current_travel;
+    auto current_m = [&](double horizon) {
+      if (!current_travel) current_travel = travel_m(scan, vehicle, mask, floor, current_steer_rad, gear, horizon);
+      return *current_travel;
+    };
     for (int i = 0; i < mask.arcs; ++i) {
       const double share = mask.arcs == 1 ? 0.0 : -1.0 + 2.0 * i / (mask.arcs - 1);
       const double candidate_rad = share * vehicle.max_steer_rad;
       const double cost = std::abs(candidate_rad - steer_rad) / vehicle.max_steer_rad + (gear == direction ? 0.0 : 2.0);
       if (cost >= best_cost) continue;
-      const double travel = arc_travel_m(scan, vehicle, mask, current_steer_rad, candidate_rad, gear, slow_needed_m);
+      const double travel = arc_travel_m(candidate_rad, gear, slow_needed_m, current_m);
       if (travel < mask.min_travel_m) continue;
       const double cap = speed_cap_m_s(mask, travel, current_speed_m_s, period_s);
       if (cap <= 0.0) continue;
