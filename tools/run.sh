@@ -58,8 +58,8 @@ cd "$root"
   --deterministic --shot-assist --out "$out/planner_free_shot" --images 0 --overwrite
 "$parkrl" render --from "$out/planner_free" --episodes 16 --colour gear --out "$out/figures_planner_free" --overwrite
 # 2f. The narrow bays (bay_complex) without and with HOPE's action mask from the rays
-#     (models/planner_free_masked_explore_longer: the mask was on in its training).
-for run in planner_free_longer planner_free_masked_explore_longer; do
+#     (models/planner_free_masked_explore_wider: the mask was on in its training).
+for run in planner_free_longer planner_free_masked_explore_wider; do
   "$parkrl" eval --checkpoint "models/$run" --scenario scenarios/bay_complex.yaml --episodes 50 --seed 1000 \
     --deterministic --out "$out/${run}_bay_complex" --images 0 --overwrite
 done
@@ -160,8 +160,9 @@ planner_free_longer_steps=$(sed -n 's/^total_steps: \([0-9]*\).*/\1/p' models/pl
   echo "On the narrow bays of bay_complex (50 held-out scenarios, seed 1000), which it was not trained on, it parks"
   echo "$(rate_of planner_free_longer success_rate) % and collides in $(rate_of planner_free_longer collision_rate) %. With HOPE's action mask from the rays in the loop"
   echo "(\`env.action_mask\`: the speed capped to what the car can brake from within the free travel its lidar senses,"
-  echo "a blocked command redirected to the nearest free arc; \`models/planner_free_masked_explore_longer\`, trained on from it over"
-  echo "the bay tiers, the last two runs with wider exploration) it parks $(rate_of planner_free_masked_explore_longer success_rate) % and collides in $(rate_of planner_free_masked_explore_longer collision_rate) %; the rest time out."
+  echo "a blocked command redirected to the nearest free arc; \`models/planner_free_masked_explore_wider\`, trained on from it over"
+  echo "the bay tiers, the last five runs with wider exploration; \`tools/train_planner_free.sh\` runs the whole chain) it parks"
+  echo "$(rate_of planner_free_masked_explore_wider success_rate) % and collides in $(rate_of planner_free_masked_explore_wider collision_rate) %; the rest time out."
   echo
   echo "As an ONNX model (\`parkrl export\`, its actions checked against OpenCV's ONNX runtime by the tests):"
   echo "\`${onnx_line#wrote $out/}\`."

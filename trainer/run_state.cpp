@@ -11,6 +11,7 @@
 #include "core/error.h"
 #include "core/json_text.h"
 #include "core/stale_files.h"
+#include "scenario/vehicle_presets.h"
 #include "trainer/rl/rank_payload.h"
 
 namespace parkrl {
@@ -64,6 +65,13 @@ void recover_set_aside(const fs::path& run, std::ostream& console) {
       fs::remove_all(entry.path(), ignored);
     }
   }
+}
+
+// Two sensor presets give a network the same inputs.
+bool same_rays(const std::string& was_sensor, const std::string& sensor, const std::string& where) {
+  const RayLayout a = ray_layout_preset(was_sensor, where);
+  const RayLayout b = ray_layout_preset(sensor, where);
+  return a.rays == b.rays && a.max_range_m == b.max_range_m;
 }
 
 }  // namespace
@@ -167,7 +175,13 @@ Checkpoint load_warm_start(const TrainConfig& cfg) {
   same("algo", to_string(was.algo), to_string(cfg.algo));
   same("env.control", to_string(was.env.control), to_string(cfg.env.control));
   same("env.observation", to_string(was.env.observation), to_string(cfg.env.observation));
-  same("env.sensor", was.env.sensor, cfg.env.sensor);
+  // A sensor of other mount height, noise or dropout gives the network the
+  // same inputs (the same rays and range), so a run may start from a
+  // checkpoint trained with it: lidar120_low from lidar120, to see curbs.
+  if (was.env.sensor != cfg.env.sensor &&
+      (was.env.sensor.empty() || cfg.env.sensor.empty() || !same_rays(was.env.sensor, cfg.env.sensor, where))) {
+    same("env.sensor", was.env.sensor, cfg.env.sensor);
+  }
   same("env.steer_input", to_string(was.env.steer_input), to_string(cfg.env.steer_input));
   same("env.speed_input", to_string(was.env.speed_input), to_string(cfg.env.speed_input));
   return from;

@@ -1,6 +1,7 @@
 add_library(parkrl_cli_lib
   app.cpp
   flag_checks.cpp
+  tracker_flag.cpp
   atomic_dir.cpp
   generate_cmd.cpp
   bench_cmd.cpp

@@ -17,6 +17,7 @@
 #include "cli/commands.h"
 #include "cli/flag_checks.h"
 #include "cli/episode_caption.h"
+#include "cli/tracker_flag.h"
 #include "core/error.h"
 #include "plan/checked_generator.h"
 #include "env/held_out_seeds.h"
@@ -43,6 +44,7 @@ struct DriveConfig {
   int episodes = 10;
   int max_steps = 0;  // 0: the env's default
   int replan_every = 1;  // replan: decisions between fresh plans
+  std::string tracker;   // planner: its tracker's settings (cli/tracker_flag.h)
   uint64_t seed = 1;
   std::string out_dir;
   bool overwrite = false;
@@ -93,8 +95,9 @@ void write_drive_metrics(const StagedDir& out, const DriveConfig& cfg, const std
   write_text(out.path() / "metrics.json", metrics_to_json(m, summaries, ctx));
   write_text(out.path() / "metrics.md", metrics_to_markdown(m, ctx));
   if (controller.plans()) {
-    const nlohmann::ordered_json stats{{"format", "parkrl.planner_stats.v1"},
-                                       {"planning_time_ms_per_episode", 1e3 * planning_s / cfg.episodes}};
+    nlohmann::ordered_json stats{{"format", "parkrl.planner_stats.v1"},
+                                 {"planning_time_ms_per_episode", 1e3 * planning_s / cfg.episodes}};
+    if (!cfg.tracker.empty()) stats["tracker"] = cfg.tracker;  // the settings that differ from the defaults
     write_text(out.path() / "planner.json", stats.dump() + "\n");
   }
 }
@@ -107,12 +110,17 @@ void check_drive_flags(const DriveConfig& cfg) {
   if (cfg.mode != "rarlap" && cfg.mode != "full") {
     throw InputError("--mode: unknown mode '" + cfg.mode + "' (known: rarlap, full)");
   }
+  if (!cfg.tracker.empty()) {
+    if (cfg.controller != "planner") throw InputError("--tracker: only --controller planner drives the path tracker it sets");
+    parse_tracker_flag(cfg.tracker, TrackerConfig{});
+  }
 }
 
 int run_drive(const DriveConfig& cfg) {
   BuiltinControllerOptions options;  // planning: the env's default guide settings, as the full mode's
   options.replan_every = cfg.replan_every;
   options.seed = cfg.seed;
+  options.planner.tracker = parse_tracker_flag(cfg.tracker, options.planner.tracker);
   const std::unique_ptr<Controller> controller = make_builtin_controller(cfg.controller, options);
   const EnvConfig env_cfg = drive_env_config(cfg, *controller);
   auto sampler = std::make_shared<GeneratorSampler>(make_generator(load_scenario_spec(cfg.scenario_file)));
@@ -169,6 +177,7 @@ CommandRun add_drive_command(CLI::App& app) {
   app.add_option("--max-steps", cfg->max_steps, "decisions per episode before a timeout (0: the env's 300, 400 in rarlap mode)")
       ->capture_default_str();
   app.add_option("--replan-every", cfg->replan_every, "replan: decisions between fresh plans")->capture_default_str();
+  app.add_option("--tracker", cfg->tracker, "planner: its path tracker's settings, KEY=VALUE,... (" + tracker_flag_keys() + ")");
   app.add_option("--out", cfg->out_dir, "write episodes (JSON, CSV) and images here");
   app.add_flag("--overwrite", cfg->overwrite, "replace an existing --out folder");
   app.parse_complete_callback([cfg] { check_drive_flags(*cfg); });

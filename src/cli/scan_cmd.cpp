@@ -77,7 +77,7 @@ CommandRun add_scan_command(CLI::App& app) {
   auto cfg = std::make_shared<ScanConfig>();
   app.add_option("--scenario", cfg->scenario_file, "scenario spec (YAML)")->required();
   app.add_option("--seed", cfg->seed, "scenario seed")->capture_default_str();
-  app.add_option("--sensor", cfg->sensor, "sensor preset (rarlap, lidar64, lidar120) or YAML file");
+  app.add_option("--sensor", cfg->sensor, "sensor preset (rarlap, lidar64, lidar120, lidar120_low) or YAML file");
   app.add_option("--vehicle", cfg->vehicle, "vehicle preset (rarlap, passenger) or YAML file");
   app.add_option("--drive-steps", cfg->drive_steps, "physics steps to drive before scanning")->capture_default_str();
   app.add_option("--speed", cfg->speed_m_s, "target speed while driving (m/s)")->capture_default_str();

@@ -6,6 +6,7 @@
 #include <atomic>
 #include <csignal>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -35,6 +36,9 @@ struct TrainFlags {
   std::optional<int64_t> steps;
   std::optional<int> envs;
   std::optional<int> threads;
+  // A checkpoint folder to start from instead of the run file's init_from,
+  // so that a chain of runs can write every stage into one folder.
+  std::string init_from;
   std::string out_dir;
   bool resume = false;
   bool overwrite = false;
@@ -44,8 +48,8 @@ struct TrainFlags {
 // flag: the flags are checked here, before the run file is read.
 void check_train_flags(const TrainFlags& f) {
   if (f.resume) {
-    if (!f.reward.empty() || !f.algo.empty() || f.seed || f.envs) {
-      throw InputError("--reward, --algo, --seed and --envs cannot change on --resume");
+    if (!f.reward.empty() || !f.algo.empty() || f.seed || f.envs || !f.init_from.empty()) {
+      throw InputError("--reward, --algo, --seed, --envs and --init-from cannot change on --resume");
     }
     if (f.out_dir.empty()) throw InputError("--resume needs --out (the run folder to continue)");
   } else if (f.config_file.empty()) {
@@ -79,6 +83,8 @@ int run_train(const TrainFlags& f) {
     if (f.envs) extra += "\nenvs: " + std::to_string(*f.envs);
     if (f.threads) extra += "\nthreads: " + std::to_string(*f.threads);
     if (f.steps) extra += "\ntotal_steps: " + std::to_string(*f.steps);
+    // Absolute, because the run file's own init_from is read relative to it.
+    if (!f.init_from.empty()) extra += "\ninit_from: " + std::filesystem::absolute(f.init_from).lexically_normal().string();
     if (!extra.empty()) {
       // The overrides replace the file's top-level keys in the saved text.
       std::string merged;
@@ -86,7 +92,7 @@ int run_train(const TrainFlags& f) {
       std::string line;
       while (std::getline(lines, line)) {
         bool replaced = false;
-        for (const char* key : {"algo:", "reward:", "seed:", "envs:", "threads:", "total_steps:"}) {
+        for (const char* key : {"algo:", "reward:", "seed:", "envs:", "threads:", "total_steps:", "init_from:"}) {
           if (line.rfind(key, 0) == 0 && extra.find(std::string("\n") + key) != std::string::npos) replaced = true;
         }
         if (!replaced) merged += line + "\n";
@@ -136,6 +142,7 @@ CommandRun add_train_command(CLI::App& app) {
   app.add_option("--steps", f->steps, "env steps to train (overrides the config)");
   app.add_option("--envs", f->envs, "parallel environments (overrides the config)");
   app.add_option("--threads", f->threads, "environment threads, 0 = one per core (overrides the config)");
+  app.add_option("--init-from", f->init_from, "checkpoint folder to start from (overrides the config's init_from)");
   app.add_option("--out", f->out_dir, "run folder (default runs/<name>)");
   app.add_flag("--resume", f->resume, "continue the run folder from its checkpoint");
   app.add_flag("--overwrite", f->overwrite, "replace an existing run folder");

@@ -70,7 +70,7 @@ const char* builtin_controller_names() { return "scripted, planner, guide, repla
 
 std::unique_ptr<Controller> make_builtin_controller(const std::string& name, const BuiltinControllerOptions& options) {
   if (name == "scripted") return std::make_unique<ScriptedDriver>();
-  if (name == "planner") return std::make_unique<PlannerDriver>();
+  if (name == "planner") return std::make_unique<PlannerDriver>(options.planner);
   if (name == "guide") return std::make_unique<GuideTracker>();
   if (name == "replan" || name == "standstill") {
     return std::make_unique<TeacherLabels>(ReplanTeacherConfig{options.planning, options.replan_every, name == "standstill"});

@@ -12,6 +12,7 @@
 
 #include "env/controller.h"
 #include "env/env_config.h"
+#include "env/planner_driver.h"
 
 namespace parkrl {
 
@@ -22,6 +23,7 @@ struct BuiltinControllerOptions {
   GuideConfig planning;   // the replan teacher's clearances and budget (the env's guide settings)
   int replan_every = 1;   // replan: decisions between fresh plans
   uint64_t seed = 1;      // random: the action stream
+  PlannerDriverConfig planner = planner_driver_config();  // planner: its search, tracker and replans
 };
 
 // InputError naming --controller for an unknown name.

@@ -19,6 +19,14 @@ std::string describe_plan(const PlanResult& p, double planning_time_s, int repla
 PlannerDriverConfig planner_driver_config() {
   PlannerDriverConfig c;
   c.planner.max_time_s = std::numeric_limits<double>::infinity();
+  // The tuned tracker (docs/tiers/tracker_sweep.md): the fastest cruising
+  // and braking of the sweep that parked as often as the tracker's defaults
+  // on every tier of the tuning seed, so that the planner row is not slow for
+  // want of tuning. The guide's and the shot's trackers keep the defaults
+  // (the shipped parkers learnt with them).
+  c.tracker.cruise_forward_m_s = 2.0;
+  c.tracker.cruise_reverse_m_s = 1.5;
+  c.tracker.decel_m_s2 = 1.2;
   return c;
 }
 

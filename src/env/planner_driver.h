@@ -19,7 +19,7 @@ namespace parkrl {
 using PlannerDriverConfig = RoutePlannerConfig;
 // The planner row's: `parkrl plan`'s search bounded by its expansion count
 // alone (no wall clock, so that a seed drives the same episodes at any load
-// and any --jobs), no fallback, the default tracker, 3 replans.
+// and any --jobs), no fallback, the tuned tracker, 3 replans.
 PlannerDriverConfig planner_driver_config();
 
 // One line on an episode's planning: the last plan (found or why not, its

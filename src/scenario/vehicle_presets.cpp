@@ -62,11 +62,16 @@ constexpr VehicleEntry kVehicles[] = {{"rarlap", rarlap_car}, {"passenger", pass
 // Lidar rings: 10 m like HOPE's 120-ray lidar (docs/peers.md).
 RayLayout lidar64() { return ring_layout("lidar64", 64, 10.0, 0.5); }
 RayLayout lidar120() { return ring_layout("lidar120", 120, 10.0, 0.5); }
+// The same ring mounted below the curbs (sim_config.h: 0.15 m), as a
+// bumper-level scanner would be: it sees everything lidar120 sees (every
+// other static stands from the ground up) and the curbs too, so that the
+// action mask, which reads only the rays, can stop the car short of them.
+RayLayout lidar120_low() { return ring_layout("lidar120_low", 120, 10.0, 0.1); }
 struct SensorEntry {
   const char* name;
   RayLayout (*make)();
 };
-constexpr SensorEntry kSensors[] = {{"rarlap", rarlap_rays}, {"lidar64", lidar64}, {"lidar120", lidar120}};
+constexpr SensorEntry kSensors[] = {{"rarlap", rarlap_rays}, {"lidar64", lidar64}, {"lidar120", lidar120}, {"lidar120_low", lidar120_low}};
 
 template <typename Entries>
 std::string known_names(const Entries& entries) {

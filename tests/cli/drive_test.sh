@@ -34,6 +34,21 @@ if [[ $code -ne 2 || "$err" != "$want" ]]; then echo "FAIL exists: exit $code, g
 if [[ $(stat -c %Y "$tmp/d/episode_000.json") != "$before" || ! -e "$tmp/d/episode_001.json" ]]; then
   echo "FAIL exists: the saved folder was touched"; fail=1
 fi
+# --tracker sets the planner's tracker: faster cruising and braking park the
+# same two bay_easy episodes in fewer decisions, and planner.json says so.
+steps_of() { sed -n 's/.* successes ([0-9]* %), \([0-9.]*\) steps per episode$/\1/p'; }
+slow=$("$parkrl" drive --controller planner --scenario scenarios/bay_easy.yaml --episodes 2 | steps_of)
+fast_out=$("$parkrl" drive --controller planner --scenario scenarios/bay_easy.yaml --episodes 2 \
+  --tracker cruise_forward_m_s=2.5,decel_m_s2=2.0,final_approach_m_s=1.0 --out "$tmp/fast")
+fast=$(steps_of <<<"$fast_out")
+if ! grep -q '2/2 successes' <<<"$fast_out" || ! awk -v f="$fast" -v s="$slow" 'BEGIN { exit !(f > 0 && f < s) }' ||
+   ! grep -q '"tracker":"cruise_forward_m_s=2.5,decel_m_s2=2.0,final_approach_m_s=1.0"' "$tmp/fast/planner.json"; then
+  echo "FAIL tracker: $slow steps by default, $fast with it: $fast_out"; fail=1
+fi
+expect_error tracker_scripted "parkrl: error: --tracker: only --controller planner drives the path tracker it sets" \
+  drive --tracker decel_m_s2=1
+expect_error tracker_bound "parkrl: error: --tracker: decel_m_s2 must be a number in [0.1, 2.5], found '9'" \
+  drive --controller planner --tracker decel_m_s2=9
 # The tiers table from drive outputs laid out as tools/benchmark_tiers.sh lays them.
 for c in scripted planner; do
   "$parkrl" drive --controller "$c" --scenario scenarios/bay_easy.yaml --episodes 2 --out "$tmp/tiers/bay_easy/$c" >/dev/null

@@ -124,7 +124,7 @@ TEST(CliFlagsTest, ChecksRunAtParseBeforeAnyFileIsRead) {
   EXPECT_EQ(parse_error({"bench", "nope"}),
             "bench: unknown benchmark 'nope' (known: generate, sim, env, train, plan, clone, decide)");
   EXPECT_EQ(parse_error({"train", "--resume", "--out", "r", "--seed", "3"}),
-            "--reward, --algo, --seed and --envs cannot change on --resume");
+            "--reward, --algo, --seed, --envs and --init-from cannot change on --resume");
 }
 
 }  // namespace

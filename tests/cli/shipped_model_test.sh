@@ -7,8 +7,8 @@
 # imitation) parks fewer than 4: the network, not the route alone, parks.
 # The planner-free parker (models/planner_free_longer) parks at least 17 of
 # those 20 bay_normal scenarios (20 measured) without a planner, the masked
-# one at least 16, and it collides with nothing on bay_complex. A checkpoint whose
-# weights were cut short is a one-line error.
+# one at least 18, and at least 16 of 20 bay_complex ones without a
+# collision. A checkpoint whose weights were cut short is a one-line error.
 . "$(dirname "${BASH_SOURCE[0]}")/common.sh" "$@"
 cd "$src"
 out=$("$parkrl" eval --checkpoint models/guided_parker --scenario scenarios/bay_easy.yaml --episodes 3 --seed 1000 \
@@ -28,13 +28,17 @@ for tier in bay_normal parallel_normal; do
 done
 got=$(success_of models/planner_free_longer bay_normal)
 if [[ -z "$got" || "$got" -lt 85 ]]; then echo "FAIL planner-free model on bay_normal: ${got:-no result} % of 20"; fail=1; fi
-# The masked planner-free parker (models/planner_free_masked_explore_longer: HOPE's action mask from the rays) parks at
-# least 16 of those 20 (18 measured) and drives into nothing on 20 bay_complex scenarios (0 measured).
-got=$(success_of models/planner_free_masked_explore_longer bay_normal)
-if [[ -z "$got" || "$got" -lt 80 ]]; then echo "FAIL masked planner-free model on bay_normal: ${got:-no result} % of 20"; fail=1; fi
-collisions=$("$parkrl" eval --checkpoint models/planner_free_masked_explore_longer --scenario scenarios/bay_complex.yaml --episodes 20 \
-  --seed 77 --deterministic 2>&1 | sed -n 's/.*, collision \([0-9]*\)\..*/\1/p')
-if [[ "$collisions" != 0 ]]; then echo "FAIL masked planner-free model on bay_complex: ${collisions:-no result} % collisions"; fail=1; fi
+# The masked planner-free parker (models/planner_free_masked_explore_wider: HOPE's action mask from the rays) parks at
+# least 18 of those 20 (20 measured), and at least 16 of 20 bay_complex scenarios (19 measured) driving into nothing.
+got=$(success_of models/planner_free_masked_explore_wider bay_normal)
+if [[ -z "$got" || "$got" -lt 90 ]]; then echo "FAIL masked planner-free model on bay_normal: ${got:-no result} % of 20"; fail=1; fi
+line=$("$parkrl" eval --checkpoint models/planner_free_masked_explore_wider --scenario scenarios/bay_complex.yaml --episodes 20 \
+  --seed 77 --deterministic 2>&1)
+got=$(sed -n 's/.*deterministic actions[^)]*): success \([0-9]*\)\..*/\1/p' <<<"$line")
+collisions=$(sed -n 's/.*, collision \([0-9]*\)\..*/\1/p' <<<"$line")
+if [[ -z "$got" || "$got" -lt 80 || "$collisions" != 0 ]]; then
+  echo "FAIL masked planner-free model on bay_complex: ${got:-no result} % parked, ${collisions:-no result} % collisions"; fail=1
+fi
 # The shipped run's network and env, untrained: its config without the imitation block, one PPO update.
 sed -e '/^imitation:/,/^[a-z]/{/^imitation:/d;/^ /d}' -e 's|^curriculum: .*|scenario: '"$src"'/scenarios/bay_normal.yaml|' \
   -e 's/^envs: .*/envs: 2/' -e 's/^total_steps: .*/total_steps: 1/' -e 's/^checkpoint_every_steps: .*/checkpoint_every_steps: 1/' \

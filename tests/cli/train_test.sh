@@ -34,7 +34,7 @@ if ! "$parkrl" eval --help | grep -q -- '--episodes INT=100'; then echo "FAIL he
 # On --resume the thread count may change (speed only); the seed may not.
 err=$("$parkrl" train --resume --out "$tmp/run" --seed 7 2>&1 >/dev/null)
 code=$?
-want="parkrl: error: --reward, --algo, --seed and --envs cannot change on --resume"
+want="parkrl: error: --reward, --algo, --seed, --envs and --init-from cannot change on --resume"
 if [[ $code -ne 2 || "$err" != "$want" ]]; then echo "FAIL resume --seed: exit $code, got '$err'"; fail=1; fi
 # One TensorBoard file however often the run resumes (TensorBoard would plot each file as a run of its own).
 events=$(ls "$tmp/run" | grep -c '^events.out.tfevents')

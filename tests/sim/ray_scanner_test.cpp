@@ -85,6 +85,44 @@ TEST(RayScannerTest, TheNearestOfTwoBoxesWinsAndCurbsPassBelowTheRays) {
   EXPECT_EQ(scan.hit_static[2], -1);
 }
 
+// lidar120_low is lidar120 below the curbs: a curb on a ray is a hit for
+// it only, a parked car the same hit for both.
+TEST(RayScannerTest, TheLowRingSeesCurbsAndWhatTheHighRingSees) {
+  const VehicleParams car = vehicle_preset("passenger", "test");
+  const RayLayout high = ray_layout_preset("lidar120", "test");
+  const RayLayout low = ray_layout_preset("lidar120_low", "test");
+  ASSERT_EQ(high.rays, low.rays);
+  Scenario sc = test::empty_scene();
+  StaticBox curb = box_on_ray(high.rays[0], 2.0);
+  curb.kind = StaticKind::kCurb;
+  sc.statics.push_back(curb);
+  StaticBox parked = box_on_ray(high.rays[30], 3.0);
+  parked.kind = StaticKind::kParkedCar;
+  sc.statics.push_back(parked);
+  World world(sc, car);
+  world.reset(kCarPose);
+  RayScanner high_scanner(high), low_scanner(low);
+  Scan h, l;
+  high_scanner.scan(world, &h);
+  low_scanner.scan(world, &l);
+  EXPECT_EQ(h.hit_static[0], -1);
+  EXPECT_EQ(h.range_m[0], h.max_range_m);
+  EXPECT_EQ(l.hit_static[0], 0);
+  EXPECT_NEAR(l.range_m[0], 2.0, 1e-9);
+  EXPECT_NEAR(h.range_m[30], 3.0, 1e-9);
+  EXPECT_NEAR(l.range_m[30], 3.0, 1e-9);
+  int curb_rays = 0;
+  for (size_t i = 0; i < low.rays.size(); ++i) {
+    if (h.hit_static[i] == 1) {  // the parked car: the same hit for both
+      EXPECT_EQ(l.hit_static[i], 1) << "ray " << i;
+      EXPECT_NEAR(l.range_m[i], h.range_m[i], 1e-9) << "ray " << i;
+    }
+    EXPECT_NE(h.hit_static[i], 0) << "ray " << i << ": the high ring saw the curb";
+    if (l.hit_static[i] == 0) ++curb_rays;
+  }
+  EXPECT_GT(curb_rays, 1);  // the curb spans several rays of the low ring
+}
+
 TEST(RayScannerTest, NoiseAndDropoutAreSeeded) {
   const VehicleParams car = vehicle_preset("passenger", "test");
   RayLayout layout = ray_layout_preset("lidar64", "test");

@@ -53,6 +53,15 @@ std::vector<uint8_t> weights_of(const fs::path& dir, const std::string& name) {
   return load_checkpoint(dir).tensors.at(name).bytes;
 }
 
+// Trains the run file `text` (read as if it were scenarios/runs/tiny.yaml) into `out`, replacing it.
+TrainResult train_text(const std::string& text, const fs::path& out) {
+  TrainOptions opt;
+  opt.out_dir = out;
+  opt.overwrite = true;
+  opt.config_text = text;
+  return train(parse_train_config(text, test::source_path("scenarios/runs/tiny.yaml")), opt);
+}
+
 // A run folder path of this process's own, so that parallel ctest runs do not
 // share it (the same name is the same folder within a test).
 fs::path temp(const std::string& name) {
@@ -114,13 +123,7 @@ TEST(TrainTest, BadInputFoundLateLeavesNoFolderAndLosesNone) {
                            "\nenv: {control: full, observation: ego, max_steps: 50}"
                            "\nppo: {buffer_size: 64, minibatch_size: 32, epochs: 1, hidden_units: 16}"
                            "\nenvs: 4\nthreads: 1\ntotal_steps: 128\n";
-  auto far_run = [&](const fs::path& out) {
-    TrainOptions opt;
-    opt.out_dir = out;
-    opt.overwrite = true;
-    opt.config_text = text;
-    train(parse_train_config(text, test::source_path("scenarios/runs/tiny.yaml")), opt);
-  };
+  auto far_run = [&](const fs::path& out) { train_text(text, out); };
   const fs::path fresh = temp("late_fresh");
   fs::remove_all(fresh);
   const std::string why = test::message_of([&] { far_run(fresh); });
@@ -225,11 +228,7 @@ TEST(TrainTest, AWarmStartBeginsFromTheCheckpointsWeights) {
   auto warm_run = [&](const std::string& init_dir, const fs::path& out) {
     std::string text = tiny_run_yaml("ppo") + "init_from: " + init_dir + "\nimitation: {critic_warmup_steps: 100000}\n";
     text.replace(text.find("seed: 3"), 7, "seed: 4");
-    TrainOptions opt;
-    opt.out_dir = out;
-    opt.overwrite = true;
-    opt.config_text = text;
-    return train(parse_train_config(text, test::source_path("scenarios/runs/tiny.yaml")), opt);
+    return train_text(text, out);
   };
   const fs::path warm = temp("warm");
   EXPECT_EQ(warm_run(from.string(), warm).steps, 512);
@@ -255,6 +254,29 @@ TEST(TrainTest, AWarmStartBeginsFromTheCheckpointsWeights) {
   EXPECT_FALSE(fs::exists(refused));
 }
 
+// A warm start may change the sensor's mount height (the network's inputs
+// stay the same rays and range), not its rays.
+TEST(TrainTest, WarmStartKeepsTheRaysNotTheMountHeight) {
+  auto sensor_run = [](const std::string& sensor, const std::string& init_dir, const fs::path& out) {
+    const std::string text = "name: tiny\nalgo: ppo\nscenario: " + test::source_path("scenarios/bay_easy.yaml") +
+                             "\nenv: {control: full, observation: ego, sensor: " + sensor + ", max_steps: 50}" +
+                             "\nppo: {buffer_size: 64, minibatch_size: 32, epochs: 1, hidden_units: 16}" +
+                             "\nenvs: 2\nthreads: 1\ntotal_steps: 64\n" +
+                             (init_dir.empty() ? "" : "init_from: " + init_dir + "\n");
+    return train_text(text, out);
+  };
+  const fs::path from = temp("sensor_from");
+  sensor_run("lidar120", "", from);
+  const fs::path low = temp("sensor_low");
+  EXPECT_EQ(sensor_run("lidar120_low", from.string(), low).steps, 64);
+  const fs::path other = temp("sensor_other");
+  fs::remove_all(other);
+  EXPECT_EQ(test::message_of([&] { sensor_run("lidar64", from.string(), other); }),
+            (from / "checkpoint" / "state.json").string() +
+                ": init_from's env.sensor 'lidar120' differs from this run's 'lidar64'");
+  EXPECT_FALSE(fs::exists(other));
+}
+
 TEST(TrainConfigTest, ErrorsNameTheFileLineAndKey) {
   EXPECT_EQ(test::message_of([] { parse_train_config("name: x\nalgo: dqn\nscenario: a.yaml\n", "run.yaml"); }),
             "run.yaml:2: key 'algo': must be one of ppo, sac, found 'dqn'");
@@ -276,7 +298,7 @@ TEST(TrainConfigTest, ErrorsNameTheFileLineAndKey) {
             "run.yaml:2: key 'ppo.init': must be one of cleanrl, mlagents, found 'xavier'");
   // Env keys that only the env's construction checked before, located here.
   EXPECT_EQ(test::message_of([] { parse_train_config("scenario: a.yaml\nenv:\n  sensor: sonar\n", "run.yaml"); }),
-            "run.yaml:3: key 'env.sensor': unknown preset 'sonar' (known: rarlap, lidar64, lidar120)");
+            "run.yaml:3: key 'env.sensor': unknown preset 'sonar' (known: rarlap, lidar64, lidar120, lidar120_low)");
   EXPECT_EQ(test::message_of([] { parse_train_config("scenario: a.yaml\nenv: {vehicle: truck}\n", "run.yaml"); }),
             "run.yaml:2: key 'env.vehicle': unknown preset 'truck' (known: rarlap, passenger)");
   EXPECT_EQ(test::message_of([] { parse_train_config("scenario: a.yaml\nenv: {control_period_s: 0.105}\n", "run.yaml"); }),

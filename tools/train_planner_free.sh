@@ -1,0 +1,100 @@
+#!/usr/bin/env bash
+# The shipped planner-free parker from nothing, by one command: the chain of
+# run files that made models/planner_free ... models/planner_free_masked_*
+# (docs/planner_free_parker.md, "Training it by one command"), each stage
+# started from the one before it in the same folder, then the last stage's
+# checkpoint measured on the bay tiers (held-out seed, strict criterion,
+# deterministic actions).
+#   tools/train_planner_free.sh [--out runs/planner_free_chain] [--from STAGE] [--to STAGE]
+#                               [--steps N] [--episodes 100] [--seed 1000] [--overwrite]
+# --from STAGE starts the chain there, from the shipped checkpoint of the
+# stage before it (models/); --steps N trains every stage for N env steps
+# (a quick check of the chain, not the shipped parker). The seeds are the run
+# files', so a run gives the same bytes as another with the same flags.
+# Writes OUT/<stage>/ (a run folder each) and OUT/summary.md.
+set -euo pipefail
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+out="$root/runs/planner_free_chain" from="" to="" steps="" episodes=100 seed=1000 overwrite=0
+while (($#)); do
+  case $1 in
+    --out) out=$2; shift 2 ;;
+    --from) from=$2; shift 2 ;;
+    --to) to=$2; shift 2 ;;
+    --steps) steps=$2; shift 2 ;;
+    --episodes) episodes=$2; shift 2 ;;
+    --seed) seed=$2; shift 2 ;;
+    --overwrite) overwrite=1; shift ;;
+    *) echo "train_planner_free: unknown option $1" >&2; exit 2 ;;
+  esac
+done
+# Each stage: the checkpoint folder it writes (its name under models/) and
+# the run file that trains it (scenarios/runs/).
+stages=(planner_free planner_free_longer planner_free_masked planner_free_masked_longer
+  planner_free_masked_explore planner_free_masked_explore_longer planner_free_masked_explore_more
+  planner_free_masked_explore_wide planner_free_masked_explore_wider)
+declare -A run_file=([planner_free]=planner_free_ppo)
+tiers=(bay_easy bay bay_normal bay_complex)
+index_of() {
+  local i
+  for i in "${!stages[@]}"; do [[ ${stages[$i]} == "$1" ]] && { echo "$i"; return; }; done
+  echo "train_planner_free: unknown stage '$1' (stages: ${stages[*]})" >&2
+  exit 2
+}
+first=0 last=$((${#stages[@]} - 1))
+[[ -n $from ]] && first=$(index_of "$from")
+[[ -n $to ]] && last=$(index_of "$to")
+if ((first > last)); then echo "train_planner_free: --from $from comes after --to $to" >&2; exit 2; fi
+if [[ -n $steps && ! $steps =~ ^[1-9][0-9]*$ ]]; then echo "train_planner_free: --steps: not a positive whole number: '$steps'" >&2; exit 2; fi
+if [[ -e $out && $overwrite == 0 ]]; then echo "train_planner_free: $out exists (--overwrite replaces it)" >&2; exit 2; fi
+
+. "$root/tools/parkrl_binary.sh"
+rm -rf "$out"
+mkdir -p "$out"
+summary="$out/summary.md"
+{
+  echo "# The planner-free parker's training chain"
+  echo
+  echo "\`tools/train_planner_free.sh$([[ -n $from ]] && echo " --from $from")$([[ -n $to ]] && echo " --to $to")$([[ -n $steps ]] && echo " --steps $steps")\`, $(date -u +%Y-%m-%d)."
+  echo
+  echo "| stage | run file | starts from | env steps | wall time (min) | training success, last window |"
+  echo "|---|---|---|---|---|---|"
+} >"$summary"
+previous=""
+((first > 0)) && previous="$root/models/${stages[$((first - 1))]}"
+for ((i = first; i <= last; i++)); do
+  stage=${stages[$i]}
+  file="scenarios/runs/${run_file[$stage]:-$stage}.yaml"
+  args=(train --config "$file" --out "$out/$stage")
+  [[ -n $previous ]] && args+=(--init-from "$previous")
+  [[ -n $steps ]] && args+=(--steps "$steps")
+  echo "train_planner_free: stage $((i + 1)) of ${#stages[@]}: $stage ($file)" >&2
+  "$PARKRL" "${args[@]}" >"$out/$stage.log"
+  tail -1 "$out/$stage.log" >&2
+  # progress.csv: step, wall_s, ..., success_rate (column 6).
+  awk -F, -v stage="$stage" -v file="$file" -v from="${previous#"$root"/}" 'END {
+    printf "| %s | `%s` | %s | %d | %.1f | %.2f |\n", stage, file, from == "" ? "imitation" : "`" from "`", $1, $2 / 60, $6
+  }' "$out/$stage/progress.csv" >>"$summary"
+  previous="$out/$stage"
+done
+
+if ((episodes > 0)); then
+  {
+    echo
+    echo "\`${previous#"$root"/}\` on the bay tiers: $episodes held-out episodes (seed $seed), deterministic, strict criterion."
+    echo
+    echo "| tier | parked % | collisions % | out of bounds % | timeouts % |"
+    echo "|---|---|---|---|---|"
+  } >>"$summary"
+  for t in "${tiers[@]}"; do
+    "$PARKRL" eval --checkpoint "$previous" --scenario "scenarios/$t.yaml" --episodes "$episodes" --seed "$seed" \
+      --deterministic --images 0 --out "$out/eval/$t" >"$out/eval_$t.log"
+    python3 - "$out/eval/$t/metrics.json" "$t" >>"$summary" <<'EOF'
+import json, sys
+m = json.load(open(sys.argv[1]))
+rates = [100 * m[k] for k in ("success_rate", "collision_rate", "out_of_bounds_rate", "timeout_rate")]
+print("| %s | %.0f | %.0f | %.0f | %.0f |" % (sys.argv[2], *rates))
+EOF
+  done
+fi
+echo "train_planner_free: $summary" >&2
+cat "$summary"
