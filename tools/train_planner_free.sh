@@ -45,9 +45,24 @@ first=0 last=$((${#stages[@]} - 1))
 [[ -n $to ]] && last=$(index_of "$to")
 if ((first > last)); then echo "train_planner_free: --from $from comes after --to $to" >&2; exit 2; fi
 if [[ -n $steps && ! $steps =~ ^[1-9][0-9]*$ ]]; then echo "train_planner_free: --steps: not a positive whole number: '$steps'" >&2; exit 2; fi
+if [[ ! $episodes =~ ^[0-9]+$ ]] || ((episodes > 10000)); then
+  echo "train_planner_free: --episodes must be a whole number in [0, 10000], found '$episodes'" >&2; exit 2
+fi
+if [[ ! $seed =~ ^[0-9]+$ ]]; then echo "train_planner_free: --seed: not a whole number: '$seed'" >&2; exit 2; fi
 if [[ -e $out && $overwrite == 0 ]]; then echo "train_planner_free: $out exists (--overwrite replaces it)" >&2; exit 2; fi
 
 . "$root/tools/parkrl_binary.sh"
+# parkrl ARGS... with its output in log $1; a failure ends the chain with
+# parkrl's own error line and exit status.
+run_logged() {
+  local log=$1 code=0
+  shift
+  "$PARKRL" "$@" >"$log" 2>&1 || code=$?
+  if ((code != 0)); then
+    echo "train_planner_free: $(grep -m1 'error' "$log" || tail -1 "$log") (log: $log)" >&2
+    exit "$code"
+  fi
+}
 rm -rf "$out"
 mkdir -p "$out"
 summary="$out/summary.md"
@@ -68,7 +83,7 @@ for ((i = first; i <= last; i++)); do
   [[ -n $previous ]] && args+=(--init-from "$previous")
   [[ -n $steps ]] && args+=(--steps "$steps")
   echo "train_planner_free: stage $((i + 1)) of ${#stages[@]}: $stage ($file)" >&2
-  "$PARKRL" "${args[@]}" >"$out/$stage.log"
+  run_logged "$out/$stage.log" "${args[@]}"
   tail -1 "$out/$stage.log" >&2
   # progress.csv: step, wall_s, ..., success_rate (column 6).
   awk -F, -v stage="$stage" -v file="$file" -v from="${previous#"$root"/}" 'END {
@@ -86,8 +101,8 @@ if ((episodes > 0)); then
     echo "|---|---|---|---|---|"
   } >>"$summary"
   for t in "${tiers[@]}"; do
-    "$PARKRL" eval --checkpoint "$previous" --scenario "scenarios/$t.yaml" --episodes "$episodes" --seed "$seed" \
-      --deterministic --images 0 --out "$out/eval/$t" >"$out/eval_$t.log"
+    run_logged "$out/eval_$t.log" eval --checkpoint "$previous" --scenario "scenarios/$t.yaml" --episodes "$episodes" \
+      --seed "$seed" --deterministic --images 0 --out "$out/eval/$t"
     python3 - "$out/eval/$t/metrics.json" "$t" >>"$summary" <<'EOF'
 import json, sys
 m = json.load(open(sys.argv[1]))

@@ -38,6 +38,13 @@ chain_error "unknown stage 'planner_free_nope' (stages: planner_free planner_fre
 chain_error "--from planner_free_masked comes after --to planner_free_longer" --out "$tmp/c" --from planner_free_masked --to planner_free_longer
 chain_error "--steps: not a positive whole number: '0'" --out "$tmp/c" --steps 0
 chain_error "$tmp/a exists (--overwrite replaces it)" --out "$tmp/a"
+chain_error "--episodes must be a whole number in [0, 10000], found '20000'" --out "$tmp/c" --episodes 20000
+# A stage that parkrl refuses ends the chain with parkrl's line and status.
+chain --out "$tmp/d" --from planner_free_masked_explore_wider --steps 99999999999999 >/dev/null
+code=$?
+last=$(tail -1 "$tmp/chain.err")
+want="train_planner_free: parkrl: error: --steps must be in [1, 1000000000000], found 99999999999999 (log: $tmp/d/planner_free_masked_explore_wider.log)"
+if [[ $code -ne 2 || "$last" != "$want" ]]; then echo "FAIL chain stage refused: exit $code, '$last'"; fail=1; fi
 if [[ -e $tmp/c ]]; then echo "FAIL chain errors: output left"; fail=1; fi
 expect_error init_from_resume "parkrl: error: --reward, --algo, --seed, --envs and --init-from cannot change on --resume" \
   train --resume --init-from models/planner_free
