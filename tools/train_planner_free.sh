@@ -85,10 +85,13 @@ for ((i = first; i <= last; i++)); do
   echo "train_planner_free: stage $((i + 1)) of ${#stages[@]}: $stage ($file)" >&2
   run_logged "$out/$stage.log" "${args[@]}"
   tail -1 "$out/$stage.log" >&2
-  # progress.csv: step, wall_s, ..., success_rate (column 6).
-  awk -F, -v stage="$stage" -v file="$file" -v from="${previous#"$root"/}" 'END {
-    printf "| %s | `%s` | %s | %d | %.1f | %.2f |\n", stage, file, from == "" ? "imitation" : "`" from "`", $1, $2 / 60, $6
-  }' "$out/$stage/progress.csv" >>"$summary"
+  # progress.csv's last row, its columns found by the header's names.
+  awk -F, -v stage="$stage" -v file="$file" -v from="${previous#"$root"/}" '
+    NR == 1 { for (i = 1; i <= NF; ++i) col[$i] = i; next }
+    END {
+      printf "| %s | `%s` | %s | %d | %.1f | %.2f |\n", stage, file, from == "" ? "imitation" : "`" from "`",
+        $col["step"], $col["wall_s"] / 60, $col["success_rate"]
+    }' "$out/$stage/progress.csv" >>"$summary"
   previous="$out/$stage"
 done
 
