@@ -45,10 +45,12 @@ add_executable(parkrl_tests
   plan/footprint_checker_test.cpp
   plan/hybrid_astar_test.cpp
   plan/route_planner_test.cpp
+  plan/path_start_test.cpp
   plan/path_tracker_test.cpp
   env/planner_driver_test.cpp
   env/route_guide_test.cpp
   env/replan_teacher_test.cpp
+  env/slot_observation_test.cpp
   trainer/imitation_test.cpp
   trainer/rl/rank_payload_test.cpp
   trainer/io/progress_log_test.cpp

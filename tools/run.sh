@@ -5,9 +5,11 @@
 # shipped checkpoint models/guided_parker: the guided observation, imitation
 # of the route's tracker, then PPO) from the aisle lane of the default lot and
 # the planner-free parker (models/planner_free_longer) on bay_normal, it and
-# the masked one on bay_complex, and the learned parker
-# on every tier beside the planner and the scripted driver; train a short
-# guided run so that learning is seen; drive the Hybrid A* planner; train
+# the masked one (models/planner_free_masked_open_longer) on bay_complex, the
+# masked one on angled and on a SUMO lot no run trains on, and the learned
+# parker on every tier beside the planner and the scripted driver; train a
+# short guided run and a short planner-free run so that learning is seen;
+# drive the Hybrid A* planner; train
 # the pure policy (PPO, ego observation, the reverse curriculum); render
 # montages, overlays, animations and learning curves; write
 # runs/default/report.md.
@@ -58,11 +60,20 @@ cd "$root"
   --deterministic --shot-assist --out "$out/planner_free_shot" --images 0 --overwrite
 "$parkrl" render --from "$out/planner_free" --episodes 16 --colour gear --out "$out/figures_planner_free" --overwrite
 # 2f. The narrow bays (bay_complex) without and with HOPE's action mask from the rays
-#     (models/planner_free_masked_explore_wider: the mask was on in its training).
-for run in planner_free_longer planner_free_masked_explore_wider; do
+#     (models/planner_free_masked_open_longer: the mask was on in its training), and the
+#     masked one on angled and on heldout_street (a SUMO lot no run trains on).
+for run in planner_free_longer planner_free_masked_open_longer; do
   "$parkrl" eval --checkpoint "models/$run" --scenario scenarios/bay_complex.yaml --episodes 50 --seed 1000 \
     --deterministic --out "$out/${run}_bay_complex" --images 0 --overwrite
 done
+for tier in angled heldout_street; do
+  "$parkrl" eval --checkpoint models/planner_free_masked_open_longer --scenario "scenarios/$tier.yaml" --episodes 50 --seed 1000 \
+    --deterministic --out "$out/planner_free_masked_open_longer_$tier" --images 0 --overwrite
+done
+#     A short planner-free run: the recipe of the stage that added the bays without
+#     walls behind them (its bay_open level), from the checkpoint that had not seen them.
+"$parkrl" train --config scenarios/runs/planner_free_masked_open.yaml --steps 204800 --out "$out/planner_free_short" \
+  --overwrite
 #     The same policy as an ONNX model, for runtimes outside parkrl (docs/python.md).
 onnx_line=$("$parkrl" export --checkpoint models/planner_free_longer --onnx "$out/planner_free.onnx")
 # 3. Training the pure policy (the run folder is replaced: the job is the same every time).
@@ -92,8 +103,15 @@ guided_short_success=$(percent "$(json_number "$out/guided_short_eval/metrics.js
 guided_success=$(percent "$(json_number "$out/guided/metrics.json" success_rate)")
 planner_free_success=$(percent "$(json_number "$out/planner_free/metrics.json" success_rate)")
 planner_free_shot_success=$(percent "$(json_number "$out/planner_free_shot/metrics.json" success_rate)")
-# rate_of RUN KEY: a rate of RUN's bay_complex evaluation, in %.
-rate_of() { percent "$(json_number "$out/${1}_bay_complex/metrics.json" "$2")"; }
+# rate_of RUN KEY [TIER]: a rate of RUN's evaluation on TIER (bay_complex), in %.
+rate_of() { percent "$(json_number "$out/${1}_${3:-bay_complex}/metrics.json" "$2")"; }
+# column_of CSV NAME ROW: a column of progress.csv by its header's name, at
+# row ROW (1: the first logged, $: the last), in % with no decimals.
+column_of() {
+  awk -F, -v name="$2" -v row="$3" 'NR == 1 { for (i = 1; i <= NF; ++i) if ($i == name) c = i; next }
+    row == NR - 1 { v = $c } { last = $c } END { printf "%.0f", 100 * (row == "$" ? last : v) }' "$1"
+}
+short_steps=$(tail -1 "$out/planner_free_short/progress.csv" | cut -d, -f1)
 planner_free_steps=$(sed -n 's/^total_steps: \([0-9]*\).*/\1/p' models/planner_free/config.yaml)
 planner_free_longer_steps=$(sed -n 's/^total_steps: \([0-9]*\).*/\1/p' models/planner_free_longer/config.yaml)
 {
@@ -160,9 +178,17 @@ planner_free_longer_steps=$(sed -n 's/^total_steps: \([0-9]*\).*/\1/p' models/pl
   echo "On the narrow bays of bay_complex (50 held-out scenarios, seed 1000), which it was not trained on, it parks"
   echo "$(rate_of planner_free_longer success_rate) % and collides in $(rate_of planner_free_longer collision_rate) %. With HOPE's action mask from the rays in the loop"
   echo "(\`env.action_mask\`: the speed capped to what the car can brake from within the free travel its lidar senses,"
-  echo "a blocked command redirected to the nearest free arc; \`models/planner_free_masked_explore_wider\`, trained on from it over"
-  echo "the bay tiers, the last five runs with wider exploration; \`tools/train_planner_free.sh\` runs the whole chain) it parks"
-  echo "$(rate_of planner_free_masked_explore_wider success_rate) % and collides in $(rate_of planner_free_masked_explore_wider collision_rate) %; the rest time out."
+  echo "a blocked command redirected to the nearest free arc; \`models/planner_free_masked_open_longer\`, trained on from it over"
+  echo "the bay tiers, then angled started on the planner's path, then the bay lot without its walls, twice;"
+  echo "\`tools/train_planner_free.sh\` runs the whole chain) it parks"
+  echo "$(rate_of planner_free_masked_open_longer success_rate) % and collides in $(rate_of planner_free_masked_open_longer collision_rate) %; the rest time out."
+  echo "On angled it parks $(rate_of planner_free_masked_open_longer success_rate angled) % (50 held-out scenarios, seed 1000), and on heldout_street, a SUMO lot"
+  echo "that no run trains on, $(rate_of planner_free_masked_open_longer success_rate heldout_street) % ($(rate_of planner_free_masked_open_longer out_of_bounds_rate heldout_street) % out of bounds)."
+  echo
+  echo "A short run of the recipe that added those bays (\`scenarios/runs/planner_free_masked_open.yaml --steps 204800\`, from the"
+  echo "checkpoint before it, which has never seen bays without a wall behind them): over ${short_steps:-?} env steps the training"
+  echo "success on that new level goes from $(column_of "$out/planner_free_short/progress.csv" success_bay_open 1) % in the first logged window to"
+  echo "$(column_of "$out/planner_free_short/progress.csv" success_bay_open '$') % in the last (\`planner_free_short/progress.csv\`, sampled actions)."
   echo
   echo "As an ONNX model (\`parkrl export\`, its actions checked against OpenCV's ONNX runtime by the tests):"
   echo "\`${onnx_line#wrote $out/}\`."

@@ -3,7 +3,7 @@
 # run files that made models/planner_free ... models/planner_free_masked_*
 # (docs/planner_free_parker.md, "Training it by one command"), each stage
 # started from the one before it in the same folder, then the last stage's
-# checkpoint measured on the bay tiers (held-out seed, strict criterion,
+# checkpoint measured on the bay tiers and angled (held-out seed, strict criterion,
 # deterministic actions).
 #   tools/train_planner_free.sh [--out runs/planner_free_chain] [--from STAGE] [--to STAGE]
 #                               [--steps N] [--episodes 100] [--seed 1000] [--overwrite]
@@ -31,9 +31,10 @@ done
 # the run file that trains it (scenarios/runs/).
 stages=(planner_free planner_free_longer planner_free_masked planner_free_masked_longer
   planner_free_masked_explore planner_free_masked_explore_longer planner_free_masked_explore_more
-  planner_free_masked_explore_wide planner_free_masked_explore_wider)
+  planner_free_masked_explore_wide planner_free_masked_explore_wider planner_free_masked_angled_path_wide
+  planner_free_masked_open planner_free_masked_open_longer)
 declare -A run_file=([planner_free]=planner_free_ppo)
-tiers=(bay_easy bay bay_normal bay_complex)
+tiers=(bay_easy bay bay_normal bay_complex angled)
 index_of() {
   local i
   for i in "${!stages[@]}"; do [[ ${stages[$i]} == "$1" ]] && { echo "$i"; return; }; done
@@ -98,7 +99,7 @@ done
 if ((episodes > 0)); then
   {
     echo
-    echo "\`${previous#"$root"/}\` on the bay tiers: $episodes held-out episodes (seed $seed), deterministic, strict criterion."
+    echo "\`${previous#"$root"/}\` on the bay tiers and angled: $episodes held-out episodes (seed $seed), deterministic, strict criterion."
     echo
     echo "| tier | parked % | collisions % | out of bounds % | timeouts % |"
     echo "|---|---|---|---|---|"

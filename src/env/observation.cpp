@@ -51,6 +51,20 @@ void observation_bounds(ObservationKind kind, int ray_count, int action_size, do
   }
 }
 
+OrientedBox slot_facing_in(const ScenarioTarget& target) {
+  OrientedBox box = target.box;
+  const Vec2 h = heading_dir(box.heading_rad);
+  const Vec2 in = box.centre_m - target.aisle_end_m;  // from the aisle end to the centre
+  // The aisle end on a short side (bay, angled stall): inwards is towards
+  // the centre. On a long side (parallel slot) there is no inwards along
+  // the axis, and the first goal heading is the lane's direction.
+  const bool bay_like = std::abs(in.dot(h)) >= std::abs(in.dot(Vec2(-h.y(), h.x())));
+  if (!bay_like && target.goal_headings_rad.empty()) return box;
+  const double into_rad = bay_like ? std::atan2(in.y(), in.x()) : target.goal_headings_rad.front();
+  if (std::cos(box.heading_rad - into_rad) < 0.0) box.heading_rad = wrap_angle_rad(box.heading_rad + kPi);
+  return box;
+}
+
 TargetInCarFrame target_in_car_frame(const Pose2& car, const ScenarioTarget& target) {
   const Vec2 d = target.box.centre_m - Vec2(car.x_m, car.y_m);
   const double c = std::cos(car.heading_rad);
@@ -98,7 +112,7 @@ void build_observation(ObservationKind kind, const ObservationInput& in, float* 
     out[k++] = clip((c * d.x() + sn * d.y()) * inv_slot, -1.0f, 1.0f);
     out[k++] = clip((-sn * d.x() + c * d.y()) * inv_slot, -1.0f, 1.0f);
   };
-  for (const Vec2& p : in.target->box.corners()) write_point(p);
+  for (const Vec2& p : slot_facing_in(*in.target).corners()) write_point(p);
   const Pose2& stop = in.last_stop != nullptr ? *in.last_stop : s.pose;
   write_point(stop.position());
   const double dpsi = wrap_angle_rad(stop.heading_rad - s.pose.heading_rad);

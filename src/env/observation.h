@@ -15,9 +15,10 @@
 //   rear axle's frame, cos and sin of their heading relative to the car's.
 //   build_observation writes the ego part; the env appends the route.
 // slot: ego, then the target slot's four corners (x, y) in the car's
-//   body frame / 10 m, clipped to [-1, 1], in the slot box's own order
-//   (front-left, rear-left, rear-right, front-right along its heading): the
-//   slot's position, size and axis at the scale of a manoeuvre, from the map;
+//   body frame / 10 m, clipped to [-1, 1], in the order front-left,
+//   rear-left, rear-right, front-right of the slot facing in
+//   (slot_facing_in): the slot's position, size and axis at the scale of a
+//   manoeuvre, from the map;
 //   then the car's own memory, the pose it last stood still at, in the body
 //   frame (x / 10 m, y / 10 m, cos and sin of its heading relative to the
 //   car's). No planner (the planner-free parker, docs/planner_free_parker.md).
@@ -50,6 +51,14 @@ struct ObservationInput {
   int action_size;
   const Pose2* last_stop = nullptr;  // slot: where the car last stood still
 };
+
+// The target slot with its heading turned to face into it: a bay's (or an
+// angled stall's) from its aisle end inwards, a parallel slot's along the
+// first goal heading (its lane's direction). SUMO's spaces point either way
+// (a bay lot's into the bay, an angled or street lot's out of it), and the
+// slot layout lists the corners in the box's order, so without this the
+// same slot reads as two different inputs.
+OrientedBox slot_facing_in(const ScenarioTarget& target);
 
 // Writes observation_size() floats to `out`.
 void build_observation(ObservationKind kind, const ObservationInput& in, float* out);

@@ -21,7 +21,16 @@ PlannerConfig oracle_planner_config(const FeasibilitySpec& feasibility);
 // else its reason.
 ScenarioCheck planner_check(const FeasibilitySpec& feasibility);
 
-// A generator for `spec`, with the planner check installed when the spec asks for it.
+// The planner's start placement for start.mode path: Hybrid A* from the
+// lane start with the route guide's clearances, the spec's expansion limit
+// and no time limit, and the car set on its path where `remaining` of the
+// length is left (a reverse curriculum: near 0 the car starts in the
+// slot's mouth, at 1 on the lane). The policy trained on it still plans
+// nothing at decision time: the planner only places the start.
+PathStart planner_path_start(const FeasibilitySpec& feasibility);
+
+// A generator for `spec`, with the planner check installed when the spec
+// asks for it, and the planner's start placement when its start is on a path.
 std::shared_ptr<const ScenarioGenerator> make_generator(const ScenarioSpec& spec, uint64_t occupancy_seed = 1);
 
 }  // namespace parkrl

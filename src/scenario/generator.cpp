@@ -223,7 +223,7 @@ SlotApproach set_target(Scenario& sc, int target) {
 // Start poses that depend on the target: on the lane upstream of it, or in
 // front of the slot. Returns why not when the drawn distance leaves the lane.
 std::string place_start_near_target(Scenario& sc, const StartSpec& start, const SlotApproach& app, Rng& rng) {
-  if (start.mode == StartMode::kLane) {
+  if (start.mode == StartMode::kLane || start.mode == StartMode::kPath) {
     const LaneHit hit = nearest_lane(sc.lanes, app.aisle_end_m);
     const double s = hit.projection.s_m - draw(start.distance_m, rng);
     const double lane_len = polyline_length_m(hit.lane->shape_m);
@@ -332,6 +332,7 @@ std::string infeasibility(const Scenario& sc, const OrientedBox& start_box) {
 struct Attempt {
   std::optional<Scenario> scenario;
   std::string why_not;
+  double path_remaining = 1.0;  // start.mode path: where on the path the car starts
 };
 
 // One draw of a scenario, stage by stage; the stages draw from `rng` in
@@ -369,10 +370,14 @@ Attempt generate_once(const LotSpec& lot, const ScenarioSpec& spec, const Vehicl
   // 4. Start pose on the lane or in front of the target.
   result.why_not = place_start_near_target(sc, spec.start, app, rng);
   if (!result.why_not.empty()) return result;
+  if (spec.start.mode == StartMode::kPath) result.path_remaining = draw(spec.start.path_remaining, rng);
   // 5. Milestone.
   place_milestone(sc, lot, spec.milestone, app);
   // 6. Static obstacles: the lot's walls, the parked cars, pillars.
-  sc.statics = lot.walls;
+  sc.statics.clear();
+  for (const StaticBox& w : lot.walls) {
+    if (spec.lot.walls || w.kind != StaticKind::kWall) sc.statics.push_back(w);
+  }
   place_parked_cars(sc, occupancy, spec.parked_cars, rng);
   const OrientedBox start_box = footprint(sc.start, vehicle);
   place_pillars(sc, spec.obstacles, sc.target.box, start_box, rng);
@@ -384,13 +389,20 @@ Attempt generate_once(const LotSpec& lot, const ScenarioSpec& spec, const Vehicl
 
 }  // namespace
 
-ScenarioGenerator::ScenarioGenerator(ScenarioSpec spec, uint64_t occupancy_seed, ScenarioCheck check)
-    : ScenarioGenerator(load_spec_lot(spec), ScenarioSpec(spec), occupancy_seed, std::move(check)) {}  // copy: argument order is unspecified
+ScenarioGenerator::ScenarioGenerator(ScenarioSpec spec, uint64_t occupancy_seed, ScenarioCheck check,
+                                     PathStart path_start)
+    : ScenarioGenerator(load_spec_lot(spec), ScenarioSpec(spec), occupancy_seed, std::move(check),
+                        std::move(path_start)) {}  // copy: argument order is unspecified
 
-ScenarioGenerator::ScenarioGenerator(LotSpec lot, ScenarioSpec spec, uint64_t occupancy_seed, ScenarioCheck check)
-    : lot_(std::move(lot)), spec_(std::move(spec)), check_(std::move(check)) {
+ScenarioGenerator::ScenarioGenerator(LotSpec lot, ScenarioSpec spec, uint64_t occupancy_seed, ScenarioCheck check,
+                                     PathStart path_start)
+    : lot_(std::move(lot)), spec_(std::move(spec)), check_(std::move(check)), path_start_(std::move(path_start)) {
   if (spec_.feasibility.require_path && !check_) {
     throw InputError(spec_.file + ": key 'feasibility.require_path' needs the planner's check, which this command does not install");
+  }
+  if (spec_.start.mode == StartMode::kPath && !path_start_) {
+    throw_input_error(spec_.file, spec_.line_of("start.mode"),
+                      "key 'start.mode': path needs the planner, which this command does not install");
   }
   vehicle_ = vehicle_dims(spec_.vehicle, spec_.file, spec_.line_of("vehicle"));
   check_sensor_preset(spec_.sensor, spec_.file, spec_.line_of("sensor"));
@@ -448,6 +460,13 @@ Scenario ScenarioGenerator::generate(uint64_t seed) const {
     if (a.scenario) {
       a.scenario->seed = seed;
       a.scenario->attempt = attempt;
+      if (spec_.start.mode == StartMode::kPath) {
+        const std::string no = path_start_(*a.scenario, a.path_remaining);
+        if (!no.empty()) {
+          why = "no path to start on (" + no + ")";
+          continue;
+        }
+      }
       if (spec_.feasibility.require_path) {
         const std::string no = check_(*a.scenario);
         if (!no.empty()) {

@@ -20,14 +20,21 @@ namespace parkrl {
 // A check of a finished scenario: "" accepts it, anything else is the reason
 // to redraw (the planner oracle of spec.feasibility; thread-safe).
 using ScenarioCheck = std::function<std::string(const Scenario&)>;
+// Moves a finished scenario's start onto the planner's path from its lane
+// start, `remaining` (0-1) of the path's length short of the goal; "" when
+// placed, else why not (start.mode path; thread-safe).
+using PathStart = std::function<std::string(Scenario&, double remaining)>;
 
 class ScenarioGenerator {
  public:
   // Loads the spec's lot. `occupancy_seed` seeds the SUMO run when the spec
   // asks for SUMO occupancy. Throws InputError for a spec the lot cannot meet.
   // `check` is the feasibility oracle that spec.feasibility.require_path needs.
-  explicit ScenarioGenerator(ScenarioSpec spec, uint64_t occupancy_seed = 1, ScenarioCheck check = {});
-  ScenarioGenerator(LotSpec lot, ScenarioSpec spec, uint64_t occupancy_seed = 1, ScenarioCheck check = {});
+  // `path_start` places the starts that start.mode path asks for.
+  explicit ScenarioGenerator(ScenarioSpec spec, uint64_t occupancy_seed = 1, ScenarioCheck check = {},
+                             PathStart path_start = {});
+  ScenarioGenerator(LotSpec lot, ScenarioSpec spec, uint64_t occupancy_seed = 1, ScenarioCheck check = {},
+                    PathStart path_start = {});
 
   // Redraws up to spec.max_attempts times until the scenario is feasible
   // (free target, start clear of obstacles, and the check's approval when
@@ -49,6 +56,7 @@ class ScenarioGenerator {
   VehicleDims vehicle_;
   std::vector<OccupancySnapshot> snapshots_;
   ScenarioCheck check_;
+  PathStart path_start_;
   mutable std::atomic<long> rejected_{0};
   mutable std::atomic<long> accepted_{0};
 };

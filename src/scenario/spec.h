@@ -27,13 +27,21 @@ enum class TargetChoice { kAnyFree, kNearest, kId };
 // kSlot: in front of the target slot on its axis, facing in (or away, to
 // back in), `distance_m` out from the slot's aisle edge - the easy starts of
 // a curriculum.
-enum class StartMode { kLane, kFixed, kMarker, kSlot };
+// kPath: on the planner's path from a lane start (drawn as kLane), with
+// `path_remaining` of its length still to drive - a reverse curriculum from
+// the slot's mouth out to the lane. Only generators that install the
+// planner (plan/checked_generator.h) can place it.
+enum class StartMode { kLane, kFixed, kMarker, kSlot, kPath };
 enum class MilestoneMode { kAuto, kMarker, kFixed };
 
 struct LotSource {
   std::string dir;                // a sumo_net/<lot>/ folder, or
   std::string net_file;           // explicit files
   std::string additional_file;
+  // false: the lot's walls (parkrl.wall polys) are left out, its curbs and
+  // pillars kept, its bounds the same: bays open at the back, as a street's
+  // are, so that a parker learns to stop by the slot and not by the wall.
+  bool walls = true;
 };
 
 struct SlotVariation {
@@ -74,6 +82,7 @@ struct StartSpec {
   Range distance_m{6.0, 12.0};          // kLane: along the lane, upstream of the target; kSlot: out from the slot
   Range lateral_m{-0.3, 0.3};           // kLane: left of the lane centre; kSlot: left of the slot axis
   Pose2 pose;                           // kFixed (heading in rad)
+  Range path_remaining{0.0, 1.0};       // kPath: the share of the path's length left to drive (1: the lane start)
   double position_noise_m = 0.0;        // all modes
   double heading_noise_deg = 0.0;       // all modes
 };

@@ -37,6 +37,7 @@ const char* to_string(StartMode v) {
     case StartMode::kFixed: return "fixed";
     case StartMode::kMarker: return "marker";
     case StartMode::kSlot: return "slot";
+    case StartMode::kPath: return "path";
   }
   return "?";
 }
@@ -183,8 +184,10 @@ void read_target(MapReader& m, TargetSpec& out) {
 
 // Where the car starts.
 void read_start(MapReader& m, StartSpec& out) {
-  m.choice("mode", out.mode, {StartMode::kLane, StartMode::kFixed, StartMode::kMarker, StartMode::kSlot});
+  m.choice("mode", out.mode, {StartMode::kLane, StartMode::kFixed, StartMode::kMarker, StartMode::kSlot, StartMode::kPath});
   m.range("distance_m", out.distance_m);
+  m.range("path_remaining", out.path_remaining);
+  check_within(m, "path_remaining", out.path_remaining, 0.0, 1.0);
   m.range("lateral_m", out.lateral_m);
   if (m.has("pose")) {
     const std::vector<double> v = number_list(m, "pose", 3, "[x_m, y_m, heading_deg]");
@@ -243,6 +246,7 @@ ScenarioSpec parse_scenario_spec(const std::string& yaml_text, const std::string
     m.text("dir", spec.lot.dir);
     m.text("net_file", spec.lot.net_file);
     m.text("additional_file", spec.lot.additional_file);
+    m.boolean("walls", spec.lot.walls);
   });
   if (spec.lot.dir.empty() && (spec.lot.net_file.empty() || spec.lot.additional_file.empty())) {
     r.fail(root, "lot", "needs 'dir' or both 'net_file' and 'additional_file'");
@@ -256,7 +260,7 @@ ScenarioSpec parse_scenario_spec(const std::string& yaml_text, const std::string
   r.map("obstacles", [&](MapReader& m) { read_obstacles(m, spec.obstacles); });
   r.map("target", [&](MapReader& m) { read_target(m, spec.target); });
   r.map("start", [&](MapReader& m) { read_start(m, spec.start); });
-  if (spec.target.choice == TargetChoice::kNearest && spec.start.mode == StartMode::kLane) {
+  if (spec.target.choice == TargetChoice::kNearest && (spec.start.mode == StartMode::kLane || spec.start.mode == StartMode::kPath)) {
     r.fail(root["target"], "target.choose", "nearest needs start.mode fixed or marker (the start is drawn from the target in lane mode)");
   }
   r.map("milestone", [&](MapReader& m) { read_milestone(m, spec.milestone); });
@@ -349,6 +353,7 @@ std::string scenario_spec_to_yaml(const ScenarioSpec& spec) {
   if (!spec.lot.dir.empty()) out << YAML::Key << "dir" << YAML::Value << spec.lot.dir;
   if (!spec.lot.net_file.empty()) out << YAML::Key << "net_file" << YAML::Value << spec.lot.net_file;
   if (!spec.lot.additional_file.empty()) out << YAML::Key << "additional_file" << YAML::Value << spec.lot.additional_file;
+  out << YAML::Key << "walls" << YAML::Value << spec.lot.walls;
   out << YAML::EndMap;
   out << YAML::Key << "slots" << YAML::Value << YAML::BeginMap;
   if (spec.slots.width_m) emit_range(out, "width_m", *spec.slots.width_m);
@@ -380,6 +385,7 @@ std::string scenario_spec_to_yaml(const ScenarioSpec& spec) {
   emit_range(out, "lateral_m", s.lateral_m);
   out << YAML::Key << "pose" << YAML::Value << YAML::Flow << YAML::BeginSeq << s.pose.x_m << s.pose.y_m
       << rad_to_deg(s.pose.heading_rad) << YAML::EndSeq;
+  emit_range(out, "path_remaining", s.path_remaining);
   out << YAML::Key << "position_noise_m" << YAML::Value << s.position_noise_m;
   out << YAML::Key << "heading_noise_deg" << YAML::Value << s.heading_noise_deg;
   out << YAML::EndMap;

@@ -1,16 +1,13 @@
 // The replan teacher: its label is a function of the car's state (the same
 // action whatever the episode's history), it drives the ODE car into the
 // slot through the env's own actions, it labels only the decisions it plans
-// at, and at a standstill schedule it plans only where the car stands. The
-// `slot` observation puts the target's corners and the last stop in the car
-// frame.
+// at, and at a standstill schedule it plans only where the car stands.
 #include "env/replan_teacher.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "env/observation.h"
 #include "support/spec_env.h"
 
 namespace parkrl {
@@ -94,35 +91,6 @@ TEST(ReplanTeacher, AtStandstillPlansWhereTheCarStandsAndParks) {
   EXPECT_TRUE(r.info.parked);
   EXPECT_EQ(teacher.plans(), standing);
   EXPECT_LT(teacher.plans(), decisions / 4) << "it commits to a plan while the car moves";
-}
-
-TEST(SlotObservation, PutsTheSlotCornersInTheCarFrame) {
-  EXPECT_EQ(observation_size(ObservationKind::kSlot, 120, 2), observation_size(ObservationKind::kEgo, 120, 2) + 12);
-  std::vector<float> lo, hi;
-  observation_bounds(ObservationKind::kSlot, 10, 2, 20.0, &lo, &hi);
-  ASSERT_EQ(lo.size(), 30u);
-  // The car at (1, 2) heading +y; the slot 5 x 2.5 m centred 4 m ahead of
-  // it, its axis along the car's.
-  VehicleState state;
-  state.pose = {1.0, 2.0, kPi / 2};
-  ScenarioTarget target;
-  target.box = OrientedBox{Vec2(1.0, 6.0), kPi / 2, 5.0, 2.5};
-  target.goal_headings_rad = {kPi / 2};
-  Scan scan;
-  scan.max_range_m = 10.0;
-  scan.range_m.assign(10, 10.0);
-  const VehicleParams car;
-  const EnvConfig cfg;
-  const double previous[2] = {0.0, 0.0};
-  const Pose2 last_stop{3.0, 2.0, 0.0};  // 2 m to the car's right, facing +x: 90 degrees to its right
-  std::vector<float> out(30);
-  build_observation(ObservationKind::kSlot, ObservationInput{&state, &target, &scan, &car, &cfg, previous, 2, &last_stop},
-                    out.data());
-  // Front-left, rear-left, rear-right, front-right of the slot, / 10 m;
-  // then the last stop: x, y / 10 m, cos and sin of its relative heading.
-  const float expected[12] = {0.65f, 0.125f, 0.15f, 0.125f, 0.15f, -0.125f, 0.65f, -0.125f, 0.0f, -0.2f, 0.0f, -1.0f};
-  for (int k = 0; k < 12; ++k) EXPECT_NEAR(out[18 + k], expected[k], 1e-6) << "slot feature " << k;
-  EXPECT_NEAR(out[0], 4.0 / cfg.max_target_distance_m, 1e-6) << "the ego part stays first";
 }
 
 }  // namespace

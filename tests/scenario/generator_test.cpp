@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "core/error.h"
 #include "scenario/scenario_json.h"
 #include "scenario/spec_yaml.h"
@@ -88,6 +90,28 @@ TEST(Generator, SlotStartsFaceTheTargetFromItsAxis) {
   const Scenario back = ScenarioGenerator(spec).generate(3);
   EXPECT_NEAR(std::abs(wrap_angle_rad(back.start.heading_rad - back.target.goal_headings_rad[0])), 0.0, 1e-9);
   EXPECT_LT(heading_dir(back.start.heading_rad).dot(back.target.aisle_end_m - back.start.position()), 0.0);
+}
+
+TEST(Generator, ALotWithoutItsWallsKeepsEverythingElse) {
+  ScenarioSpec spec = spec_of("bay_complex");  // walls behind the bays, parked cars, pillars
+  const Scenario walled = ScenarioGenerator(spec).generate(4);
+  spec.lot.walls = false;
+  const Scenario open = ScenarioGenerator(spec).generate(4);
+  auto count = [](const Scenario& sc, StaticKind kind) {
+    return std::count_if(sc.statics.begin(), sc.statics.end(), [&](const StaticBox& s) { return s.kind == kind; });
+  };
+  ASSERT_GT(count(walled, StaticKind::kWall), 0);
+  ASSERT_GT(count(walled, StaticKind::kPillar), 0);
+  EXPECT_EQ(count(open, StaticKind::kWall), 0);
+  for (StaticKind kind : {StaticKind::kCurb, StaticKind::kParkedCar, StaticKind::kPillar}) {
+    EXPECT_EQ(count(open, kind), count(walled, kind));
+  }
+  EXPECT_EQ(open.bounds.min_m, walled.bounds.min_m);
+  EXPECT_EQ(open.bounds.max_m, walled.bounds.max_m);
+  EXPECT_EQ(open.target.slot, walled.target.slot);
+  // The key reads from YAML and writes back.
+  const ScenarioSpec read = parse_scenario_spec(scenario_spec_to_yaml(spec), "open.yaml");
+  EXPECT_FALSE(read.lot.walls);
 }
 
 TEST(Generator, SlotVariationKeepsRowsAbutting) {
