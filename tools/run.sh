@@ -181,7 +181,7 @@ planner_free_longer_steps=$(sed -n 's/^total_steps: \([0-9]*\).*/\1/p' models/pl
   echo "a blocked command redirected to the nearest free arc; \`models/planner_free_masked_open_longer\`, trained on from it over"
   echo "the bay tiers, then angled started on the planner's path, then the bay lot without its walls, twice;"
   echo "\`tools/train_planner_free.sh\` runs the whole chain) it parks"
-  echo "$(rate_of planner_free_masked_open_longer success_rate) % and collides in $(rate_of planner_free_masked_open_longer collision_rate) %; the rest time out."
+  echo "$(rate_of planner_free_masked_open_longer success_rate) %, collides in $(rate_of planner_free_masked_open_longer collision_rate) % and leaves the lot in $(rate_of planner_free_masked_open_longer out_of_bounds_rate) %."
   echo "On angled it parks $(rate_of planner_free_masked_open_longer success_rate angled) % (50 held-out scenarios, seed 1000), and on heldout_street, a SUMO lot"
   echo "that no run trains on, $(rate_of planner_free_masked_open_longer success_rate heldout_street) % ($(rate_of planner_free_masked_open_longer out_of_bounds_rate heldout_street) % out of bounds)."
   echo
