@@ -9,39 +9,63 @@
 #   2.7 x 5.2 m (the template's: 2.5 x 5.0) from generateParkingAreas.py.
 #   curb: the same street with 2 x 10 parallel roadside spaces of 6.6 x 2.3 m
 #   (the parallel template's: 6.0 x 2.2).
+#   yard: a 60 m two-way aisle of 3.0 m lanes (6 m, narrower than both) with
+#   2 x 16 perpendicular bays of 2.6 x 4.9 m.
+# netconvert runs in each lot's folder on relative names, so that the
+# configuration it echoes into the .net.xml names no machine's paths.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 . "$root/tools/setup.sh"
-dir="$root/sumo_heldout/street"
-mkdir -p "$dir"
-cat >"$dir/street.nod.xml" <<'XML'
+# two_way DIR NAME LENGTH_M LANE_M: DIR/NAME.nod.xml and .edg.xml, a two-way street LENGTH_M long along x of
+# one LANE_M wide lane each way (edges NAME_e, NAME_w).
+two_way() {
+  mkdir -p "$1"
+  cat >"$1/$2.nod.xml" <<XML
 <?xml version="1.0" encoding="UTF-8"?>
 <nodes>
     <node id="w" x="0" y="0" type="dead_end"/>
-    <node id="e" x="75" y="0" type="dead_end"/>
+    <node id="e" x="$3" y="0" type="dead_end"/>
 </nodes>
 XML
-cat >"$dir/street.edg.xml" <<'XML'
+  cat >"$1/$2.edg.xml" <<XML
 <?xml version="1.0" encoding="UTF-8"?>
 <edges>
-    <edge id="street_e" from="w" to="e" numLanes="1" width="3.5" speed="3"/>
-    <edge id="street_w" from="e" to="w" numLanes="1" width="3.5" speed="3"/>
+    <edge id="$2_e" from="w" to="e" numLanes="1" width="$4" speed="3"/>
+    <edge id="$2_w" from="e" to="w" numLanes="1" width="$4" speed="3"/>
 </edges>
 XML
-netconvert --node-files "$dir/street.nod.xml" --edge-files "$dir/street.edg.xml" --output-file "$dir/street.net.xml" \
-  --offset.disable-normalization true --no-turnarounds true --output.street-names false --no-warnings true >/dev/null
-# Every edge gets a parking area (-p 1) of exactly 20 spaces, 2.7 m apart, 5.2 x 2.7 m, perpendicular (-a 90).
+}
+# net_of DIR NAME: DIR/NAME.net.xml from DIR/NAME.nod.xml and DIR/NAME.edg.xml.
+net_of() {
+  (cd "$1" && netconvert --node-files "$2.nod.xml" --edge-files "$2.edg.xml" --output-file "$2.net.xml" \
+    --offset.disable-normalization true --no-turnarounds true --output.street-names false --no-warnings true >/dev/null)
+}
+# areas_of DIR NAME ARGS...: DIR/NAME.add.xml, generateParkingAreas.py's parking areas along every edge of DIR/NAME.net.xml.
 # (SUMO 1.15's script exits with status 1 after writing its file: the file is checked instead.)
-rm -f "$dir/street.add.xml"
-/usr/bin/python3 "$SUMO_HOME/tools/generateParkingAreas.py" -n "$dir/street.net.xml" -o "$dir/street.add.xml" \
-  -p 1 -L 2.7 -l 5.2 -w 2.7 -a 90 --min 20 --max 20 -s 3 --prefix ho >/dev/null || true
-grep -q 'roadsideCapacity="20"' "$dir/street.add.xml"
-echo "built $dir"
+areas_of() {
+  local d=$1 n=$2
+  shift 2
+  rm -f "$d/$n.add.xml"
+  (cd "$d" && /usr/bin/python3 "$SUMO_HOME/tools/generateParkingAreas.py" -n "$n.net.xml" -o "$n.add.xml" "$@" >/dev/null) || true
+}
+# build DIR NAME SPACES ARGS...: the net from DIR's nodes and edges, then SPACES spaces per edge from
+# generateParkingAreas.py's ARGS (checked in its file), into DIR.
+build() {
+  local d=$1 n=$2 spaces=$3
+  shift 3
+  net_of "$d" "$n"
+  areas_of "$d" "$n" "$@"
+  grep -q "roadsideCapacity=\"$spaces\"" "$d/$n.add.xml"
+  echo "built $d"
+}
+# Every edge gets a parking area (-p 1) of exactly 20 spaces, 2.7 m apart, 5.2 x 2.7 m, perpendicular (-a 90).
+dir="$root/sumo_heldout/street"
+two_way "$dir" street 75 3.5
+build "$dir" street 20 -p 1 -L 2.7 -l 5.2 -w 2.7 -a 90 --min 20 --max 20 -s 3 --prefix ho
 curb="$root/sumo_heldout/curb"
 mkdir -p "$curb"
-for f in nod edg net; do cp "$dir/street.$f.xml" "$curb/curb.$f.xml"; done
-rm -f "$curb/curb.add.xml"
-/usr/bin/python3 "$SUMO_HOME/tools/generateParkingAreas.py" -n "$curb/curb.net.xml" -o "$curb/curb.add.xml" \
-  -p 1 -L 6.6 -l 6.6 -w 2.3 -a 0 --min 10 --max 10 -s 3 --prefix ho >/dev/null || true
-grep -q 'roadsideCapacity="10"' "$curb/curb.add.xml"
-echo "built $curb"
+for f in nod edg; do cp "$dir/street.$f.xml" "$curb/curb.$f.xml"; done
+build "$curb" curb 10 -p 1 -L 6.6 -l 6.6 -w 2.3 -a 0 --min 10 --max 10 -s 3 --prefix ho
+yard="$root/sumo_heldout/yard"
+two_way "$yard" yard 60 3.0
+build "$yard" yard 16 -p 1 -L 2.6 -l 4.9 -w 2.6 -a 90 --min 16 --max 16 -s 3 --prefix ho

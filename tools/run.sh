@@ -5,9 +5,10 @@
 # shipped checkpoint models/guided_parker: the guided observation, imitation
 # of the route's tracker, then PPO) from the aisle lane of the default lot and
 # the planner-free parker (models/planner_free_longer) on bay_normal, it and
-# the masked one (models/planner_free_masked_open_longer) on bay_complex, the
-# masked one on angled and on a SUMO lot no run trains on, and the learned
-# parker on every tier beside the planner and the scripted driver; train a
+# the masked one ($free_model below) on bay_complex, the masked one on
+# parallel_normal and on a SUMO lot no run trains on, and both parkers on
+# every tier beside the planner and the scripted driver (the report opens
+# with them side by side); train a
 # short guided run and a short planner-free run so that learning is seen;
 # drive the Hybrid A* planner; train
 # the pure policy (PPO, ego observation, the reverse curriculum); render
@@ -23,6 +24,7 @@ root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 parkrl="${PARKRL_BUILD_DIR:-$root/build}/src/cli/parkrl"
 steps=${PARKRL_RUN_STEPS:-1500000}
 model=${PARKRL_MODEL:-models/guided_parker}
+free_model=models/planner_free_masked_parallel_narrow_longer  # the planner-free parker the report sets beside it
 tier_episodes=${PARKRL_TIER_EPISODES:-20}
 out="$root/runs/default"
 mkdir -p "$out"
@@ -45,8 +47,8 @@ cd "$root"
 "$parkrl" eval --checkpoint "$model" --scenario scenarios/default.yaml --episodes 50 --seed 1000 --deterministic \
   --out "$out/guided" --images 0 --overwrite
 "$parkrl" render --from "$out/guided" --episodes 16 --videos 2 --colour gear --overlay --out "$out/figures_guided" --overwrite
-"$root/tools/benchmark_tiers.sh" --episodes "$tier_episodes" --seed 1000 --checkpoint "$model" --feasibility 0 \
-  --out "$out/tiers"
+"$root/tools/benchmark_tiers.sh" --episodes "$tier_episodes" --seed 1000 --checkpoint "$model" --planner-free "$free_model" \
+  --feasibility 0 --out "$out/tiers"
 # 2d. Learning happens: a short guided run (imitation of the route's
 #     tracker, then PPO), evaluated on the default lot.
 "$parkrl" train --config scenarios/runs/guided_short.yaml --out "$out/guided_short" --overwrite
@@ -60,16 +62,16 @@ cd "$root"
   --deterministic --shot-assist --out "$out/planner_free_shot" --images 0 --overwrite
 "$parkrl" render --from "$out/planner_free" --episodes 16 --colour gear --out "$out/figures_planner_free" --overwrite
 # 2f. The narrow bays (bay_complex) without and with HOPE's action mask from the rays
-#     (models/planner_free_masked_open_longer: the mask was on in its training), and the
-#     masked one on angled and on heldout_street (a SUMO lot no run trains on).
-for run in planner_free_longer planner_free_masked_open_longer; do
-  "$parkrl" eval --checkpoint "models/$run" --scenario scenarios/bay_complex.yaml --episodes 50 --seed 1000 \
-    --deterministic --out "$out/${run}_bay_complex" --images 0 --overwrite
+#     ($free_model: the mask was on in its training), and the masked one on
+#     parallel_normal and on heldout_street (a SUMO lot no run trains on).
+"$parkrl" eval --checkpoint models/planner_free_longer --scenario scenarios/bay_complex.yaml --episodes 50 --seed 1000 \
+  --deterministic --out "$out/planner_free_longer_bay_complex" --images 0 --overwrite
+for tier in bay_complex parallel_normal heldout_street; do
+  "$parkrl" eval --checkpoint "$free_model" --scenario "scenarios/$tier.yaml" --episodes 50 --seed 1000 \
+    --deterministic --out "$out/planner_free_masked_$tier" --images 0 --overwrite
 done
-for tier in angled heldout_street; do
-  "$parkrl" eval --checkpoint models/planner_free_masked_open_longer --scenario "scenarios/$tier.yaml" --episodes 50 --seed 1000 \
-    --deterministic --out "$out/planner_free_masked_open_longer_$tier" --images 0 --overwrite
-done
+"$parkrl" render --from "$out/planner_free_masked_parallel_normal" --episodes 16 --colour gear \
+  --out "$out/figures_planner_free_parallel" --overwrite
 #     A short planner-free run: the recipe of the stage that added the bays without
 #     walls behind them (its bay_open level), from the checkpoint that had not seen them.
 "$parkrl" train --config scenarios/runs/planner_free_masked_open.yaml --steps 204800 --out "$out/planner_free_short" \
@@ -92,30 +94,42 @@ onnx_line=$("$parkrl" export --checkpoint models/planner_free_longer --onnx "$ou
 "$parkrl" render --curves "guided_short=$out/guided_short/progress.csv" --out "$out/curves_guided_short" --overwrite
 # 6. The report. Every figure in its prose is read from the artefacts of the
 #    run it describes (metrics.json, imitation.csv, config.yaml), not written in.
-# json_number FILE KEY: a top-level number of a metrics.json (one key per line).
-json_number() { sed -n 's/^ "'"$2"'": \([-0-9.e+]*\),\{0,1\}$/\1/p' "$1" | head -1; }
-# percent X: X (a rate in [0, 1]) in % with no decimals.
-percent() { awk -v x="$1" 'BEGIN { printf "%.0f", 100 * x }'; }
+. "$root/tools/lib/artefacts.sh"  # metric_percent, progress_percent, progress_column
 # imitation_minutes RUN: the imitation's wall time in all, from its imitation.csv.
 imitation_minutes() { tail -n +2 "$1/imitation.csv" | awk -F, '{ s += $6 } END { printf "%.1f", s / 60 }'; }
 model_ppo_steps=$(sed -n 's/^total_steps: \([0-9]*\).*/\1/p' "$model/config.yaml")
-guided_short_success=$(percent "$(json_number "$out/guided_short_eval/metrics.json" success_rate)")
-guided_success=$(percent "$(json_number "$out/guided/metrics.json" success_rate)")
-planner_free_success=$(percent "$(json_number "$out/planner_free/metrics.json" success_rate)")
-planner_free_shot_success=$(percent "$(json_number "$out/planner_free_shot/metrics.json" success_rate)")
-# rate_of RUN KEY [TIER]: a rate of RUN's evaluation on TIER (bay_complex), in %.
-rate_of() { percent "$(json_number "$out/${1}_${3:-bay_complex}/metrics.json" "$2")"; }
-# column_of CSV NAME ROW: a column of progress.csv by its header's name, at
-# row ROW (1: the first logged, $: the last), in % with no decimals.
-column_of() {
-  awk -F, -v name="$2" -v row="$3" 'NR == 1 { for (i = 1; i <= NF; ++i) if ($i == name) c = i; next }
-    row == NR - 1 { v = $c } { last = $c } END { printf "%.0f", 100 * (row == "$" ? last : v) }' "$1"
+guided_short_success=$(metric_percent "$out/guided_short_eval/metrics.json" success_rate)
+guided_success=$(metric_percent "$out/guided/metrics.json" success_rate)
+planner_free_success=$(metric_percent "$out/planner_free/metrics.json" success_rate)
+planner_free_shot_success=$(metric_percent "$out/planner_free_shot/metrics.json" success_rate)
+# tier_cell TIER CONTROLLER: "parked % (collisions %)" of the tiers run's CONTROLLER on TIER; "-" where it has no
+# result (the planner-free parker's vehicle is not rarlap's, and eval refuses that tier).
+tier_cell() {
+  local m="$out/tiers/$1/$2/metrics.json"
+  if [[ -f $m ]]; then echo "$(metric_percent "$m" success_rate) ($(metric_percent "$m" collision_rate))"; else echo "-"; fi
 }
-short_steps=$(tail -1 "$out/planner_free_short/progress.csv" | cut -d, -f1)
+# rate_of RUN KEY [TIER]: a rate of RUN's evaluation on TIER (bay_complex), in %.
+rate_of() { metric_percent "$out/${1}_${3:-bay_complex}/metrics.json" "$2"; }
+short_steps=$(progress_column "$out/planner_free_short/progress.csv" step '$')
 planner_free_steps=$(sed -n 's/^total_steps: \([0-9]*\).*/\1/p' models/planner_free/config.yaml)
 planner_free_longer_steps=$(sed -n 's/^total_steps: \([0-9]*\).*/\1/p' models/planner_free_longer/config.yaml)
 {
   echo "# parkrl: the default run"
+  echo
+  echo "## The parkers side by side"
+  echo
+  echo "Parked % (collisions %) on $tier_episodes held-out episodes per tier (seed 1000), from the aisle lane, the strict"
+  echo "criterion (95 % of the footprint in the slot, within 5 deg, stopped), deterministic actions. The learned parker"
+  echo "(\`$model\`) drives the planner's route: Hybrid A* plans at every reset and replan. The planner-free parker"
+  echo "(\`$free_model\`) calls no planner when it decides. The planner is Hybrid A* and its tracker."
+  echo "Each cell comes from \`tiers/TIER/CONTROLLER/metrics.json\` of this run; the sections below say how each was made."
+  echo
+  echo "| tier | learned parker (the planner's route) | planner-free parker | planner |"
+  echo "|---|---|---|---|"
+  for t in bay_easy bay bay_normal bay_complex angled parallel_normal parallel_complex parallel_extreme bay_sumo \
+           heldout_street heldout_curb heldout_yard; do
+    echo "| $t | $(tier_cell "$t" policy) | $(tier_cell "$t" planner_free) | $(tier_cell "$t" planner) |"
+  done
   echo
   echo "## The learned parker parks from the aisle lane (\`scenarios/default.yaml\`: the bay lot half full)"
   echo
@@ -137,7 +151,7 @@ planner_free_longer_steps=$(sed -n 's/^total_steps: \([0-9]*\).*/\1/p' models/pl
   echo
   echo "Animations: [episode 0](figures_guided/episode_000.mp4), [episode 1](figures_guided/episode_001.mp4)."
   echo
-  echo "### Every tier: the learned parker, the planner and the scripted driver"
+  echo "### Every tier: the learned parker, the planner-free parker, the planner and the scripted driver"
   echo
   echo "$tier_episodes held-out episodes per tier and controller (the same scenarios for each); the 100-episode table is"
   echo "in docs/tiers/table.md."
@@ -178,17 +192,20 @@ planner_free_longer_steps=$(sed -n 's/^total_steps: \([0-9]*\).*/\1/p' models/pl
   echo "On the narrow bays of bay_complex (50 held-out scenarios, seed 1000), which it was not trained on, it parks"
   echo "$(rate_of planner_free_longer success_rate) % and collides in $(rate_of planner_free_longer collision_rate) %. With HOPE's action mask from the rays in the loop"
   echo "(\`env.action_mask\`: the speed capped to what the car can brake from within the free travel its lidar senses,"
-  echo "a blocked command redirected to the nearest free arc; \`models/planner_free_masked_open_longer\`, trained on from it over"
-  echo "the bay tiers, then angled started on the planner's path, then the bay lot without its walls, twice;"
-  echo "\`tools/train_planner_free.sh\` runs the whole chain) it parks"
-  echo "$(rate_of planner_free_masked_open_longer success_rate) %, collides in $(rate_of planner_free_masked_open_longer collision_rate) % and leaves the lot in $(rate_of planner_free_masked_open_longer out_of_bounds_rate) %."
-  echo "On angled it parks $(rate_of planner_free_masked_open_longer success_rate angled) % (50 held-out scenarios, seed 1000), and on heldout_street, a SUMO lot"
-  echo "that no run trains on, $(rate_of planner_free_masked_open_longer success_rate heldout_street) % ($(rate_of planner_free_masked_open_longer out_of_bounds_rate heldout_street) % out of bounds)."
+  echo "a blocked command redirected to the nearest free arc; \`$free_model\`, trained on from it over"
+  echo "the bay tiers, then angled started on the planner's path, the bay lot without its walls, parallel_normal with the"
+  echo "mask's margin 0.03 m at the slot, and aisles up to 2.5 m narrower; \`tools/train_planner_free.sh\` runs the whole chain)"
+  echo "it parks $(rate_of planner_free_masked success_rate) %, collides in $(rate_of planner_free_masked collision_rate) % and leaves the lot in $(rate_of planner_free_masked out_of_bounds_rate) %."
+  echo "On parallel_normal it parks $(rate_of planner_free_masked success_rate parallel_normal) % and collides in $(rate_of planner_free_masked collision_rate parallel_normal) % (50 held-out scenarios,"
+  echo "seed 1000), and on heldout_street, a SUMO lot that no run trains on, $(rate_of planner_free_masked success_rate heldout_street) %"
+  echo "($(rate_of planner_free_masked out_of_bounds_rate heldout_street) % out of bounds). parallel_normal, the path coloured by gear:"
+  echo
+  echo "![planner-free parallel montage](figures_planner_free_parallel/montage.png)"
   echo
   echo "A short run of the recipe that added those bays (\`scenarios/runs/planner_free_masked_open.yaml --steps 204800\`, from the"
   echo "checkpoint before it, which has never seen bays without a wall behind them): over ${short_steps:-?} env steps the training"
-  echo "success on that new level goes from $(column_of "$out/planner_free_short/progress.csv" success_bay_open 1) % in the first logged window to"
-  echo "$(column_of "$out/planner_free_short/progress.csv" success_bay_open '$') % in the last (\`planner_free_short/progress.csv\`, sampled actions)."
+  echo "success on that new level goes from $(progress_percent "$out/planner_free_short/progress.csv" success_bay_open 1) % in the first logged window to"
+  echo "$(progress_percent "$out/planner_free_short/progress.csv" success_bay_open '$') % in the last (\`planner_free_short/progress.csv\`, sampled actions)."
   echo
   echo "As an ONNX model (\`parkrl export\`, its actions checked against OpenCV's ONNX runtime by the tests):"
   echo "\`${onnx_line#wrote $out/}\`."

@@ -43,6 +43,7 @@ if [[ -n $only ]]; then
   for i in "${!settings[@]}"; do [[ ${settings[$i]} == defaults ]] && settings[$i]=""; done
 fi
 . "$root/tools/parkrl_binary.sh"
+. "$root/tools/lib/artefacts.sh"  # metric, metric_percent
 read -ra tier_list <<<"$tiers"
 mkdir -p "$out"
 # drive's outputs for setting number $1 on tier $2 into $out/s$1/$2.
@@ -61,22 +62,22 @@ for i in "${!settings[@]}"; do
   done
 done
 wait
-python3 - "$out" "$episodes" "$seed" "${#settings[@]}" "${tier_list[@]}" "${settings[@]}" >"$out/table.md" <<'EOF'
-import json, sys
-out, episodes, seed, n = sys.argv[1], sys.argv[2], sys.argv[3], int(sys.argv[4])
-tiers = sys.argv[5:len(sys.argv) - n]
-settings = sys.argv[len(sys.argv) - n:]
-print(f"The planner's tracker on {episodes} episodes per tier (seed {seed}), strict criterion: parked % / decisions per episode.\n")
-print("| settings | " + " | ".join(tiers) + " |")
-print("|---" * (len(tiers) + 1) + "|")
-for i, s in enumerate(settings):
-    cells = []
-    for t in tiers:
-        try:
-            m = json.load(open(f"{out}/s{i}/{t}/metrics.json"))
-            cells.append("%.0f / %.0f" % (100 * m["success_rate"], m["steps_per_episode"]))
-        except OSError:
-            cells.append("failed")
-    print(f"| {s or 'defaults'} | " + " | ".join(cells) + " |")
-EOF
+{
+  echo "The planner's tracker on $episodes episodes per tier (seed $seed), strict criterion: parked % / decisions per episode."
+  echo
+  printf '| settings |'; printf ' %s |' "${tier_list[@]}"; echo
+  printf '|---'; printf '|---%.0s' "${tier_list[@]}"; echo '|'
+  for i in "${!settings[@]}"; do
+    printf '| %s |' "${settings[$i]:-defaults}"
+    for t in "${tier_list[@]}"; do
+      m="$out/s$i/$t/metrics.json"
+      if [[ -f $m ]]; then
+        printf ' %s / %.0f |' "$(metric_percent "$m" success_rate)" "$(metric "$m" steps_per_episode)"
+      else
+        printf ' failed |'
+      fi
+    done
+    echo
+  done
+} >"$out/table.md"
 cat "$out/table.md"

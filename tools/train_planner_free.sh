@@ -3,7 +3,7 @@
 # run files that made models/planner_free ... models/planner_free_masked_*
 # (docs/planner_free_parker.md, "Training it by one command"), each stage
 # started from the one before it in the same folder, then the last stage's
-# checkpoint measured on the bay tiers and angled (held-out seed, strict criterion,
+# checkpoint measured on the bay tiers, angled and parallel_normal (held-out seed, strict criterion,
 # deterministic actions).
 #   tools/train_planner_free.sh [--out runs/planner_free_chain] [--from STAGE] [--to STAGE]
 #                               [--steps N] [--episodes 100] [--seed 1000] [--overwrite]
@@ -32,9 +32,10 @@ done
 stages=(planner_free planner_free_longer planner_free_masked planner_free_masked_longer
   planner_free_masked_explore planner_free_masked_explore_longer planner_free_masked_explore_more
   planner_free_masked_explore_wide planner_free_masked_explore_wider planner_free_masked_angled_path_wide
-  planner_free_masked_open planner_free_masked_open_longer)
+  planner_free_masked_open planner_free_masked_open_longer planner_free_masked_parallel_slot
+  planner_free_masked_parallel_narrow planner_free_masked_parallel_narrow_longer)
 declare -A run_file=([planner_free]=planner_free_ppo)
-tiers=(bay_easy bay bay_normal bay_complex angled)
+tiers=(bay_easy bay bay_normal bay_complex angled parallel_normal)
 index_of() {
   local i
   for i in "${!stages[@]}"; do [[ ${stages[$i]} == "$1" ]] && { echo "$i"; return; }; done
@@ -53,6 +54,7 @@ if [[ ! $seed =~ ^[0-9]+$ ]]; then echo "train_planner_free: --seed: not a whole
 if [[ -e $out && $overwrite == 0 ]]; then echo "train_planner_free: $out exists (--overwrite replaces it)" >&2; exit 2; fi
 
 . "$root/tools/parkrl_binary.sh"
+. "$root/tools/lib/artefacts.sh"  # progress_column, metric_percent
 # parkrl ARGS... with its output in log $1; a failure ends the chain with
 # parkrl's own error line and exit status.
 run_logged() {
@@ -87,19 +89,19 @@ for ((i = first; i <= last; i++)); do
   run_logged "$out/$stage.log" "${args[@]}"
   tail -1 "$out/$stage.log" >&2
   # progress.csv's last row, its columns found by the header's names.
-  awk -F, -v stage="$stage" -v file="$file" -v from="${previous#"$root"/}" '
-    NR == 1 { for (i = 1; i <= NF; ++i) col[$i] = i; next }
-    END {
-      printf "| %s | `%s` | %s | %d | %.1f | %.2f |\n", stage, file, from == "" ? "imitation" : "`" from "`",
-        $col["step"], $col["wall_s"] / 60, $col["success_rate"]
-    }' "$out/$stage/progress.csv" >>"$summary"
+  progress="$out/$stage/progress.csv"
+  from=imitation
+  [[ -n $previous ]] && from="\`${previous#"$root"/}\`"
+  printf '| %s | `%s` | %s | %d | %.1f | %.2f |\n' "$stage" "$file" "$from" \
+    "$(progress_column "$progress" step '$')" "$(awk -v s="$(progress_column "$progress" wall_s '$')" 'BEGIN { print s / 60 }')" \
+    "$(progress_column "$progress" success_rate '$')" >>"$summary"
   previous="$out/$stage"
 done
 
 if ((episodes > 0)); then
   {
     echo
-    echo "\`${previous#"$root"/}\` on the bay tiers and angled: $episodes held-out episodes (seed $seed), deterministic, strict criterion."
+    echo "\`${previous#"$root"/}\` on the bay tiers, angled and parallel_normal: $episodes held-out episodes (seed $seed), deterministic, strict criterion."
     echo
     echo "| tier | parked % | collisions % | out of bounds % | timeouts % |"
     echo "|---|---|---|---|---|"
@@ -107,12 +109,9 @@ if ((episodes > 0)); then
   for t in "${tiers[@]}"; do
     run_logged "$out/eval_$t.log" eval --checkpoint "$previous" --scenario "scenarios/$t.yaml" --episodes "$episodes" \
       --seed "$seed" --deterministic --images 0 --out "$out/eval/$t"
-    python3 - "$out/eval/$t/metrics.json" "$t" >>"$summary" <<'EOF'
-import json, sys
-m = json.load(open(sys.argv[1]))
-rates = [100 * m[k] for k in ("success_rate", "collision_rate", "out_of_bounds_rate", "timeout_rate")]
-print("| %s | %.0f | %.0f | %.0f | %.0f |" % (sys.argv[2], *rates))
-EOF
+    m="$out/eval/$t/metrics.json"
+    echo "| $t | $(metric_percent "$m" success_rate) | $(metric_percent "$m" collision_rate) |" \
+      "$(metric_percent "$m" out_of_bounds_rate) | $(metric_percent "$m" timeout_rate) |" >>"$summary"
   done
 fi
 echo "train_planner_free: $summary" >&2

@@ -51,7 +51,8 @@ class DecisionTimer : public Controller {
     policy_.agent->act_deterministic(timed_obs_.data(), 1, timed_action_.data());
     if (env_cfg_.action_mask.enabled && act_n == 2) {  // the mask is part of a masked policy's decision
       const VehicleState& now = env.world().state();
-      masked_speed_m_s_ = masked_command(scan_, env.vehicle(), env_cfg_.action_mask, now.steer_rad, now.speed_m_s,
+      const ActionMaskConfig mask = mask_near_slot(env_cfg_.action_mask, env.world().scenario().target, now.pose);
+      masked_speed_m_s_ = masked_command(scan_, env.vehicle(), mask, now.steer_rad, now.speed_m_s,
                                          full_action_steer_rad(env.vehicle(), timed_action_[0]),
                                          full_action_speed_m_s(env_cfg_, timed_action_[1]), env_cfg_.control_period_s)
                               .speed_m_s;

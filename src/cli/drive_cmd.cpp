@@ -12,6 +12,7 @@
 
 #include <cstdio>
 #include <memory>
+#include <optional>
 
 #include "cli/atomic_dir.h"
 #include "cli/commands.h"
@@ -29,6 +30,8 @@
 #include "scenario/episode_json.h"
 #include "scenario/scenario_json.h"
 #include "scenario/spec_yaml.h"
+#include "scenario/vehicle_presets.h"
+#include "scenario/yaml_reader.h"
 #include "trainer/stats/metrics.h"
 #include "trainer/stats/metrics_report.h"
 
@@ -45,6 +48,11 @@ struct DriveConfig {
   int max_steps = 0;  // 0: the env's default
   int replan_every = 1;  // replan: decisions between fresh plans
   std::string tracker;   // planner: its tracker's settings (cli/tracker_flag.h)
+  std::string sensor;    // a sensor preset overriding the scenario's; empty: the scenario's
+  bool action_mask = false;    // the rays' action mask over every controller's command (env.action_mask)
+  bool mask_redirect = false;  // ... and its redirect of blocked arcs
+  std::optional<double> mask_margin_m;       // the mask's margin; unset: its default
+  std::optional<double> mask_slot_margin_m;  // its margin near the target slot; unset: none
   uint64_t seed = 1;
   std::string out_dir;
   bool overwrite = false;
@@ -66,6 +74,11 @@ EnvConfig drive_env_config(const DriveConfig& cfg, const Controller& controller)
   }
   if (cfg.max_steps > 0) env_cfg.max_steps = cfg.max_steps;
   if (cfg.controller == "guide") env_cfg.observation = ObservationKind::kGuided;  // the env plans and tracks its route
+  env_cfg.sensor = cfg.sensor;
+  env_cfg.action_mask.enabled = cfg.action_mask || cfg.mask_redirect;
+  env_cfg.action_mask.redirect = cfg.mask_redirect;
+  if (cfg.mask_margin_m) env_cfg.action_mask.margin_m = *cfg.mask_margin_m;
+  if (cfg.mask_slot_margin_m) env_cfg.action_mask.slot_margin_m = *cfg.mask_slot_margin_m;
   return env_cfg;
 }
 
@@ -109,6 +122,16 @@ void check_drive_flags(const DriveConfig& cfg) {
   require_flag_in("--replan-every", cfg.replan_every, 1, kMaxReplanEvery);
   if (cfg.mode != "rarlap" && cfg.mode != "full") {
     throw InputError("--mode: unknown mode '" + cfg.mode + "' (known: rarlap, full)");
+  }
+  if (!cfg.sensor.empty()) check_sensor_preset(cfg.sensor, "--sensor");
+  for (const auto& [flag, value] : {std::pair{"--mask-margin", cfg.mask_margin_m}, {"--mask-slot-margin", cfg.mask_slot_margin_m}}) {
+    if (!value) continue;
+    if (!cfg.action_mask && !cfg.mask_redirect) {
+      throw InputError(std::string(flag) + ": sets a margin of the action mask; add --action-mask or --mask-redirect");
+    }
+    if (!(*value >= 0.0 && *value <= 1.0)) {
+      throw InputError(std::string(flag) + ": must be in [0, 1] m, found " + yaml_number(*value));
+    }
   }
   if (!cfg.tracker.empty()) {
     if (cfg.controller != "planner") throw InputError("--tracker: only --controller planner drives the path tracker it sets");
@@ -178,6 +201,13 @@ CommandRun add_drive_command(CLI::App& app) {
       ->capture_default_str();
   app.add_option("--replan-every", cfg->replan_every, "replan: decisions between fresh plans")->capture_default_str();
   app.add_option("--tracker", cfg->tracker, "planner: its path tracker's settings, KEY=VALUE,... (" + tracker_flag_keys() + ")");
+  app.add_option("--sensor", cfg->sensor, "a sensor preset in place of the scenario's (for example lidar120_low)");
+  app.add_flag("--action-mask", cfg->action_mask,
+               "the rays' action mask over the controller's command: its speed capped to the arc's sensed free travel");
+  app.add_flag("--mask-redirect", cfg->mask_redirect, "the mask, and a blocked arc becomes the nearest free one");
+  app.add_option("--mask-margin", cfg->mask_margin_m, "the mask's clearance to the sensed hits, m (default: 0.1)");
+  app.add_option("--mask-slot-margin", cfg->mask_slot_margin_m,
+                 "the mask's clearance within 1.5 m of the target slot, m (default: --mask-margin's)");
   app.add_option("--out", cfg->out_dir, "write episodes (JSON, CSV) and images here");
   app.add_flag("--overwrite", cfg->overwrite, "replace an existing --out folder");
   app.parse_complete_callback([cfg] { check_drive_flags(*cfg); });

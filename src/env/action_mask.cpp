@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "core/geometry.h"
+#include "env/observation.h"
 
 namespace parkrl {
 
@@ -79,6 +80,15 @@ double speed_cap_m_s(const ActionMaskConfig& mask, double free_m, double current
 double free_travel_m(const Scan& scan, const VehicleParams& vehicle, double steer_rad, double direction,
                      const ActionMaskConfig& mask) {
   return travel_m(scan, vehicle, mask, blocked_below_m(scan, vehicle, mask), steer_rad, direction, mask.horizon_m);
+}
+
+ActionMaskConfig mask_near_slot(const ActionMaskConfig& mask, const ScenarioTarget& target, const Pose2& body) {
+  ActionMaskConfig out = mask;
+  if (mask.slot_margin_m >= 0.0 && target.box.distance_m({body.x_m, body.y_m}) <= mask.slot_within_m &&
+      (!mask.slot_margin_parallel_only || is_parallel_slot(target))) {
+    out.margin_m = mask.slot_margin_m;
+  }
+  return out;
 }
 
 MaskedCommand masked_command(const Scan& scan, const VehicleParams& vehicle, const ActionMaskConfig& mask,

@@ -4,11 +4,15 @@
 // that this leaves. HOPE scores 42 discrete arcs this way (21 steering
 // angles, two gears; docs/peers.md) and picks a feasible one; parkrl's
 // actions are continuous, so the mask caps the commanded arc's speed and,
-// with `redirect`, replaces a blocked arc by the nearest free one. Pure;
-// thread-safe.
+// with `redirect`, replaces a blocked arc by the nearest free one. The
+// obstacles come from the rays alone; only the margin may depend on the
+// map's target slot (mask_near_slot: a tighter one there, as the planner
+// keeps). No planner. Pure; thread-safe.
 #pragma once
 
+#include "core/geometry.h"
 #include "env/env_config.h"
+#include "scenario/scenario.h"
 #include "scenario/vehicle_params.h"
 #include "sim/scan.h"
 
@@ -23,6 +27,12 @@ namespace parkrl {
 // hit nothing do not count.
 double free_travel_m(const Scan& scan, const VehicleParams& vehicle, double steer_rad, double direction,
                      const ActionMaskConfig& mask);
+
+// The mask's settings at the car's body pose (world frame): its margin is
+// slot_margin_m when that is set, the body centre lies within
+// slot_within_m of the target slot's box (world frame) and, with
+// slot_margin_parallel_only, the slot is a parallel one; else margin_m.
+ActionMaskConfig mask_near_slot(const ActionMaskConfig& mask, const ScenarioTarget& target, const Pose2& body);
 
 struct MaskedCommand {
   double steer_rad = 0.0;

@@ -87,6 +87,14 @@ struct ActionMaskConfig {
   double min_travel_m = 0.3;        // an arc with less (and less than its speed needs) is blocked
   int arcs = 21;                    // steering angles per gear that a blocked command may become
   double redirect_speed_m_s = 0.8;  // the speed of a redirected command, at most
+  // Near the target slot (the body centre within slot_within_m of the slot's
+  // box) the margin is slot_margin_m: a parallel slot leaves less room to its
+  // neighbours and curb than margin_m, as the planner's slot margin does
+  // (docs/planner_free_parker.md, "A tighter margin at the slot"). Negative:
+  // margin_m everywhere.
+  double slot_margin_m = -1.0;
+  double slot_within_m = 1.5;
+  bool slot_margin_parallel_only = false;  // only at a parallel slot (a bay keeps margin_m)
 };
 
 struct EnvConfig {

@@ -51,14 +51,19 @@ void observation_bounds(ObservationKind kind, int ray_count, int action_size, do
   }
 }
 
+bool is_parallel_slot(const ScenarioTarget& target) {
+  const Vec2 h = heading_dir(target.box.heading_rad);
+  const Vec2 in = target.box.centre_m - target.aisle_end_m;
+  return std::abs(in.dot(h)) < std::abs(in.dot(Vec2(-h.y(), h.x())));
+}
+
 OrientedBox slot_facing_in(const ScenarioTarget& target) {
   OrientedBox box = target.box;
-  const Vec2 h = heading_dir(box.heading_rad);
   const Vec2 in = box.centre_m - target.aisle_end_m;  // from the aisle end to the centre
   // The aisle end on a short side (bay, angled stall): inwards is towards
   // the centre. On a long side (parallel slot) there is no inwards along
   // the axis, and the first goal heading is the lane's direction.
-  const bool bay_like = std::abs(in.dot(h)) >= std::abs(in.dot(Vec2(-h.y(), h.x())));
+  const bool bay_like = !is_parallel_slot(target);
   if (!bay_like && target.goal_headings_rad.empty()) return box;
   const double into_rad = bay_like ? std::atan2(in.y(), in.x()) : target.goal_headings_rad.front();
   if (std::cos(box.heading_rad - into_rad) < 0.0) box.heading_rad = wrap_angle_rad(box.heading_rad + kPi);

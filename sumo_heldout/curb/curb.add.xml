@@ -1,13 +1,13 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-15 19:27:14.902767 by generateParkingAreas.py UNKNOWN
+<!-- generated on 2026-12-21 04:11:15.853841 by generateParkingAreas.py UNKNOWN
 <configuration>
     <angle value="0.0"/>
     <length value="6.6"/>
     <max value="10"/>
     <min value="10"/>
-    <net-file value="/work/main/sumo_heldout/curb/curb.net.xml"/>
-    <output-file value="/work/main/sumo_heldout/curb/curb.add.xml"/>
+    <net-file value="curb.net.xml"/>
+    <output-file value="curb.add.xml"/>
     <prefix value="ho"/>
     <seed value="3"/>
     <space-length value="6.6"/>

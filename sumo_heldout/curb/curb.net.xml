@@ -1,15 +1,15 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-15 19:27:14 by Eclipse SUMO netconvert Version 1.15.0
+<!-- generated on 2026-12-21 04:11:15 by Eclipse SUMO netconvert Version 1.15.0
 <configuration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/netconvertConfiguration.xsd">
 
     <input>
-        <node-files value="/work/main/sumo_heldout/street/street.nod.xml"/>
-        <edge-files value="/work/main/sumo_heldout/street/street.edg.xml"/>
+        <node-files value="curb.nod.xml"/>
+        <edge-files value="curb.edg.xml"/>
     </input>
 
     <output>
-        <output-file value="/work/main/sumo_heldout/street/street.net.xml"/>
+        <output-file value="curb.net.xml"/>
         <output.street-names value="false"/>
     </output>
 

@@ -1,13 +1,13 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-15 19:27:14.648482 by generateParkingAreas.py UNKNOWN
+<!-- generated on 2026-12-21 04:11:14.902191 by generateParkingAreas.py UNKNOWN
 <configuration>
     <angle value="90.0"/>
     <length value="2.7"/>
     <max value="20"/>
     <min value="20"/>
-    <net-file value="/work/main/sumo_heldout/street/street.net.xml"/>
-    <output-file value="/work/main/sumo_heldout/street/street.add.xml"/>
+    <net-file value="street.net.xml"/>
+    <output-file value="street.add.xml"/>
     <prefix value="ho"/>
     <seed value="3"/>
     <space-length value="5.2"/>

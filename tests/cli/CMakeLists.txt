@@ -19,6 +19,8 @@ add_test(NAME cli.shipped_model
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/shipped_model_test.sh $<TARGET_FILE:parkrl> ${PROJECT_SOURCE_DIR})
 add_test(NAME cli.planner_free
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/planner_free_test.sh $<TARGET_FILE:parkrl> ${PROJECT_SOURCE_DIR})
+add_test(NAME cli.artefacts
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/artefacts_test.sh $<TARGET_FILE:parkrl> ${PROJECT_SOURCE_DIR})
 add_test(NAME cli.train_chain
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/train_chain_test.sh $<TARGET_FILE:parkrl> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.eval_render cli.shipped_model cli.planner_free cli.train_chain PROPERTIES ENVIRONMENT "SUMO_HOME=/usr/share/sumo")

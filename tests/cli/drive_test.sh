@@ -49,6 +49,17 @@ expect_error tracker_scripted "parkrl: error: --tracker: only --controller plann
   drive --tracker decel_m_s2=1
 expect_error tracker_bound "parkrl: error: --tracker: decel_m_s2 must be a number in [0.1, 2.5], found '9'" \
   drive --controller planner --tracker decel_m_s2=9
+# The rays' action mask over the planner: its 0.1 m margin blocks the planner's
+# own route into a parallel slot now and then (the planner keeps 0.05 m
+# there); with 0.03 m near the slot the route gets through.
+masked=$("$parkrl" drive --controller planner --scenario scenarios/parallel_complex.yaml --sensor lidar120_low \
+  --episodes 4 --seed 2000 --max-steps 600 --mask-redirect --mask-slot-margin 0.03 | tail -2 | head -1)
+if ! grep -q '4/4 successes' <<<"$masked"; then echo "FAIL masked planner: $masked"; fail=1; fi
+expect_error mask_margin_alone "parkrl: error: --mask-slot-margin: sets a margin of the action mask; add --action-mask or --mask-redirect" \
+  drive --mask-slot-margin 0.03
+expect_error mask_margin_bound "parkrl: error: --mask-margin: must be in [0, 1] m, found 2" drive --action-mask --mask-margin 2
+expect_error sensor "parkrl: error: --sensor: key 'sensor': unknown preset 'sonar' (known: rarlap, lidar64, lidar120, lidar120_low)" \
+  drive --sensor sonar
 # The tiers table from drive outputs laid out as tools/benchmark_tiers.sh lays them.
 for c in scripted planner; do
   "$parkrl" drive --controller "$c" --scenario scenarios/bay_easy.yaml --episodes 2 --out "$tmp/tiers/bay_easy/$c" >/dev/null

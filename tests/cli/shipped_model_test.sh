@@ -7,8 +7,9 @@
 # imitation) parks fewer than 4: the network, not the route alone, parks.
 # The planner-free parker (models/planner_free_longer) parks at least 17 of
 # those 20 bay_normal scenarios (20 measured) without a planner, the masked
-# one at least 18 of them and of 20 angled ones, and at least 16 of 20
-# bay_complex ones without a collision. A checkpoint whose weights were cut short is a one-line error.
+# one at least 18 of them and of 20 angled ones, at least 16 of 20
+# bay_complex ones without a collision, and at least 15 of 20 parallel_normal
+# ones. A checkpoint whose weights were cut short is a one-line error.
 . "$(dirname "${BASH_SOURCE[0]}")/common.sh" "$@"
 cd "$src"
 out=$("$parkrl" eval --checkpoint models/guided_parker --scenario scenarios/bay_easy.yaml --episodes 3 --seed 1000 \
@@ -28,14 +29,16 @@ for tier in bay_normal parallel_normal; do
 done
 got=$(success_of models/planner_free_longer bay_normal)
 if [[ -z "$got" || "$got" -lt 85 ]]; then echo "FAIL planner-free model on bay_normal: ${got:-no result} % of 20"; fail=1; fi
-# The masked planner-free parker (models/planner_free_masked_open_longer: HOPE's action mask from the rays) parks at
-# least 18 of those 20 (20 measured), at least 18 of 20 angled scenarios (20 measured), and at least 16 of 20
-# bay_complex scenarios (19 measured) driving into nothing.
+# The masked planner-free parker (models/planner_free_masked_parallel_narrow_longer: HOPE's action mask from the
+# rays) parks at least 18 of those 20 (20 measured), at least 18 of 20 angled scenarios (20 measured), at least 16 of
+# 20 bay_complex scenarios (19 measured) driving into nothing, and at least 15 of 20 parallel_normal ones (18 measured).
 for tier in bay_normal angled; do
-  got=$(success_of models/planner_free_masked_open_longer "$tier")
+  got=$(success_of models/planner_free_masked_parallel_narrow_longer "$tier")
   if [[ -z "$got" || "$got" -lt 90 ]]; then echo "FAIL masked planner-free model on $tier: ${got:-no result} % of 20"; fail=1; fi
 done
-line=$("$parkrl" eval --checkpoint models/planner_free_masked_open_longer --scenario scenarios/bay_complex.yaml --episodes 20 \
+got=$(success_of models/planner_free_masked_parallel_narrow_longer parallel_normal)
+if [[ -z "$got" || "$got" -lt 75 ]]; then echo "FAIL masked planner-free model on parallel_normal: ${got:-no result} % of 20"; fail=1; fi
+line=$("$parkrl" eval --checkpoint models/planner_free_masked_parallel_narrow_longer --scenario scenarios/bay_complex.yaml --episodes 20 \
   --seed 77 --deterministic 2>&1)
 got=$(sed -n 's/.*deterministic actions[^)]*): success \([0-9]*\)\..*/\1/p' <<<"$line")
 collisions=$(sed -n 's/.*, collision \([0-9]*\)\..*/\1/p' <<<"$line")

@@ -18,8 +18,8 @@ want="init_from: $tmp/a/planner_free_masked_explore_longer"
 if ! grep -qxF "$want" "$tmp/a/planner_free_masked_explore_more/config.yaml"; then echo "FAIL second stage: no '$want'"; fail=1; fi
 rows=$(grep -cE '^\| planner_free_masked_explore_(longer|more) \| `scenarios/runs/.*\.yaml` \| `.*` \| 4096 \| [0-9.]+ \| [0-9.]+ \|$' "$tmp/a/summary.md")
 if [[ $rows != 2 ]]; then echo "FAIL summary: $rows stage rows: $(cat "$tmp/a/summary.md")"; fail=1; fi
-rows=$(grep -cE '^\| (bay(_easy|_normal|_complex)?|angled) \| [0-9]+ \| [0-9]+ \| [0-9]+ \| [0-9]+ \|$' "$tmp/a/summary.md")
-if [[ $rows != 5 ]]; then echo "FAIL summary: $rows tier rows: $(cat "$tmp/a/summary.md")"; fail=1; fi
+rows=$(grep -cE '^\| (bay(_easy|_normal|_complex)?|angled|parallel_normal) \| [0-9]+ \| [0-9]+ \| [0-9]+ \| [0-9]+ \|$' "$tmp/a/summary.md")
+if [[ $rows != 6 ]]; then echo "FAIL summary: $rows tier rows: $(cat "$tmp/a/summary.md")"; fail=1; fi
 chain --out "$tmp/b" --from planner_free_masked_explore_longer --to planner_free_masked_explore_more --steps 4096 --episodes 0 >/dev/null
 if ! cmp -s "$tmp/a/planner_free_masked_explore_more/checkpoint/model.safetensors" \
   "$tmp/b/planner_free_masked_explore_more/checkpoint/model.safetensors"; then
@@ -33,7 +33,7 @@ chain_error() {
   err=$(cat "$tmp/chain.err")
   if [[ $code -ne 2 || "$err" != "train_planner_free: $want" ]]; then echo "FAIL chain $*: exit $code, '$err'"; fail=1; fi
 }
-chain_error "unknown stage 'planner_free_nope' (stages: planner_free planner_free_longer planner_free_masked planner_free_masked_longer planner_free_masked_explore planner_free_masked_explore_longer planner_free_masked_explore_more planner_free_masked_explore_wide planner_free_masked_explore_wider planner_free_masked_angled_path_wide planner_free_masked_open planner_free_masked_open_longer)" \
+chain_error "unknown stage 'planner_free_nope' (stages: planner_free planner_free_longer planner_free_masked planner_free_masked_longer planner_free_masked_explore planner_free_masked_explore_longer planner_free_masked_explore_more planner_free_masked_explore_wide planner_free_masked_explore_wider planner_free_masked_angled_path_wide planner_free_masked_open planner_free_masked_open_longer planner_free_masked_parallel_slot planner_free_masked_parallel_narrow planner_free_masked_parallel_narrow_longer)" \
   --out "$tmp/c" --from planner_free_nope
 chain_error "--from planner_free_masked comes after --to planner_free_longer" --out "$tmp/c" --from planner_free_masked --to planner_free_longer
 chain_error "--steps: not a positive whole number: '0'" --out "$tmp/c" --steps 0

@@ -6,6 +6,7 @@
 
 #include <cmath>
 
+#include "env/observation.h"
 #include "env/parking_env.h"
 #include "scenario/spec_yaml.h"
 #include "test_paths.h"
@@ -113,6 +114,36 @@ TEST(ActionMaskTest, ARedirectTakesTheNearestFreeArcAndTheOtherGearLast) {
   // Without redirect the blocked command is a stop.
   mask.redirect = false;
   EXPECT_DOUBLE_EQ(masked_speed(wall, v, mask, 0.0, 0.2, 0.0, 2.0), 0.0);
+}
+
+TEST(ActionMaskTest, TheSlotMarginHoldsOnlyNearTheTargetSlot) {
+  ActionMaskConfig mask;  // margin 0.1 m, no slot margin
+  ScenarioTarget slot;    // a parallel slot: x in [7, 13], y in [0.75, 3.25], entered from its long side at y = 0.75
+  slot.box = {{10.0, 2.0}, 0.0, 6.0, 2.5};
+  slot.aisle_end_m = {10.0, 0.75};
+  slot.goal_headings_rad = {0.0};
+  EXPECT_DOUBLE_EQ(mask_near_slot(mask, slot, {10.0, 2.0, 0.0}).margin_m, 0.1);  // off unless set
+  mask.slot_margin_m = 0.03;
+  mask.slot_within_m = 1.5;
+  EXPECT_DOUBLE_EQ(mask_near_slot(mask, slot, {10.0, 2.0, 0.0}).margin_m, 0.03);   // inside
+  EXPECT_DOUBLE_EQ(mask_near_slot(mask, slot, {14.4, 2.0, 1.0}).margin_m, 0.03);   // 1.4 m beyond its end
+  EXPECT_DOUBLE_EQ(mask_near_slot(mask, slot, {10.0, -0.65, 0.0}).margin_m, 0.03);  // 1.4 m off its side
+  EXPECT_DOUBLE_EQ(mask_near_slot(mask, slot, {10.0, -0.85, 0.0}).margin_m, 0.1);   // 1.6 m off its side
+  EXPECT_DOUBLE_EQ(mask_near_slot(mask, slot, {14.6, 2.0, 0.0}).margin_m, 0.1);    // 1.6 m beyond its end
+  EXPECT_DOUBLE_EQ(mask_near_slot(mask, slot, {13.0, -1.0, 0.0}).margin_m, 0.1);   // 1.75 m off its corner's side
+  // Nothing else changes.
+  const ActionMaskConfig near = mask_near_slot(mask, slot, {10.0, 2.0, 0.0});
+  EXPECT_EQ(near.redirect, mask.redirect);
+  EXPECT_DOUBLE_EQ(near.min_travel_m, mask.min_travel_m);
+  EXPECT_DOUBLE_EQ(near.slot_margin_m, mask.slot_margin_m);
+  // Only at a parallel slot: the same box as a bay entered from its short side keeps the margin.
+  mask.slot_margin_parallel_only = true;
+  EXPECT_DOUBLE_EQ(mask_near_slot(mask, slot, {10.0, 2.0, 0.0}).margin_m, 0.03);
+  ScenarioTarget bay = slot;
+  bay.aisle_end_m = {7.0, 2.0};
+  EXPECT_TRUE(is_parallel_slot(slot));
+  EXPECT_FALSE(is_parallel_slot(bay));
+  EXPECT_DOUBLE_EQ(mask_near_slot(mask, bay, {10.0, 2.0, 0.0}).margin_m, 0.1);
 }
 
 TEST(ActionMaskTest, TheEnvWithTheMaskDrivesFullSpeedAtFullLockWithoutACrash) {

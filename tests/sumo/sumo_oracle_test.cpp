@@ -1,11 +1,12 @@
 // The proof that parkrl reads SUMO lots right: SUMO itself parks one vehicle
-// in every space of every shipped template, and parkrl's slot centres and
-// headings must match where SUMO put the vehicles (0.1 m, 1 degree). Also
-// checks that every template loads in `sumo` with XML validation on.
+// in every space of every shipped template and held-out lot, and parkrl's
+// slot centres and headings must match where SUMO put the vehicles (0.1 m,
+// 1 degree). Also checks that every one loads in `sumo` with XML validation on.
 #include <gtest/gtest.h>
 #include <libsumo/libsumo.h>
 
 #include <cstdlib>
+#include <filesystem>
 #include <map>
 
 #include "sumo/occupancy_sim.h"
@@ -39,11 +40,16 @@ std::map<std::string, int> park_every_slot(const LotSpec& lot) {
   return vehicle_slot;
 }
 
-class SumoOracle : public ::testing::TestWithParam<std::string> {};
+// The parameter: a lot's folder under the source tree, its files named after it.
+class SumoOracle : public ::testing::TestWithParam<std::string> {
+ protected:
+  std::string dir() const { return test::source_path(GetParam()); }
+  std::string name() const { return std::filesystem::path(GetParam()).filename().string(); }
+};
 
 TEST_P(SumoOracle, EverySlotWhereSumoParks) {
   ensure_sumo_home();
-  const LotSpec lot = load_lot_dir(test::lot_dir(GetParam()));
+  const LotSpec lot = load_lot_dir(dir());
   ASSERT_FALSE(lot.slots.empty());
   // A vehicle as long as its slot has its centre at the slot centre (SUMO
   // puts a parked car's front at the space's front).
@@ -66,13 +72,20 @@ TEST_P(SumoOracle, EverySlotWhereSumoParks) {
 
 TEST_P(SumoOracle, LoadsInSumoWithValidation) {
   ensure_sumo_home();
-  const std::string dir = test::lot_dir(GetParam());
-  const std::string cmd = "sumo --xml-validation always --xml-validation.net always --no-step-log --end 1 -n " + dir +
-                          "/" + GetParam() + ".net.xml -a " + dir + "/" + GetParam() + ".add.xml > /dev/null 2>&1";
+  const std::string cmd = "sumo --xml-validation always --xml-validation.net always --no-step-log --end 1 -n " + dir() +
+                          "/" + name() + ".net.xml -a " + dir() + "/" + name() + ".add.xml > /dev/null 2>&1";
   EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
 }
 
-INSTANTIATE_TEST_SUITE_P(Templates, SumoOracle, ::testing::Values("bay", "parallel", "angled", "rarlap"));
+std::string lot_name(const ::testing::TestParamInfo<std::string>& info) {
+  return std::filesystem::path(info.param).filename().string();
+}
+INSTANTIATE_TEST_SUITE_P(Templates, SumoOracle,
+                         ::testing::Values("sumo_net/bay", "sumo_net/parallel", "sumo_net/angled", "sumo_net/rarlap"),
+                         lot_name);
+// The lots no run trains on (tools/build_heldout_lots.sh).
+INSTANTIATE_TEST_SUITE_P(HeldOut, SumoOracle,
+                         ::testing::Values("sumo_heldout/street", "sumo_heldout/curb", "sumo_heldout/yard"), lot_name);
 
 // Roadside placement off the axes and with the angles whose SUMO geometry
 // differs (0, (0, 180], > 180, < 0), on a diagonal lane; each case written

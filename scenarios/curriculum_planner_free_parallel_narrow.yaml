@@ -1,0 +1,40 @@
+# The planner-free parker's levels with narrower aisles and the parallel
+# slots (scenarios/runs/planner_free_masked_parallel_narrow.yaml): those of
+# curriculum_planner_free_parallel_slot.yaml, and the bay lot without its
+# walls with both rows of bays moved up to 2.5 m towards the lanes
+# (slots.aisle_offset_m), as in curriculum_planner_free_narrow.yaml. Sampled,
+# 0.3 of the episodes to the level furthest below its target over its last
+# 250 episodes.
+name: planner_free_parallel_narrow
+mode: sampled
+warmup_episodes: 300
+focus_share: 0.3
+window_episodes: 250
+lessons:
+  - name: bay
+    scenario: bay.yaml
+    target_success: 0.97
+  - name: bay_normal
+    scenario: bay_normal.yaml
+    target_success: 0.97
+  - name: bay_complex
+    scenario: bay_complex.yaml
+    target_success: 0.93
+  - name: angled
+    scenario: angled.yaml
+    target_success: 0.97
+  - name: bay_open
+    scenario: bay.yaml
+    set: {lot: {walls: false}}
+    target_success: 0.97
+  - name: bay_narrow
+    scenario: bay.yaml
+    set: {lot: {walls: false}, slots: {aisle_offset_m: [-2.5, 0]}}
+    target_success: 0.97
+  - name: parallel_normal_path
+    scenario: parallel_normal.yaml
+    set: {start: {mode: path, path_remaining: [0.05, 1]}}
+    target_success: 0.97
+  - name: parallel_normal
+    scenario: parallel_normal.yaml
+    target_success: 0.95
