@@ -24,7 +24,7 @@ root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 parkrl="${PARKRL_BUILD_DIR:-$root/build}/src/cli/parkrl"
 steps=${PARKRL_RUN_STEPS:-1500000}
 model=${PARKRL_MODEL:-models/guided_parker}
-free_model=models/planner_free_masked_parallel_narrow_longer  # the planner-free parker the report sets beside it
+free_model=models/planner_free_masked_parallel_more  # the planner-free parker the report sets beside it
 tier_episodes=${PARKRL_TIER_EPISODES:-20}
 out="$root/runs/default"
 mkdir -p "$out"
@@ -194,7 +194,8 @@ planner_free_longer_steps=$(sed -n 's/^total_steps: \([0-9]*\).*/\1/p' models/pl
   echo "(\`env.action_mask\`: the speed capped to what the car can brake from within the free travel its lidar senses,"
   echo "a blocked command redirected to the nearest free arc; \`$free_model\`, trained on from it over"
   echo "the bay tiers, then angled started on the planner's path, the bay lot without its walls, parallel_normal with the"
-  echo "mask's margin 0.03 m at the slot, and aisles up to 2.5 m narrower; \`tools/train_planner_free.sh\` runs the whole chain)"
+  echo "mask's margin 0.03 m at the slot, aisles up to 2.5 m narrower, then parallel_complex and bay_easy too;"
+  echo "\`tools/train_planner_free.sh\` runs the whole chain)"
   echo "it parks $(rate_of planner_free_masked success_rate) %, collides in $(rate_of planner_free_masked collision_rate) % and leaves the lot in $(rate_of planner_free_masked out_of_bounds_rate) %."
   echo "On parallel_normal it parks $(rate_of planner_free_masked success_rate parallel_normal) % and collides in $(rate_of planner_free_masked collision_rate parallel_normal) % (50 held-out scenarios,"
   echo "seed 1000), and on heldout_street, a SUMO lot that no run trains on, $(rate_of planner_free_masked success_rate heldout_street) %"

@@ -33,7 +33,7 @@ stages=(planner_free planner_free_longer planner_free_masked planner_free_masked
   planner_free_masked_explore planner_free_masked_explore_longer planner_free_masked_explore_more
   planner_free_masked_explore_wide planner_free_masked_explore_wider planner_free_masked_angled_path_wide
   planner_free_masked_open planner_free_masked_open_longer planner_free_masked_parallel_slot
-  planner_free_masked_parallel_narrow planner_free_masked_parallel_narrow_longer)
+  planner_free_masked_parallel_narrow planner_free_masked_parallel_narrow_longer planner_free_masked_parallel_more)
 declare -A run_file=([planner_free]=planner_free_ppo)
 tiers=(bay_easy bay bay_normal bay_complex angled parallel_normal)
 index_of() {

@@ -8,7 +8,7 @@
 # The planner-free parker (models/planner_free_longer) parks at least 17 of
 # those 20 bay_normal scenarios (20 measured) without a planner, the masked
 # one at least 18 of them and of 20 angled ones, at least 16 of 20
-# bay_complex ones without a collision, and at least 15 of 20 parallel_normal
+# bay_complex ones without a collision, and at least 17 of 20 parallel_normal
 # ones. A checkpoint whose weights were cut short is a one-line error.
 . "$(dirname "${BASH_SOURCE[0]}")/common.sh" "$@"
 cd "$src"
@@ -29,16 +29,16 @@ for tier in bay_normal parallel_normal; do
 done
 got=$(success_of models/planner_free_longer bay_normal)
 if [[ -z "$got" || "$got" -lt 85 ]]; then echo "FAIL planner-free model on bay_normal: ${got:-no result} % of 20"; fail=1; fi
-# The masked planner-free parker (models/planner_free_masked_parallel_narrow_longer: HOPE's action mask from the
+# The masked planner-free parker (models/planner_free_masked_parallel_more: HOPE's action mask from the
 # rays) parks at least 18 of those 20 (20 measured), at least 18 of 20 angled scenarios (20 measured), at least 16 of
-# 20 bay_complex scenarios (19 measured) driving into nothing, and at least 15 of 20 parallel_normal ones (18 measured).
+# 20 bay_complex scenarios (19 measured) driving into nothing, and at least 17 of 20 parallel_normal ones (19 measured).
 for tier in bay_normal angled; do
-  got=$(success_of models/planner_free_masked_parallel_narrow_longer "$tier")
+  got=$(success_of models/planner_free_masked_parallel_more "$tier")
   if [[ -z "$got" || "$got" -lt 90 ]]; then echo "FAIL masked planner-free model on $tier: ${got:-no result} % of 20"; fail=1; fi
 done
-got=$(success_of models/planner_free_masked_parallel_narrow_longer parallel_normal)
-if [[ -z "$got" || "$got" -lt 75 ]]; then echo "FAIL masked planner-free model on parallel_normal: ${got:-no result} % of 20"; fail=1; fi
-line=$("$parkrl" eval --checkpoint models/planner_free_masked_parallel_narrow_longer --scenario scenarios/bay_complex.yaml --episodes 20 \
+got=$(success_of models/planner_free_masked_parallel_more parallel_normal)
+if [[ -z "$got" || "$got" -lt 85 ]]; then echo "FAIL masked planner-free model on parallel_normal: ${got:-no result} % of 20"; fail=1; fi
+line=$("$parkrl" eval --checkpoint models/planner_free_masked_parallel_more --scenario scenarios/bay_complex.yaml --episodes 20 \
   --seed 77 --deterministic 2>&1)
 got=$(sed -n 's/.*deterministic actions[^)]*): success \([0-9]*\)\..*/\1/p' <<<"$line")
 collisions=$(sed -n 's/.*, collision \([0-9]*\)\..*/\1/p' <<<"$line")
