@@ -23,21 +23,19 @@ success_of() {
   "$parkrl" eval --checkpoint "$1" --scenario "scenarios/$2.yaml" --episodes 20 --seed 77 --deterministic 2>&1 |
     sed -n 's/.*deterministic actions[^)]*): success \([0-9]*\)\..*/\1/p'
 }
-for tier in bay_normal parallel_normal; do
-  got=$(success_of models/guided_parker "$tier")
-  if [[ -z "$got" || "$got" -lt 90 ]]; then echo "FAIL shipped model on $tier: ${got:-no result} % of 20"; fail=1; fi
-done
-got=$(success_of models/planner_free_longer bay_normal)
-if [[ -z "$got" || "$got" -lt 85 ]]; then echo "FAIL planner-free model on bay_normal: ${got:-no result} % of 20"; fail=1; fi
+# expect_parks LABEL CHECKPOINT TIER MIN: its success_of at least MIN %.
+expect_parks() {
+  local got
+  got=$(success_of "$2" "$3")
+  if [[ -z "$got" || "$got" -lt $4 ]]; then echo "FAIL $1 on $3: ${got:-no result} % of 20"; fail=1; fi
+}
+for tier in bay_normal parallel_normal; do expect_parks "shipped model" models/guided_parker "$tier" 90; done
+expect_parks "planner-free model" models/planner_free_longer bay_normal 85
 # The masked planner-free parker (models/planner_free_masked_parallel_more: HOPE's action mask from the
 # rays) parks at least 18 of those 20 (20 measured), at least 18 of 20 angled scenarios (20 measured), at least 16 of
 # 20 bay_complex scenarios (19 measured) driving into nothing, and at least 17 of 20 parallel_normal ones (19 measured).
-for tier in bay_normal angled; do
-  got=$(success_of models/planner_free_masked_parallel_more "$tier")
-  if [[ -z "$got" || "$got" -lt 90 ]]; then echo "FAIL masked planner-free model on $tier: ${got:-no result} % of 20"; fail=1; fi
-done
-got=$(success_of models/planner_free_masked_parallel_more parallel_normal)
-if [[ -z "$got" || "$got" -lt 85 ]]; then echo "FAIL masked planner-free model on parallel_normal: ${got:-no result} % of 20"; fail=1; fi
+for tier in bay_normal angled; do expect_parks "masked planner-free model" models/planner_free_masked_parallel_more "$tier" 90; done
+expect_parks "masked planner-free model" models/planner_free_masked_parallel_more parallel_normal 85
 line=$("$parkrl" eval --checkpoint models/planner_free_masked_parallel_more --scenario scenarios/bay_complex.yaml --episodes 20 \
   --seed 77 --deterministic 2>&1)
 got=$(sed -n 's/.*deterministic actions[^)]*): success \([0-9]*\)\..*/\1/p' <<<"$line")
