@@ -9,9 +9,10 @@ root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 for dir in "$root"/sumo_net/*/; do
   lot=$(basename "$dir")
   # --offset.disable-normalization keeps the authored coordinates (netconvert
-  # would otherwise shift the net to the origin).
-  netconvert --node-files "$dir/$lot.nod.xml" --edge-files "$dir/$lot.edg.xml" \
-    --output-file "$dir/$lot.net.xml" --offset.disable-normalization true \
-    --no-turnarounds true --output.street-names false --no-warnings true >/dev/null
+  # would otherwise shift the net to the origin). Run in the lot's folder, so
+  # that the configuration netconvert echoes into the net names relative files.
+  (cd "$dir" && netconvert --node-files "$lot.nod.xml" --edge-files "$lot.edg.xml" \
+    --output-file "$lot.net.xml" --offset.disable-normalization true \
+    --no-turnarounds true --output.street-names false --no-warnings true >/dev/null)
   echo "built $dir$lot.net.xml"
 done

@@ -5,7 +5,9 @@
 #include <random>
 
 #include "core/error.h"
+#include "env/planner_driver.h"
 #include "plan/checked_generator.h"
+#include "plan/fallback_planner.h"
 #include "plan/hybrid_astar.h"
 #include "scenario/spec_yaml.h"
 #include "scenario/vehicle_presets.h"
@@ -43,6 +45,9 @@ int bench_plan(const std::vector<std::string>& spec_files, int episodes, double 
   for (const std::string& file : spec_files) {
     const ScenarioSpec spec = load_scenario_spec(file);
     const auto generator = make_generator(spec);
+    // The planner as the planner controller drives it: its searches, its fallback, no time limit.
+    const PlannerDriverConfig shipped = planner_driver_config();
+    FallbackPlanner planner(shipped.planner, shipped.fallback);
     std::vector<double> ms;
     long expansions = 0;
     int found = 0;
@@ -52,8 +57,8 @@ int bench_plan(const std::vector<std::string>& spec_files, int episodes, double 
       // Seeds far from training's and from the tiers table's: held out.
       last = generator->generate(900000 + static_cast<uint64_t>(i));
       car = vehicle_preset(last.vehicle.preset, file);
-      const HybridAStar planner(last, car);
       const auto t0 = std::chrono::steady_clock::now();
+      planner.begin(last, car);
       const PlanResult r = planner.plan(last.start);
       ms.push_back(1e3 * std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
       expansions += r.expansions;
@@ -63,7 +68,8 @@ int bench_plan(const std::vector<std::string>& spec_files, int episodes, double 
                 100.0 * found / episodes, nearest_rank_quantile(ms, 0.5), nearest_rank_quantile(ms, 0.95),
                 nearest_rank_quantile(ms, 1.0), static_cast<double>(expansions) / episodes, check_ns(last, car, seconds));
   }
-  std::printf("(planning time includes building the grid heuristic and the collision buckets; one core)\n");
+  std::printf("(the planner controller's searches and fallback, budgets in expansions, no time limit; planning time\n"
+              " includes building the grid heuristic and the collision buckets; one core)\n");
   return 0;
 }
 

@@ -1,5 +1,6 @@
-// parkrl bench plan: Hybrid A* planning time per tier (median, p95), success
-// of the search, and the cost of one footprint check in a full lot.
+// parkrl bench plan: the planner controller's planning time per tier (median,
+// p95), success of its searches, and the cost of one footprint check in a
+// full lot.
 #pragma once
 
 #include <string>

@@ -51,12 +51,6 @@ void observation_bounds(ObservationKind kind, int ray_count, int action_size, do
   }
 }
 
-bool is_parallel_slot(const ScenarioTarget& target) {
-  const Vec2 h = heading_dir(target.box.heading_rad);
-  const Vec2 in = target.box.centre_m - target.aisle_end_m;
-  return std::abs(in.dot(h)) < std::abs(in.dot(Vec2(-h.y(), h.x())));
-}
-
 OrientedBox slot_facing_in(const ScenarioTarget& target) {
   OrientedBox box = target.box;
   const Vec2 in = box.centre_m - target.aisle_end_m;  // from the aisle end to the centre

@@ -60,10 +60,6 @@ struct ObservationInput {
 // same slot reads as two different inputs.
 OrientedBox slot_facing_in(const ScenarioTarget& target);
 
-// True when the target's aisle end lies on a long side of its box: a
-// parallel slot, entered from its side; false for a bay or a stall.
-bool is_parallel_slot(const ScenarioTarget& target);
-
 // Writes observation_size() floats to `out`.
 void build_observation(ObservationKind kind, const ObservationInput& in, float* out);
 

@@ -27,6 +27,16 @@ PlannerDriverConfig planner_driver_config() {
   c.tracker.cruise_forward_m_s = 2.0;
   c.tracker.cruise_reverse_m_s = 1.5;
   c.tracker.decel_m_s2 = 1.2;
+  // Into a parallel slot, the funnel goals after 5 % of the budget instead
+  // of 30 %, and the last-resort clearance after 15 %: a tight slot that
+  // plain shots cannot end in spent a third of the budget first
+  // (docs/planner.md, "The planner controller's settings").
+  c.planner.stage_shares_parallel = {0.05, 0.1, 0.85};
+  // Where that finds no path, a search at the car's full steering lock: the
+  // tightest slots have no way in within 92 % of it.
+  PlannerConfig full_lock = c.planner;
+  full_lock.steer_limit_fraction = 1.0;
+  c.fallback = full_lock;
   return c;
 }
 

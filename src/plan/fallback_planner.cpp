@@ -19,12 +19,14 @@ void FallbackPlanner::begin(const Scenario& scenario, const VehicleParams& vehic
 
 PlanResult FallbackPlanner::plan(const Pose2& start) {
   if (!first_) throw std::logic_error("FallbackPlanner::plan before begin");
-  PlanResult p = first_->plan(start);
-  planning_time_s_ += p.time_s;
-  if (p.found || !fallback_config_) return p;
+  const PlanResult first = first_->plan(start);
+  planning_time_s_ += first.time_s;
+  if (first.found || !fallback_config_) return first;
   if (!fallback_) fallback_ = std::make_unique<HybridAStar>(*scenario_, vehicle_, *fallback_config_);
-  p = fallback_->plan(start);
+  PlanResult p = fallback_->plan(start);
   planning_time_s_ += p.time_s;
+  p.expansions += first.expansions;
+  p.time_s += first.time_s;
   return p;
 }
 

@@ -25,7 +25,8 @@ class FallbackPlanner {
   // time starts again at 0.
   void begin(const Scenario& scenario, const VehicleParams& vehicle);
   // The first configuration's result if it found a path, else the fallback's
-  // (or the first's failure, without a fallback).
+  // (or the first's failure, without a fallback); its expansions and time
+  // are what both searches spent.
   PlanResult plan(const Pose2& start);
   // The first configuration's Reeds-Shepp shot alone (HybridAStar::shot).
   PlanResult shot(const Pose2& start);

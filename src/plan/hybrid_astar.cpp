@@ -195,8 +195,11 @@ PlanResult HybridAStar::plan(const Pose2& start) const {
   if (!has_funnels) {
     stages = {{false, slot, 1.0}};
   } else if (last < slot) {
-    stages = {{false, slot, 0.3}, {true, slot, 0.4}, {true, last, 0.3}};
+    const PlannerConfig::StageShares& sh =
+        is_parallel_slot(scenario_.target) ? config_.stage_shares_parallel : config_.stage_shares;
+    stages = {{false, slot, sh.plain}, {true, slot, sh.funnel}, {true, last, sh.last_resort}};
   } else {
+    // A slot margin already at the last resort: no last stage.
     stages = {{false, slot, 0.4}, {true, slot, 0.6}};
   }
   PlanResult result;
@@ -336,6 +339,10 @@ bool HybridAStar::try_shot(const Query& q, Search& s, int ni, Shot* out) const {
         if (straight <= 0.0 && gear < 0) continue;
         const Pose2 pre{goal.x_m - gear * straight * std::cos(goal.heading_rad),
                         goal.y_m - gear * straight * std::sin(goal.heading_rad), goal.heading_rad};
+        // A straight that starts blocked fails shot_clear whatever the curve
+        // before it: skip the Reeds-Shepp words (most of a shot's cost; in a
+        // tight slot most straights start in a neighbour).
+        if (straight > 0.0 && !clear(q, centre_of(pre))) continue;
         Shot c;
         c.path = rs_->path(from, pre);
         if (straight > 0.0) {

@@ -30,7 +30,7 @@ struct PlannerConfig {
   // Costs, in metres of forward driving.
   double reverse_cost_factor = 1.5;   // per metre driven backwards
   double gear_change_cost_m = 3.0;    // per cusp
-  double steer_change_cost_m = 1.0;   // per full-scale change of steering between primitives   // per full-scale change of steering between primitives
+  double steer_change_cost_m = 1.0;   // per full-scale change of steering between primitives
   double steer_cost_m_per_m = 0.05;   // per metre at full steering
   // Heuristic weight (1: A*; > 1 trades optimality for speed).
   double heuristic_weight = 1.6;
@@ -52,6 +52,18 @@ struct PlannerConfig {
   double funnel_move_m = 2.0;
   // 2-D grid heuristic (Dijkstra from the goal over obstacles).
   double grid_resolution_m = 0.3;
+  // The search's stages (HybridAStar::plan) and their shares of the limits:
+  // plain shots; then funnel goals too; then those with the last-resort slot
+  // clearance. Into a parallel slot the way in is the funnel's back and
+  // forth, and a plain stage that cannot end in a tight slot spends its
+  // whole share first, so parallel slots have their own shares.
+  struct StageShares {
+    double plain = 0.3;
+    double funnel = 0.4;
+    double last_resort = 0.3;
+  };
+  StageShares stage_shares;           // bays and angled stalls
+  StageShares stage_shares_parallel;  // parallel slots (is_parallel_slot)
   // Limits: "no path" when either is reached.
   int max_expansions = 60000;
   double max_time_s = 2.0;

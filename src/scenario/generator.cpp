@@ -373,10 +373,11 @@ Attempt generate_once(const LotSpec& lot, const ScenarioSpec& spec, const Vehicl
   if (spec.start.mode == StartMode::kPath) result.path_remaining = draw(spec.start.path_remaining, rng);
   // 5. Milestone.
   place_milestone(sc, lot, spec.milestone, app);
-  // 6. Static obstacles: the lot's walls, the parked cars, pillars.
+  // 6. Static obstacles: the lot's walls and curbs, the parked cars, pillars.
   sc.statics.clear();
   for (const StaticBox& w : lot.walls) {
-    if (spec.lot.walls || w.kind != StaticKind::kWall) sc.statics.push_back(w);
+    const bool dropped = (w.kind == StaticKind::kWall && !spec.lot.walls) || (w.kind == StaticKind::kCurb && !spec.lot.curbs);
+    if (!dropped) sc.statics.push_back(w);
   }
   place_parked_cars(sc, occupancy, spec.parked_cars, rng);
   const OrientedBox start_box = footprint(sc.start, vehicle);

@@ -3,6 +3,7 @@
 // renderer need, and nothing of YAML, SUMO or ODE. Thread-safe to share.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -35,6 +36,14 @@ struct ScenarioTarget {
   std::vector<double> goal_headings_rad; // accepted final headings (1 or 2)
   Vec2 aisle_end_m = Vec2::Zero();       // middle of the slot edge that faces the aisle
 };
+
+// True when the target's aisle end lies on a long side of its box: a
+// parallel slot, entered from its side; false for a bay or a stall.
+inline bool is_parallel_slot(const ScenarioTarget& target) {
+  const Vec2 h = heading_dir(target.box.heading_rad);
+  const Vec2 in = target.box.centre_m - target.aisle_end_m;
+  return std::abs(in.dot(h)) < std::abs(in.dot(Vec2(-h.y(), h.x())));
+}
 
 struct VehicleDims {
   std::string preset;

@@ -42,6 +42,10 @@ struct LotSource {
   // pillars kept, its bounds the same: bays open at the back, as a street's
   // are, so that a parker learns to stop by the slot and not by the wall.
   bool walls = true;
+  // false: its curbs (parkrl.curb polys) are left out too, the bounds the
+  // same: a roadside row with nothing behind it, as SUMO's own street lots
+  // have, so that a parker learns to stop by the slot and not by the curb.
+  bool curbs = true;
 };
 
 struct SlotVariation {

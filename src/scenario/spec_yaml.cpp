@@ -247,6 +247,7 @@ ScenarioSpec parse_scenario_spec(const std::string& yaml_text, const std::string
     m.text("net_file", spec.lot.net_file);
     m.text("additional_file", spec.lot.additional_file);
     m.boolean("walls", spec.lot.walls);
+    m.boolean("curbs", spec.lot.curbs);
   });
   if (spec.lot.dir.empty() && (spec.lot.net_file.empty() || spec.lot.additional_file.empty())) {
     r.fail(root, "lot", "needs 'dir' or both 'net_file' and 'additional_file'");
@@ -354,6 +355,7 @@ std::string scenario_spec_to_yaml(const ScenarioSpec& spec) {
   if (!spec.lot.net_file.empty()) out << YAML::Key << "net_file" << YAML::Value << spec.lot.net_file;
   if (!spec.lot.additional_file.empty()) out << YAML::Key << "additional_file" << YAML::Value << spec.lot.additional_file;
   out << YAML::Key << "walls" << YAML::Value << spec.lot.walls;
+  out << YAML::Key << "curbs" << YAML::Value << spec.lot.curbs;
   out << YAML::EndMap;
   out << YAML::Key << "slots" << YAML::Value << YAML::BeginMap;
   if (spec.slots.width_m) emit_range(out, "width_m", *spec.slots.width_m);

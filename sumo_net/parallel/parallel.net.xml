@@ -1,15 +1,15 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-12 13:58:48 by Eclipse SUMO netconvert Version 1.15.0
+<!-- generated on 2026-12-21 08:01:50 by Eclipse SUMO netconvert Version 1.15.0
 <configuration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/netconvertConfiguration.xsd">
 
     <input>
-        <node-files value="/work/main/sumo_net/parallel//parallel.nod.xml"/>
-        <edge-files value="/work/main/sumo_net/parallel//parallel.edg.xml"/>
+        <node-files value="parallel.nod.xml"/>
+        <edge-files value="parallel.edg.xml"/>
     </input>
 
     <output>
-        <output-file value="/work/main/sumo_net/parallel//parallel.net.xml"/>
+        <output-file value="parallel.net.xml"/>
         <output.street-names value="false"/>
     </output>
 

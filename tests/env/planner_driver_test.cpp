@@ -1,12 +1,15 @@
 // The classical parker in the ODE environment: planned paths driven through
 // the env's own actions end parked (strict criterion) in a bay tier and a
-// parallel tier (the action map's own tests: action_map_test.cpp); the
+// parallel tier (the action map's own tests: action_map_test.cpp); its
+// full-lock fallback finds a way into a gap its first search cannot; the
 // feasibility oracle rejects a walled-in target.
 #include "env/planner_driver.h"
 
 #include <gtest/gtest.h>
 
 #include "plan/checked_generator.h"
+#include "plan/fallback_planner.h"
+#include "support/plan_scenes.h"
 #include "env/demonstrations.h"
 #include "env/shot_assist.h"
 #include "scenario/spec_yaml.h"
@@ -42,6 +45,23 @@ int planner_parks(const std::string& spec_file, int episodes) {
 TEST(PlannerDriver, ParksInABayTierWithTheOdeCar) { EXPECT_EQ(planner_parks("scenarios/bay_normal.yaml", 2), 2); }
 
 TEST(PlannerDriver, ParksInAParallelTierWithTheOdeCar) { EXPECT_EQ(planner_parks("scenarios/parallel_normal.yaml", 1), 1); }
+
+TEST(PlannerDriver, FallsBackToFullLockWhereItsFirstSearchFindsNoWayIn) {
+  // 1.33 car lengths between the parked cars: with the driver's clearances
+  // a way in only at full lock (1.34 has one within 92 % of it, 1.32 none).
+  const Scenario street = test::parallel_street(1.33 * test::kCar.length_m);
+  const PlannerDriverConfig shipped = planner_driver_config();
+  ASSERT_TRUE(shipped.fallback.has_value());
+  EXPECT_EQ(shipped.fallback->steer_limit_fraction, 1.0);
+  EXPECT_LT(shipped.planner.steer_limit_fraction, 1.0);
+  const PlanResult first = HybridAStar(street, test::kCar, shipped.planner).plan(street.start);
+  EXPECT_FALSE(first.found);
+  FallbackPlanner planner(shipped.planner, shipped.fallback);
+  planner.begin(street, test::kCar);
+  const PlanResult r = planner.plan(street.start);
+  ASSERT_TRUE(r.found) << r.why_not;
+  EXPECT_GE(r.path.cusps, 2);
+}
 
 TEST(PlannerDriver, RefusesTheRarlapControlMode) {
   auto sampler = std::make_shared<GeneratorSampler>(make_generator(load_scenario_spec(test::source_path("scenarios/rarlap.yaml"))));

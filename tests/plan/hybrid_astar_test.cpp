@@ -1,8 +1,9 @@
 // Hybrid A*: paths in an empty lot and into a parallel slot 1.3 car lengths
-// long, "no path" quickly for a walled-in target, and never a path that
-// collides (1000 generated scenarios, every pose re-checked against every
-// static without the acceleration structure). The fallback planner returns
-// its first search's path when there is one, else its second's.
+// long, a parallel slot's own stage shares, "no path" quickly for a
+// walled-in target, and never a path that collides (1000 generated
+// scenarios, every pose re-checked against every static without the
+// acceleration structure). The fallback planner returns its first search's
+// path when there is one, else its second's, with what both spent.
 #include "plan/hybrid_astar.h"
 
 #include <gtest/gtest.h>
@@ -93,6 +94,28 @@ TEST(HybridAStar, ParksBetweenCarsOnePointThreeFiveCarLengthsApartWithClearance)
   EXPECT_GE(r.path.cusps, 1);
 }
 
+TEST(HybridAStar, AParallelSlotSearchesWithItsOwnStageShares) {
+  const Scenario street = parallel_street(1.35 * kCar.length_m);
+  ASSERT_TRUE(is_parallel_slot(street.target));
+  PlannerConfig config = by_expansions();
+  const PlanResult shared = HybridAStar(street, kCar, config).plan(street.start);
+  ASSERT_TRUE(shared.found) << shared.why_not;
+  // No share for any stage: each stops at its first expansion.
+  config.stage_shares_parallel = {0.0, 0.0, 0.0};
+  const PlanResult none = HybridAStar(street, kCar, config).plan(street.start);
+  EXPECT_FALSE(none.found);
+  EXPECT_EQ(none.expansions, 3);
+  // The same slot with its aisle end on a short side reads as a bay: the
+  // bays' shares apply, and the search is the first one's.
+  Scenario bay_like = street;
+  bay_like.target.aisle_end_m = street.target.box.centre_m + Vec2(0.5 * street.target.box.length_m, 0.0);
+  ASSERT_FALSE(is_parallel_slot(bay_like.target));
+  const PlanResult bay = HybridAStar(bay_like, kCar, config).plan(bay_like.start);
+  ASSERT_TRUE(bay.found) << bay.why_not;
+  EXPECT_EQ(bay.expansions, shared.expansions);
+  EXPECT_DOUBLE_EQ(bay.path.length_m, shared.path.length_m);
+}
+
 TEST(HybridAStar, AWalledInTargetHasNoPathAndSaysSoQuickly) {
   Scenario sc = parallel_street(8.0);
   const OrientedBox& slot = sc.target.box;
@@ -139,9 +162,10 @@ TEST(FallbackPlanner, FallsBackWhereTheFirstSearchFindsNothing) {
   planner.begin(sc, kCar);
   const PlanResult r = planner.plan(sc.start);
   ASSERT_TRUE(r.found) << r.why_not;
-  EXPECT_EQ(r.expansions, alone.expansions);
+  const PlanResult blocked = HybridAStar(sc, kCar, blocked_in_the_slot()).plan(sc.start);
+  EXPECT_EQ(r.expansions, blocked.expansions + alone.expansions);  // what both searches spent
   EXPECT_DOUBLE_EQ(r.path.length_m, alone.path.length_m);
-  EXPECT_GE(planner.planning_time_s(), r.time_s);  // both searches' time
+  EXPECT_NEAR(planner.planning_time_s(), r.time_s, 1e-12);  // both searches' time
   planner.begin(sc, kCar);
   EXPECT_EQ(planner.planning_time_s(), 0.0);
 }

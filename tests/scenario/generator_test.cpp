@@ -92,26 +92,39 @@ TEST(Generator, SlotStartsFaceTheTargetFromItsAxis) {
   EXPECT_LT(heading_dir(back.start.heading_rad).dot(back.target.aisle_end_m - back.start.position()), 0.0);
 }
 
-TEST(Generator, ALotWithoutItsWallsKeepsEverythingElse) {
-  ScenarioSpec spec = spec_of("bay_complex");  // walls behind the bays, parked cars, pillars
-  const Scenario walled = ScenarioGenerator(spec).generate(4);
-  spec.lot.walls = false;
-  const Scenario open = ScenarioGenerator(spec).generate(4);
-  auto count = [](const Scenario& sc, StaticKind kind) {
-    return std::count_if(sc.statics.begin(), sc.statics.end(), [&](const StaticBox& s) { return s.kind == kind; });
+// The statics of `kind` dropped from the lot by setting `key` (lot.walls or
+// lot.curbs) false, and nothing else: the other statics, the bounds, the
+// target and the start as with them; the key reads back from its YAML.
+void expect_only_dropped(const std::string& spec_name, StaticKind kind, bool LotSource::*key, uint64_t seed) {
+  ScenarioSpec spec = spec_of(spec_name);
+  const Scenario with = ScenarioGenerator(spec).generate(seed);
+  spec.lot.*key = false;
+  const Scenario without = ScenarioGenerator(spec).generate(seed);
+  auto count = [](const Scenario& sc, StaticKind k) {
+    return std::count_if(sc.statics.begin(), sc.statics.end(), [&](const StaticBox& s) { return s.kind == k; });
   };
-  ASSERT_GT(count(walled, StaticKind::kWall), 0);
-  ASSERT_GT(count(walled, StaticKind::kPillar), 0);
-  EXPECT_EQ(count(open, StaticKind::kWall), 0);
-  for (StaticKind kind : {StaticKind::kCurb, StaticKind::kParkedCar, StaticKind::kPillar}) {
-    EXPECT_EQ(count(open, kind), count(walled, kind));
+  ASSERT_GT(count(with, kind), 0) << spec_name;
+  ASSERT_GT(count(with, StaticKind::kParkedCar), 0) << spec_name;
+  EXPECT_EQ(count(without, kind), 0);
+  for (StaticKind other : {StaticKind::kWall, StaticKind::kCurb, StaticKind::kParkedCar, StaticKind::kPillar}) {
+    if (other != kind) {
+      EXPECT_EQ(count(without, other), count(with, other)) << spec_name;
+    }
   }
-  EXPECT_EQ(open.bounds.min_m, walled.bounds.min_m);
-  EXPECT_EQ(open.bounds.max_m, walled.bounds.max_m);
-  EXPECT_EQ(open.target.slot, walled.target.slot);
-  // The key reads from YAML and writes back.
+  EXPECT_EQ(without.bounds.min_m, with.bounds.min_m);
+  EXPECT_EQ(without.bounds.max_m, with.bounds.max_m);
+  EXPECT_EQ(without.target.slot, with.target.slot);
+  EXPECT_EQ(without.start.x_m, with.start.x_m);
   const ScenarioSpec read = parse_scenario_spec(scenario_spec_to_yaml(spec), "open.yaml");
-  EXPECT_FALSE(read.lot.walls);
+  EXPECT_FALSE(read.lot.*key);
+}
+
+TEST(Generator, ALotWithoutItsWallsKeepsEverythingElse) {
+  expect_only_dropped("bay_complex", StaticKind::kWall, &LotSource::walls, 4);  // walls behind the bays, pillars
+}
+
+TEST(Generator, AStreetWithoutItsCurbsKeepsEverythingElse) {
+  expect_only_dropped("parallel_normal", StaticKind::kCurb, &LotSource::curbs, 5);  // curbs behind both rows
 }
 
 TEST(Generator, SlotVariationKeepsRowsAbutting) {
