@@ -37,7 +37,8 @@ done
 "$root/tools/build.sh" >/dev/null
 . "$root/tools/setup.sh"
 parkrl="${PARKRL_BUILD_DIR:-$root/build}/src/cli/parkrl"
-tiers=(bay_easy bay bay_normal bay_complex angled parallel_normal parallel_complex parallel_extreme rarlap bay_sumo heldout_street heldout_curb heldout_yard)
+. "$root/tools/lib/tiers.sh"  # tier_names
+tiers=("${tier_names[@]}")
 if [[ -n $only ]]; then read -ra tiers <<<"$only"; fi
 cd "$root"
 mkdir -p "$out"

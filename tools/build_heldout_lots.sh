@@ -11,11 +11,10 @@
 #   (the parallel template's: 6.0 x 2.2).
 #   yard: a 60 m two-way aisle of 3.0 m lanes (6 m, narrower than both) with
 #   2 x 16 perpendicular bays of 2.6 x 4.9 m.
-# netconvert runs in each lot's folder on relative names, so that the
-# configuration it echoes into the .net.xml names no machine's paths.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 . "$root/tools/setup.sh"
+. "$root/tools/lib/sumo_net.sh"  # net_of
 # two_way DIR NAME LENGTH_M LANE_M: DIR/NAME.nod.xml and .edg.xml, a two-way street LENGTH_M long along x of
 # one LANE_M wide lane each way (edges NAME_e, NAME_w).
 two_way() {
@@ -34,11 +33,6 @@ XML
     <edge id="$2_w" from="e" to="w" numLanes="1" width="$4" speed="3"/>
 </edges>
 XML
-}
-# net_of DIR NAME: DIR/NAME.net.xml from DIR/NAME.nod.xml and DIR/NAME.edg.xml.
-net_of() {
-  (cd "$1" && netconvert --node-files "$2.nod.xml" --edge-files "$2.edg.xml" --output-file "$2.net.xml" \
-    --offset.disable-normalization true --no-turnarounds true --output.street-names false --no-warnings true >/dev/null)
 }
 # areas_of DIR NAME ARGS...: DIR/NAME.add.xml, generateParkingAreas.py's parking areas along every edge of DIR/NAME.net.xml.
 # (SUMO 1.15's script exits with status 1 after writing its file: the file is checked instead.)

@@ -95,15 +95,18 @@ onnx_line=$("$parkrl" export --checkpoint models/planner_free_longer --onnx "$ou
 # 6. The report. Every figure in its prose is read from the artefacts of the
 #    run it describes (metrics.json, imitation.csv, config.yaml), not written in.
 . "$root/tools/lib/artefacts.sh"  # metric_percent, progress_percent, progress_column
+. "$root/tools/lib/tiers.sh"      # tier_names
 # imitation_minutes RUN: the imitation's wall time in all, from its imitation.csv.
 imitation_minutes() { tail -n +2 "$1/imitation.csv" | awk -F, '{ s += $6 } END { printf "%.1f", s / 60 }'; }
-model_ppo_steps=$(sed -n 's/^total_steps: \([0-9]*\).*/\1/p' "$model/config.yaml")
+# total_steps RUN: the env steps RUN's config.yaml trained for.
+total_steps() { sed -n 's/^total_steps: \([0-9]*\).*/\1/p' "$1/config.yaml"; }
+model_ppo_steps=$(total_steps "$model")
 guided_short_success=$(metric_percent "$out/guided_short_eval/metrics.json" success_rate)
 guided_success=$(metric_percent "$out/guided/metrics.json" success_rate)
 planner_free_success=$(metric_percent "$out/planner_free/metrics.json" success_rate)
 planner_free_shot_success=$(metric_percent "$out/planner_free_shot/metrics.json" success_rate)
 # tier_cell TIER CONTROLLER: "parked % (collisions %)" of the tiers run's CONTROLLER on TIER; "-" where it has no
-# result (the planner-free parker's vehicle is not rarlap's, and eval refuses that tier).
+# result.
 tier_cell() {
   local m="$out/tiers/$1/$2/metrics.json"
   if [[ -f $m ]]; then echo "$(metric_percent "$m" success_rate) ($(metric_percent "$m" collision_rate))"; else echo "-"; fi
@@ -111,8 +114,8 @@ tier_cell() {
 # rate_of RUN KEY [TIER]: a rate of RUN's evaluation on TIER (bay_complex), in %.
 rate_of() { metric_percent "$out/${1}_${3:-bay_complex}/metrics.json" "$2"; }
 short_steps=$(progress_column "$out/planner_free_short/progress.csv" step '$')
-planner_free_steps=$(sed -n 's/^total_steps: \([0-9]*\).*/\1/p' models/planner_free/config.yaml)
-planner_free_longer_steps=$(sed -n 's/^total_steps: \([0-9]*\).*/\1/p' models/planner_free_longer/config.yaml)
+planner_free_steps=$(total_steps models/planner_free)
+planner_free_longer_steps=$(total_steps models/planner_free_longer)
 {
   echo "# parkrl: the default run"
   echo
@@ -126,8 +129,8 @@ planner_free_longer_steps=$(sed -n 's/^total_steps: \([0-9]*\).*/\1/p' models/pl
   echo
   echo "| tier | learned parker (the planner's route) | planner-free parker | planner |"
   echo "|---|---|---|---|"
-  for t in bay_easy bay bay_normal bay_complex angled parallel_normal parallel_complex parallel_extreme bay_sumo \
-           heldout_street heldout_curb heldout_yard; do
+  for t in "${tier_names[@]}"; do
+    [[ $t == rarlap ]] && continue  # one fixed scene, whose car the planner-free parker was not trained for
     echo "| $t | $(tier_cell "$t" policy) | $(tier_cell "$t" planner_free) | $(tier_cell "$t" planner) |"
   done
   echo

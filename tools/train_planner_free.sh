@@ -89,12 +89,15 @@ for ((i = first; i <= last; i++)); do
   run_logged "$out/$stage.log" "${args[@]}"
   tail -1 "$out/$stage.log" >&2
   # progress.csv's last row, its columns found by the header's names.
+  # (Read into variables first: a reader's failure in an assignment ends the chain, inside printf's arguments it would not.)
   progress="$out/$stage/progress.csv"
-  from=imitation
-  [[ -n $previous ]] && from="\`${previous#"$root"/}\`"
-  printf '| %s | `%s` | %s | %d | %.1f | %.2f |\n' "$stage" "$file" "$from" \
-    "$(progress_column "$progress" step '$')" "$(awk -v s="$(progress_column "$progress" wall_s '$')" 'BEGIN { print s / 60 }')" \
-    "$(progress_column "$progress" success_rate '$')" >>"$summary"
+  logged_steps=$(progress_column "$progress" step '$')
+  wall_s=$(progress_column "$progress" wall_s '$')
+  success=$(progress_column "$progress" success_rate '$')
+  starts_from=imitation
+  [[ -n $previous ]] && starts_from="\`${previous#"$root"/}\`"
+  printf '| %s | `%s` | %s | %d | %.1f | %.2f |\n' "$stage" "$file" "$starts_from" "$logged_steps" \
+    "$(awk -v s="$wall_s" 'BEGIN { print s / 60 }')" "$success" >>"$summary"
   previous="$out/$stage"
 done
 
@@ -110,8 +113,11 @@ if ((episodes > 0)); then
     run_logged "$out/eval_$t.log" eval --checkpoint "$previous" --scenario "scenarios/$t.yaml" --episodes "$episodes" \
       --seed "$seed" --deterministic --images 0 --out "$out/eval/$t"
     m="$out/eval/$t/metrics.json"
-    echo "| $t | $(metric_percent "$m" success_rate) | $(metric_percent "$m" collision_rate) |" \
-      "$(metric_percent "$m" out_of_bounds_rate) | $(metric_percent "$m" timeout_rate) |" >>"$summary"
+    parked=$(metric_percent "$m" success_rate)
+    collided=$(metric_percent "$m" collision_rate)
+    left=$(metric_percent "$m" out_of_bounds_rate)
+    timed_out=$(metric_percent "$m" timeout_rate)
+    echo "| $t | $parked | $collided | $left | $timed_out |" >>"$summary"
   done
 fi
 echo "train_planner_free: $summary" >&2

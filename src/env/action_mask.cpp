@@ -6,7 +6,6 @@
 #include <optional>
 
 #include "core/geometry.h"
-#include "env/observation.h"
 
 namespace parkrl {
 

@@ -6,7 +6,6 @@
 
 #include <cmath>
 
-#include "env/observation.h"
 #include "env/parking_env.h"
 #include "scenario/spec_yaml.h"
 #include "test_paths.h"
