@@ -14,6 +14,10 @@ add_executable(parkrl_tests
   core/stale_files_test.cpp
   sumo/readers_test.cpp
   sumo/sumo_oracle_test.cpp
+  sumo/traffic_test.cpp
+  scenario/traffic_scenario_test.cpp
+  sim/world_traffic_test.cpp
+  plan/traffic_yield_test.cpp
   scenario/spec_yaml_test.cpp
   scenario/generator_test.cpp
   scenario/scenario_json_test.cpp

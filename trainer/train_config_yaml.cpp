@@ -253,6 +253,7 @@ void read_env(MapReader& r, EnvConfig& e) {
   r.number("rarlap_steer_step_rad", e.rarlap_steer_step_rad);
   r.number("ray_collision_m", e.ray_collision_m);
   r.boolean("rarlap_observe_heading", e.rarlap_observe_heading);
+  r.boolean("ray_velocities", e.ray_velocities);
   r.choice("steer_input", e.steer_input, {SteerInput::kAngle, SteerInput::kRate});
   r.choice("speed_input", e.speed_input, {SpeedInput::kSpeed, SpeedInput::kAccel});
   r.number("full_max_speed_m_s", e.full_max_speed_m_s);

@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 
 #include <chrono>
+#include <cstdio>
 #include <iostream>
 #include <algorithm>
 #include <memory>
@@ -75,7 +76,8 @@ int bench_generate(const BenchConfig& cfg) {
   const auto t0 = std::chrono::steady_clock::now();
   const ScenarioGenerator sumo_gen(spec);
   const double sumo_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  std::cout << "generate(sumo) setup: " << sumo_s << " s for " << sumo_gen.sumo_snapshots().size() << " SUMO snapshots\n";
+  std::printf("generate(sumo) setup: %.2f s for %zu SUMO snapshots\n", sumo_s, sumo_gen.sumo_snapshots().size());
+  std::fflush(stdout);  // before the next std::cout line
   std::cout << "generate(sumo): " << static_cast<long>(scenarios_per_second(sumo_gen, cfg.seconds)) << " scenarios/s\n";
   return 0;
 }

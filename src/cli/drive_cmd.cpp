@@ -48,6 +48,7 @@ struct DriveConfig {
   int max_steps = 0;  // 0: the env's default
   int replan_every = 1;  // replan: decisions between fresh plans
   std::string tracker;   // planner: its tracker's settings (cli/tracker_flag.h)
+  bool no_traffic_yield = false;  // planner: drive on blind to moving traffic
   std::string sensor;    // a sensor preset overriding the scenario's; empty: the scenario's
   bool action_mask = false;    // the rays' action mask over every controller's command (env.action_mask)
   bool mask_redirect = false;  // ... and its redirect of blocked arcs
@@ -137,6 +138,9 @@ void check_drive_flags(const DriveConfig& cfg) {
     if (cfg.controller != "planner") throw InputError("--tracker: only --controller planner drives the path tracker it sets");
     parse_tracker_flag(cfg.tracker, TrackerConfig{});
   }
+  if (cfg.no_traffic_yield && cfg.controller != "planner") {
+    throw InputError("--no-traffic-yield: only --controller planner waits for moving traffic");
+  }
 }
 
 int run_drive(const DriveConfig& cfg) {
@@ -144,6 +148,7 @@ int run_drive(const DriveConfig& cfg) {
   options.replan_every = cfg.replan_every;
   options.seed = cfg.seed;
   options.planner.tracker = parse_tracker_flag(cfg.tracker, options.planner.tracker);
+  options.planner.yield_to_traffic = !cfg.no_traffic_yield;
   const std::unique_ptr<Controller> controller = make_builtin_controller(cfg.controller, options);
   const EnvConfig env_cfg = drive_env_config(cfg, *controller);
   auto sampler = std::make_shared<GeneratorSampler>(make_generator(load_scenario_spec(cfg.scenario_file)));
@@ -154,6 +159,8 @@ int run_drive(const DriveConfig& cfg) {
 
   std::vector<float> obs(env.spec().observation_size);
   int successes = 0;
+  int collisions = 0, moving_collisions = 0;  // told apart on lots with traffic
+  bool traffic = false;
   double total_steps = 0.0;
   double planning_s = 0.0;  // the planner's search time, replans included
   std::vector<EpisodeSummary> summaries;
@@ -165,10 +172,14 @@ int run_drive(const DriveConfig& cfg) {
     const Episode& e = env.episode();
     summaries.push_back(summarize(e));
     successes += r.info.success ? 1 : 0;
+    collisions += e.outcome == EpisodeOutcome::kCollision ? 1 : 0;
+    moving_collisions += e.collision_moving ? 1 : 0;
+    traffic = traffic || e.with_traffic;
     total_steps += r.info.episode_length;
-    std::printf("episode %3d  seed %20llu  %-13s  %4d steps  return %9.2f  position error %5.2f m  heading error %5.1f deg%s\n",
+    std::printf("episode %3d  seed %20llu  %-13s  %4d steps  return %9.2f  position error %5.2f m  heading error %5.1f deg%s%s\n",
                 ep, static_cast<unsigned long long>(e.scenario_seed), to_string(e.outcome), r.info.episode_length,
-                e.episode_return, e.final_position_error_m, e.final_heading_error_deg, e.parked ? "  parked" : "");
+                e.episode_return, e.final_position_error_m, e.final_heading_error_deg, e.parked ? "  parked" : "",
+                e.collision_moving ? "  (moving traffic)" : "");
     if (controller->plans()) {
       planning_s += controller->planning_time_s();
       std::printf("             %s\n", controller->planning_note().c_str());
@@ -178,6 +189,7 @@ int run_drive(const DriveConfig& cfg) {
   std::printf("drive: %s controller, %s mode, %s reward: %d/%d successes (%.0f %%), %.1f steps per episode\n",
               cfg.controller.c_str(), cfg.mode.c_str(), to_string(env_cfg.reward), successes, cfg.episodes,
               100.0 * successes / cfg.episodes, total_steps / cfg.episodes);
+  if (traffic) std::printf("drive: %d collisions, %d of them with moving traffic\n", collisions, moving_collisions);
   if (controller->plans()) std::printf("drive: planning %.1f ms per episode\n", 1e3 * planning_s / cfg.episodes);
   if (out) {
     write_drive_metrics(*out, cfg, summaries, *controller, planning_s);
@@ -201,6 +213,8 @@ CommandRun add_drive_command(CLI::App& app) {
       ->capture_default_str();
   app.add_option("--replan-every", cfg->replan_every, "replan: decisions between fresh plans")->capture_default_str();
   app.add_option("--tracker", cfg->tracker, "planner: its path tracker's settings, KEY=VALUE,... (" + tracker_flag_keys() + ")");
+  app.add_flag("--no-traffic-yield", cfg->no_traffic_yield,
+               "planner: no speed planning against moving traffic (it drives its route blind to it)");
   app.add_option("--sensor", cfg->sensor, "a sensor preset in place of the scenario's (for example lidar120_low)");
   app.add_flag("--action-mask", cfg->action_mask,
                "the rays' action mask over the controller's command: its speed capped to the arc's sensed free travel");

@@ -139,6 +139,7 @@ int run_eval(const EvalFlags& f) {
               print_estimate(m.success_rate, 100).c_str(), print_estimate(m.collision_rate, 100).c_str(),
               100 * m.out_of_bounds_rate.value, 100 * m.timeout_rate.value, m.final_distance_m.value,
               m.final_heading_error_deg.value, m.steps.value, m.episode_return.value);
+  if (m.with_traffic) std::printf("eval: collisions with moving traffic %.1f %%\n", 100 * m.moving_collision_rate.value);
   if (f.shot_assist) report_shot_assist(f, eps, out.get());
   if (out) {
     write_eval_files(f, eps, m, summaries, ctx, *out);

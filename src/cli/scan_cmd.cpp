@@ -61,8 +61,9 @@ int run_scan(const ScanConfig& cfg) {
               rad_to_deg(p.heading_rad), world.time_s());
   for (size_t i = 0; i < scan.range_m.size(); ++i) {
     const int hit = scan.hit_static[i];
-    std::printf("  ray %2zu  %7.2f deg  %6.3f m  %s\n", i, rad_to_deg(layout.rays[i].angle_rad), scan.range_m[i],
-                hit >= 0 ? sc.statics[hit].id.c_str() : "-");
+    const int vehicle = scan.hit_moving[i];
+    const char* what = hit >= 0 ? sc.statics[hit].id.c_str() : vehicle >= 0 ? sc.traffic.vehicles[vehicle].id.c_str() : "-";
+    std::printf("  ray %2zu  %7.2f deg  %6.3f m  %s\n", i, rad_to_deg(layout.rays[i].angle_rad), scan.range_m[i], what);
   }
   if (!cfg.pcd_file.empty()) {
     write_scan_pcd(scan, cfg.pcd_file);

@@ -37,7 +37,7 @@ double min_clearance_m(const Scan& scan, const Pose2& at, double half_length_m, 
   const double c = std::cos(at.heading_rad), s = std::sin(at.heading_rad);
   double best = std::numeric_limits<double>::infinity();
   for (size_t i = 0; i < scan.point_car_m.size(); ++i) {
-    if (scan.hit_static[i] < 0) continue;
+    if (!scan.hit(i)) continue;
     const double px = scan.point_car_m[i].x() - at.x_m, py = scan.point_car_m[i].y() - at.y_m;
     best = std::min(best, clearance_to_box_m({c * px + s * py, -s * px + c * py}, half_length_m, half_width_m));
   }

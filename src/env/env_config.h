@@ -97,6 +97,9 @@ struct ActionMaskConfig {
   bool slot_margin_parallel_only = false;  // only at a parallel slot (a bay keeps margin_m)
 };
 
+// The scale of EnvConfig::ray_velocities: a lot's traffic is slower.
+inline constexpr double kMaxRayVelocityM_S = 10.0;
+
 struct EnvConfig {
   ControlMode control = ControlMode::kFull;
   ObservationKind observation = ObservationKind::kEgo;
@@ -128,6 +131,11 @@ struct EnvConfig {
   // Below this speed the car stands: the slot layout remembers the pose of
   // the last decision it stood at (its own odometry).
   double standstill_m_s = 0.05;
+  // Every observation layout but rarlap: one more value per ray after the
+  // layout's own, the hit moving vehicle's velocity along the ray
+  // (Scan::radial_velocity_m_s) / kMaxRayVelocityM_S, clipped to [-1, 1]:
+  // how the car can tell moving traffic from parked cars (docs/traffic.md).
+  bool ray_velocities = false;
   RewardConfig rewards;
   GuideConfig guide;  // observation: guided
   ActionMaskConfig action_mask;

@@ -72,6 +72,14 @@ ParkingEnv::ParkingEnv(const EnvConfig& config, std::shared_ptr<const ScenarioSa
   spec_.observation_size = observation_size(config_.observation, rays, spec_.action_size);
   observation_bounds(config_.observation, rays, spec_.action_size, layout_.max_range_m, &spec_.observation_low,
                      &spec_.observation_high);
+  if (config_.ray_velocities) {
+    if (config_.observation == ObservationKind::kRarlap) {
+      throw InputError("env: ray_velocities extends the ego, guided and slot observations, not the paper's rarlap one");
+    }
+    spec_.observation_size += rays;
+    spec_.observation_low.insert(spec_.observation_low.end(), rays, -1.0f);
+    spec_.observation_high.insert(spec_.observation_high.end(), rays, 1.0f);
+  }
   spec_.control_period_s = config_.control_period_s;
   spec_.max_steps = config_.max_steps;
   action_.assign(spec_.action_size, 0.0);
@@ -119,6 +127,7 @@ void ParkingEnv::start_episode(const Scenario& scenario, uint64_t scenario_seed,
   episode_ = Episode{};
   episode_.scenario_seed = scenario_seed;
   episode_.spec_name = scenario.spec_name;
+  episode_.with_traffic = !scenario.traffic.empty();
   if (recording_) episode_.rays = layout_;
   level_ = scenario.spec_name;
   if (recording_) record(0.0);
@@ -161,6 +170,7 @@ StepResult ParkingEnv::step(const float* action, float* observation) {
   StepInfo& info = out.info;
   info.success = success;
   info.collision = e.collision || ray_crash;
+  info.collision_moving = e.collision_moving;
   info.out_of_bounds = e.out_of_bounds;
   info.parked = e.parked;
   info.trigger_touched = e.trigger_touched;
@@ -186,6 +196,7 @@ StepResult ParkingEnv::step(const float* action, float* observation) {
       episode_.parked = e.parked;
       episode_.trigger_touched = e.trigger_touched;
       episode_.milestone_reached = e.milestone_reached;
+      episode_.collision_moving = crashed && e.collision_moving;
     }
   }
   return out;
@@ -255,6 +266,13 @@ void ParkingEnv::observe(float* observation) const {
   if (guide_) {
     const int ego = observation_size(ObservationKind::kEgo, static_cast<int>(scan_.range_m.size()), spec_.action_size);
     guide_->write_features(world_->state().pose, observation + ego);
+  }
+  if (config_.ray_velocities) {
+    const size_t rays = scan_.radial_velocity_m_s.size();
+    float* v = observation + spec_.observation_size - static_cast<int>(rays);
+    for (size_t i = 0; i < rays; ++i) {
+      v[i] = static_cast<float>(std::clamp(scan_.radial_velocity_m_s[i] / kMaxRayVelocityM_S, -1.0, 1.0));
+    }
   }
 }
 

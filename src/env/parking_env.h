@@ -24,6 +24,7 @@ class RouteGuide;
 struct StepInfo {
   bool success = false;  // the mode's success: the paper's trigger (rarlap) or parked (full)
   bool collision = false;
+  bool collision_moving = false;  // the collision was with moving traffic
   bool out_of_bounds = false;
   bool parked = false;
   bool trigger_touched = false;

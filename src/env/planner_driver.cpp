@@ -5,6 +5,7 @@
 
 #include "core/error.h"
 #include "env/action_map.h"
+#include "plan/rear_axle.h"
 
 namespace parkrl {
 
@@ -49,6 +50,7 @@ bool PlannerDriver::plan(const ParkingEnv& env) {
                      std::string(to_string(env.config().control)) + "'");
   }
   route_ = std::make_unique<RoutePlanner>(env.vehicle(), config_);  // this env's car
+  yields_ = 0;
   route_->begin(env.world().scenario());
   return route_->plan(env.world().state().pose);
 }
@@ -60,9 +62,40 @@ const PlanResult& PlannerDriver::last_plan() const {
 
 void PlannerDriver::act(const ParkingEnv& env, const float* /*observation*/, float* action) {
   const VehicleState& s = env.world().state();
-  const TrackerCommand cmd = route_ ? route_->command(s.pose, s.speed_m_s, s.steer_rad, env.config().control_period_s)
-                                    : TrackerCommand{};
+  TrackerCommand cmd = route_ ? route_->command(s.pose, s.speed_m_s, s.steer_rad, env.config().control_period_s)
+                              : TrackerCommand{};
+  if (cmd.speed_m_s != 0.0 && must_wait(env, cmd)) {
+    cmd.speed_m_s = 0.0;  // brake, the steering kept
+    ++yields_;
+  }
   command_to_full_action(env.config(), env.vehicle(), cmd.steer_rad, cmd.speed_m_s, action);
+}
+
+bool PlannerDriver::must_wait(const ParkingEnv& env, const TrackerCommand& cmd) const {
+  const Scenario& sc = env.world().scenario();
+  if (!config_.yield_to_traffic || sc.traffic.empty() || !route_) return false;
+  const double now_s = env.world().time_s();
+  std::vector<MovingObstacle> moving;
+  for (const TrafficVehicle& v : sc.traffic.vehicles) {
+    if (const std::optional<OrientedBox> box = traffic_box_at(v, sc.traffic.period_s, now_s)) {
+      moving.push_back({*box, traffic_velocity_at(v, sc.traffic.period_s, now_s)});
+    }
+  }
+  const VehicleParams& car = env.vehicle();
+  const PathTracker& tracker = route_->tracker();
+  // Along the route from the car as it stands now (distance 0: where it is).
+  const FootprintAlong along = [&](double distance_m) {
+    const Pose2 centre = distance_m <= 0.0 ? env.world().state().pose
+                                           : body_centre_pose(tracker.rear_ahead(distance_m), car.wheelbase_m);
+    return OrientedBox{centre.position(), centre.heading_rad, car.length_m, car.width_m};
+  };
+  return must_yield(along, cmd.speed_m_s, moving, config_.traffic_yield);
+}
+
+std::string PlannerDriver::planning_note() const {
+  std::string note = describe_plan(last_plan(), planning_time_s(), replans());
+  if (yields_ > 0) note += ", waited " + std::to_string(yields_) + " decisions for traffic";
+  return note;
 }
 
 }  // namespace parkrl

@@ -12,14 +12,19 @@
 #include "env/controller.h"
 #include "env/parking_env.h"
 #include "plan/route_planner.h"
+#include "plan/traffic_yield.h"
 
 namespace parkrl {
 
-// The driver's settings are its route planner's.
-using PlannerDriverConfig = RoutePlannerConfig;
+// The driver's settings: its route planner's, and its speed planning
+// against moving traffic (plan/traffic_yield.h; nothing to do on a static lot).
+struct PlannerDriverConfig : RoutePlannerConfig {
+  bool yield_to_traffic = true;
+  TrafficYieldConfig traffic_yield;
+};
 // The planner row's: `parkrl plan`'s search bounded by its expansion count
 // alone (no wall clock, so that a seed drives the same episodes at any load
-// and any --jobs), no fallback, the tuned tracker, 3 replans.
+// and any --jobs), a fallback search at full lock, the tuned tracker, 3 replans.
 PlannerDriverConfig planner_driver_config();
 
 // One line on an episode's planning: the last plan (found or why not, its
@@ -41,15 +46,19 @@ class PlannerDriver : public Controller {
 
   bool plans() const override { return true; }
   double planning_time_s() const override { return route_ ? route_->planning_time_s() : 0.0; }
-  std::string planning_note() const override { return describe_plan(last_plan(), planning_time_s(), replans()); }
+  std::string planning_note() const override;
 
   const PlanResult& last_plan() const;
   int replans() const { return route_ ? route_->replans() : 0; }
   bool has_path() const { return route_ && route_->has_route(); }
 
  private:
+  // Whether driving on would meet moving traffic now (config_.traffic_yield).
+  bool must_wait(const ParkingEnv& env, const TrackerCommand& command) const;
+
   PlannerDriverConfig config_;
   std::unique_ptr<RoutePlanner> route_;  // made at each plan, for the env's vehicle
+  int yields_ = 0;  // decisions of this episode at which the car waited for moving traffic
 };
 
 }  // namespace parkrl

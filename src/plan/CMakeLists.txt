@@ -7,6 +7,7 @@ add_library(parkrl_plan
   hybrid_astar.cpp
   fallback_planner.cpp
   route_planner.cpp
+  traffic_yield.cpp
   path_tracker.cpp
   checked_generator.cpp
 )

@@ -1,6 +1,6 @@
 // Bird's-eye drawing of a Scenario, to scale, with a metre bar: lanes, slot
-// lines, parked cars and obstacles, the target slot, the milestone and the
-// start pose. Pure function of its inputs; thread-safe.
+// lines, parked cars and obstacles, moving traffic (tracks and cars), the
+// target slot, the milestone and the start pose. Pure function of its inputs; thread-safe.
 #pragma once
 
 #include <optional>
@@ -17,6 +17,9 @@ struct BirdseyeStyle {
   int margin_px = 12;
   int caption_px = 28;  // band for the caption at the top; 0 for none
   std::optional<Bounds2> window_m;  // the part of the lot to draw (default: all of it)
+  // Moving traffic: every vehicle's whole track, and its car where it is
+  // at this time (s after the reset; none while it is out of the lot).
+  double traffic_time_s = 0.0;
 };
 
 // The drawing colours (BGR), public so tests can look for them.
@@ -30,6 +33,8 @@ inline constexpr Image::Bgr kWall{30, 30, 30};
 inline constexpr Image::Bgr kPillar{20, 20, 160};
 inline constexpr Image::Bgr kMilestone{0, 170, 255};
 inline constexpr Image::Bgr kStart{60, 60, 230};
+inline constexpr Image::Bgr kTrafficTrack{170, 110, 230};
+inline constexpr Image::Bgr kTrafficCar{210, 150, 255};
 }  // namespace palette
 
 // Maps ground-frame metres to pixel coordinates of a drawing of `bounds`.

@@ -110,10 +110,17 @@ size_t resolve_step(int s, size_t n) {
   return static_cast<size_t>(std::clamp<long long>(i, 0, static_cast<long long>(n) - 1));
 }
 
+// The style with the traffic drawn where it was at `step` of the episode.
+BirdseyeStyle view_at(const EpisodeStyle& st, const Episode& e, size_t step) {
+  BirdseyeStyle view = st.view;
+  if (step < e.steps.size()) view.traffic_time_s = e.steps[step].time_s;
+  return view;
+}
+
 }  // namespace
 
 Image draw_episode(const Scenario& sc, const Episode& e, const EpisodeStyle& st, const std::string& caption) {
-  cv::Mat img = to_mat(draw_scenario(sc, st.view, caption));
+  cv::Mat img = to_mat(draw_scenario(sc, view_at(st, e, e.steps.size() - 1), caption));
   const PixelFrame f = pixel_frame(sc, st.view);
   const auto& steps = e.steps;
   for (size_t i = 0; st.footprint_every > 0 && i + 1 < steps.size(); i += st.footprint_every) {
@@ -144,10 +151,10 @@ Image draw_overlay(const Scenario& sc, const std::vector<const Episode*>& eps, c
 
 Image draw_episode_frame(const Scenario& sc, const Episode& e, int step, const EpisodeStyle& st,
                          const std::string& caption) {
-  cv::Mat img = to_mat(draw_scenario(sc, st.view, caption));
+  const size_t now = e.steps.empty() ? 0 : resolve_step(step, e.steps.size());
+  cv::Mat img = to_mat(draw_scenario(sc, view_at(st, e, now), caption));
   if (e.steps.empty()) return from_mat(img);
   const PixelFrame f = pixel_frame(sc, st.view);
-  const size_t now = resolve_step(step, e.steps.size());
   draw_path(img, f, e, now, st, nullptr);
   draw_rays(img, f, e, now);
   draw_car(img, f, footprint(sc, e.steps[now].pose), palette::kFinalCar);

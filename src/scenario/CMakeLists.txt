@@ -2,6 +2,7 @@ add_library(parkrl_scenario
   spec_yaml.cpp
   occupancy.cpp
   generator.cpp
+  traffic_departures.cpp
   scenario_json.cpp
   scenario_export.cpp
   vehicle_presets.cpp

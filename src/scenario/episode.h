@@ -37,6 +37,10 @@ struct Episode {
   bool parked = false;           // the strict criterion at the end
   bool trigger_touched = false;  // the paper's criterion at the end
   bool milestone_reached = false;
+  // The scenario had moving traffic, and the collision that ended the
+  // episode (if one did) was with one of its vehicles.
+  bool with_traffic = false;
+  bool collision_moving = false;
   RayLayout rays;                  // the sensor that produced EpisodeStep::ranges_m
   std::vector<EpisodeStep> steps;  // steps[0] is the start pose (no action, reward 0)
 };

@@ -45,6 +45,7 @@ std::string episode_to_json(const Episode& e) {
   j["parked"] = e.parked;
   j["trigger_touched"] = e.trigger_touched;
   j["milestone_reached"] = e.milestone_reached;
+  if (e.with_traffic) j["traffic"] = {{"collision_moving", e.collision_moving}};  // absent for a static lot
   Json steps = Json::array();
   for (const EpisodeStep& s : e.steps) {
     steps.push_back({{"t", s.time_s},
@@ -83,6 +84,10 @@ Episode episode_from_json(const std::string& text, const std::string& file) {
     e.parked = j.at("parked").get<bool>();
     e.trigger_touched = j.at("trigger_touched").get<bool>();
     e.milestone_reached = j.at("milestone_reached").get<bool>();
+    if (j.contains("traffic")) {
+      e.with_traffic = true;
+      e.collision_moving = j.at("traffic").at("collision_moving").get<bool>();
+    }
     // "rays", "clearance" and "ranges" came after the first episodes were
     // written; files without them still read.
     if (j.contains("rays")) {

@@ -11,6 +11,8 @@
 #include "scenario/vehicle_presets.h"
 #include "sumo/readers.h"
 
+#include "traffic_departures.h"
+
 namespace parkrl {
 
 LotSpec load_spec_lot(const ScenarioSpec& spec) {
@@ -388,6 +390,28 @@ Attempt generate_once(const LotSpec& lot, const ScenarioSpec& spec, const Vehicl
   return result;
 }
 
+// The traffic stage, after everything else: its own random stream, so that
+// a spec without traffic draws exactly the scenarios it drew before. A
+// vehicle whose track ever comes within kStartClearanceM of the car's
+// start footprint is dropped (by construction none should): the car must
+// be safe where it stands.
+void add_traffic(Scenario& sc, const LotSpec& lot, const ScenarioSpec& spec, uint64_t seed, int attempt) {
+  constexpr double kStartClearanceM = 0.3;
+  constexpr uint64_t kTrafficStream = 0x7aff1c;
+  Rng rng = Rng::stream(seed ^ kTrafficStream, static_cast<uint64_t>(attempt));
+  const std::vector<TrafficDeparture> departures = draw_traffic_departures(sc, spec.traffic, spec.parked_cars, rng);
+  ScenarioTraffic traffic =
+      simulate_traffic(lot, departures, {spec.traffic.horizon_s, spec.traffic.period_s}, rng.next_u64());
+  const OrientedBox start_box = footprint(sc.start, sc.vehicle);
+  std::erase_if(traffic.vehicles, [&](const TrafficVehicle& v) {
+    for (const Pose2& p : v.poses) {
+      if (box_distance_m(start_box, {p.position(), p.heading_rad, v.length_m, v.width_m}) < kStartClearanceM) return true;
+    }
+    return false;
+  });
+  sc.traffic = std::move(traffic);
+}
+
 }  // namespace
 
 ScenarioGenerator::ScenarioGenerator(ScenarioSpec spec, uint64_t occupancy_seed, ScenarioCheck check,
@@ -476,6 +500,7 @@ Scenario ScenarioGenerator::generate(uint64_t seed) const {
           continue;
         }
       }
+      if (spec_.traffic.source == TrafficSource::kSumo) add_traffic(*a.scenario, lot_, spec_, seed, attempt);
       ++accepted_;
       return std::move(*a.scenario);
     }

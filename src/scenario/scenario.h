@@ -11,6 +11,7 @@
 #include "core/geometry.h"
 #include "scenario/parking_direction.h"
 #include "sumo/lot.h"
+#include "sumo/traffic_track.h"
 
 namespace parkrl {
 
@@ -71,6 +72,8 @@ struct Scenario {
   VehicleDims vehicle;
   std::string sensor;
   ParkingDirection direction = ParkingDirection::kForward;
+  // Moving vehicles (docs/traffic.md); empty for a static lot.
+  ScenarioTraffic traffic;
 };
 
 }  // namespace parkrl

@@ -1,5 +1,7 @@
 #include "scenario/scenario_export.h"
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -26,6 +28,12 @@ void write_file(const std::filesystem::path& path, const std::string& text) {
 }
 
 }  // namespace
+
+double traffic_start_s(const Scenario& sc) {
+  size_t parked = 0;
+  for (const StaticBox& s : sc.statics) parked += s.kind == StaticKind::kParkedCar ? 1 : 0;
+  return std::ceil(60.0 + 2.0 * static_cast<double>(parked) + 10.0);
+}
 
 SumoFiles export_scenario_to_sumo(const Scenario& sc, const std::string& dir, const std::string& stem) {
   namespace fs = std::filesystem;
@@ -65,11 +73,29 @@ SumoFiles export_scenario_to_sumo(const Scenario& sc, const std::string& dir, co
   out.markers.push_back({"start", "parkrl.start", sc.start.position(), sc.start.heading_rad, {}});
   out.markers.push_back({"milestone", "parkrl.milestone", sc.milestone_m, 0.0,
                          {{"radius_m", sumo_number(sc.milestone_radius_m)}}});
+  // Long enough for every parked vehicle to drive in one after another.
+  SumoTimes times;
+  times.end_s = 60.0 + 2.0 * static_cast<double>(out.vehicles.size()) + 120.0;
+  if (!sc.traffic.empty()) {
+    // The traffic once the parked cars stand: its run's time 0 at a whole
+    // second (a whole number of periods), at the step length it was recorded at.
+    const double start_s = traffic_start_s(sc);
+    for (const TrafficVehicle& v : sc.traffic.vehicles) {
+      out.traffic.push_back({v.id, v.edge_id, start_s + v.depart_s, v.depart_pos_m, v.length_m, v.width_m, v.max_speed_m_s});
+    }
+    std::stable_sort(out.traffic.begin(), out.traffic.end(),
+                     [](const ExportTraffic& a, const ExportTraffic& b) { return a.depart_s < b.depart_s; });
+    double horizon_s = 0.0;
+    for (const TrafficVehicle& v : sc.traffic.vehicles) {
+      horizon_s = std::max(horizon_s, v.start_s + sc.traffic.period_s * static_cast<double>(v.poses.size()));
+    }
+    times.end_s = std::max(times.end_s, start_s + horizon_s + 1.0);
+    times.step_length_s = sc.traffic.period_s;
+    times.drop_late_departures = true;
+  }
   write_file(fs::path(dir) / files.additional, additional_xml(out));
   write_file(fs::path(dir) / files.routes, routes_xml(out));
-  // Long enough for every parked vehicle to drive in one after another.
-  const double end_s = 60.0 + 2.0 * static_cast<double>(out.vehicles.size()) + 120.0;
-  write_file(fs::path(dir) / files.config, sumocfg_xml(files.net, files.additional, files.routes, end_s));
+  write_file(fs::path(dir) / files.config, sumocfg_xml(files.net, files.additional, files.routes, times));
   return files;
 }
 

@@ -52,6 +52,52 @@ StaticKind kind_from(const std::string& s) {
   throw std::invalid_argument("unknown static kind '" + s + "'");
 }
 
+// A track is [[x_m, y_m, heading_rad], ...], one pose per period.
+Json traffic_json(const ScenarioTraffic& traffic) {
+  Json vehicles = Json::array();
+  for (const TrafficVehicle& v : traffic.vehicles) {
+    Json poses = Json::array();
+    for (const Pose2& p : v.poses) poses.push_back(Json::array({p.x_m, p.y_m, p.heading_rad}));
+    vehicles.push_back({{"id", v.id}, {"length_m", v.length_m}, {"width_m", v.width_m}, {"edge_id", v.edge_id},
+                        {"depart_s", v.depart_s}, {"depart_pos_m", v.depart_pos_m}, {"max_speed_m_s", v.max_speed_m_s},
+                        {"start_s", v.start_s}, {"poses", poses}});
+  }
+  return {{"period_s", traffic.period_s}, {"vehicles", vehicles}};
+}
+
+// Within the spec reader's bounds (docs/input_limits.md): the same limits
+// hold for a scenario file as for the spec that made it.
+ScenarioTraffic traffic_from(const Json& j) {
+  constexpr double kMinPeriodS = 0.02;
+  constexpr size_t kMaxPoses = 200'000;
+  ScenarioTraffic traffic;
+  traffic.period_s = number(j.at("period_s"));
+  if (!(traffic.period_s >= kMinPeriodS && traffic.period_s <= 1.0)) {
+    throw std::invalid_argument("traffic.period_s " + j.at("period_s").dump() + " is outside [0.02, 1]");
+  }
+  size_t poses = 0;
+  for (const Json& v : j.at("vehicles")) {
+    TrafficVehicle t;
+    t.id = v.at("id").get<std::string>();
+    t.length_m = number(v.at("length_m"));
+    t.width_m = number(v.at("width_m"));
+    t.edge_id = v.at("edge_id").get<std::string>();
+    t.depart_s = number(v.at("depart_s"));
+    t.depart_pos_m = number(v.at("depart_pos_m"));
+    t.max_speed_m_s = number(v.at("max_speed_m_s"));
+    t.start_s = number(v.at("start_s"));
+    if (!(t.length_m > 0.0 && t.width_m > 0.0)) throw std::invalid_argument("traffic vehicle '" + t.id + "' has a size <= 0");
+    poses += v.at("poses").size();
+    if (poses > kMaxPoses) throw std::invalid_argument("traffic holds more than 200000 poses (docs/input_limits.md)");
+    for (const Json& p : v.at("poses")) {
+      if (p.size() != 3) throw std::invalid_argument("a traffic pose must be [x_m, y_m, heading_rad], found " + p.dump());
+      t.poses.push_back({number(p.at(0)), number(p.at(1)), number(p.at(2))});
+    }
+    traffic.vehicles.push_back(std::move(t));
+  }
+  return traffic;
+}
+
 }  // namespace
 
 std::string scenario_to_json(const Scenario& sc) {
@@ -87,6 +133,7 @@ std::string scenario_to_json(const Scenario& sc) {
   Json statics = Json::array();
   for (const StaticBox& s : sc.statics) statics.push_back({{"id", s.id}, {"kind", to_string(s.kind)}, {"box", box(s.box)}});
   j["statics"] = statics;
+  if (!sc.traffic.empty()) j["traffic"] = traffic_json(sc.traffic);  // absent for a static lot
   return j.dump(1) + "\n";
 }
 
@@ -135,6 +182,7 @@ Scenario scenario_from_json(const std::string& text, const std::string& file) {
     for (const Json& s : j.at("statics")) {
       sc.statics.push_back({s.at("id").get<std::string>(), kind_from(s.at("kind").get<std::string>()), box(s.at("box"))});
     }
+    if (j.contains("traffic")) sc.traffic = traffic_from(j.at("traffic"));
     if (sc.target.slot < 0 || sc.target.slot >= static_cast<int>(sc.slots.size())) {
       throw InputError(file + ": target.slot " + std::to_string(sc.target.slot) + " is not a slot index");
     }

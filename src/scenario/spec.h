@@ -33,6 +33,7 @@ enum class TargetChoice { kAnyFree, kNearest, kId };
 // planner (plan/checked_generator.h) can place it.
 enum class StartMode { kLane, kFixed, kMarker, kSlot, kPath };
 enum class MilestoneMode { kAuto, kMarker, kFixed };
+enum class TrafficSource { kNone, kSumo };
 
 struct LotSource {
   std::string dir;                // a sumo_net/<lot>/ folder, or
@@ -108,6 +109,24 @@ struct FeasibilitySpec {
   int max_expansions = 100000;
 };
 
+// Moving vehicles that SUMO drives along the lot's lanes while the car parks
+// (docs/traffic.md). They do not see the car, so none comes from behind it
+// in its own lane: those start ahead of it, the others enter at their
+// lane's start. Sizes are drawn as the parked cars' are.
+struct TrafficSpec {
+  TrafficSource source = TrafficSource::kNone;
+  Range vehicles{2.0, 6.0};       // how many, drawn per scenario
+  Range departures_s{0.0, 20.0};  // when those entering at a lane's start depart
+  Range speed_m_s{3.0, 8.0};      // desired speed; the lane's speed caps it
+  double ahead_gap_m = 4.0;       // bumper gap ahead of the car for vehicles in its lane
+  // Vehicles enter where a lane starts, at the lot's edge: none enters
+  // closer than this to the car's start or its target, so that the car can
+  // see it coming (it does not exist before it enters).
+  double entry_clearance_m = 15.0;
+  double horizon_s = 60.0;        // recorded from the reset; cover the episode
+  double period_s = 0.1;          // between recorded poses (the env's control period)
+};
+
 struct ScenarioSpec {
   std::string name;
   std::string file;                     // where it was read from (messages)
@@ -137,11 +156,13 @@ struct ScenarioSpec {
   ParkingDirection direction = ParkingDirection::kForward;
   int max_attempts = 100;               // redraws before "infeasible"
   FeasibilitySpec feasibility;
+  TrafficSpec traffic;
 };
 
 const char* to_string(OccupancySource v);
 const char* to_string(TargetChoice v);
 const char* to_string(StartMode v);
 const char* to_string(MilestoneMode v);
+const char* to_string(TrafficSource v);
 
 }  // namespace parkrl

@@ -49,6 +49,13 @@ const char* to_string(MilestoneMode v) {
   }
   return "?";
 }
+const char* to_string(TrafficSource v) {
+  switch (v) {
+    case TrafficSource::kNone: return "none";
+    case TrafficSource::kSumo: return "sumo";
+  }
+  return "?";
+}
 const char* to_string(ParkingDirection v) {
   switch (v) {
     case ParkingDirection::kForward: return "forward";
@@ -227,6 +234,31 @@ void read_feasibility(MapReader& m, FeasibilitySpec& out) {
   check_within(m, "max_expansions", out.max_expansions, 1, lim::kMaxExpansions);
 }
 
+// Moving traffic: its size is bounded (vehicles x horizon / period poses).
+void read_traffic(MapReader& m, TrafficSpec& out) {
+  m.choice("source", out.source, {TrafficSource::kNone, TrafficSource::kSumo});
+  m.range("vehicles", out.vehicles);
+  m.range("departures_s", out.departures_s);
+  m.range("speed_m_s", out.speed_m_s);
+  m.number("ahead_gap_m", out.ahead_gap_m);
+  m.number("entry_clearance_m", out.entry_clearance_m);
+  m.number("horizon_s", out.horizon_s);
+  m.number("period_s", out.period_s);
+  check_within(m, "vehicles", out.vehicles, 0.0, lim::kMaxTrafficVehicles);
+  check_within(m, "departures_s", out.departures_s, 0.0, lim::kMaxTrafficHorizonS);
+  check(out.speed_m_s.lo > 0.0, m, "speed_m_s", "must be > 0");
+  check_within(m, "speed_m_s", out.speed_m_s, 0.0, lim::kMaxTrafficSpeedM_S);
+  check_within(m, "ahead_gap_m", out.ahead_gap_m, 0.0, lim::kMaxDistanceM);
+  check_within(m, "entry_clearance_m", out.entry_clearance_m, 0.0, lim::kMaxDistanceM);
+  check(out.horizon_s > 0.0, m, "horizon_s", "must be > 0");
+  check_within(m, "horizon_s", out.horizon_s, 0.0, lim::kMaxTrafficHorizonS);
+  check_within(m, "period_s", out.period_s, lim::kMinTrafficPeriodS, 1.0);
+  const double poses = out.vehicles.hi * out.horizon_s / out.period_s;
+  check(poses <= lim::kMaxTrafficPoses, m, "horizon_s",
+        "vehicles x horizon_s / period_s must be at most 200000 poses (docs/input_limits.md), found " +
+            std::to_string(static_cast<long long>(poses)));
+}
+
 }  // namespace
 
 ScenarioSpec parse_scenario_spec(const std::string& yaml_text, const std::string& file) {
@@ -271,6 +303,7 @@ ScenarioSpec parse_scenario_spec(const std::string& yaml_text, const std::string
   r.integer("max_attempts", spec.max_attempts);
   check_within(r, "max_attempts", spec.max_attempts, 1, lim::kMaxAttempts);
   r.map("feasibility", [&](MapReader& m) { read_feasibility(m, spec.feasibility); });
+  r.map("traffic", [&](MapReader& m) { read_traffic(m, spec.traffic); });
   // Each within its bound, the two multiply: a scenario's worst case is
   // every attempt's search run to its end.
   const double worst_expansions = static_cast<double>(spec.max_attempts) * spec.feasibility.max_expansions;
@@ -406,6 +439,19 @@ std::string scenario_spec_to_yaml(const ScenarioSpec& spec) {
   out << YAML::Key << "margin_m" << YAML::Value << spec.feasibility.margin_m;
   out << YAML::Key << "max_expansions" << YAML::Value << spec.feasibility.max_expansions;
   out << YAML::EndMap;
+  if (spec.traffic.source != TrafficSource::kNone) {
+    const TrafficSpec& t = spec.traffic;
+    out << YAML::Key << "traffic" << YAML::Value << YAML::BeginMap;
+    out << YAML::Key << "source" << YAML::Value << to_string(t.source);
+    emit_range(out, "vehicles", t.vehicles);
+    emit_range(out, "departures_s", t.departures_s);
+    emit_range(out, "speed_m_s", t.speed_m_s);
+    out << YAML::Key << "ahead_gap_m" << YAML::Value << t.ahead_gap_m;
+    out << YAML::Key << "entry_clearance_m" << YAML::Value << t.entry_clearance_m;
+    out << YAML::Key << "horizon_s" << YAML::Value << t.horizon_s;
+    out << YAML::Key << "period_s" << YAML::Value << t.period_s;
+    out << YAML::EndMap;
+  }
   out << YAML::EndMap;
   return std::string(out.c_str()) + "\n";
 }

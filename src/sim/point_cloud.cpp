@@ -13,7 +13,7 @@ pcl::PointCloud<pcl::PointXYZ> scan_to_cloud(const Scan& scan) {
   pcl::PointCloud<pcl::PointXYZ> cloud;
   cloud.reserve(scan.range_m.size());
   for (size_t i = 0; i < scan.range_m.size(); ++i) {
-    if (scan.hit_static[i] < 0) continue;
+    if (!scan.hit(i)) continue;
     const Eigen::Vector3d& p = scan.point_car_m[i];
     cloud.push_back(pcl::PointXYZ(static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z())));
   }

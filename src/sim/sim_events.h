@@ -7,8 +7,13 @@ namespace parkrl {
 struct SimEvents {
   // Contact of the car's body with a static obstacle: walls, curbs, pillars,
   // parked cars. Index into Scenario::statics (the lowest one touched).
+  // `collision` is any contact, static or moving.
   bool collision = false;
   int collision_static = -1;
+  // Contact with a moving vehicle (Scenario::traffic): index into its
+  // vehicles (the lowest one touched).
+  bool collision_moving = false;
+  int collision_vehicle = -1;
   bool out_of_bounds = false;      // a footprint corner outside Scenario::bounds
   bool milestone_reached = false;  // the footprint came within the milestone radius; sticky since reset
   bool trigger_touched = false;    // the paper's success: footprint overlaps the trigger

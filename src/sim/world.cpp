@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 
 #include "sim/ackermann.h"
@@ -76,44 +77,90 @@ World::Impl::Impl(const Scenario& sc, const VehicleParams& v, const SimConfig& c
   dWorldSetERP(world.get(), 0.2);
   dWorldSetCFM(world.get(), 1e-9);
   static_space.reset(dHashSpaceCreate(nullptr));
+  moving_space.reset(dSimpleSpaceCreate(nullptr));
   contact_group.reset(dJointGroupCreate(0));
   ground.reset(dCreatePlane(nullptr, 0.0, 0.0, 1.0, 0.0));
   dGeomSetCategoryBits(ground.get(), kGroundBit);
   dGeomSetCollideBits(ground.get(), kWheelBit);
   build_statics();
+  build_traffic();
   build_car();
 }
 
 World::Impl::~Impl() = default;
 
+namespace {
+
+// Grows or shrinks a pool of box geoms in `space` to n: a new scenario
+// reuses the boxes of the last one.
+void resize_boxes(std::vector<dGeomID>& boxes, dSpaceID space, size_t n, unsigned long category) {
+  while (boxes.size() > n) {
+    dGeomDestroy(boxes.back());  // also leaves the space
+    boxes.pop_back();
+  }
+  while (boxes.size() < n) {
+    dGeomID g = dCreateBox(space, 1.0, 1.0, 1.0);
+    dGeomSetCategoryBits(g, category);
+    dGeomSetCollideBits(g, kBodyBit | kRayBit);
+    boxes.push_back(g);
+  }
+}
+
+// Stands a box geom of height_m on the ground at a ground-frame box's pose.
+void set_box_pose(dGeomID g, const OrientedBox& b, double height_m) {
+  dGeomSetPosition(g, b.centre_m.x(), b.centre_m.y(), 0.5 * height_m);
+  dMatrix3 r;
+  dRFromAxisAndAngle(r, 0.0, 0.0, 1.0, b.heading_rad);
+  dGeomSetRotation(g, r);
+}
+
+// ... and sizes it first. ODE aborts the process on a box it refuses; the
+// generator and the scenario reader never make one, so this is a bug,
+// reported as one.
+void set_box(dGeomID g, const std::string& what, const OrientedBox& b, double height_m) {
+  if (!(b.length_m > 0.0 && b.width_m > 0.0)) {
+    throw std::logic_error(what + " has a box of " + std::to_string(b.length_m) + " x " + std::to_string(b.width_m) +
+                           " m; ODE needs positive sizes");
+  }
+  dGeomBoxSetLengths(g, b.length_m, b.width_m, height_m);
+  set_box_pose(g, b, height_m);
+}
+
+}  // namespace
+
 void World::Impl::build_statics() {
   const size_t n = scenario.statics.size();
-  while (static_geoms.size() > n) {
-    dGeomDestroy(static_geoms.back());  // also leaves the space
-    static_geoms.pop_back();
-  }
-  while (static_geoms.size() < n) {
-    dGeomID g = dCreateBox(static_space.get(), 1.0, 1.0, 1.0);
-    dGeomSetCategoryBits(g, kStaticBit);
-    dGeomSetCollideBits(g, kBodyBit | kRayBit);
-    static_geoms.push_back(g);
-  }
+  resize_boxes(static_geoms, static_space.get(), n, kStaticBit);
   for (size_t i = 0; i < n; ++i) {
     const StaticBox& s = scenario.statics[i];
-    // ODE aborts the process on a box it refuses; the generator and the
-    // scenario reader never make one, so this is a bug, reported as one.
-    if (!(s.box.length_m > 0.0 && s.box.width_m > 0.0)) {
-      throw std::logic_error("static '" + s.id + "' has a box of " + std::to_string(s.box.length_m) + " x " +
-                             std::to_string(s.box.width_m) + " m; ODE needs positive sizes");
+    set_box(static_geoms[i], "static '" + s.id + "'", s.box, static_height_m(s.kind, config));
+    dGeomSetData(static_geoms[i], reinterpret_cast<void*>(static_cast<intptr_t>(i + 1)));
+  }
+}
+
+void World::Impl::build_traffic() {
+  const size_t n = scenario.traffic.vehicles.size();
+  resize_boxes(moving_geoms, moving_space.get(), n, kMovingBit);
+  for (size_t i = 0; i < n; ++i) {
+    const TrafficVehicle& v = scenario.traffic.vehicles[i];
+    // Sized here, once; place_traffic() moves it.
+    set_box(moving_geoms[i], "traffic vehicle '" + v.id + "'", {Vec2::Zero(), 0.0, v.length_m, v.width_m},
+            config.parked_car_height_m);
+    dGeomSetData(moving_geoms[i], reinterpret_cast<void*>(static_cast<intptr_t>(i + 1)));
+  }
+}
+
+void World::Impl::place_traffic(double t_s) {
+  const ScenarioTraffic& traffic = scenario.traffic;
+  for (size_t i = 0; i < moving_geoms.size(); ++i) {
+    dGeomID g = moving_geoms[i];
+    const std::optional<OrientedBox> box = traffic_box_at(traffic.vehicles[i], traffic.period_s, t_s);
+    if (!box) {  // not in the lot now: neither the body nor the rays meet it
+      dGeomDisable(g);
+      continue;
     }
-    const double h = static_height_m(s.kind, config);
-    dGeomID g = static_geoms[i];
-    dGeomBoxSetLengths(g, s.box.length_m, s.box.width_m, h);
-    dGeomSetPosition(g, s.box.centre_m.x(), s.box.centre_m.y(), 0.5 * h);
-    dMatrix3 r;
-    dRFromAxisAndAngle(r, 0.0, 0.0, 1.0, s.box.heading_rad);
-    dGeomSetRotation(g, r);
-    dGeomSetData(g, reinterpret_cast<void*>(static_cast<intptr_t>(i + 1)));
+    dGeomEnable(g);
+    set_box_pose(g, *box, config.parked_car_height_m);
   }
 }
 
@@ -138,7 +185,7 @@ void World::Impl::build_car() {
   dGeomSetBody(chassis_geom.get(), chassis);
   dGeomSetOffsetPosition(chassis_geom.get(), 0.0, 0.0, bottom_m + 0.5 * box_h_m - v.com_height_m);
   dGeomSetCategoryBits(chassis_geom.get(), kBodyBit);
-  dGeomSetCollideBits(chassis_geom.get(), kStaticBit);
+  dGeomSetCollideBits(chassis_geom.get(), kStaticBit | kMovingBit);
 
   const ErpCfm susp = erp_cfm(v.suspension_stiffness_n_m, v.suspension_damping_n_s_m, dt);
   const dReal up[3] = {0.0, 0.0, 1.0};
@@ -253,6 +300,31 @@ void near_static(void* data, dGeomID o1, dGeomID o2) {
     pc.contact = dContact{};
     pc.contact.geom = found[i];
     pc.static_index = static_index_of(stat);
+    pc.moving_index = -1;
+  }
+}
+
+void near_moving(void* data, dGeomID o1, dGeomID o2) {
+  World::Impl& w = *static_cast<World::Impl*>(data);
+  const dGeomID vehicle = (dGeomGetCategoryBits(o1) & kMovingBit) ? o1 : o2;
+  constexpr int kPerPair = 4;
+  dContactGeom found[kPerPair];
+  const int n = dCollide(o1, o2, kPerPair, found, sizeof(dContactGeom));
+  for (int i = 0; i < n && w.contact_count < World::Impl::kMaxContacts; ++i) {
+    PendingContact& pc = w.contacts[w.contact_count++];
+    pc.contact = dContact{};
+    pc.contact.geom = found[i];
+    pc.static_index = -1;
+    pc.moving_index = moving_index_of(vehicle);
+  }
+}
+
+// Insertion sort of contacts [first, last) by key: a handful of contacts,
+// and no allocation in the step.
+template <typename Key>
+void sort_contacts(std::array<PendingContact, World::Impl::kMaxContacts>& c, int first, int last, Key key) {
+  for (int i = first + 1; i < last; ++i) {
+    for (int k = i; k > first && key(c[k - 1]) > key(c[k]); --k) std::swap(c[k - 1], c[k]);
   }
 }
 
@@ -276,18 +348,19 @@ void World::Impl::collide() {
     pc.contact.surface.soft_erp = tyre.erp;
     pc.contact.surface.soft_cfm = tyre.cfm;
     pc.static_index = -1;
+    pc.moving_index = -1;
   }
   const int ground_contacts = contact_count;
-  // The body against the statics.
+  // The body against the statics, then against the moving traffic.
   dSpaceCollide2(chassis_geom.get(), reinterpret_cast<dGeomID>(static_space.get()), this, near_static);
-  // The hash space hands pairs over in an order that depends on the history
-  // of moves; sorting by static index makes the physics independent of it.
-  // Insertion sort: a handful of contacts, and no allocation in the step.
-  for (int i = ground_contacts + 1; i < contact_count; ++i) {
-    for (int k = i; k > ground_contacts && contacts[k - 1].static_index > contacts[k].static_index; --k) {
-      std::swap(contacts[k - 1], contacts[k]);
-    }
+  const int static_contacts = contact_count;
+  if (!moving_geoms.empty()) {
+    dSpaceCollide2(chassis_geom.get(), reinterpret_cast<dGeomID>(moving_space.get()), this, near_moving);
   }
+  // The hash space hands pairs over in an order that depends on the history
+  // of moves; sorting by index makes the physics independent of it.
+  sort_contacts(contacts, ground_contacts, static_contacts, [](const PendingContact& c) { return c.static_index; });
+  sort_contacts(contacts, static_contacts, contact_count, [](const PendingContact& c) { return c.moving_index; });
   const ErpCfm hard = erp_cfm(config.obstacle_stiffness_n_m, config.obstacle_damping_n_s_m, dt);
   for (int i = ground_contacts; i < contact_count; ++i) {
     PendingContact& pc = contacts[i];
@@ -295,10 +368,13 @@ void World::Impl::collide() {
     pc.contact.surface.mu = config.obstacle_friction;
     pc.contact.surface.soft_erp = hard.erp;
     pc.contact.surface.soft_cfm = hard.cfm;
-    if (!events.collision) {
-      events.collision = true;
+    if (pc.moving_index >= 0) {
+      if (!events.collision_moving) events.collision_vehicle = pc.moving_index;
+      events.collision_moving = true;
+    } else if (!events.collision) {
       events.collision_static = pc.static_index;
     }
+    events.collision = true;
   }
 }
 
@@ -346,6 +422,7 @@ void World::set_scenario(const Scenario& scenario) {
   ensure_ode_thread();
   impl_->scenario = scenario;
   impl_->build_statics();
+  impl_->build_traffic();
 }
 
 void World::reset(const Pose2& start) {
@@ -357,6 +434,7 @@ void World::reset(const Pose2& start) {
   m.time_s = 0.0;
   m.events = SimEvents{};
   dJointGroupEmpty(m.contact_group.get());
+  m.place_traffic(0.0);
   m.collide();
   m.read_state();
   m.update_events();
@@ -382,6 +460,7 @@ void World::step(const VehicleControl& control) {
     }
     dWorldStep(m.world.get(), dt);
     dJointGroupEmpty(m.contact_group.get());
+    m.place_traffic(m.time_s + (s + 1) * dt);
     m.collide();
   }
   m.time_s += m.config.step_s;

@@ -5,33 +5,18 @@
 #include <algorithm>
 #include <cstdlib>
 #include <map>
-#include <mutex>
 #include <set>
 
 #include "core/error.h"
 #include "core/rng.h"
+
+#include "libsumo_session.h"
 
 namespace parkrl {
 
 void ensure_sumo_home() { setenv("SUMO_HOME", "/usr/share/sumo", 0); }
 
 namespace {
-
-std::mutex& libsumo_mutex() {
-  static std::mutex m;
-  return m;
-}
-
-// Closes the libsumo simulation on every exit path.
-struct SumoSession {
-  explicit SumoSession(const std::vector<std::string>& cmd) { libsumo::Simulation::start(cmd); }
-  ~SumoSession() {
-    try {
-      libsumo::Simulation::close();
-    } catch (...) {
-    }
-  }
-};
 
 const VehicleTypeSpec& draw_type(const std::vector<VehicleTypeSpec>& types, Rng& rng) {
   double total = 0.0;
@@ -130,14 +115,11 @@ std::vector<OccupancySnapshot> simulate_occupancy(const LotSpec& lot, const Sumo
   }
   if (demand.vehicle_types.empty()) throw InputError("lot '" + lot.name + "': SUMO demand has no vehicle types");
   ensure_sumo_home();
-  const std::lock_guard<std::mutex> lock(libsumo_mutex());
+  const std::lock_guard<std::mutex> lock(sumo_run::libsumo_mutex());
   Rng rng(seed);
-  const std::vector<std::string> cmd = {"sumo",           "-n",         lot.net_file, "-a", lot.additional_file,
-                                        "--no-step-log",  "--no-warnings", "--seed", std::to_string(seed % 2147483647),
-                                        "--step-length",  "1",          "--xml-validation", "never"};
   std::vector<OccupancySnapshot> snapshots;
   try {
-    SumoSession session(cmd);
+    const sumo_run::Session session(sumo_run::command(lot.net_file, lot.additional_file, 1.0, seed));
     add_vehicle_types(demand);
     std::vector<AreaState> areas = add_area_routes(lot);
     const double p_arrival = std::min(1.0, demand.arrival_rate_per_h / 3600.0);

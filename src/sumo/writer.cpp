@@ -124,11 +124,29 @@ std::string routes_xml(const SumoExport& lot) {
     set(stop, "duration", 1e6);
     set(stop, "parking", std::string("true"));
   }
+  // Moving traffic after them, with the drivers of parkrl's own run.
+  for (const ExportTraffic& t : lot.traffic) {
+    pugi::xml_node type = root.append_child("vType");
+    set(type, "id", "type_" + t.id);
+    set(type, "length", t.length_m);
+    set(type, "width", t.width_m);
+    set(type, "maxSpeed", t.max_speed_m_s);
+    set(type, "sigma", 0.0);
+    set(type, "speedDev", 0.0);
+    pugi::xml_node veh = root.append_child("vehicle");
+    set(veh, "id", t.id);
+    set(veh, "type", "type_" + t.id);
+    set(veh, "depart", t.depart_s);
+    set(veh, "departLane", std::string("first"));
+    set(veh, "departPos", t.depart_pos_m);
+    set(veh, "departSpeed", std::string("max"));
+    set(veh.append_child("route"), "edges", t.edge_id);
+  }
   return to_text(doc);
 }
 
 std::string sumocfg_xml(const std::string& net_file, const std::string& additional_file, const std::string& routes_file,
-                        double end_time_s) {
+                        const SumoTimes& times) {
   pugi::xml_document doc;
   pugi::xml_node root = schema_root(doc, "configuration", "sumoConfiguration.xsd");
   pugi::xml_node input = root.append_child("input");
@@ -136,7 +154,9 @@ std::string sumocfg_xml(const std::string& net_file, const std::string& addition
   set(input.append_child("additional-files"), "value", additional_file);
   set(input.append_child("route-files"), "value", routes_file);
   pugi::xml_node time = root.append_child("time");
-  set(time.append_child("end"), "value", end_time_s);
+  set(time.append_child("end"), "value", times.end_s);
+  if (times.step_length_s > 0.0) set(time.append_child("step-length"), "value", times.step_length_s);
+  if (times.drop_late_departures) set(root.append_child("processing").append_child("max-depart-delay"), "value", 0.0);
   return to_text(doc);
 }
 

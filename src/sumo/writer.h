@@ -28,18 +28,39 @@ struct ExportVehicle {
   double width_m = 1.8;
 };
 
+// A moving vehicle, departing as it did in parkrl's SUMO run
+// (sumo/traffic_sim.h), `depart_s` shifted to the export's timeline.
+struct ExportTraffic {
+  std::string id;
+  std::string edge_id;
+  double depart_s = 0.0;
+  double depart_pos_m = 0.0;
+  double length_m = 4.6;
+  double width_m = 1.85;
+  double max_speed_m_s = 8.0;
+};
+
 struct SumoExport {
   std::vector<ExportSpace> spaces;
   std::vector<StaticBox> statics;
   std::vector<MarkerSpec> markers;
   std::vector<ExportVehicle> vehicles;
+  std::vector<ExportTraffic> traffic;  // in departure order
+};
+
+// The time settings of a .sumocfg: its end, and for traffic, the step
+// length it was recorded at and its dropped late departures.
+struct SumoTimes {
+  double end_s = 0.0;
+  double step_length_s = 0.0;  // 0: SUMO's default (1 s), not written
+  bool drop_late_departures = false;
 };
 
 std::string additional_xml(const SumoExport& lot);
 std::string routes_xml(const SumoExport& lot);
 // A .sumocfg that loads the three files for the given time.
 std::string sumocfg_xml(const std::string& net_file, const std::string& additional_file, const std::string& routes_file,
-                        double end_time_s);
+                        const SumoTimes& times);
 
 // Number text as SUMO files carry it: fixed, trailing zeros trimmed.
 std::string sumo_number(double value);

@@ -55,6 +55,15 @@ expect_error tracker_bound "parkrl: error: --tracker: decel_m_s2 must be a numbe
 masked=$("$parkrl" drive --controller planner --scenario scenarios/parallel_complex.yaml --sensor lidar120_low \
   --episodes 4 --seed 2000 --max-steps 600 --mask-redirect --mask-slot-margin 0.03 | tail -2 | head -1)
 if ! grep -q '4/4 successes' <<<"$masked"; then echo "FAIL masked planner: $masked"; fail=1; fi
+# Moving traffic: the planner's episodes on a traffic tier say how many of its
+# collisions were with moving vehicles, and its metrics have their row.
+traffic=$("$parkrl" drive --controller planner --scenario scenarios/bay_traffic.yaml --episodes 3 --out "$tmp/traffic")
+if ! grep -q '^drive: [0-9]* collisions, [0-9]* of them with moving traffic$' <<<"$traffic" ||
+   ! grep -q '| collision with moving traffic |' "$tmp/traffic/metrics.md"; then
+  echo "FAIL traffic: $traffic"; fail=1
+fi
+expect_error traffic_yield_scripted "parkrl: error: --no-traffic-yield: only --controller planner waits for moving traffic" \
+  drive --no-traffic-yield
 expect_error mask_margin_alone "parkrl: error: --mask-slot-margin: sets a margin of the action mask; add --action-mask or --mask-redirect" \
   drive --mask-slot-margin 0.03
 expect_error mask_margin_bound "parkrl: error: --mask-margin: must be in [0, 1] m, found 2" drive --action-mask --mask-margin 2

@@ -29,6 +29,36 @@ TEST(ParkingEnvTest, SpecSizesFollowTheModeAndSensor) {
   EXPECT_EQ(ParkingEnv(lidar, sampler, 1).spec().observation_size, 6 + 64 + 2);
 }
 
+TEST(ParkingEnvTest, RayVelocitiesShowMovingTrafficAndNothingElse) {
+  EnvConfig cfg;
+  cfg.sensor = "lidar64";
+  cfg.ray_velocities = true;
+  ParkingEnv env(cfg, sampler_for("scenarios/parallel_traffic.yaml"), 1);
+  ASSERT_EQ(env.spec().observation_size, 6 + 64 + 2 + 64);
+  std::vector<float> obs(env.spec().observation_size);
+  // Standing still while the street's traffic passes: some ray sees a
+  // vehicle moving (the parked cars and curbs read 0: WorldTraffic tests that).
+  int moving = 0;
+  const float stand[2] = {0.0f, 0.0f};
+  for (int episode = 0; episode < 5 && moving == 0; ++episode) {
+    env.reset(obs.data());
+    for (int t = 0; t < 150 && moving == 0; ++t) {
+      if (env.step(stand, obs.data()).terminated) break;
+      for (int i = 0; i < 64; ++i) {
+        const float v = obs[6 + 64 + 2 + i];
+        ASSERT_LE(std::abs(v), 1.0f);
+        if (v != 0.0f) ++moving;
+      }
+    }
+  }
+  EXPECT_GT(moving, 0);
+  // The paper's layout has a fixed size; it is refused.
+  EnvConfig paper = rarlap_env_config(RewardKind::kMar);
+  paper.ray_velocities = true;
+  EXPECT_EQ(test::message_of([&] { ParkingEnv(paper, sampler_for("scenarios/rarlap.yaml"), 1); }),
+            "env: ray_velocities extends the ego, guided and slot observations, not the paper's rarlap one");
+}
+
 TEST(ParkingEnvTest, TheStepLimitTruncatesAndACrashTerminates) {
   EnvConfig cfg;
   cfg.max_steps = 5;

@@ -6,6 +6,8 @@
 #include <gtest/gtest.h>
 #include <libsumo/libsumo.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 
@@ -57,6 +59,56 @@ TEST_P(Export, SumoLoadsAndParksTheCars) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Lots, Export, ::testing::Values("bay", "rarlap", "parallel"));
+
+// SUMO itself, on the exported files, drives the scenario's moving traffic
+// along the tracks parkrl recorded (0.05 m), from traffic_start_s on.
+class ExportTraffic : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(ExportTraffic, SumoReplaysTheRecordedTracks) {
+  ensure_sumo_home();
+  // The first seed whose traffic drives 300 poses or more in all.
+  const ScenarioGenerator gen(load_scenario_spec(test::source_path("scenarios/" + GetParam() + ".yaml")));
+  auto poses_of = [](const Scenario& s) {
+    size_t n = 0;
+    for (const TrafficVehicle& v : s.traffic.vehicles) n += v.poses.size();
+    return n;
+  };
+  Scenario sc = gen.generate(1);
+  for (uint64_t seed = 2; seed < 20 && poses_of(sc) < 300; ++seed) sc = gen.generate(seed);
+  ASSERT_GE(poses_of(sc), 300u);
+  const fs::path dir = test::temp_dir("export_traffic_" + GetParam());
+  const SumoFiles files = export_scenario_to_sumo(sc, dir.string(), "lot");
+  const std::string cmd = "cd " + dir.string() + " && sumo -c " + files.config +
+                          " --xml-validation always --no-step-log > sumo.log 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+
+  const double period_s = sc.traffic.period_s;
+  libsumo::Simulation::start({"sumo", "-c", (dir / files.config).string(), "--no-step-log", "--no-warnings"});
+  const long start_steps = std::lround(traffic_start_s(sc) / period_s);
+  for (long k = 0; k < start_steps; ++k) libsumo::Simulation::step();
+  int compared = 0;
+  for (long k = 0; k < std::lround(30.0 / period_s); ++k) {
+    libsumo::Simulation::step();
+    const double t_s = static_cast<double>(k) * period_s;  // the pose after the step from t is recorded at t
+    for (const TrafficVehicle& v : sc.traffic.vehicles) {
+      const auto box = traffic_box_at(v, period_s, t_s);
+      const std::vector<std::string> ids = libsumo::Vehicle::getIDList();
+      const bool in_sumo = std::find(ids.begin(), ids.end(), v.id) != ids.end();
+      ASSERT_EQ(box.has_value(), in_sumo) << v.id << " at " << t_s << " s";
+      if (!box) continue;
+      const libsumo::TraCIPosition p = libsumo::Vehicle::getPosition(v.id);
+      const double heading = navi_deg_to_heading_rad(libsumo::Vehicle::getAngle(v.id));
+      const Vec2 centre = Vec2(p.x, p.y) - 0.5 * v.length_m * heading_dir(heading);
+      ASSERT_LT((centre - box->centre_m).norm(), 0.05) << v.id << " at " << t_s << " s";
+      ++compared;
+    }
+  }
+  libsumo::Simulation::close();
+  EXPECT_GT(compared, 200);
+  fs::remove_all(dir);
+}
+
+INSTANTIATE_TEST_SUITE_P(Tiers, ExportTraffic, ::testing::Values("bay_traffic", "parallel_traffic"));
 
 }  // namespace
 }  // namespace parkrl

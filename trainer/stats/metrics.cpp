@@ -30,6 +30,8 @@ EpisodeSummary summarize(const Episode& e) {
   s.final_heading_error_deg = e.final_heading_error_deg;
   s.trigger_touched = e.trigger_touched;
   s.parked = e.parked;
+  s.with_traffic = e.with_traffic;
+  s.collision_moving = e.collision_moving;
   return s;
 }
 
@@ -58,6 +60,8 @@ EvalMetrics compute_metrics(const std::vector<EpisodeSummary>& eps, uint64_t see
   m.success_rate = rate(EpisodeOutcome::kSuccess);
   m.collision_rate = rate(EpisodeOutcome::kCollision);
   m.timeout_rate = rate(EpisodeOutcome::kTimeout);
+  m.with_traffic = std::any_of(eps.begin(), eps.end(), [](const EpisodeSummary& e) { return e.with_traffic; });
+  m.moving_collision_rate = estimate(all, [](const EpisodeSummary& e) { return e.collision_moving ? 1.0 : 0.0; });
   m.out_of_bounds_rate = rate(EpisodeOutcome::kOutOfBounds);
   m.trigger_rate = estimate(all, [](const EpisodeSummary& e) { return e.trigger_touched ? 1.0 : 0.0; });
   m.parked_rate = estimate(all, [](const EpisodeSummary& e) { return e.parked ? 1.0 : 0.0; });

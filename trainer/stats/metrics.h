@@ -25,6 +25,8 @@ struct EpisodeSummary {
   double final_heading_error_deg = 0.0;
   bool trigger_touched = false;     // the paper's criterion at the end
   bool parked = false;              // the strict criterion at the end
+  bool with_traffic = false;        // the scenario had moving traffic
+  bool collision_moving = false;    // ended by a collision with it
   bool success() const { return outcome == EpisodeOutcome::kSuccess; }
 };
 
@@ -41,6 +43,10 @@ struct Estimate {
 struct EvalMetrics {
   int episodes = 0;
   Estimate success_rate, collision_rate, timeout_rate, out_of_bounds_rate;
+  // Collisions with moving traffic (a part of collision_rate); reported
+  // only when some episode's scenario had traffic.
+  bool with_traffic = false;
+  Estimate moving_collision_rate;
   Estimate trigger_rate;  // the paper's 0.4 m trigger touched at the end
   Estimate parked_rate;   // the strict criterion: inside, aligned, stopped
   Estimate final_distance_m;              // all episodes (the paper's column)

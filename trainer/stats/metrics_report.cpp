@@ -27,7 +27,7 @@ struct Row {
   const char* unit;
 };
 std::vector<Row> rows(const EvalMetrics& m) {
-  return {{"success_rate", "success", &m.success_rate, 100, "%"},
+  std::vector<Row> r = {{"success_rate", "success", &m.success_rate, 100, "%"},
           {"collision_rate", "collision", &m.collision_rate, 100, "%"},
           {"timeout_rate", "timeout", &m.timeout_rate, 100, "%"},
           {"out_of_bounds_rate", "out of bounds", &m.out_of_bounds_rate, 100, "%"},
@@ -43,6 +43,9 @@ std::vector<Row> rows(const EvalMetrics& m) {
           {"gear_changes", "gear changes", &m.gear_changes, 1, ""},
           {"min_clearance_m", "minimum clearance", &m.min_clearance_m, 1, "m"},
           {"return_mean", "episode return", &m.episode_return, 1, ""}};
+  // Static lots keep the rows (and bytes) they always had.
+  if (m.with_traffic) r.insert(r.begin() + 2, {"moving_collision_rate", "collision with moving traffic", &m.moving_collision_rate, 100, "%"});
+  return r;
 }
 
 std::string fmt(double v, double scale) {

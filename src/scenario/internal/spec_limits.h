@@ -26,6 +26,14 @@ inline constexpr int kMaxExpansions = 10'000'000;
 // Their product: the oracle's worst case for one scenario (minutes, at a
 // few hundred thousand expansions per second).
 inline constexpr double kMaxAttemptExpansions = 1e8;
+// Moving traffic: vehicles, recorded time (s), its period (s), speeds
+// (m/s), and the poses a scenario holds (vehicles x horizon / period; each
+// a few dozen bytes in memory, more in a scenario's JSON).
+inline constexpr int kMaxTrafficVehicles = 50;
+inline constexpr double kMaxTrafficHorizonS = 600.0;
+inline constexpr double kMinTrafficPeriodS = 0.02;
+inline constexpr double kMaxTrafficSpeedM_S = 30.0;
+inline constexpr double kMaxTrafficPoses = 200'000;
 // Positions and distances: within the lot's largest extent.
 inline constexpr double kMaxCoordinateM = sumo_limits::kMaxCoordinateM;
 inline constexpr double kMaxDistanceM = sumo_limits::kMaxLotExtentM;

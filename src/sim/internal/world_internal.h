@@ -31,24 +31,29 @@ struct GeomDeleter {
 };
 using GeomPtr = std::unique_ptr<dxGeom, GeomDeleter>;
 
-// Collision categories: statics meet the car's body and the rays; wheels
-// meet only the ground.
+// Collision categories: statics and moving traffic meet the car's body and
+// the rays; wheels meet only the ground.
 enum CollisionBits : unsigned long {
   kStaticBit = 1u << 0,
   kBodyBit = 1u << 1,
   kWheelBit = 1u << 2,
   kRayBit = 1u << 3,
   kGroundBit = 1u << 4,
+  kMovingBit = 1u << 5,
 };
 
 // Which static a geom is: its index into Scenario::statics, stored as
 // geom data (index + 1, so that null means "not a static").
+// A moving vehicle's geom holds its index into ScenarioTraffic::vehicles
+// the same way.
 inline int static_index_of(dGeomID g) { return static_cast<int>(reinterpret_cast<intptr_t>(dGeomGetData(g))) - 1; }
+inline int moving_index_of(dGeomID g) { return static_index_of(g); }
 
 // A contact found after a step, turned into a joint at the start of the next.
 struct PendingContact {
   dContact contact;
-  int static_index = -1; // -1: the ground
+  int static_index = -1; // -1: the ground or a moving vehicle
+  int moving_index = -1; // into ScenarioTraffic::vehicles, -1: not one
 };
 
 struct World::Impl {
@@ -65,6 +70,10 @@ struct World::Impl {
   std::unique_ptr<dxJointGroup, JointGroupDeleter> contact_group;
   GeomPtr ground;  // plane z = 0, in no space
   std::vector<dGeomID> static_geoms;  // owned by static_space
+  // Moving traffic: body-less boxes moved to their recorded poses before
+  // every collision pass (kinematic: nothing pushes them).
+  std::unique_ptr<dxSpace, SpaceDeleter> moving_space;  // simple space
+  std::vector<dGeomID> moving_geoms;  // owned by moving_space, one per vehicle
 
   // The car: chassis and four wheels (WheelIndex order). Bodies and joints
   // belong to `world`; the car's geoms are in no space.
@@ -88,6 +97,8 @@ struct World::Impl {
   Impl(const Scenario& sc, const VehicleParams& v, const SimConfig& c);
   ~Impl();
   void build_statics();
+  void build_traffic();
+  void place_traffic(double time_s);
   void build_car();
   void place_car(const Pose2& pose);
   void drive(const VehicleControl& u, double dt_s);

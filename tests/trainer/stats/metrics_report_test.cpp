@@ -54,6 +54,22 @@ TEST(MetricsReport, JsonReadsBackTheRatesAndPerEpisodeValues) {
   EXPECT_NE(md.find("parked (the strict criterion)"), std::string::npos) << md;
 }
 
+TEST(MetricsReport, CollisionsWithMovingTrafficAreARowOnlyWhereThereWasTraffic) {
+  auto eps = three_episodes();
+  MetricsContext c;
+  c.run = "runs/x";
+  c.control = "full";
+  const std::string row = "| collision with moving traffic |";
+  EXPECT_EQ(metrics_to_markdown(compute_metrics(eps, 1, 200), c).find(row), std::string::npos);
+  EXPECT_EQ(metrics_to_json(compute_metrics(eps, 1, 200), eps, c).find("moving_collision_rate"), std::string::npos);
+  for (EpisodeSummary& e : eps) e.with_traffic = true;
+  eps[1].collision_moving = true;
+  const EvalMetrics m = compute_metrics(eps, 1, 200);
+  EXPECT_NEAR(m.moving_collision_rate.value, 1.0 / 3.0, 1e-12);
+  EXPECT_NE(metrics_to_markdown(m, c).find(row + " 33.3 %"), std::string::npos) << metrics_to_markdown(m, c);
+  EXPECT_NE(metrics_to_json(m, eps, c).find("\"moving_collision_rate\": 0.333"), std::string::npos);
+}
+
 TEST(MetricsReport, WrongFilesAreBadInputNamingThem) {
   const auto dir = test::temp_dir("metrics_report_bad");
   const std::string other = (dir / "other.json").string();

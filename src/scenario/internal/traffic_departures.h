@@ -1,0 +1,28 @@
+// Where and when a scenario's moving vehicles enter the lot (docs/traffic.md).
+// Internal to src/scenario: the generator's traffic stage.
+#pragma once
+
+#include <vector>
+
+#include "core/rng.h"
+#include "scenario/scenario.h"
+#include "scenario/spec.h"
+#include "sumo/traffic_sim.h"
+
+namespace parkrl {
+
+// spec.vehicles departures, each on a lane drawn uniformly. SUMO's vehicles
+// do not see the car, so one drawn onto the car's own lane departs at time
+// 0, at least ahead_gap_m ahead of the car's front, and drives away from
+// it (none is placed when the lane has no room there); one on any other
+// lane enters at the lane's start at a time drawn from departures_s, unless
+// that start is within entry_clearance_m of the car's start or its target.
+// Sizes are drawn from `cars`, speeds from spec.speed_m_s.
+std::vector<TrafficDeparture> draw_traffic_departures(const Scenario& scenario, const TrafficSpec& spec,
+                                                      const ParkedCarSpec& cars, Rng& rng);
+
+// The lane the car starts in: the nearest whose direction is within 90
+// degrees of the car's heading, when the car stands within it; else nullptr.
+const ScenarioLane* start_lane(const Scenario& scenario);
+
+}  // namespace parkrl

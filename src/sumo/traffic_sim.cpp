@@ -1,0 +1,98 @@
+#include "sumo/traffic_sim.h"
+
+#include <libsumo/libsumo.h>
+
+#include <cmath>
+#include <map>
+
+#include "core/error.h"
+#include "sumo/occupancy_sim.h"
+#include "sumo/writer.h"
+
+#include "libsumo_session.h"
+
+namespace parkrl {
+
+namespace {
+
+// One route per edge, one vehicle type per departure (its own size and
+// speed). Drivers without SUMO's random dawdling (sigma) and speed factor,
+// so that the same departures drive the same tracks in any SUMO run: the
+// exported files replay them (scenario/scenario_export.h). The variety
+// comes from the drawn departures and speeds.
+void add_departures(const std::vector<TrafficDeparture>& departures) {
+  std::map<std::string, std::string> routes;
+  for (size_t i = 0; i < departures.size(); ++i) {
+    const TrafficDeparture& d = departures[i];
+    auto [route, fresh] = routes.try_emplace(d.edge_id, "traffic_route_" + std::to_string(routes.size()));
+    if (fresh) libsumo::Route::add(route->second, {d.edge_id});
+    const std::string id = "traffic" + std::to_string(i);
+    const std::string type = id + "_type";
+    libsumo::VehicleType::copy("DEFAULT_VEHTYPE", type);
+    libsumo::VehicleType::setLength(type, d.length_m);
+    libsumo::VehicleType::setWidth(type, d.width_m);
+    libsumo::VehicleType::setMaxSpeed(type, d.max_speed_m_s);
+    libsumo::VehicleType::setImperfection(type, 0.0);
+    libsumo::VehicleType::setSpeedDeviation(type, 0.0);
+    libsumo::Vehicle::add(id, route->second, type, sumo_number(d.depart_s), "first", sumo_number(d.depart_pos_m), "max");
+  }
+}
+
+// Appends every vehicle's pose (body centre: SUMO reports the front bumper)
+// to its track; a vehicle seen for the first time starts one at time_s.
+void record(double time_s, const std::vector<TrafficDeparture>& departures, std::map<int, TrafficVehicle>* tracks) {
+  for (const std::string& id : libsumo::Vehicle::getIDList()) {
+    const int i = std::stoi(id.substr(7));  // "traffic<i>"
+    auto [it, fresh] = tracks->try_emplace(i);
+    TrafficVehicle& v = it->second;
+    if (fresh) {
+      const TrafficDeparture& d = departures[i];
+      v.id = id;
+      v.length_m = d.length_m;
+      v.width_m = d.width_m;
+      v.edge_id = d.edge_id;
+      v.depart_s = d.depart_s;
+      v.depart_pos_m = d.depart_pos_m;
+      v.max_speed_m_s = d.max_speed_m_s;
+      v.start_s = time_s;
+    }
+    const libsumo::TraCIPosition p = libsumo::Vehicle::getPosition(id);
+    const double heading_rad = navi_deg_to_heading_rad(libsumo::Vehicle::getAngle(id));
+    const Vec2 centre = Vec2(p.x, p.y) - 0.5 * v.length_m * heading_dir(heading_rad);
+    v.poses.push_back({centre.x(), centre.y(), heading_rad});
+  }
+}
+
+}  // namespace
+
+ScenarioTraffic simulate_traffic(const LotSpec& lot, const std::vector<TrafficDeparture>& departures,
+                                 const TrafficRun& run, uint64_t seed) {
+  if (lot.net_file.empty() || lot.additional_file.empty()) {
+    throw InputError("lot '" + lot.name + "': SUMO traffic needs the lot's SUMO files");
+  }
+  ScenarioTraffic traffic;
+  traffic.period_s = run.period_s;
+  if (departures.empty()) return traffic;
+  ensure_sumo_home();
+  const std::lock_guard<std::mutex> lock(sumo_run::libsumo_mutex());
+  std::map<int, TrafficVehicle> tracks;
+  try {
+    std::vector<std::string> cmd = sumo_run::command(lot.net_file, lot.additional_file, run.period_s, seed);
+    // A vehicle that cannot enter at its time is dropped, not held back:
+    // one held back would appear later in the middle of a lane.
+    cmd.insert(cmd.end(), {"--max-depart-delay", "0"});
+    const sumo_run::Session session(cmd);
+    add_departures(departures);
+    const long steps = std::lround(run.horizon_s / run.period_s) + 1;
+    for (long k = 0; k < steps; ++k) {
+      libsumo::Simulation::step();
+      record(static_cast<double>(k) * run.period_s, departures, &tracks);
+    }
+  } catch (const std::exception& e) {  // libsumo reports bad files and departures as exceptions
+    throw InputError("lot '" + lot.name + "': SUMO traffic run failed: " + e.what());
+  }
+  for (auto& [i, v] : tracks) traffic.vehicles.push_back(std::move(v));
+  return traffic;
+}
+
+}  // namespace parkrl
