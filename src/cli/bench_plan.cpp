@@ -47,7 +47,7 @@ int bench_plan(const std::vector<std::string>& spec_files, int episodes, double 
     const auto generator = make_generator(spec);
     // The planner as the planner controller drives it: its searches, its fallback, no time limit.
     const PlannerDriverConfig shipped = planner_driver_config();
-    FallbackPlanner planner(shipped.planner, shipped.fallback);
+    FallbackPlanner planner(shipped.planner, shipped.fallback, shipped.fallback_alone_below_gap_margin_m);
     std::vector<double> ms;
     long expansions = 0;
     int found = 0;

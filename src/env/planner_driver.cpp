@@ -38,6 +38,11 @@ PlannerDriverConfig planner_driver_config() {
   PlannerConfig full_lock = c.planner;
   full_lock.steer_limit_fraction = 1.0;
   c.fallback = full_lock;
+  // Into a parallel slot whose free gap is less than 1.55 m longer than the
+  // car, the full-lock search alone: there the first search found a way in
+  // only now and then, after spending its whole budget on most
+  // (docs/planner.md, "The planner controller's settings").
+  c.fallback_alone_below_gap_margin_m = 1.55;
   return c;
 }
 

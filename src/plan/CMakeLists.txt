@@ -6,6 +6,7 @@ add_library(parkrl_plan
   grid_heuristic.cpp
   hybrid_astar.cpp
   fallback_planner.cpp
+  parallel_gap.cpp
   route_planner.cpp
   traffic_yield.cpp
   path_tracker.cpp

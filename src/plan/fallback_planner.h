@@ -17,7 +17,11 @@ namespace parkrl {
 
 class FallbackPlanner {
  public:
-  FallbackPlanner(const PlannerConfig& first, const std::optional<PlannerConfig>& fallback);
+  // `alone_below_gap_margin_m` > 0: where the target is a parallel slot
+  // whose free gap (plan/parallel_gap.h) is shorter than the car by less
+  // than this, the fallback searches alone, without the first search.
+  FallbackPlanner(const PlannerConfig& first, const std::optional<PlannerConfig>& fallback,
+                  double alone_below_gap_margin_m = 0.0);
   ~FallbackPlanner();
 
   // A new episode on `scenario` (kept by reference until the next begin:
@@ -26,7 +30,7 @@ class FallbackPlanner {
   void begin(const Scenario& scenario, const VehicleParams& vehicle);
   // The first configuration's result if it found a path, else the fallback's
   // (or the first's failure, without a fallback); its expansions and time
-  // are what both searches spent.
+  // are what both searches spent. Where the fallback searches alone, its result.
   PlanResult plan(const Pose2& start);
   // The first configuration's Reeds-Shepp shot alone (HybridAStar::shot).
   PlanResult shot(const Pose2& start);
@@ -36,6 +40,8 @@ class FallbackPlanner {
  private:
   PlannerConfig first_config_;
   std::optional<PlannerConfig> fallback_config_;
+  double alone_below_gap_margin_m_ = 0.0;
+  bool fallback_alone_ = false;  // this episode's, decided at begin()
   const Scenario* scenario_ = nullptr;
   VehicleParams vehicle_;
   std::unique_ptr<HybridAStar> first_, fallback_;

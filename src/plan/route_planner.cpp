@@ -3,7 +3,7 @@
 namespace parkrl {
 
 RoutePlanner::RoutePlanner(const VehicleParams& vehicle, const RoutePlannerConfig& config)
-    : config_(config), vehicle_(vehicle), planner_(config.planner, config.fallback), tracker_(vehicle, config.tracker) {}
+    : config_(config), vehicle_(vehicle), planner_(config.planner, config.fallback, config.fallback_alone_below_gap_margin_m), tracker_(vehicle, config.tracker) {}
 
 RoutePlanner::~RoutePlanner() = default;
 

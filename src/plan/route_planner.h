@@ -29,6 +29,9 @@ namespace parkrl {
 struct RoutePlannerConfig {
   PlannerConfig planner;
   std::optional<PlannerConfig> fallback;  // a second search where the first finds no path
+  // > 0: the fallback searches alone into a parallel slot whose free gap is
+  // shorter than the car by less than this (FallbackPlanner).
+  double fallback_alone_below_gap_margin_m = 0.0;
   TrackerConfig tracker;
   int max_replans = 3;
 };

@@ -56,11 +56,14 @@ TEST(PlannerDriver, FallsBackToFullLockWhereItsFirstSearchFindsNoWayIn) {
   EXPECT_LT(shipped.planner.steer_limit_fraction, 1.0);
   const PlanResult first = HybridAStar(street, test::kCar, shipped.planner).plan(street.start);
   EXPECT_FALSE(first.found);
-  FallbackPlanner planner(shipped.planner, shipped.fallback);
+  FallbackPlanner planner(shipped.planner, shipped.fallback, shipped.fallback_alone_below_gap_margin_m);
   planner.begin(street, test::kCar);
   const PlanResult r = planner.plan(street.start);
   ASSERT_TRUE(r.found) << r.why_not;
   EXPECT_GE(r.path.cusps, 2);
+  // 1.33 car lengths is 1.52 m more than the car, within the driver's
+  // 1.55 m: the full-lock search alone, without the first's spent budget.
+  EXPECT_LT(r.expansions, first.expansions);
 }
 
 TEST(PlannerDriver, RefusesTheRarlapControlMode) {

@@ -11,6 +11,7 @@
 #include <stdexcept>
 
 #include "plan/fallback_planner.h"
+#include "plan/parallel_gap.h"
 
 #include "plan/checked_generator.h"
 #include "scenario/spec_yaml.h"
@@ -182,6 +183,34 @@ TEST(FallbackPlanner, KeepsTheFirstSearchsPath) {
   EXPECT_EQ(r.expansions, first.expansions);
   EXPECT_DOUBLE_EQ(r.path.length_m, first.path.length_m);
   EXPECT_DOUBLE_EQ(planner.planning_time_s(), r.time_s);  // the fallback never ran
+}
+
+TEST(FallbackPlanner, SearchesAloneIntoAParallelGapTighterThanItsMargin) {
+  const Scenario sc = parallel_street(8.0);  // 3.4 m longer than the car
+  const PlanResult alone = HybridAStar(sc, kCar, by_expansions()).plan(sc.start);
+  const PlanResult blocked = HybridAStar(sc, kCar, blocked_in_the_slot()).plan(sc.start);
+  ASSERT_TRUE(alone.found) << alone.why_not;
+  FallbackPlanner tight(blocked_in_the_slot(), by_expansions(), 3.5);
+  tight.begin(sc, kCar);
+  const PlanResult r = tight.plan(sc.start);
+  EXPECT_EQ(r.expansions, alone.expansions);  // the first search never ran
+  EXPECT_DOUBLE_EQ(r.path.length_m, alone.path.length_m);
+  FallbackPlanner roomy(blocked_in_the_slot(), by_expansions(), 3.3);
+  roomy.begin(sc, kCar);
+  EXPECT_EQ(roomy.plan(sc.start).expansions, blocked.expansions + alone.expansions);
+}
+
+TEST(ParallelGap, IsTheFreeLengthBetweenTheRowsNeighbours) {
+  Scenario sc = parallel_street(8.0);
+  EXPECT_NEAR(parallel_gap_m(sc), 8.0, 1e-9);  // the curb beside the row does not count
+  // A pillar in the row 1 m ahead of the slot's centre: the gap ends there.
+  sc.statics.push_back({"pillar", StaticKind::kPillar, {{1.5, -2.1}, 0.0, 1.0, 0.5}});
+  EXPECT_NEAR(parallel_gap_m(sc), 4.0 + 1.0, 1e-9);
+  // A bay has none.
+  Scenario bay = sc;
+  bay.target.aisle_end_m = {0.0, -2.1 + 0.5 * sc.target.box.length_m};  // the aisle end on a short side
+  bay.target.box.heading_rad = kPi / 2;
+  EXPECT_TRUE(std::isinf(parallel_gap_m(bay)));
 }
 
 TEST(FallbackPlanner, PlansOnlyAfterBegin) {
