@@ -1,6 +1,6 @@
-# bay_normal with moving traffic (docs/traffic.md): 2-5 cars that SUMO
+# bay_normal with moving traffic (docs/traffic.md): 4-8 cars that SUMO
 # drives down the aisle while the car parks; those in the car's own lane
-# start ahead of it, the others enter the aisle in the first 20 s.
+# start ahead of it, the others enter the aisle in the first 15 s.
 name: bay_traffic
 lot: {dir: ../sumo_net/bay}
 slots: {width_m: [2.79, 3.14]}

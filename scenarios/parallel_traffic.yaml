@@ -1,6 +1,6 @@
-# parallel_normal with moving traffic (docs/traffic.md): 2-5 cars that SUMO
+# parallel_normal with moving traffic (docs/traffic.md): 4-8 cars that SUMO
 # drives along the street, passing the car while it reverses in; those in
-# the car's own lane start ahead of it, the others enter in the first 20 s.
+# the car's own lane start ahead of it, the others enter in the first 15 s.
 name: parallel_traffic
 lot: {dir: ../sumo_net/parallel}
 slots: {length_m: [5.86, 6.36]}

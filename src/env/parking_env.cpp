@@ -294,6 +294,9 @@ void ParkingEnv::record(double reward) {
   step.reward = reward;
   step.min_range_m = scan_.min_range_m();
   step.ranges_m = scan_.range_m;
+  if (world_->scenario().traffic.holds_for_car) {
+    for (const TrafficNow& v : world_->traffic()) step.traffic_track_s.push_back(v.track_time_s);
+  }
   // Clearance only when recording: O(statics) per step is fine for evaluation.
   const OrientedBox car{s.pose.position(), s.pose.heading_rad, vehicle_.length_m, vehicle_.width_m};
   step.clearance_m = 1000.0;  // finite for JSON when nothing is there; more than any lot

@@ -79,12 +79,9 @@ void PlannerDriver::act(const ParkingEnv& env, const float* /*observation*/, flo
 bool PlannerDriver::must_wait(const ParkingEnv& env, const TrackerCommand& cmd) const {
   const Scenario& sc = env.world().scenario();
   if (!config_.yield_to_traffic || sc.traffic.empty() || !route_) return false;
-  const double now_s = env.world().time_s();
   std::vector<MovingObstacle> moving;
-  for (const TrafficVehicle& v : sc.traffic.vehicles) {
-    if (const std::optional<OrientedBox> box = traffic_box_at(v, sc.traffic.period_s, now_s)) {
-      moving.push_back({*box, traffic_velocity_at(v, sc.traffic.period_s, now_s)});
-    }
+  for (const TrafficNow& v : env.world().traffic()) {
+    if (v.present) moving.push_back({v.box, v.velocity_m_s});
   }
   const VehicleParams& car = env.vehicle();
   const PathTracker& tracker = route_->tracker();

@@ -44,15 +44,19 @@ void draw_metre_bar(cv::Mat& img, const PixelFrame& f) {
   cv::putText(img, "5 m", {x1 + 4, y0 + 4}, cv::FONT_HERSHEY_SIMPLEX, 0.4, cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
 }
 
-// Each vehicle's track as a thin line of its centre, then its car at time_s.
-void draw_traffic(cv::Mat& img, const PixelFrame& f, const ScenarioTraffic& traffic, double time_s) {
+// Each vehicle's track as a thin line of its centre, then its car at time_s
+// (or at its own track time, where `track_s` holds one per vehicle).
+void draw_traffic(cv::Mat& img, const PixelFrame& f, const ScenarioTraffic& traffic, double time_s,
+                  const std::vector<double>& track_s) {
   for (const TrafficVehicle& v : traffic.vehicles) {
     std::vector<cv::Point> track;
     for (const Pose2& p : v.poses) track.push_back(fixed(f.to_px(p.position())));
     cv::polylines(img, track, false, colour(palette::kTrafficTrack), 1, cv::LINE_8, kShift);
   }
-  for (const TrafficVehicle& v : traffic.vehicles) {
-    if (const std::optional<OrientedBox> box = traffic_box_at(v, traffic.period_s, time_s)) {
+  const bool own_times = track_s.size() == traffic.vehicles.size();
+  for (size_t i = 0; i < traffic.vehicles.size(); ++i) {
+    const TrafficVehicle& v = traffic.vehicles[i];
+    if (const std::optional<OrientedBox> box = traffic_box_at(v, traffic.period_s, own_times ? track_s[i] : time_s)) {
       draw_car(img, f, *box, palette::kTrafficCar);
     }
   }
@@ -77,7 +81,7 @@ Image draw_scenario(const Scenario& sc, const BirdseyeStyle& style, const std::s
       case StaticKind::kCurb: fill_box(img, f, s.box, palette::kWall); break;
     }
   }
-  draw_traffic(img, f, sc.traffic, style.traffic_time_s);
+  draw_traffic(img, f, sc.traffic, style.traffic_time_s, style.traffic_track_s);
   const Vec2 m = f.to_px(sc.milestone_m);
   cv::circle(img, fixed(m), static_cast<int>(std::lround(sc.milestone_radius_m * style.px_per_m * 16)),
              colour(palette::kMilestone), 2, cv::LINE_AA, kShift);

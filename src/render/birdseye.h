@@ -5,6 +5,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "core/geometry.h"
 #include "render/image.h"
@@ -20,6 +21,8 @@ struct BirdseyeStyle {
   // Moving traffic: every vehicle's whole track, and its car where it is
   // at this time (s after the reset; none while it is out of the lot).
   double traffic_time_s = 0.0;
+  // Reactive traffic: each vehicle's own track time instead (one per vehicle).
+  std::vector<double> traffic_track_s;
 };
 
 // The drawing colours (BGR), public so tests can look for them.

@@ -113,7 +113,10 @@ size_t resolve_step(int s, size_t n) {
 // The style with the traffic drawn where it was at `step` of the episode.
 BirdseyeStyle view_at(const EpisodeStyle& st, const Episode& e, size_t step) {
   BirdseyeStyle view = st.view;
-  if (step < e.steps.size()) view.traffic_time_s = e.steps[step].time_s;
+  if (step < e.steps.size()) {
+    view.traffic_time_s = e.steps[step].time_s;
+    view.traffic_track_s = e.steps[step].traffic_track_s;
+  }
   return view;
 }
 

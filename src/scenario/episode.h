@@ -22,6 +22,9 @@ struct EpisodeStep {
   double min_range_m = 0.0; // the nearest ray reading
   double clearance_m = 0.0; // car footprint to the nearest static (0 on contact)
   std::vector<double> ranges_m;  // every ray's reading (Episode::rays says where they point)
+  // Reactive traffic (ScenarioTraffic::holds_for_car): each vehicle's track
+  // time (TrafficNow::track_time_s); empty otherwise, where it is time_s.
+  std::vector<double> traffic_track_s;
 };
 
 enum class EpisodeOutcome { kRunning, kSuccess, kCollision, kOutOfBounds, kTimeout };

@@ -60,6 +60,7 @@ std::string episode_to_json(const Episode& e) {
                      {"min_range", s.min_range_m},
                      {"clearance", s.clearance_m},
                      {"ranges", s.ranges_m}});
+    if (!s.traffic_track_s.empty()) steps.back()["traffic_track_s"] = s.traffic_track_s;
   }
   Json rays = Json::array();
   for (const RaySpec& r : e.rays.rays) rays.push_back({r.x_m, r.y_m, r.angle_rad});
@@ -110,6 +111,7 @@ Episode episode_from_json(const std::string& text, const std::string& file) {
       step.min_range_m = s.at("min_range").get<double>();
       step.clearance_m = s.value("clearance", 0.0);
       if (s.contains("ranges")) step.ranges_m = s.at("ranges").get<std::vector<double>>();
+      if (s.contains("traffic_track_s")) step.traffic_track_s = s.at("traffic_track_s").get<std::vector<double>>();
       e.steps.push_back(std::move(step));
     }
     if (e.steps.empty()) throw_json_value_error(j.at("steps"), "the episode has no steps");

@@ -409,6 +409,7 @@ void add_traffic(Scenario& sc, const LotSpec& lot, const ScenarioSpec& spec, uin
     }
     return false;
   });
+  traffic.holds_for_car = spec.traffic.reactive;
   sc.traffic = std::move(traffic);
 }
 

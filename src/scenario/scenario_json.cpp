@@ -62,7 +62,10 @@ Json traffic_json(const ScenarioTraffic& traffic) {
                         {"depart_s", v.depart_s}, {"depart_pos_m", v.depart_pos_m}, {"max_speed_m_s", v.max_speed_m_s},
                         {"start_s", v.start_s}, {"poses", poses}});
   }
-  return {{"period_s", traffic.period_s}, {"vehicles", vehicles}};
+  Json j = {{"period_s", traffic.period_s}};
+  if (traffic.holds_for_car) j["holds_for_car"] = true;  // absent for a pure replay
+  j["vehicles"] = vehicles;
+  return j;
 }
 
 // Within the spec reader's bounds (docs/input_limits.md): the same limits
@@ -75,6 +78,7 @@ ScenarioTraffic traffic_from(const Json& j) {
   if (!(traffic.period_s >= kMinPeriodS && traffic.period_s <= 1.0)) {
     throw std::invalid_argument("traffic.period_s " + j.at("period_s").dump() + " is outside [0.02, 1]");
   }
+  traffic.holds_for_car = j.value("holds_for_car", false);
   size_t poses = 0;
   for (const Json& v : j.at("vehicles")) {
     TrafficVehicle t;

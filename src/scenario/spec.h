@@ -125,6 +125,9 @@ struct TrafficSpec {
   double entry_clearance_m = 15.0;
   double horizon_s = 60.0;        // recorded from the reset; cover the episode
   double period_s = 0.1;          // between recorded poses (the env's control period)
+  // true: its vehicles hold on their tracks while the car stands in their
+  // way ahead (ScenarioTraffic::holds_for_car); false: pure replay.
+  bool reactive = false;
 };
 
 struct ScenarioSpec {

@@ -244,6 +244,7 @@ void read_traffic(MapReader& m, TrafficSpec& out) {
   m.number("entry_clearance_m", out.entry_clearance_m);
   m.number("horizon_s", out.horizon_s);
   m.number("period_s", out.period_s);
+  m.boolean("reactive", out.reactive);
   check_within(m, "vehicles", out.vehicles, 0.0, lim::kMaxTrafficVehicles);
   check_within(m, "departures_s", out.departures_s, 0.0, lim::kMaxTrafficHorizonS);
   check(out.speed_m_s.lo > 0.0, m, "speed_m_s", "must be > 0");
@@ -450,6 +451,7 @@ std::string scenario_spec_to_yaml(const ScenarioSpec& spec) {
     out << YAML::Key << "entry_clearance_m" << YAML::Value << t.entry_clearance_m;
     out << YAML::Key << "horizon_s" << YAML::Value << t.horizon_s;
     out << YAML::Key << "period_s" << YAML::Value << t.period_s;
+    out << YAML::Key << "reactive" << YAML::Value << t.reactive;
     out << YAML::EndMap;
   }
   out << YAML::EndMap;

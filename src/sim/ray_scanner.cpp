@@ -64,7 +64,7 @@ void RayScanner::scan(const World& world, Scan* out) {
   out->point_car_m.resize(n);
   out->hit_moving.resize(n);
   out->radial_velocity_m_s.resize(n);
-  const ScenarioTraffic& vehicles = world.scenario().traffic;
+  const std::vector<TrafficNow>& vehicles = world.traffic();
   out->max_range_m = layout_.max_range_m;
   const Pose2& pose = world.state().pose;
   const Vec2 fwd = heading_dir(pose.heading_rad);
@@ -98,8 +98,7 @@ void RayScanner::scan(const World& world, Scan* out) {
     out->hit_static[i] = hit;
     out->hit_moving[i] = hit_vehicle;
     out->radial_velocity_m_s[i] =
-        hit_vehicle < 0 ? 0.0
-                        : traffic_velocity_at(vehicles.vehicles[hit_vehicle], vehicles.period_s, world.time_s()).dot(dir);
+        hit_vehicle < 0 ? 0.0 : vehicles[hit_vehicle].velocity_m_s.dot(dir);
     const Vec2 dir_car = heading_dir(ray.angle_rad);
     out->point_car_m[i] = {ray.x_m + range * dir_car.x(), ray.y_m + range * dir_car.y(), z};
   }

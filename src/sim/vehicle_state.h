@@ -37,4 +37,14 @@ struct VehicleState {
   OrientedBox footprint;                       // the body's outline on the ground
 };
 
+// A vehicle of the scenario's moving traffic as it is now (World::traffic()).
+struct TrafficNow {
+  bool present = false;              // in the lot
+  OrientedBox box;                   // its footprint, while present
+  Vec2 velocity_m_s = Vec2::Zero();  // ground frame; zero while it holds
+  // Where on its recorded track it is: the world's time, less what it has
+  // held for (ScenarioTraffic::holds_for_car).
+  double track_time_s = 0.0;
+};
+
 }  // namespace parkrl

@@ -141,27 +141,64 @@ void World::Impl::build_statics() {
 void World::Impl::build_traffic() {
   const size_t n = scenario.traffic.vehicles.size();
   resize_boxes(moving_geoms, moving_space.get(), n, kMovingBit);
+  traffic_now.assign(n, TrafficNow{});
   for (size_t i = 0; i < n; ++i) {
     const TrafficVehicle& v = scenario.traffic.vehicles[i];
-    // Sized here, once; place_traffic() moves it.
+    // Sized here, once; place_vehicle() moves it.
     set_box(moving_geoms[i], "traffic vehicle '" + v.id + "'", {Vec2::Zero(), 0.0, v.length_m, v.width_m},
             config.parked_car_height_m);
     dGeomSetData(moving_geoms[i], reinterpret_cast<void*>(static_cast<intptr_t>(i + 1)));
   }
 }
 
-void World::Impl::place_traffic(double t_s) {
+void World::Impl::start_traffic() {
+  traffic_now.assign(moving_geoms.size(), TrafficNow{});
+  for (size_t i = 0; i < moving_geoms.size(); ++i) place_vehicle(i, false);
+}
+
+void World::Impl::advance_traffic(double dt_s) {
   const ScenarioTraffic& traffic = scenario.traffic;
   for (size_t i = 0; i < moving_geoms.size(); ++i) {
-    dGeomID g = moving_geoms[i];
-    const std::optional<OrientedBox> box = traffic_box_at(traffic.vehicles[i], traffic.period_s, t_s);
-    if (!box) {  // not in the lot now: neither the body nor the rays meet it
-      dGeomDisable(g);
-      continue;
+    const double next_s = traffic_now[i].track_time_s + dt_s;
+    bool hold = false;
+    if (traffic.holds_for_car) {
+      const std::optional<OrientedBox> next = traffic_box_at(traffic.vehicles[i], traffic.period_s, next_s);
+      hold = next && blocked_ahead(i, *next);
     }
-    dGeomEnable(g);
-    set_box_pose(g, *box, config.parked_car_height_m);
+    if (!hold) traffic_now[i].track_time_s = next_s;
+    place_vehicle(i, hold);
   }
+}
+
+// The vehicle's next footprint, grown kHoldGapM forwards, meets the car or
+// another vehicle: a driver would stop there. Sideways it does not look:
+// a car that drives into a vehicle's side is hit.
+bool World::Impl::blocked_ahead(size_t i, const OrientedBox& next) const {
+  constexpr double kHoldGapM = 1.0;
+  const OrientedBox ahead{next.centre_m + 0.5 * kHoldGapM * heading_dir(next.heading_rad), next.heading_rad,
+                          next.length_m + kHoldGapM, next.width_m};
+  if (overlaps(ahead, state.footprint)) return true;
+  for (size_t j = 0; j < traffic_now.size(); ++j) {
+    if (j != i && traffic_now[j].present && overlaps(ahead, traffic_now[j].box)) return true;
+  }
+  return false;
+}
+
+void World::Impl::place_vehicle(size_t i, bool holding) {
+  const ScenarioTraffic& traffic = scenario.traffic;
+  TrafficNow& now = traffic_now[i];
+  const std::optional<OrientedBox> box = traffic_box_at(traffic.vehicles[i], traffic.period_s, now.track_time_s);
+  now.present = box.has_value();
+  dGeomID g = moving_geoms[i];
+  if (!box) {  // not in the lot now: neither the body nor the rays meet it
+    now.velocity_m_s = Vec2::Zero();
+    dGeomDisable(g);
+    return;
+  }
+  now.box = *box;
+  now.velocity_m_s = holding ? Vec2::Zero() : traffic_velocity_at(traffic.vehicles[i], traffic.period_s, now.track_time_s);
+  dGeomEnable(g);
+  set_box_pose(g, *box, config.parked_car_height_m);
 }
 
 void World::Impl::build_car() {
@@ -434,7 +471,7 @@ void World::reset(const Pose2& start) {
   m.time_s = 0.0;
   m.events = SimEvents{};
   dJointGroupEmpty(m.contact_group.get());
-  m.place_traffic(0.0);
+  m.start_traffic();
   m.collide();
   m.read_state();
   m.update_events();
@@ -460,7 +497,7 @@ void World::step(const VehicleControl& control) {
     }
     dWorldStep(m.world.get(), dt);
     dJointGroupEmpty(m.contact_group.get());
-    m.place_traffic(m.time_s + (s + 1) * dt);
+    m.advance_traffic(dt);
     m.collide();
   }
   m.time_s += m.config.step_s;
@@ -469,6 +506,7 @@ void World::step(const VehicleControl& control) {
 }
 
 const VehicleState& World::state() const { return impl_->state; }
+const std::vector<TrafficNow>& World::traffic() const { return impl_->traffic_now; }
 const SimEvents& World::events() const { return impl_->events; }
 double World::time_s() const { return impl_->time_s; }
 const Scenario& World::scenario() const { return impl_->scenario; }

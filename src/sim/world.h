@@ -6,6 +6,7 @@
 #pragma once
 
 #include <memory>
+#include <vector>
 
 #include "scenario/scenario.h"
 #include "scenario/vehicle_params.h"
@@ -35,6 +36,8 @@ class World {
   void step(const VehicleControl& control);
 
   const VehicleState& state() const;
+  // The moving traffic now, one per Scenario::traffic vehicle.
+  const std::vector<TrafficNow>& traffic() const;
   const SimEvents& events() const;
   double time_s() const;
   const Scenario& scenario() const;

@@ -29,12 +29,12 @@ struct TrafficRun {
   double period_s = 0.1;    // SUMO's step length, and the tracks' period
 };
 
-// The tracks of every departure that SUMO inserted, in departure order (a
-// vehicle SUMO could not insert at its departure time, because another
-// stands there, has no track). The
-// pose after SUMO's step from t to t + period is recorded at t, so that a
-// vehicle departing at 0 stands at its departure point at time 0.
-// InputError when SUMO refuses the lot's files or a departure.
+// The tracks of every departure that SUMO inserted, in the order of
+// `departures` (a vehicle SUMO could not insert at its departure time,
+// because another stands there, has no track). The pose after SUMO's step
+// from t to t + period is recorded at t, so that a vehicle departing at 0
+// stands at its departure point at time 0. InputError when SUMO refuses
+// the lot's files or a departure.
 ScenarioTraffic simulate_traffic(const LotSpec& lot, const std::vector<TrafficDeparture>& departures,
                                  const TrafficRun& run, uint64_t seed);
 

@@ -32,6 +32,10 @@ struct TrafficVehicle {
 
 struct ScenarioTraffic {
   double period_s = 0.1;  // between recorded poses
+  // Reactive replay: a vehicle holds on its track while the car (or a
+  // held vehicle) stands in its way ahead, and drives on from there when
+  // the way is free (World; docs/traffic.md). False: pure replay.
+  bool holds_for_car = false;
   std::vector<TrafficVehicle> vehicles;
   bool empty() const { return vehicles.empty(); }
   bool operator==(const ScenarioTraffic&) const = default;

@@ -20,8 +20,10 @@ Episode two_step_episode() {
   e.final_position_error_m = 3.25;
   e.final_heading_error_deg = 12.0;
   e.milestone_reached = true;
-  e.steps.push_back({0.0, {1.0, 2.0, 0.5}, 0.0, 0.0, 1, {0.0, 0.0}, 0.0, 8.0, 1.0, {8.0, 8.0}});
-  e.steps.push_back({0.1, {1.2, 2.0, 0.5}, -1.5, 0.1, -1, {0.25, -0.75}, -0.1, 2.5, 0.75, {2.5, 8.0}});
+  e.steps.push_back({0.0, {1.0, 2.0, 0.5}, 0.0, 0.0, 1, {0.0, 0.0}, 0.0, 8.0, 1.0, {8.0, 8.0}, {}});
+  e.steps.push_back({0.1, {1.2, 2.0, 0.5}, -1.5, 0.1, -1, {0.25, -0.75}, -0.1, 2.5, 0.75, {2.5, 8.0}, {0.1, 0.05}});
+  e.with_traffic = true;
+  e.collision_moving = true;
   e.rays.name = "two";
   e.rays.max_range_m = 8.0;
   e.rays.rays = {{0.5, 0.0, 0.0}, {0.0, 0.25, 1.5}};
@@ -42,6 +44,10 @@ TEST(EpisodeJsonTest, RoundTripsEveryField) {
   EXPECT_EQ(back.steps[1].min_range_m, 2.5);
   EXPECT_EQ(back.steps[1].clearance_m, 0.75);
   EXPECT_EQ(back.steps[1].ranges_m, (std::vector<double>{2.5, 8.0}));
+  EXPECT_TRUE(back.steps[0].traffic_track_s.empty());
+  EXPECT_EQ(back.steps[1].traffic_track_s, (std::vector<double>{0.1, 0.05}));  // reactive traffic's track times
+  EXPECT_TRUE(back.with_traffic);
+  EXPECT_TRUE(back.collision_moving);
   EXPECT_EQ(back.rays, e.rays);
 }
 

@@ -55,6 +55,31 @@ TEST(WorldTraffic, AVehicleThatDrivesIntoTheStandingCarIsAMovingCollision) {
   EXPECT_EQ(world.events().collision_static, -1);
 }
 
+TEST(WorldTraffic, AReactiveVehicleHoldsBehindTheStandingCarAndItsFollowerBehindIt) {
+  const VehicleParams car = vehicle_preset("passenger", "test");
+  // Two vehicles from behind at 5 m/s, 8 m apart: the first holds 1 m short
+  // of the car, the second 1 m short of the first.
+  TrafficVehicle first = driving(-20.0, 5.0, 0.0, 8.0);
+  TrafficVehicle second = driving(-28.0, 5.0, 0.0, 8.0);
+  second.id = "car_b";
+  Scenario sc = scene_with({first, second});
+  sc.traffic.holds_for_car = true;
+  World world(sc, car);
+  world.reset({0.0, 0.0, 0.0});
+  for (int i = 0; i < 300; ++i) {
+    world.step(stand());
+    ASSERT_FALSE(world.events().collision) << "at " << world.time_s() << " s";
+  }
+  const std::vector<TrafficNow>& now = world.traffic();
+  ASSERT_EQ(now.size(), 2u);
+  ASSERT_TRUE(now[0].present);
+  // Its front (centre + 2.25 m) within a step's travel (0.1 m) of 1 m behind the car's rear (-2.3 m).
+  EXPECT_NEAR(now[0].box.centre_m.x() + 2.25, -2.3 - 1.0, 0.11);
+  EXPECT_EQ(now[0].velocity_m_s, Vec2::Zero());
+  EXPECT_LT(now[0].track_time_s, world.time_s() - 2.0);  // it has held for over 2 s
+  EXPECT_NEAR(now[1].box.centre_m.x() + 2.25, now[0].box.centre_m.x() - 2.25 - 1.0, 0.11);
+}
+
 TEST(WorldTraffic, AVehicleIsNotThereBeforeItsStartOrAfterItsTrack) {
   const VehicleParams car = vehicle_preset("passenger", "test");
   // Standing where it overlaps the car's front by 0.55 m, but only from 1 s to 1.5 s.

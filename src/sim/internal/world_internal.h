@@ -74,6 +74,7 @@ struct World::Impl {
   // every collision pass (kinematic: nothing pushes them).
   std::unique_ptr<dxSpace, SpaceDeleter> moving_space;  // simple space
   std::vector<dGeomID> moving_geoms;  // owned by moving_space, one per vehicle
+  std::vector<TrafficNow> traffic_now;  // one per vehicle
 
   // The car: chassis and four wheels (WheelIndex order). Bodies and joints
   // belong to `world`; the car's geoms are in no space.
@@ -98,7 +99,12 @@ struct World::Impl {
   ~Impl();
   void build_statics();
   void build_traffic();
-  void place_traffic(double time_s);
+  // Every vehicle at track time 0 (reset), or its track time advanced by
+  // dt_s unless it holds for the car (a physics step).
+  void start_traffic();
+  void advance_traffic(double dt_s);
+  bool blocked_ahead(size_t vehicle, const OrientedBox& next) const;
+  void place_vehicle(size_t vehicle, bool holding);
   void build_car();
   void place_car(const Pose2& pose);
   void drive(const VehicleControl& u, double dt_s);
