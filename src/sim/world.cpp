@@ -326,9 +326,9 @@ void World::Impl::drive(const VehicleControl& u, double dt_s) {
 
 namespace {
 
-void near_static(void* data, dGeomID o1, dGeomID o2) {
-  World::Impl& w = *static_cast<World::Impl*>(data);
-  const dGeomID stat = static_index_of(o1) >= 0 ? o1 : o2;
+// The body's contacts with one geom, each marked with the static or the
+// moving vehicle it touched (-1 for the other).
+void add_body_contacts(World::Impl& w, dGeomID o1, dGeomID o2, int static_index, int moving_index) {
   constexpr int kPerPair = 4;
   dContactGeom found[kPerPair];
   const int n = dCollide(o1, o2, kPerPair, found, sizeof(dContactGeom));
@@ -336,24 +336,19 @@ void near_static(void* data, dGeomID o1, dGeomID o2) {
     PendingContact& pc = w.contacts[w.contact_count++];
     pc.contact = dContact{};
     pc.contact.geom = found[i];
-    pc.static_index = static_index_of(stat);
-    pc.moving_index = -1;
+    pc.static_index = static_index;
+    pc.moving_index = moving_index;
   }
 }
 
+void near_static(void* data, dGeomID o1, dGeomID o2) {
+  const dGeomID stat = static_index_of(o1) >= 0 ? o1 : o2;
+  add_body_contacts(*static_cast<World::Impl*>(data), o1, o2, static_index_of(stat), -1);
+}
+
 void near_moving(void* data, dGeomID o1, dGeomID o2) {
-  World::Impl& w = *static_cast<World::Impl*>(data);
   const dGeomID vehicle = (dGeomGetCategoryBits(o1) & kMovingBit) ? o1 : o2;
-  constexpr int kPerPair = 4;
-  dContactGeom found[kPerPair];
-  const int n = dCollide(o1, o2, kPerPair, found, sizeof(dContactGeom));
-  for (int i = 0; i < n && w.contact_count < World::Impl::kMaxContacts; ++i) {
-    PendingContact& pc = w.contacts[w.contact_count++];
-    pc.contact = dContact{};
-    pc.contact.geom = found[i];
-    pc.static_index = -1;
-    pc.moving_index = moving_index_of(vehicle);
-  }
+  add_body_contacts(*static_cast<World::Impl*>(data), o1, o2, -1, moving_index_of(vehicle));
 }
 
 // Insertion sort of contacts [first, last) by key: a handful of contacts,
