@@ -61,7 +61,13 @@ std::vector<EvalEpisode> evaluate(LoadedPolicy& policy, const ScenarioSpec& spec
     e.out_of_bounds = r.info.out_of_bounds && !r.info.success;
     e.timeout = r.truncated;
     e.steps = r.info.episode_length;
-    e.shot_from_step = opt.shot_assist ? assisted.assist().took_over_at_step() : -1;
+    if (opt.shot_assist) {
+      const ShotAssist& a = assisted.assist();
+      e.shot_from_step = a.took_over_at_step();
+      e.shots = a.shots();
+      e.shots_given_up = a.given_up();
+      e.shot_finished = a.driving();
+    }
     out.push_back(std::move(e));
   }
   return out;

@@ -24,7 +24,10 @@ struct EvalEpisode {
   bool out_of_bounds = false;
   bool timeout = false;
   int steps = 0;
-  int shot_from_step = -1;  // shot_assist: the decision at which the shot took over; -1: never
+  int shot_from_step = -1;  // shot_assist: the decision at which the first shot took over; -1: never
+  int shots = 0;            // shot_assist: shots taken, and of them given up
+  int shots_given_up = 0;
+  bool shot_finished = false;  // shot_assist: a shot was driving at the end
 };
 
 // A trained agent from a run folder's checkpoint (its configuration decides

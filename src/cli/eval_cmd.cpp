@@ -79,18 +79,23 @@ MetricsContext eval_context(const EvalFlags& f, const LoadedPolicy& policy) {
 
 // How often HOPE's shot took over and finished: printed, and written beside the metrics.
 void report_shot_assist(const EvalFlags& f, const std::vector<EvalEpisode>& eps, StagedDir* out) {
-  int shots = 0, shot_successes = 0, successes = 0;
+  int took_over = 0, shots = 0, given_up = 0, shot_successes = 0, successes = 0;
   for (const EvalEpisode& e : eps) {
-    shots += e.shot_from_step >= 0 ? 1 : 0;
-    shot_successes += e.shot_from_step >= 0 && e.success ? 1 : 0;
+    took_over += e.shot_from_step >= 0 ? 1 : 0;
+    shots += e.shots;
+    given_up += e.shots_given_up;
+    shot_successes += e.shot_finished && e.success ? 1 : 0;
     successes += e.success ? 1 : 0;
   }
-  std::printf("eval: the shot took over in %d of %d episodes and finished %d of the %d successes\n", shots, f.episodes,
-              shot_successes, successes);
+  std::printf(
+      "eval: the shot took over in %d of %d episodes (%d shots, %d given up) and finished %d of the %d successes\n",
+      took_over, f.episodes, shots, given_up, shot_successes, successes);
   if (!out) return;
   const nlohmann::ordered_json stats{{"format", "parkrl.shot_assist.v1"},
                                      {"episodes", f.episodes},
-                                     {"shot_took_over", shots},
+                                     {"shot_took_over", took_over},
+                                     {"shots", shots},
+                                     {"shots_given_up", given_up},
                                      {"successes", successes},
                                      {"successes_finished_by_shot", shot_successes}};
   write_text(out->path() / "shot_assist.json", stats.dump() + "\n");

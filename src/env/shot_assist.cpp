@@ -1,35 +1,84 @@
 #include "env/shot_assist.h"
 
+#include <algorithm>
+#include <cmath>
+
 #include "env/action_map.h"
+#include "env/action_mask.h"
 
 namespace parkrl {
+
+namespace {
+
+// The shot's planner with clearances: where the env's mask is on, at least
+// the mask's (at the slot and away from it) plus the allowance, else the
+// planner's own plus the allowance.
+PlannerConfig shot_planner(const ShotAssistConfig& config, const ParkingEnv& env) {
+  PlannerConfig p = config.planner;
+  const double allow_m = config.clearance_allowance_m;
+  if (allow_m < 0.0) return p;
+  const ActionMaskConfig& mask = env.config().action_mask;
+  if (!mask.enabled) {
+    p.margin_m += allow_m;
+    p.slot_margin_m += allow_m;
+    return p;
+  }
+  const ScenarioTarget& target = env.world().scenario().target;
+  const Pose2 in_slot{target.box.centre_m.x(), target.box.centre_m.y(), target.box.heading_rad};
+  p.margin_m = std::max(p.margin_m, mask.margin_m + allow_m);
+  p.slot_margin_m = std::max(p.slot_margin_m, mask_near_slot(mask, target, in_slot).margin_m + allow_m);
+  return p;
+}
+
+}  // namespace
 
 ShotAssist::ShotAssist(const ShotAssistConfig& config) : config_(config) {}
 ShotAssist::~ShotAssist() = default;
 
 void ShotAssist::reset(const ParkingEnv& env) {
   RoutePlannerConfig route;
-  route.planner = config_.planner;
+  route.planner = shot_planner(config_, env);
   route.tracker = config_.tracker;
-  route.max_replans = 0;  // a shot is driven as it is
+  route.max_replans = 0;  // a shot is driven as it is, or given up
   route_ = std::make_unique<RoutePlanner>(env.vehicle(), route);
   route_->begin(env.world().scenario());
   driving_ = false;
   step_ = 0;
   took_over_at_ = -1;
+  shots_ = 0;
+  given_up_ = 0;
+  blocked_steps_ = 0;
+}
+
+bool ShotAssist::may_shoot(const VehicleState& s) const {
+  return !driving_ && shots_ < config_.max_shots && step_ % config_.check_every_steps == 0 &&
+         std::abs(s.speed_m_s) < config_.take_below_m_s;
+}
+
+bool ShotAssist::failed(const TrackerCommand& cmd, const VehicleState& s, const ParkingEnv& env) {
+  if (cmd.off_track) return true;
+  // A shot that has ended and still drives has ended outside the slot: as
+  // good as blocked.
+  const bool asked_to_move = cmd.done || std::abs(cmd.speed_m_s) > env.config().standstill_m_s;
+  blocked_steps_ = asked_to_move && std::abs(s.speed_m_s) < env.config().standstill_m_s ? blocked_steps_ + 1 : 0;
+  return blocked_steps_ >= config_.give_up_after_blocked_steps;
 }
 
 bool ShotAssist::act(const ParkingEnv& env, float* action) {
   const VehicleState& s = env.world().state();
-  if (!driving_ && step_ % config_.check_every_steps == 0) {
-    if (route_->shoot(s.pose)) {
-      driving_ = true;
-      took_over_at_ = step_;
-    }
+  if (may_shoot(s) && route_->shoot(s.pose)) {
+    driving_ = true;
+    blocked_steps_ = 0;
+    if (shots_++ == 0) took_over_at_ = step_;
   }
   ++step_;
   if (!driving_) return false;
   const TrackerCommand cmd = route_->command(s.pose, s.speed_m_s, s.steer_rad, env.config().control_period_s);
+  if (failed(cmd, s, env)) {
+    driving_ = false;
+    ++given_up_;
+    return false;
+  }
   command_to_full_action(env.config(), env.vehicle(), cmd.steer_rad, cmd.speed_m_s, action);
   return true;
 }

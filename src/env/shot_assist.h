@@ -1,9 +1,15 @@
 // ShotAssist: HOPE's hybrid of a policy and Reeds-Shepp curves. Every few
 // decisions it asks the route planner (plan/route_planner.h) for a
 // collision-free Reeds-Shepp shot (plain or into a funnel) from the car's
-// pose to the target; once one exists the route planner drives it to the
-// end, without replans, and the policy no longer acts. One per env; not
-// thread-safe.
+// pose to the target; once one exists the route planner drives it, without
+// replans, and the policy does not act. A shot that fails is given up and
+// the policy drives again: when the tracker finds the car off it, when the
+// car stands while the shot asks it to move (the env's action mask holds it
+// short of something the map's check did not see), or when it ends outside
+// the slot. HOPE's car follows its shot exactly; the ODE car strays a few
+// centimetres, which is why a shot keeps at least the mask's clearance and
+// is not taken from a fast car (docs/planner_free_parker.md, "The shot").
+// One per env; not thread-safe.
 #pragma once
 
 #include <memory>
@@ -16,6 +22,19 @@ namespace parkrl {
 
 struct ShotAssistConfig {
   int check_every_steps = 5;  // 0.5 s at the env's 0.1 s decisions
+  // A shot is looked for only while the car is slower than this: from a fast
+  // car the wheels lag the shot's first arc by the time they take to turn.
+  double take_below_m_s = 0.6;
+  // The tracked car strays from the shot by a few centimetres: the shot's
+  // clearances are the planner's plus this, and with the env's action mask
+  // on at least the mask's margins (at the slot and away from it) plus this,
+  // so that the mask lets the car drive a shot that passed the check.
+  // Negative: the planner's clearances alone.
+  double clearance_allowance_m = 0.03;
+  // A shot is given up after this many decisions in a row in which it asks
+  // the car to move and the car stands.
+  int give_up_after_blocked_steps = 10;
+  int max_shots = 3;  // per episode; a shot that was given up counts
   PlannerConfig planner;
   TrackerConfig tracker;
 };
@@ -27,22 +46,32 @@ class ShotAssist {
 
   // A new episode of `env` (after its reset).
   void reset(const ParkingEnv& env);
-  // Writes the assist's action and returns true once a shot drives the car;
+  // Writes the assist's action and returns true while a shot drives the car;
   // false: the policy acts.
   bool act(const ParkingEnv& env, float* action);
   bool driving() const { return driving_; }
+  // The decision at which the first shot of the episode took over; -1: none.
   int took_over_at_step() const { return took_over_at_; }
+  int shots() const { return shots_; }
+  int given_up() const { return given_up_; }
 
  private:
+  bool may_shoot(const VehicleState& s) const;
+  // Whether the shot being driven has failed, from its last command.
+  bool failed(const TrackerCommand& cmd, const VehicleState& s, const ParkingEnv& env);
+
   ShotAssistConfig config_;
   std::unique_ptr<RoutePlanner> route_;  // made at each reset, for the env's vehicle
   bool driving_ = false;
   int step_ = 0;
   int took_over_at_ = -1;
+  int shots_ = 0;
+  int given_up_ = 0;
+  int blocked_steps_ = 0;
 };
 
 // A controller with the shot: `inner` drives until a shot is clear, the
-// shot from then on (inner is not asked again in that episode).
+// shot from then on until it ends or is given up.
 class ShotAssisted : public Controller {
  public:
   explicit ShotAssisted(Controller& inner, const ShotAssistConfig& config = {}) : inner_(inner), assist_(config) {}

@@ -19,9 +19,11 @@ namespace parkrl {
 namespace {
 
 // A full-mode env on a shipped spec with a step limit.
-std::unique_ptr<ParkingEnv> full_env(const std::string& spec_file, int max_steps, uint64_t seed) {
+std::unique_ptr<ParkingEnv> full_env(const std::string& spec_file, int max_steps, uint64_t seed,
+                                     const ActionMaskConfig& mask = {}) {
   EnvConfig cfg;
   cfg.max_steps = max_steps;
+  cfg.action_mask = mask;
   auto sampler = std::make_shared<GeneratorSampler>(make_generator(load_scenario_spec(test::source_path(spec_file))));
   return std::make_unique<ParkingEnv>(cfg, sampler, seed);
 }
@@ -115,6 +117,52 @@ TEST(ShotAssist, TakesOverWhenAShotIsClearAndParks) {
   EXPECT_EQ(assisted.assist().took_over_at_step(), 0);
   EXPECT_EQ(policy_decisions, 0) << "the shot keeps the wheel once it has it";
   EXPECT_TRUE(r.info.parked);
+}
+
+// The mask sees what the shot's check did not allow for: with the mask's
+// margin far above the shot's clearance the car is held short of the
+// neighbours, and the shot is given up to the policy; with the shot's
+// clearance taken from the mask (the default) the shots it takes park.
+TEST(ShotAssist, GivesUpAShotThatTheMaskHoldsAndKeepsTheMasksClearanceByDefault) {
+  ActionMaskConfig wide;
+  wide.enabled = true;
+  wide.margin_m = 0.45;
+  auto owned = full_env("scenarios/bay_normal.yaml", 300, 11, wide);
+  ParkingEnv& env = *owned;
+  std::vector<float> obs(env.spec().observation_size);
+  int policy_decisions = 0;
+  ObservationPolicy stand([&](const float*, float* a) {
+    ++policy_decisions;
+    std::fill(a, a + env.spec().action_size, 0.0f);
+  });
+  ShotAssistConfig blind;
+  blind.clearance_allowance_m = -1.0;  // the planner's 0.05-0.1 m, not the mask's 0.45
+  blind.max_shots = 1;
+  ShotAssisted held(stand, blind);
+  env.reset(obs.data());
+  const StepResult r = rollout(env, held, obs.data());
+  ASSERT_EQ(held.assist().took_over_at_step(), 0);
+  EXPECT_EQ(held.assist().given_up(), 1);
+  EXPECT_FALSE(held.assist().driving());
+  EXPECT_GT(policy_decisions, 0) << "the policy drives again after the shot is given up";
+  EXPECT_FALSE(r.info.parked);
+
+  ActionMaskConfig usual;
+  usual.enabled = true;
+  auto owned2 = full_env("scenarios/bay_normal.yaml", 600, 11, usual);
+  ParkingEnv& env2 = *owned2;
+  int parked = 0, shots = 0;
+  for (int ep = 0; ep < 5; ++ep) {
+    ShotAssisted assisted(stand);
+    env2.reset(obs.data());
+    const StepResult r2 = rollout(env2, assisted, obs.data());
+    if (assisted.assist().took_over_at_step() < 0) continue;
+    ++shots;
+    EXPECT_EQ(assisted.assist().given_up(), 0) << "episode " << ep;
+    parked += r2.info.parked;
+  }
+  EXPECT_GE(shots, 3);
+  EXPECT_EQ(parked, shots);
 }
 
 TEST(ShotAssist, NoShotIntoAWalledInSlot) {
