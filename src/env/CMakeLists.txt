@@ -12,6 +12,7 @@ add_library(parkrl_env
   scripted_driver.cpp
   route_guide.cpp
   planner_driver.cpp
+  traffic_wait.cpp
   shot_assist.cpp
   demonstrations.cpp
   replan_teacher.cpp

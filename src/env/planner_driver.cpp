@@ -5,7 +5,7 @@
 
 #include "core/error.h"
 #include "env/action_map.h"
-#include "plan/rear_axle.h"
+#include "env/traffic_wait.h"
 
 namespace parkrl {
 
@@ -77,21 +77,7 @@ void PlannerDriver::act(const ParkingEnv& env, const float* /*observation*/, flo
 }
 
 bool PlannerDriver::must_wait(const ParkingEnv& env, const TrackerCommand& cmd) const {
-  const Scenario& sc = env.world().scenario();
-  if (!config_.yield_to_traffic || sc.traffic.empty() || !route_) return false;
-  std::vector<MovingObstacle> moving;
-  for (const TrafficNow& v : env.world().traffic()) {
-    if (v.present) moving.push_back({v.box, v.velocity_m_s});
-  }
-  const VehicleParams& car = env.vehicle();
-  const PathTracker& tracker = route_->tracker();
-  // Along the route from the car as it stands now (distance 0: where it is).
-  const FootprintAlong along = [&](double distance_m) {
-    const Pose2 centre = distance_m <= 0.0 ? env.world().state().pose
-                                           : body_centre_pose(tracker.rear_ahead(distance_m), car.wheelbase_m);
-    return OrientedBox{centre.position(), centre.heading_rad, car.length_m, car.width_m};
-  };
-  return must_yield(along, cmd.speed_m_s, moving, config_.traffic_yield);
+  return config_.yield_to_traffic && route_ && must_wait_for_traffic(env, route_->tracker(), cmd.speed_m_s, config_.traffic_yield);
 }
 
 std::string PlannerDriver::planning_note() const {

@@ -5,6 +5,7 @@
 
 #include "env/action_map.h"
 #include "env/action_mask.h"
+#include "env/traffic_wait.h"
 
 namespace parkrl {
 
@@ -73,7 +74,11 @@ bool ShotAssist::act(const ParkingEnv& env, float* action) {
   }
   ++step_;
   if (!driving_) return false;
-  const TrackerCommand cmd = route_->command(s.pose, s.speed_m_s, s.steer_rad, env.config().control_period_s);
+  TrackerCommand cmd = route_->command(s.pose, s.speed_m_s, s.steer_rad, env.config().control_period_s);
+  if (config_.yield_to_traffic && cmd.speed_m_s != 0.0 &&
+      must_wait_for_traffic(env, route_->tracker(), cmd.speed_m_s, config_.traffic_yield)) {
+    cmd.speed_m_s = 0.0;  // brake, the steering kept; a wait is not a blocked shot
+  }
   if (failed(cmd, s, env)) {
     driving_ = false;
     ++given_up_;

@@ -17,6 +17,7 @@
 #include "env/controller.h"
 #include "env/parking_env.h"
 #include "plan/route_planner.h"
+#include "plan/traffic_yield.h"
 
 namespace parkrl {
 
@@ -35,6 +36,10 @@ struct ShotAssistConfig {
   // the car to move and the car stands.
   int give_up_after_blocked_steps = 10;
   int max_shots = 3;  // per episode; a shot that was given up counts
+  // A shot waits for moving traffic as the planner controller does
+  // (env/traffic_wait.h); nothing to do on a static lot.
+  bool yield_to_traffic = true;
+  TrafficYieldConfig traffic_yield;
   PlannerConfig planner;
   TrackerConfig tracker;
 };

@@ -1,0 +1,18 @@
+// Whether a car that drives a planned route should wait for the env's moving
+// traffic before it drives on: the env's vehicles as they are now (World::
+// traffic(), present ones only) against the car's footprints along its
+// route ahead (plan/traffic_yield.h). Shared by the planner controller and
+// the shot assist. Pure.
+#pragma once
+
+#include "env/parking_env.h"
+#include "plan/path_tracker.h"
+#include "plan/traffic_yield.h"
+
+namespace parkrl {
+
+// False on a lot without traffic. `speed_m_s`: the command's (signed).
+bool must_wait_for_traffic(const ParkingEnv& env, const PathTracker& route, double speed_m_s,
+                           const TrafficYieldConfig& config);
+
+}  // namespace parkrl
