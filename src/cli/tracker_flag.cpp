@@ -24,6 +24,7 @@ constexpr TrackerKey kKeys[] = {
     {"cruise_reverse_m_s", &TrackerConfig::cruise_reverse_m_s, 0.1, 2.5},
     {"final_approach_m_s", &TrackerConfig::final_approach_m_s, 0.1, 2.5},
     {"decel_m_s2", &TrackerConfig::decel_m_s2, 0.1, 2.5},
+    {"tight_m_s", &TrackerConfig::tight_m_s, 0.1, 2.5},
     {"max_steer_wait_s", &TrackerConfig::max_steer_wait_s, 0.0, 10.0},
 };
 
