@@ -108,7 +108,7 @@ TEST_P(ExportTraffic, SumoReplaysTheRecordedTracks) {
   fs::remove_all(dir);
 }
 
-INSTANTIATE_TEST_SUITE_P(Tiers, ExportTraffic, ::testing::Values("bay_traffic", "parallel_traffic"));
+INSTANTIATE_TEST_SUITE_P(Tiers, ExportTraffic, ::testing::Values("bay_traffic", "parallel_traffic", "bay_sumo_traffic"));
 
 }  // namespace
 }  // namespace parkrl
