@@ -69,6 +69,16 @@ std::string percent_with_interval(const Json& e, bool one_scene) {
                 100 * ci.at(1).get<double>());
 }
 
+// The collision cell; on a lot with moving traffic also how many of the
+// episodes ended against a moving vehicle.
+std::string collision_cell(const Json& estimates, bool one_scene) {
+  std::string cell = percent_with_interval(estimates.at("collision_rate"), one_scene);
+  if (estimates.contains("moving_collision_rate")) {
+    cell += format(", %.0f moving", 100 * estimates.at("moving_collision_rate").at("value").get<double>());
+  }
+  return cell;
+}
+
 std::string number(const Json& e, const char* fmt) {
   return e.at("value").is_null() ? std::string("-") : format(fmt, e.at("value").get<double>());
 }
@@ -173,7 +183,7 @@ std::string tiers_table_markdown(const TiersTableOptions& o) {
         const Json& e = r.metrics.at("estimates");
         return format("| %s | %s | %s | %s | %s | %s | %s | %s | %s |", label.c_str(), r.name.c_str(),
                       percent_with_interval(e.at("success_rate"), one_scene).c_str(),
-                      percent_with_interval(e.at("collision_rate"), one_scene).c_str(),
+                      collision_cell(e, one_scene).c_str(),
                       percent_with_interval(e.at("timeout_rate"), one_scene).c_str(),
                       number(e.at("path_length_m"), "%.1f").c_str(), number(e.at("gear_changes"), "%.1f").c_str(),
                       number(e.at("steps_per_episode"), "%.0f").c_str(), compute_column(o, tier, r.name).c_str());

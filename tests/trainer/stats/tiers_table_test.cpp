@@ -2,7 +2,8 @@
 // column, the policy with the shot as a row of its own, the paired time to
 // park over the episodes both parked (the normal interval of stats/; the
 // policy's, not the shot's), a fixed scene reported once without intervals,
-// the oracle's share, and a malformed output named by its file.
+// the oracle's share, collisions with moving traffic in a traffic tier's
+// collision cell, and a malformed output named by its file.
 #include "trainer/stats/tiers_table.h"
 
 #include <gtest/gtest.h>
@@ -44,12 +45,19 @@ TEST(TiersTable, PairsTheEpisodesBothParkedAndCountsAFixedSceneOnce) {
   write(dir / "bay/planner_free/metrics.json",
         metrics(0.5, R"(["success", "timeout", "timeout", "success"])", "[90, 600, 600, 100]"));
   write(dir / "bay/planner_free_time.json", R"({"wall_ms_per_episode": 20.0})");
+  // A traffic tier's collisions say how many were with moving vehicles.
+  write(dir / "lane/planner/metrics.json",
+        R"({"estimates": {"success_rate": {"value": 0.5, "ci95": [0.0, 1.0]},
+  "collision_rate": {"value": 0.5, "ci95": [0.0, 1.0]}, "moving_collision_rate": {"value": 0.25, "ci95": [0.0, 0.5]},
+  "timeout_rate": {"value": 0.0, "ci95": [0.0, 0.0]}, "path_length_m": {"value": 10.0}, "gear_changes": {"value": 1.0},
+  "steps_per_episode": {"value": 100.0}}, "per_episode": {"outcome": ["success", "collision", "success", "collision"],
+  "steps": [100, 50, 120, 60]}})");
   write(dir / "bay/oracle.log", "seed 1: found\nseed 2: no path (walled in)\nother line\n");
   write(dir / "scene/planner/metrics.json", metrics(1.0, R"(["success", "success"])", "[195, 195]"));
   write(dir / "scene/policy/metrics.json", metrics(1.0, R"(["success", "success"])", "[157, 157]"));
   TiersTableOptions o;
   o.dir = dir.string();
-  o.tiers = {"bay", "scene", "absent"};
+  o.tiers = {"bay", "scene", "lane", "absent"};
   o.episodes = 4;
   o.checkpoint = "RUN";
   o.shot = true;
@@ -76,6 +84,9 @@ TEST(TiersTable, PairsTheEpisodesBothParkedAndCountsAFixedSceneOnce) {
   EXPECT_NE(md.find("| scene (one scene) | planner | 100 | 0 | 25 |"), std::string::npos) << md;
   EXPECT_NE(md.find("| scene (one scene) | 1 | 195 | 157 | -38.0 |"), std::string::npos) << md;
   EXPECT_NE(md.find("| bay | 2 | 1 | 50.0 % |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| lane | planner | 50 (0-100) | 50 (0-100), 25 moving | 0 (0-0) | 10.0 | 1.0 | 100 | - |"),
+            std::string::npos)
+      << md;
   EXPECT_EQ(md.find("absent"), std::string::npos);
   write(dir / "bay/guide/metrics.json", R"({"estimates": {}})");
   EXPECT_EQ(test::message_of([&] { tiers_table_markdown(o); }).rfind((dir / "bay/guide/metrics.json").string() + ": a field", 0),
