@@ -77,7 +77,8 @@ void PlannerDriver::act(const ParkingEnv& env, const float* /*observation*/, flo
 }
 
 bool PlannerDriver::must_wait(const ParkingEnv& env, const TrackerCommand& cmd) const {
-  return config_.yield_to_traffic && route_ && must_wait_for_traffic(env, route_->tracker(), cmd.speed_m_s, config_.traffic_yield);
+  return config_.yield_to_traffic && route_ &&
+         must_wait_for_traffic(env, route_->tracker(), cmd.speed_m_s, config_.traffic_yield);
 }
 
 std::string PlannerDriver::planning_note() const {

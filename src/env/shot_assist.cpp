@@ -49,6 +49,7 @@ void ShotAssist::reset(const ParkingEnv& env) {
   shots_ = 0;
   given_up_ = 0;
   blocked_steps_ = 0;
+  traffic_waits_ = 0;
 }
 
 bool ShotAssist::may_shoot(const VehicleState& s) const {
@@ -78,6 +79,7 @@ bool ShotAssist::act(const ParkingEnv& env, float* action) {
   if (config_.yield_to_traffic && cmd.speed_m_s != 0.0 &&
       must_wait_for_traffic(env, route_->tracker(), cmd.speed_m_s, config_.traffic_yield)) {
     cmd.speed_m_s = 0.0;  // brake, the steering kept; a wait is not a blocked shot
+    ++traffic_waits_;
   }
   if (failed(cmd, s, env)) {
     driving_ = false;

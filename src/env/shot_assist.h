@@ -59,6 +59,7 @@ class ShotAssist {
   int took_over_at_step() const { return took_over_at_; }
   int shots() const { return shots_; }
   int given_up() const { return given_up_; }
+  int traffic_waits() const { return traffic_waits_; }  // decisions a shot stood for moving traffic
 
  private:
   bool may_shoot(const VehicleState& s) const;
@@ -73,6 +74,7 @@ class ShotAssist {
   int shots_ = 0;
   int given_up_ = 0;
   int blocked_steps_ = 0;
+  int traffic_waits_ = 0;
 };
 
 // A controller with the shot: `inner` drives until a shot is clear, the

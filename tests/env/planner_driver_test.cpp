@@ -2,7 +2,9 @@
 // the env's own actions end parked (strict criterion) in a bay tier and a
 // parallel tier (the action map's own tests: action_map_test.cpp); its
 // full-lock fallback finds a way into a gap its first search cannot; the
-// feasibility oracle rejects a walled-in target.
+// feasibility oracle rejects a walled-in target; HOPE's shot takes over
+// where a shot is clear, gives up one that the action mask holds, and waits
+// for moving traffic.
 #include "env/planner_driver.h"
 
 #include <gtest/gtest.h>
@@ -163,6 +165,32 @@ TEST(ShotAssist, GivesUpAShotThatTheMaskHoldsAndKeepsTheMasksClearanceByDefault)
   }
   EXPECT_GE(shots, 3);
   EXPECT_EQ(parked, shots);
+}
+
+// On bay_traffic the shot stands for the moving cars it would meet, as the
+// planner controller does, and so meets them less often than a shot that
+// drives blind.
+TEST(ShotAssist, WaitsForMovingTraffic) {
+  auto owned = full_env("scenarios/bay_traffic.yaml", 600, 5);
+  ParkingEnv& env = *owned;
+  std::vector<float> obs(env.spec().observation_size);
+  ObservationPolicy stand([&](const float*, float* a) { std::fill(a, a + env.spec().action_size, 0.0f); });
+  ShotAssistConfig blind_config;
+  blind_config.yield_to_traffic = false;
+  int waits = 0, hits_waiting = 0, hits_blind = 0;
+  for (uint64_t seed = 41; seed <= 60; ++seed) {  // among them, a car the blind shot meets
+    const Scenario sc = make_generator(load_scenario_spec(test::source_path("scenarios/bay_traffic.yaml")))->generate(seed);
+    ShotAssisted waiting(stand);
+    env.reset_to(sc, seed, obs.data());
+    hits_waiting += rollout(env, waiting, obs.data()).info.collision_moving;
+    waits += waiting.assist().traffic_waits();
+    ShotAssisted blind(stand, blind_config);
+    env.reset_to(sc, seed, obs.data());
+    hits_blind += rollout(env, blind, obs.data()).info.collision_moving;
+    EXPECT_EQ(blind.assist().traffic_waits(), 0);
+  }
+  EXPECT_GT(waits, 0);
+  EXPECT_LT(hits_waiting, hits_blind);
 }
 
 TEST(ShotAssist, NoShotIntoAWalledInSlot) {
