@@ -219,7 +219,11 @@ void save_run_checkpoint(const fs::path& run, const TrainConfig& cfg, const std:
   state["step"] = counters.steps;
   state["total_steps"] = cfg.total_steps;
   state["episodes"] = counters.episodes;
-  state["config_file"] = fs::absolute(cfg.file).string();
+  // Relative to the run folder, so that a checkpoint's bytes do not depend
+  // on where the repository is; checkpoint_config() resolves it there (an
+  // absolute path, from an older checkpoint, resolves to itself).
+  state["config_file"] =
+      cfg.file.empty() ? std::string() : fs::absolute(cfg.file).lexically_relative(fs::absolute(run)).generic_string();
   state["config_yaml"] = config_text;
   state["observation_size"] = env.observation_size();
   state["action_size"] = env.action_size();

@@ -260,6 +260,7 @@ TrainConfig checkpoint_config(const std::string& state_json, const fs::path& run
     throw_input_error(where, 0, "format '" + format + "' is not " + kCheckpointFormat + ", the one this parkrl reads");
   }
   if (config_text != nullptr) *config_text = text;
+  if (!file.empty()) file = (fs::absolute(run_dir) / file).lexically_normal().string();  // state.json keeps it relative
   // The embedded run file is parsed as the file it came from (its relative
   // paths resolve there), but its errors are state.json's: that is the text.
   TrainConfig cfg;

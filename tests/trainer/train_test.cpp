@@ -76,6 +76,13 @@ TEST(TrainTest, SameSeedGivesIdenticalWeights) {
   EXPECT_EQ(weights_of(temp("a"), "critic.0.weight"), weights_of(temp("b"), "critic.0.weight"));
   EXPECT_TRUE(fs::exists(temp("a") / "progress.csv"));
   EXPECT_TRUE(fs::exists(temp("a") / "config.yaml"));
+  // The run file is named relative to the run folder (the same bytes
+  // wherever the repository is cloned), and found from there again.
+  const fs::path run_file = fs::absolute(test::source_path("scenarios/runs/tiny.yaml"));
+  const std::string named = nlohmann::json::parse(load_checkpoint(temp("a")).state_json).at("config_file");
+  EXPECT_FALSE(fs::path(named).is_absolute()) << named;
+  EXPECT_EQ((fs::absolute(temp("a")) / named).lexically_normal(), run_file.lexically_normal());
+  EXPECT_EQ(checkpoint_config(temp("a")).file, run_file.lexically_normal().string());
 }
 
 // The envs step on their threads and SAC's critics update side by side:
