@@ -153,20 +153,25 @@ void World::Impl::build_traffic() {
 
 void World::Impl::start_traffic() {
   traffic_now.assign(moving_geoms.size(), TrafficNow{});
-  for (size_t i = 0; i < moving_geoms.size(); ++i) place_vehicle(i, false);
+  const ScenarioTraffic& traffic = scenario.traffic;
+  for (size_t i = 0; i < moving_geoms.size(); ++i) {
+    place_vehicle(i, traffic_box_at(traffic.vehicles[i], traffic.period_s, 0.0), false);
+  }
 }
 
 void World::Impl::advance_traffic(double dt_s) {
   const ScenarioTraffic& traffic = scenario.traffic;
   for (size_t i = 0; i < moving_geoms.size(); ++i) {
-    const double next_s = traffic_now[i].track_time_s + dt_s;
-    bool hold = false;
-    if (traffic.holds_for_car) {
-      const std::optional<OrientedBox> next = traffic_box_at(traffic.vehicles[i], traffic.period_s, next_s);
-      hold = next && blocked_ahead(i, *next);
+    TrafficNow& now = traffic_now[i];
+    const std::optional<OrientedBox> next =
+        traffic_box_at(traffic.vehicles[i], traffic.period_s, now.track_time_s + dt_s);
+    if (traffic.holds_for_car && next && blocked_ahead(i, *next)) {
+      // Held: where it is, at the track time it has.
+      place_vehicle(i, now.present ? std::optional<OrientedBox>(now.box) : std::nullopt, true);
+      continue;
     }
-    if (!hold) traffic_now[i].track_time_s = next_s;
-    place_vehicle(i, hold);
+    now.track_time_s += dt_s;
+    place_vehicle(i, next, false);
   }
 }
 
@@ -184,10 +189,9 @@ bool World::Impl::blocked_ahead(size_t i, const OrientedBox& next) const {
   return false;
 }
 
-void World::Impl::place_vehicle(size_t i, bool holding) {
+void World::Impl::place_vehicle(size_t i, const std::optional<OrientedBox>& box, bool holding) {
   const ScenarioTraffic& traffic = scenario.traffic;
   TrafficNow& now = traffic_now[i];
-  const std::optional<OrientedBox> box = traffic_box_at(traffic.vehicles[i], traffic.period_s, now.track_time_s);
   now.present = box.has_value();
   dGeomID g = moving_geoms[i];
   if (!box) {  // not in the lot now: neither the body nor the rays meet it

@@ -7,6 +7,7 @@
 
 #include <array>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "sim/world.h"
@@ -104,7 +105,8 @@ struct World::Impl {
   void start_traffic();
   void advance_traffic(double dt_s);
   bool blocked_ahead(size_t vehicle, const OrientedBox& next) const;
-  void place_vehicle(size_t vehicle, bool holding);
+  // Its footprint now (none: out of the lot) into traffic_now and its geom.
+  void place_vehicle(size_t vehicle, const std::optional<OrientedBox>& box, bool holding);
   void build_car();
   void place_car(const Pose2& pose);
   void drive(const VehicleControl& u, double dt_s);
