@@ -26,6 +26,11 @@ constexpr TrackerKey kKeys[] = {
     {"decel_m_s2", &TrackerConfig::decel_m_s2, 0.1, 2.5},
     {"tight_m_s", &TrackerConfig::tight_m_s, 0.1, 2.5},
     {"max_steer_wait_s", &TrackerConfig::max_steer_wait_s, 0.0, 10.0},
+    {"preview_m", &TrackerConfig::preview_m, 0.0, 2.0},
+    {"preview_s", &TrackerConfig::preview_s, 0.0, 2.0},
+    {"steer_room_m", &TrackerConfig::steer_room_m, 0.0, 2.0},
+    {"preview_reverse_m", &TrackerConfig::preview_reverse_m, 0.0, 2.0},
+    {"preview_reverse_s", &TrackerConfig::preview_reverse_s, 0.0, 2.0},
 };
 
 std::string number(double v) {

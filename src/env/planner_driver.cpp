@@ -28,6 +28,15 @@ PlannerDriverConfig planner_driver_config() {
   c.tracker.cruise_forward_m_s = 2.0;
   c.tracker.cruise_reverse_m_s = 1.5;
   c.tracker.decel_m_s2 = 1.2;
+  // A shorter forward preview: the wheels turn at 1 rad/s, so a change of
+  // curvature previewed 0.3 m + 0.3 s ahead is steered to well before the
+  // path turns, and on a long arc near lock the heading falls behind and the
+  // front corner swings across to the parked car ahead. The speed is then
+  // chosen for the shorter lead the steering gets; backwards the longer
+  // preview parks more (docs/tiers/tracker_sweep.md, "The curvature preview").
+  c.tracker.preview_m = 0.1;
+  c.tracker.preview_s = 0.15;
+  c.tracker.steer_room_m = 0.15;
   // Into a parallel slot, the funnel goals after 5 % of the budget instead
   // of 30 %, and the last-resort clearance after 15 %: a tight slot that
   // plain shots cannot end in spent a third of the budget first

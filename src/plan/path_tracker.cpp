@@ -67,9 +67,11 @@ double PathTracker::steer_command(const Segment& seg, double driven_m, double sp
                                   double heading_rad) const {
   // Feed-forward curvature ahead plus the error feedback.
   const int n = static_cast<int>(seg.rear.size());
-  const double preview_s_m = driven_m + config_.preview_m + std::abs(speed_m_s) * config_.preview_s;
-  const int j = static_cast<int>(std::lower_bound(seg.s_m.begin(), seg.s_m.end(), preview_s_m) - seg.s_m.begin());
-  const double kappa_path = seg.kappa[static_cast<size_t>(std::min(j, n - 1))];
+  const double speed = std::abs(speed_m_s);
+  const double preview_m = seg.gear > 0 ? config_.preview_m + speed * config_.preview_s
+                                        : config_.preview_reverse_m + speed * config_.preview_reverse_s;
+  const int j = std::min(n - 1, static_cast<int>(std::lower_bound(seg.s_m.begin(), seg.s_m.end(), driven_m + preview_m) - seg.s_m.begin()));
+  const double kappa_path = seg.kappa[static_cast<size_t>(j)];
   const double kappa = kappa_path - config_.k_lateral_per_m2 * lateral_m - config_.k_heading_per_m * seg.gear * heading_rad;
   return std::clamp(std::atan(vehicle_.wheelbase_m * kappa), -vehicle_.max_steer_rad, vehicle_.max_steer_rad);
 }
@@ -85,7 +87,7 @@ double PathTracker::cruise_speed(const Segment& seg, int best, double driven_m, 
     const double want = std::atan(vehicle_.wheelbase_m * seg.kappa[static_cast<size_t>(i)]);
     const double change = std::abs(want - steer_rad);
     if (change < 1e-3) continue;
-    const double room_m = seg.s_m[static_cast<size_t>(i)] - driven_m + config_.preview_m;
+    const double room_m = seg.s_m[static_cast<size_t>(i)] - driven_m + config_.steer_room_m;
     cruise = std::min(cruise, std::max(config_.creep_m_s, vehicle_.steer_rate_rad_s * room_m / change));
   }
   // Braking to the segment's end.

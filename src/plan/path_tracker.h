@@ -33,8 +33,15 @@ struct TrackerConfig {
   double standstill_m_s = 0.05;
   double k_lateral_per_m2 = 0.6;        // k_lat
   double k_heading_per_m = 1.5;         // k_head
-  double preview_m = 0.3;               // curvature feed-forward this far ahead, plus
-  double preview_s = 0.3;               // this many seconds at the current speed
+  // Curvature feed-forward this far ahead, plus this many seconds at the
+  // current speed: forwards, and backwards.
+  double preview_m = 0.3;
+  double preview_s = 0.3;
+  double preview_reverse_m = 0.3;
+  double preview_reverse_s = 0.3;
+  // The steering may start turning this far before a change of curvature
+  // when the speed is chosen that lets it reach the new angle in time.
+  double steer_room_m = 0.3;
   double max_steer_wait_s = 1.5;        // at a cusp: steer in place at most this long
   double steer_ready_rad = 0.12;        // ... until within this of the wanted angle
   double off_track_lateral_m = 0.5;     // beyond these the tracker asks for a new plan

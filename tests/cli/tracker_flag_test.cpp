@@ -32,7 +32,8 @@ TEST(TrackerFlagTest, SetsTheNamedSettingsAndKeepsTheRest) {
 TEST(TrackerFlagTest, RefusesUnknownKeysMalformedPairsAndValuesBeyondTheCar) {
   const std::string keys =
       "cruise_forward_m_s [0.1, 2.5], cruise_reverse_m_s [0.1, 2.5], final_approach_m_s [0.1, 2.5], decel_m_s2 [0.1, "
-      "2.5], tight_m_s [0.1, 2.5], max_steer_wait_s [0, 10]";
+      "2.5], tight_m_s [0.1, 2.5], max_steer_wait_s [0, 10], preview_m [0, 2], preview_s [0, 2], steer_room_m [0, 2], "
+      "preview_reverse_m [0, 2], preview_reverse_s [0, 2]";
   EXPECT_EQ(error_of("speed=2"), "--tracker: unknown key 'speed' (keys: " + keys + ")");
   EXPECT_EQ(error_of("cruise_forward_m_s"), "--tracker: 'cruise_forward_m_s' is not KEY=VALUE (keys: " + keys + ")");
   EXPECT_EQ(error_of("cruise_forward_m_s=3"), "--tracker: cruise_forward_m_s must be a number in [0.1, 2.5], found '3'");

@@ -127,5 +127,49 @@ TEST(PathTracker, StandingToleranceEndsASegmentShortOfItsEnd) {
   }
 }
 
+// The most the heading lags the path on a forward arc whose curvature dips
+// for 0.6 m (one primitive at a smaller steering angle, as Hybrid A* plans
+// them) and comes back, at the tight speed.
+double worst_heading_error_rad(const TrackerConfig& config) {
+  const double k_lock = std::tan(0.92 * kCar.max_steer_rad) / kCar.wheelbase_m;
+  std::vector<GearPose> path;
+  Pose2 rear{0.0, 0.0, 0.0};
+  const double step_m = 0.05;
+  for (int i = 0; i <= 100; ++i) {  // 3 m at lock, 0.6 m at half of it, 2 m at lock
+    path.push_back({body_centre_pose(rear, kCar.wheelbase_m), 1});
+    const double kappa = (i >= 60 && i < 72) ? 0.5 * k_lock : k_lock;
+    rear = {rear.x_m + step_m * std::cos(rear.heading_rad), rear.y_m + step_m * std::sin(rear.heading_rad),
+            wrap_angle_rad(rear.heading_rad + step_m * kappa)};
+  }
+  PathTracker tracker(kCar, config);
+  tracker.set_path(path);
+  KinematicCar car{path.front().pose};
+  car.steer_rad = 0.92 * kCar.max_steer_rad;
+  double worst_rad = 0.0;
+  for (int t = 0; t < 300; ++t) {
+    const TrackerCommand c = tracker.command(car.centre, car.speed_m_s, car.steer_rad, 0.1);
+    if (c.done) break;
+    worst_rad = std::max(worst_rad, std::abs(c.heading_error_rad));
+    car.step(c.steer_rad, c.speed_m_s, 0.1);
+  }
+  return worst_rad;
+}
+
+// With the wheels turning at 1 rad/s, a preview of 0.3 m + 0.3 s steers to
+// the dip long before the path does and the heading falls behind by about
+// 2.5 degrees (the front corner then swings 0.2 m across); 0.1 m + 0.15 s
+// (the planner controller's) keeps it within about 1.3.
+TEST(PathTracker, AShortPreviewKeepsTheHeadingAcrossADipInCurvature) {
+  TrackerConfig long_preview;
+  long_preview.cruise_forward_m_s = 0.45;
+  TrackerConfig short_preview = long_preview;
+  short_preview.preview_m = 0.1;
+  short_preview.preview_s = 0.15;
+  const double long_rad = worst_heading_error_rad(long_preview);
+  const double short_rad = worst_heading_error_rad(short_preview);
+  EXPECT_GT(long_rad, deg_to_rad(2.0)) << short_rad;
+  EXPECT_LT(short_rad, deg_to_rad(1.6)) << short_rad;
+}
+
 }  // namespace
 }  // namespace parkrl
