@@ -60,6 +60,18 @@ curb="$root/sumo_heldout/curb"
 mkdir -p "$curb"
 for f in nod edg; do cp "$dir/street.$f.xml" "$curb/curb.$f.xml"; done
 build "$curb" curb 10 -p 1 -L 6.6 -l 6.6 -w 2.3 -a 0 --min 10 --max 10 -s 3 --prefix ho
+# curb_kerbed: the curb lot as it is, and a 0.3 m curb (a parkrl.curb poly,
+# 0.15 m high like the template's) behind each row of spaces, as the
+# parallel template has: it tells "other dimensions" apart from "no curb"
+# (docs/planner_free_parker.md, "Streets without curbs").
+kerbed="$root/sumo_heldout/curb_kerbed"
+mkdir -p "$kerbed"
+for f in nod edg net; do cp "$curb/curb.$f.xml" "$kerbed/curb_kerbed.$f.xml"; done
+sed -e 's|</additional>|    <poly id="kerb_south" type="parkrl.curb" color="gray" fill="1" shape="0,-6.1 75,-6.1 75,-5.8 0,-5.8"/>\
+    <poly id="kerb_north" type="parkrl.curb" color="gray" fill="1" shape="0,5.8 75,5.8 75,6.1 0,6.1"/>\
+</additional>|' "$curb/curb.add.xml" >"$kerbed/curb_kerbed.add.xml"
+grep -q 'kerb_north' "$kerbed/curb_kerbed.add.xml"
+echo "built $kerbed"
 yard="$root/sumo_heldout/yard"
 two_way "$yard" yard 60 3.0
 build "$yard" yard 16 -p 1 -L 2.6 -l 4.9 -w 2.6 -a 90 --min 16 --max 16 -s 3 --prefix ho

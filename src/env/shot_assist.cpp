@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "env/action_map.h"
 #include "env/action_mask.h"
@@ -63,14 +64,30 @@ bool ShotAssist::failed(const TrackerCommand& cmd, const VehicleState& s, const 
   // good as blocked.
   const bool asked_to_move = cmd.done || std::abs(cmd.speed_m_s) > env.config().standstill_m_s;
   blocked_steps_ = asked_to_move && std::abs(s.speed_m_s) < env.config().standstill_m_s ? blocked_steps_ + 1 : 0;
-  return blocked_steps_ >= config_.give_up_after_blocked_steps;
+  const PathTracker::Preview at = route_->tracker().preview();
+  if (cmd.segment > best_segment_ || at.remaining_m < best_remaining_m_ - config_.headway_m) {
+    best_segment_ = cmd.segment;
+    best_remaining_m_ = at.remaining_m;
+    steps_without_headway_ = 0;
+  } else {
+    ++steps_without_headway_;
+  }
+  return blocked_steps_ >= config_.give_up_after_blocked_steps ||
+         steps_without_headway_ >= config_.give_up_without_headway_steps;
+}
+
+void ShotAssist::start_shot() {
+  driving_ = true;
+  blocked_steps_ = 0;
+  best_segment_ = 0;
+  best_remaining_m_ = std::numeric_limits<double>::infinity();
+  steps_without_headway_ = 0;
 }
 
 bool ShotAssist::act(const ParkingEnv& env, float* action) {
   const VehicleState& s = env.world().state();
   if (may_shoot(s) && route_->shoot(s.pose)) {
-    driving_ = true;
-    blocked_steps_ = 0;
+    start_shot();
     if (shots_++ == 0) took_over_at_ = step_;
   }
   ++step_;
@@ -80,6 +97,7 @@ bool ShotAssist::act(const ParkingEnv& env, float* action) {
       must_wait_for_traffic(env, route_->tracker(), cmd.speed_m_s, config_.traffic_yield)) {
     cmd.speed_m_s = 0.0;  // brake, the steering kept; a wait is not a blocked shot
     ++traffic_waits_;
+    steps_without_headway_ = 0;
   }
   if (failed(cmd, s, env)) {
     driving_ = false;

@@ -5,10 +5,11 @@
 // replans, and the policy does not act. A shot that fails is given up and
 // the policy drives again: when the tracker finds the car off it, when the
 // car stands while the shot asks it to move (the env's action mask holds it
-// short of something the map's check did not see), or when it ends outside
-// the slot. HOPE's car follows its shot exactly; the ODE car strays a few
-// centimetres, which is why a shot keeps at least the mask's clearance and
-// is not taken from a fast car (docs/planner_free_parker.md, "The shot").
+// short of something the map's check did not see), when it gets no nearer
+// the shot's end for a while, or when it ends outside the slot. HOPE's car
+// follows its shot exactly; the ODE car strays a few centimetres, which is
+// why a shot keeps at least the mask's clearance and is not taken from a
+// fast car (docs/planner_free_parker.md, "The shot").
 // One per env; not thread-safe.
 #pragma once
 
@@ -35,6 +36,12 @@ struct ShotAssistConfig {
   // A shot is given up after this many decisions in a row in which it asks
   // the car to move and the car stands.
   int give_up_after_blocked_steps = 10;
+  // ... or after this many in which it gets no nearer its end (by
+  // headway_m along the shot): the mask's redirects can hold a car
+  // rocking back and forth in place. More than a cusp's wait for the
+  // wheels (TrackerConfig::max_steer_wait_s).
+  int give_up_without_headway_steps = 25;
+  double headway_m = 0.05;
   int max_shots = 3;  // per episode; a shot that was given up counts
   // A shot waits for moving traffic as the planner controller does
   // (env/traffic_wait.h); nothing to do on a static lot.
@@ -65,6 +72,7 @@ class ShotAssist {
   bool may_shoot(const VehicleState& s) const;
   // Whether the shot being driven has failed, from its last command.
   bool failed(const TrackerCommand& cmd, const VehicleState& s, const ParkingEnv& env);
+  void start_shot();
 
   ShotAssistConfig config_;
   std::unique_ptr<RoutePlanner> route_;  // made at each reset, for the env's vehicle
@@ -74,6 +82,11 @@ class ShotAssist {
   int shots_ = 0;
   int given_up_ = 0;
   int blocked_steps_ = 0;
+  // The nearest the car has come to the shot's end: its segment and the
+  // metres left in it; decisions since.
+  int best_segment_ = 0;
+  double best_remaining_m_ = 0.0;
+  int steps_without_headway_ = 0;
   int traffic_waits_ = 0;
 };
 

@@ -100,7 +100,7 @@ TEST_P(SlotFacingInTiers, TheSlotFacesTheWayTheCarParksForwards) {
 
 INSTANTIATE_TEST_SUITE_P(Tiers, SlotFacingInTiers,
                          ::testing::Values("bay", "bay_complex", "bay_sumo", "angled", "parallel_normal",
-                                           "heldout_street", "heldout_curb", "heldout_yard"));
+                                           "heldout_street", "heldout_curb", "heldout_curb_kerbed", "heldout_yard"));
 
 }  // namespace
 }  // namespace parkrl

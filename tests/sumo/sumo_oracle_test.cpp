@@ -85,7 +85,9 @@ INSTANTIATE_TEST_SUITE_P(Templates, SumoOracle,
                          lot_name);
 // The lots no run trains on (tools/build_heldout_lots.sh).
 INSTANTIATE_TEST_SUITE_P(HeldOut, SumoOracle,
-                         ::testing::Values("sumo_heldout/street", "sumo_heldout/curb", "sumo_heldout/yard"), lot_name);
+                         ::testing::Values("sumo_heldout/street", "sumo_heldout/curb", "sumo_heldout/curb_kerbed",
+                                           "sumo_heldout/yard"),
+                         lot_name);
 
 // Roadside placement off the axes and with the angles whose SUMO geometry
 // differs (0, (0, 180], > 180, < 0), on a diagonal lane; each case written

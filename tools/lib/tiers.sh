@@ -3,4 +3,4 @@
 # tools/run.sh lays its rows out by them. Each is scenarios/<tier>.yaml; the
 # last three have moving traffic (docs/traffic.md).
 tier_names=(bay_easy bay bay_normal bay_complex angled parallel_normal parallel_complex parallel_extreme rarlap bay_sumo
-  heldout_street heldout_curb heldout_yard bay_traffic parallel_traffic bay_sumo_traffic)
+  heldout_street heldout_curb heldout_curb_kerbed heldout_yard bay_traffic parallel_traffic bay_sumo_traffic)
