@@ -254,6 +254,7 @@ void read_env(MapReader& r, EnvConfig& e) {
   r.number("ray_collision_m", e.ray_collision_m);
   r.boolean("rarlap_observe_heading", e.rarlap_observe_heading);
   r.boolean("ray_velocities", e.ray_velocities);
+  r.boolean("map_slot_edge", e.map_slot_edge);
   r.choice("steer_input", e.steer_input, {SteerInput::kAngle, SteerInput::kRate});
   r.choice("speed_input", e.speed_input, {SpeedInput::kSpeed, SpeedInput::kAccel});
   r.number("full_max_speed_m_s", e.full_max_speed_m_s);

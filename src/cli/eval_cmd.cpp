@@ -39,6 +39,7 @@ struct EvalFlags {
   bool shot_assist = false;
   bool action_mask = false;
   bool mask_redirect = false;
+  bool map_slot_edge = false;
 };
 
 std::string print_estimate(const Estimate& e, double scale) {
@@ -127,6 +128,7 @@ int run_eval(const EvalFlags& f) {
   LoadedPolicy policy = load_policy(f.run_dir);
   if (f.action_mask || f.mask_redirect) policy.config.env.action_mask.enabled = true;
   if (f.mask_redirect) policy.config.env.action_mask.redirect = true;
+  if (f.map_slot_edge) policy.config.env.map_slot_edge = true;
   const ScenarioSpec spec = load_scenario_spec(f.scenario_file);
   std::unique_ptr<StagedDir> out;
   if (!f.out_dir.empty()) out = std::make_unique<StagedDir>(f.out_dir, f.overwrite);
@@ -172,6 +174,8 @@ CommandRun add_eval_command(CLI::App& app) {
   app.add_flag("--mask-redirect", f->mask_redirect,
                "the action mask, and a blocked command becomes the nearest free arc of either gear "
                "(env.action_mask.redirect)");
+  app.add_flag("--map-slot-edge", f->map_slot_edge,
+               "the target slot's back edge from the map drawn into the low rays as a curb (env.map_slot_edge)");
   app.add_flag("--shot-assist", f->shot_assist,
                "HOPE's hybrid: a collision-free Reeds-Shepp shot to the target, once there is one, drives the rest");
   app.parse_complete_callback([f] {

@@ -136,6 +136,13 @@ struct EnvConfig {
   // (Scan::radial_velocity_m_s) / kMaxRayVelocityM_S, clipped to [-1, 1]:
   // how the car can tell moving traffic from parked cars (docs/traffic.md).
   bool ray_velocities = false;
+  // A parallel target slot's back edge (the side away from its aisle end),
+  // taken from the map, drawn into the rays as a curb (env/map_slot_edge.h):
+  // the rays below curb height and the action mask see it as they would the
+  // curb a street has there. A street without curbs then looks like the
+  // template's street (docs/planner_free_parker.md, "Streets without
+  // curbs"). Bays keep what the rays see: behind a bay there may be room.
+  bool map_slot_edge = false;
   RewardConfig rewards;
   GuideConfig guide;  // observation: guided
   ActionMaskConfig action_mask;

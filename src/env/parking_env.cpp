@@ -7,6 +7,7 @@
 #include "core/error.h"
 #include "env/action_map.h"
 #include "env/action_mask.h"
+#include "env/map_slot_edge.h"
 #include "env/observation.h"
 #include "env/reward.h"
 #include "env/route_guide.h"
@@ -97,6 +98,13 @@ ParkingEnv::ParkingEnv(const EnvConfig& config, std::shared_ptr<const ScenarioSa
 
 ParkingEnv::~ParkingEnv() = default;
 
+void ParkingEnv::scan() {
+  scanner_->scan(*world_, &scan_);
+  if (config_.map_slot_edge && is_parallel_slot(world_->scenario().target)) {
+    draw_slot_back_edge(world_->scenario().target, world_->state().pose, layout_, config_.sim.curb_height_m, &scan_);
+  }
+}
+
 void ParkingEnv::reset(float* observation) {
   const uint64_t seed = rng_.next_u64();
   start_episode(sampler_->sample(seed), seed, observation);
@@ -115,7 +123,7 @@ void ParkingEnv::start_episode(const Scenario& scenario, uint64_t scenario_seed,
   world_->reset(scenario.start);
   last_stop_ = world_->state().pose;
   scanner_->reseed(scenario_seed ^ 0x5ca9'5eedULL);
-  scanner_->scan(*world_, &scan_);
+  scan();
   if (guide_) guide_->begin(world_->scenario(), world_->state(), config_.control_period_s);
   scenario_seed_ = scenario_seed;
   std::fill(action_.begin(), action_.end(), 0.0);
@@ -143,7 +151,7 @@ StepResult ParkingEnv::step(const float* action, float* observation) {
   // 2. Physics for one control period, or until the episode ends.
   simulate(control_from_action());
   // 3. Sensors, the route, events, reward, flags.
-  scanner_->scan(*world_, &scan_);
+  scan();
   if (standing()) last_stop_ = world_->state().pose;
   if (guide_) guide_->update(world_->state(), config_.control_period_s);
   const SimEvents& e = world_->events();

@@ -90,6 +90,8 @@ class ParkingEnv {
  private:
   void start_episode(const Scenario& scenario, uint64_t scenario_seed, float* observation);
   VehicleControl control_from_action();
+  // The rays from the car's pose (with the map's slot edge drawn in when configured).
+  void scan();
   void simulate(const VehicleControl& u);
   void observe(float* observation) const;
   double potential() const;

@@ -12,7 +12,7 @@ namespace parkrl {
 
 struct Scan {
   std::vector<double> range_m;
-  std::vector<int> hit_static;              // index into Scenario::statics, -1: nothing
+  std::vector<int> hit_static;              // index into Scenario::statics, -1: nothing, kMapLine: drawn
   std::vector<int> hit_moving;              // index into Scenario::traffic's vehicles, -1: not one
   // The hit moving vehicle's ground velocity along the ray (m/s, positive
   // away from the car): what a Doppler lidar or radar measures, less the
@@ -21,8 +21,12 @@ struct Scan {
   std::vector<Eigen::Vector3d> point_car_m; // see above
   double max_range_m = 0.0;
 
-  // Ray i met something, static or moving.
-  bool hit(size_t i) const { return hit_static[i] >= 0 || (i < hit_moving.size() && hit_moving[i] >= 0); }
+  // hit_static of a ray that met a line drawn from the map (env/map_slot_edge.h), not a static.
+  static constexpr int kMapLine = -2;
+  // Ray i met something, static, moving or drawn.
+  bool hit(size_t i) const {
+    return hit_static[i] >= 0 || hit_static[i] == kMapLine || (i < hit_moving.size() && hit_moving[i] >= 0);
+  }
   int hit_count() const;
   double min_range_m() const;  // max_range_m for an empty scan
 };

@@ -9,8 +9,8 @@
 # those 20 bay_normal scenarios (20 measured) without a planner, the masked
 # one at least 18 of them and of 20 angled ones, at least 16 of 20
 # bay_complex ones without a collision, and at least 17 of 20 parallel_normal
-# ones, and with the shot at least 18 of 20 of heldout_curb_kerbed. A checkpoint whose weights were cut
-# short is a one-line error.
+# ones, with the shot at least 18 of 20 of heldout_curb_kerbed, and with the map's slot edge at least 15 of
+# 20 of heldout_curb. A checkpoint whose weights were cut short is a one-line error.
 . "$(dirname "${BASH_SOURCE[0]}")/common.sh" "$@"
 cd "$src"
 out=$("$parkrl" eval --checkpoint models/guided_parker --scenario scenarios/bay_easy.yaml --episodes 3 --seed 1000 \
@@ -51,6 +51,12 @@ line=$("$parkrl" eval --checkpoint models/planner_free_masked_parallel_more --sc
   --episodes 20 --seed 77 --deterministic --shot-assist 2>&1)
 got=$(sed -n 's/.*deterministic actions[^)]*): success \([0-9]*\)\..*/\1/p' <<<"$line")
 if [[ -z "$got" || "$got" -lt 90 ]]; then echo "FAIL masked planner-free model with the shot on heldout_curb_kerbed: ${got:-no result} %"; fail=1; fi
+# On heldout_curb (no curb behind its spaces) it parks none of those 20 alone; with the target slot's back edge
+# drawn from the map into its rays as a curb (--map-slot-edge) at least 15 (17 measured).
+line=$("$parkrl" eval --checkpoint models/planner_free_masked_parallel_more --scenario scenarios/heldout_curb.yaml \
+  --episodes 20 --seed 77 --deterministic --map-slot-edge 2>&1)
+got=$(sed -n 's/.*deterministic actions[^)]*): success \([0-9]*\)\..*/\1/p' <<<"$line")
+if [[ -z "$got" || "$got" -lt 75 ]]; then echo "FAIL masked planner-free model with the map's slot edge on heldout_curb: ${got:-no result} %"; fail=1; fi
 # The shipped run's network and env, untrained: its config without the imitation block, one PPO update.
 sed -e '/^imitation:/,/^[a-z]/{/^imitation:/d;/^ /d}' -e 's|^curriculum: .*|scenario: '"$src"'/scenarios/bay_normal.yaml|' \
   -e 's/^envs: .*/envs: 2/' -e 's/^total_steps: .*/total_steps: 1/' -e 's/^checkpoint_every_steps: .*/checkpoint_every_steps: 1/' \
