@@ -5,10 +5,6 @@
 
 namespace parkrl {
 
-namespace {
-constexpr double kExtend_m = 1.0;
-}  // namespace
-
 std::array<Vec2, 2> slot_back_edge(const ScenarioTarget& target, double extend_m) {
   const std::array<Vec2, 4> c = target.box.corners();
   // The side whose middle lies furthest in, from the aisle end through the centre.
@@ -27,7 +23,7 @@ std::array<Vec2, 2> slot_back_edge(const ScenarioTarget& target, double extend_m
 void draw_slot_back_edge(const ScenarioTarget& target, const Pose2& body, const RayLayout& layout,
                          double curb_height_m, Scan* scan) {
   if (layout.mount_height_m > curb_height_m) return;
-  const std::array<Vec2, 2> edge = slot_back_edge(target, kExtend_m);
+  const std::array<Vec2, 2> edge = slot_back_edge(target, kMapSlotEdgeExtend_m);
   // The edge in the car frame (the body centre at the origin, x forward).
   const double c = std::cos(body.heading_rad), s = std::sin(body.heading_rad);
   const auto to_car = [&](const Vec2& p) {

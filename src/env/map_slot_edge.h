@@ -15,6 +15,9 @@
 
 namespace parkrl {
 
+// How much longer than the slot the drawn edge is, at either end.
+inline constexpr double kMapSlotEdgeExtend_m = 1.0;
+
 // The side of the slot's box furthest in from its aisle end, as two
 // corners (world frame), lengthened by `extend_m` at either end.
 std::array<Vec2, 2> slot_back_edge(const ScenarioTarget& target, double extend_m);

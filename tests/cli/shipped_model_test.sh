@@ -57,6 +57,12 @@ line=$("$parkrl" eval --checkpoint models/planner_free_masked_parallel_more --sc
   --episodes 20 --seed 77 --deterministic --map-slot-edge 2>&1)
 got=$(sed -n 's/.*deterministic actions[^)]*): success \([0-9]*\)\..*/\1/p' <<<"$line")
 if [[ -z "$got" || "$got" -lt 75 ]]; then echo "FAIL masked planner-free model with the map's slot edge on heldout_curb: ${got:-no result} %"; fail=1; fi
+# With the shot as well at least 19 of them (20 measured): the shot is checked against the drawn curb too, or
+# the mask holds a shot that crosses it (18 then).
+line=$("$parkrl" eval --checkpoint models/planner_free_masked_parallel_more --scenario scenarios/heldout_curb.yaml \
+  --episodes 20 --seed 77 --deterministic --map-slot-edge --shot-assist 2>&1)
+got=$(sed -n 's/.*deterministic actions[^)]*): success \([0-9]*\)\..*/\1/p' <<<"$line")
+if [[ -z "$got" || "$got" -lt 95 ]]; then echo "FAIL masked planner-free model with the edge and the shot on heldout_curb: ${got:-no result} %"; fail=1; fi
 # The shipped run's network and env, untrained: its config without the imitation block, one PPO update.
 sed -e '/^imitation:/,/^[a-z]/{/^imitation:/d;/^ /d}' -e 's|^curriculum: .*|scenario: '"$src"'/scenarios/bay_normal.yaml|' \
   -e 's/^envs: .*/envs: 2/' -e 's/^total_steps: .*/total_steps: 1/' -e 's/^checkpoint_every_steps: .*/checkpoint_every_steps: 1/' \
