@@ -20,6 +20,20 @@ std::array<Vec2, 2> slot_back_edge(const ScenarioTarget& target, double extend_m
   return {a - extend_m * along, b + extend_m * along};
 }
 
+bool draws_map_slot_edge(const EnvConfig& config, const ScenarioTarget& target) {
+  return config.map_slot_edge && is_parallel_slot(target);
+}
+
+StaticBox map_slot_edge_curb(const ScenarioTarget& target) {
+  constexpr double kDepth_m = 0.3;
+  const std::array<Vec2, 2> e = slot_back_edge(target, kMapSlotEdgeExtend_m);
+  const Vec2 middle = 0.5 * (e[0] + e[1]);
+  const Vec2 out = (middle - target.box.centre_m).normalized();
+  const Vec2 along = e[1] - e[0];
+  return {"map_slot_edge", StaticKind::kCurb,
+          {middle + 0.5 * kDepth_m * out, std::atan2(along.y(), along.x()), along.norm(), kDepth_m}};
+}
+
 void draw_slot_back_edge(const ScenarioTarget& target, const Pose2& body, const RayLayout& layout,
                          double curb_height_m, Scan* scan) {
   if (layout.mount_height_m > curb_height_m) return;

@@ -9,6 +9,7 @@
 
 #include <array>
 
+#include "env/env_config.h"
 #include "scenario/ray_layout.h"
 #include "scenario/scenario.h"
 #include "sim/scan.h"
@@ -21,6 +22,14 @@ inline constexpr double kMapSlotEdgeExtend_m = 1.0;
 // The side of the slot's box furthest in from its aisle end, as two
 // corners (world frame), lengthened by `extend_m` at either end.
 std::array<Vec2, 2> slot_back_edge(const ScenarioTarget& target, double extend_m);
+
+// Whether an env with `config` draws the edge for `target`: with
+// EnvConfig::map_slot_edge, at a parallel slot (behind a bay there may be room).
+bool draws_map_slot_edge(const EnvConfig& config, const ScenarioTarget& target);
+
+// The curb the drawn edge stands for, as a static: 0.3 m deep beyond the
+// edge (as the template's), for checks against the map such as the shot's.
+StaticBox map_slot_edge_curb(const ScenarioTarget& target);
 
 // Shortens each ray of `scan` (taken with `layout` from the body pose `body`,
 // world frame) that meets the slot's back edge before its own hit, when the

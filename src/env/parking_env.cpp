@@ -100,7 +100,7 @@ ParkingEnv::~ParkingEnv() = default;
 
 void ParkingEnv::scan() {
   scanner_->scan(*world_, &scan_);
-  if (config_.map_slot_edge && is_parallel_slot(world_->scenario().target)) {
+  if (draws_map_slot_edge(config_, world_->scenario().target)) {
     draw_slot_back_edge(world_->scenario().target, world_->state().pose, layout_, config_.sim.curb_height_m, &scan_);
   }
 }

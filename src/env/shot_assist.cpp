@@ -1,7 +1,6 @@
 #include "env/shot_assist.h"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <limits>
 
@@ -38,18 +37,12 @@ PlannerConfig shot_planner(const ShotAssistConfig& config, const ParkingEnv& env
 
 const Scenario& ShotAssist::shot_scenario(const ParkingEnv& env) {
   const Scenario& scenario = env.world().scenario();
-  if (!env.config().map_slot_edge || !is_parallel_slot(scenario.target)) return scenario;
+  if (!draws_map_slot_edge(env.config(), scenario.target)) return scenario;
   // The rays and the mask see the slot's edge drawn from the map as a curb:
   // the shot is checked against one there too, or the mask holds a shot
   // that crosses it.
   with_edge_ = scenario;
-  const std::array<Vec2, 2> e = slot_back_edge(scenario.target, kMapSlotEdgeExtend_m);
-  const Vec2 middle = 0.5 * (e[0] + e[1]);
-  const Vec2 out = (middle - scenario.target.box.centre_m).normalized();
-  const Vec2 along = e[1] - e[0];
-  constexpr double kDepth_m = 0.3;
-  with_edge_.statics.push_back({"map_slot_edge", StaticKind::kCurb,
-                                {middle + 0.5 * kDepth_m * out, std::atan2(along.y(), along.x()), along.norm(), kDepth_m}});
+  with_edge_.statics.push_back(map_slot_edge_curb(scenario.target));
   return with_edge_;
 }
 

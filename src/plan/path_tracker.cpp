@@ -70,7 +70,8 @@ double PathTracker::steer_command(const Segment& seg, double driven_m, double sp
   const double speed = std::abs(speed_m_s);
   const double preview_m = seg.gear > 0 ? config_.preview_m + speed * config_.preview_s
                                         : config_.preview_reverse_m + speed * config_.preview_reverse_s;
-  const int j = std::min(n - 1, static_cast<int>(std::lower_bound(seg.s_m.begin(), seg.s_m.end(), driven_m + preview_m) - seg.s_m.begin()));
+  const auto ahead = std::lower_bound(seg.s_m.begin(), seg.s_m.end(), driven_m + preview_m);
+  const int j = std::min(n - 1, static_cast<int>(ahead - seg.s_m.begin()));
   const double kappa_path = seg.kappa[static_cast<size_t>(j)];
   const double kappa = kappa_path - config_.k_lateral_per_m2 * lateral_m - config_.k_heading_per_m * seg.gear * heading_rad;
   return std::clamp(std::atan(vehicle_.wheelbase_m * kappa), -vehicle_.max_steer_rad, vehicle_.max_steer_rad);

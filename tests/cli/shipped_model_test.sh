@@ -19,16 +19,16 @@ code=$?
 if [[ $code -ne 0 ]] || ! printf '%s\n' "$out" | grep -q 'success 100.00'; then
   echo "FAIL shipped model: exit $code: $out"; fail=1
 fi
-# success_of CHECKPOINT TIER: the eval's success in % (an integer), on 20 episodes of seed 77.
+# success_of CHECKPOINT TIER [EVAL FLAGS...]: the eval's success in % (an integer), on 20 episodes of seed 77.
 success_of() {
-  "$parkrl" eval --checkpoint "$1" --scenario "scenarios/$2.yaml" --episodes 20 --seed 77 --deterministic 2>&1 |
+  "$parkrl" eval --checkpoint "$1" --scenario "scenarios/$2.yaml" --episodes 20 --seed 77 --deterministic "${@:3}" 2>&1 |
     sed -n 's/.*deterministic actions[^)]*): success \([0-9]*\)\..*/\1/p'
 }
-# expect_parks LABEL CHECKPOINT TIER MIN: its success_of at least MIN %.
+# expect_parks LABEL CHECKPOINT TIER MIN [EVAL FLAGS...]: its success_of at least MIN %.
 expect_parks() {
   local got
-  got=$(success_of "$2" "$3")
-  if [[ -z "$got" || "$got" -lt $4 ]]; then echo "FAIL $1 on $3: ${got:-no result} % of 20"; fail=1; fi
+  got=$(success_of "$2" "$3" "${@:5}")
+  if [[ -z "$got" || "$got" -lt $4 ]]; then echo "FAIL $1 on $3 ${*:5}: ${got:-no result} % of 20"; fail=1; fi
 }
 for tier in bay_normal parallel_normal; do expect_parks "shipped model" models/guided_parker "$tier" 90; done
 expect_parks "planner-free model" models/planner_free_longer bay_normal 85
@@ -47,22 +47,13 @@ fi
 # With HOPE's shot, on heldout_curb_kerbed (a curb behind the spaces) the masked parker parks at least 18 of
 # 20 (20 measured): a shot that the mask's redirects rock in place gets no nearer its end and is given up
 # (without that rule, 10 of 20 of seed 3000 timed out on their shot).
-line=$("$parkrl" eval --checkpoint models/planner_free_masked_parallel_more --scenario scenarios/heldout_curb_kerbed.yaml \
-  --episodes 20 --seed 77 --deterministic --shot-assist 2>&1)
-got=$(sed -n 's/.*deterministic actions[^)]*): success \([0-9]*\)\..*/\1/p' <<<"$line")
-if [[ -z "$got" || "$got" -lt 90 ]]; then echo "FAIL masked planner-free model with the shot on heldout_curb_kerbed: ${got:-no result} %"; fail=1; fi
+expect_parks "masked planner-free model" models/planner_free_masked_parallel_more heldout_curb_kerbed 90 --shot-assist
 # On heldout_curb (no curb behind its spaces) it parks none of those 20 alone; with the target slot's back edge
 # drawn from the map into its rays as a curb (--map-slot-edge) at least 15 (17 measured).
-line=$("$parkrl" eval --checkpoint models/planner_free_masked_parallel_more --scenario scenarios/heldout_curb.yaml \
-  --episodes 20 --seed 77 --deterministic --map-slot-edge 2>&1)
-got=$(sed -n 's/.*deterministic actions[^)]*): success \([0-9]*\)\..*/\1/p' <<<"$line")
-if [[ -z "$got" || "$got" -lt 75 ]]; then echo "FAIL masked planner-free model with the map's slot edge on heldout_curb: ${got:-no result} %"; fail=1; fi
+expect_parks "masked planner-free model" models/planner_free_masked_parallel_more heldout_curb 75 --map-slot-edge
 # With the shot as well at least 19 of them (20 measured): the shot is checked against the drawn curb too, or
 # the mask holds a shot that crosses it (18 then).
-line=$("$parkrl" eval --checkpoint models/planner_free_masked_parallel_more --scenario scenarios/heldout_curb.yaml \
-  --episodes 20 --seed 77 --deterministic --map-slot-edge --shot-assist 2>&1)
-got=$(sed -n 's/.*deterministic actions[^)]*): success \([0-9]*\)\..*/\1/p' <<<"$line")
-if [[ -z "$got" || "$got" -lt 95 ]]; then echo "FAIL masked planner-free model with the edge and the shot on heldout_curb: ${got:-no result} %"; fail=1; fi
+expect_parks "masked planner-free model" models/planner_free_masked_parallel_more heldout_curb 95 --map-slot-edge --shot-assist
 # The shipped run's network and env, untrained: its config without the imitation block, one PPO update.
 sed -e '/^imitation:/,/^[a-z]/{/^imitation:/d;/^ /d}' -e 's|^curriculum: .*|scenario: '"$src"'/scenarios/bay_normal.yaml|' \
   -e 's/^envs: .*/envs: 2/' -e 's/^total_steps: .*/total_steps: 1/' -e 's/^checkpoint_every_steps: .*/checkpoint_every_steps: 1/' \
