@@ -24,7 +24,7 @@ root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 parkrl="${PARKRL_BUILD_DIR:-$root/build}/src/cli/parkrl"
 steps=${PARKRL_RUN_STEPS:-1500000}
 model=${PARKRL_MODEL:-models/guided_parker}
-free_model=models/planner_free_masked_parallel_more  # the planner-free parker the report sets beside it
+free_model=models/planner_free_masked_edge_half  # the planner-free parker the report sets beside it
 tier_episodes=${PARKRL_TIER_EPISODES:-20}
 out="$root/runs/default"
 mkdir -p "$out"
@@ -197,7 +197,8 @@ planner_free_longer_steps=$(total_steps models/planner_free_longer)
   echo "(\`env.action_mask\`: the speed capped to what the car can brake from within the free travel its lidar senses,"
   echo "a blocked command redirected to the nearest free arc; \`$free_model\`, trained on from it over"
   echo "the bay tiers, then angled started on the planner's path, the bay lot without its walls, parallel_normal with the"
-  echo "mask's margin 0.03 m at the slot, aisles up to 2.5 m narrower, then parallel_complex and bay_easy too;"
+  echo "mask's margin 0.03 m at the slot, aisles up to 2.5 m narrower, then parallel_complex and bay_easy too, then"
+  echo "with the target slot's back edge from the map drawn into its low rays as a curb (\`env.map_slot_edge\`);"
   echo "\`tools/train_planner_free.sh\` runs the whole chain)"
   echo "it parks $(rate_of planner_free_masked success_rate) %, collides in $(rate_of planner_free_masked collision_rate) % and leaves the lot in $(rate_of planner_free_masked out_of_bounds_rate) %."
   echo "On parallel_normal it parks $(rate_of planner_free_masked success_rate parallel_normal) % and collides in $(rate_of planner_free_masked collision_rate parallel_normal) % (50 held-out scenarios,"

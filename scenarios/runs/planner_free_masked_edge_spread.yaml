@@ -1,12 +1,11 @@
 # planner_free_masked_edge.yaml trained on with the narrow-aisle bays'
 # targets lowered to 0.85 (docs/planner_free_parker.md, "Trained with the
 # map's edge"): that run gave 0.3 of its episodes to them, furthest below
-# their 0.97, and lost the angled bays and the parallel streets. Starts from
-# runs/planner_free_masked_edge (not shipped: train it first).
+# their 0.97, and lost the angled bays and the parallel streets.
 name: planner_free_masked_edge_spread
 algo: ppo
 curriculum: ../curriculum_planner_free_edge_spread.yaml
-init_from: ../../runs/planner_free_masked_edge
+init_from: ../../models/planner_free_masked_edge
 init_from_log_std: -0.5
 env:
   control: full

@@ -54,6 +54,14 @@ expect_parks "masked planner-free model" models/planner_free_masked_parallel_mor
 # With the shot as well at least 19 of them (20 measured): the shot is checked against the drawn curb too, or
 # the mask holds a shot that crosses it (18 then).
 expect_parks "masked planner-free model" models/planner_free_masked_parallel_more heldout_curb 95 --map-slot-edge --shot-assist
+# The shipped planner-free parker (models/planner_free_masked_edge_half: trained with the map's slot edge in
+# its rays, env.map_slot_edge) parks at least 18 of 20 bay_normal (20 measured), angled (19), bay_complex (19)
+# and parallel_complex (20) scenarios of seed 77, at least 17 of parallel_normal (19), and at least 18 of
+# heldout_curb (20), a SUMO street no run trains on, with no flag: the edge is in its run file.
+for tier in bay_normal angled bay_complex parallel_complex heldout_curb; do
+  expect_parks "shipped planner-free model" models/planner_free_masked_edge_half "$tier" 90
+done
+expect_parks "shipped planner-free model" models/planner_free_masked_edge_half parallel_normal 85
 # The shipped run's network and env, untrained: its config without the imitation block, one PPO update.
 sed -e '/^imitation:/,/^[a-z]/{/^imitation:/d;/^ /d}' -e 's|^curriculum: .*|scenario: '"$src"'/scenarios/bay_normal.yaml|' \
   -e 's/^envs: .*/envs: 2/' -e 's/^total_steps: .*/total_steps: 1/' -e 's/^checkpoint_every_steps: .*/checkpoint_every_steps: 1/' \

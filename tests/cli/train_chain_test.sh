@@ -33,7 +33,7 @@ chain_error() {
   err=$(cat "$tmp/chain.err")
   if [[ $code -ne 2 || "$err" != "train_planner_free: $want" ]]; then echo "FAIL chain $*: exit $code, '$err'"; fail=1; fi
 }
-chain_error "unknown stage 'planner_free_nope' (stages: planner_free planner_free_longer planner_free_masked planner_free_masked_longer planner_free_masked_explore planner_free_masked_explore_longer planner_free_masked_explore_more planner_free_masked_explore_wide planner_free_masked_explore_wider planner_free_masked_angled_path_wide planner_free_masked_open planner_free_masked_open_longer planner_free_masked_parallel_slot planner_free_masked_parallel_narrow planner_free_masked_parallel_narrow_longer planner_free_masked_parallel_more)" \
+chain_error "unknown stage 'planner_free_nope' (stages: planner_free planner_free_longer planner_free_masked planner_free_masked_longer planner_free_masked_explore planner_free_masked_explore_longer planner_free_masked_explore_more planner_free_masked_explore_wide planner_free_masked_explore_wider planner_free_masked_angled_path_wide planner_free_masked_open planner_free_masked_open_longer planner_free_masked_parallel_slot planner_free_masked_parallel_narrow planner_free_masked_parallel_narrow_longer planner_free_masked_parallel_more planner_free_masked_edge planner_free_masked_edge_spread planner_free_masked_edge_half)" \
   --out "$tmp/c" --from planner_free_nope
 chain_error "--from planner_free_masked comes after --to planner_free_longer" --out "$tmp/c" --from planner_free_masked --to planner_free_longer
 chain_error "--steps: not a positive whole number: '0'" --out "$tmp/c" --steps 0
