@@ -185,12 +185,14 @@ void read_rewards(MapReader& w, RewardConfig& c) {
   w.number("pose_inside_weight", c.pose_inside_weight);
   w.number("pose_speed_weight_per_m_s", c.pose_speed_weight_per_m_s);
   w.number("pose_shaping_gamma", c.pose_shaping_gamma);
+  w.number("pose_standing_cost", c.pose_standing_cost);
   const std::pair<const char*, double> weights[] = {
       {"success", c.success}, {"collision", c.collision}, {"living", c.living},
       {"dpr_alpha_per_m", c.dpr_alpha_per_m}, {"dpr_beta", c.dpr_beta}, {"mar_zeta", c.mar_zeta},
       {"pose_success", c.pose_success}, {"pose_collision", c.pose_collision}, {"pose_time_cost", c.pose_time_cost},
       {"pose_shaping_scale", c.pose_shaping_scale}, {"pose_heading_weight_per_rad", c.pose_heading_weight_per_rad},
-      {"pose_inside_weight", c.pose_inside_weight}, {"pose_speed_weight_per_m_s", c.pose_speed_weight_per_m_s}};
+      {"pose_inside_weight", c.pose_inside_weight}, {"pose_speed_weight_per_m_s", c.pose_speed_weight_per_m_s},
+      {"pose_standing_cost", c.pose_standing_cost}};
   for (const auto& [key, value] : weights) bounded(w, key, value, -1e6, 1e6);
   bounded(w, "pose_shaping_gamma", c.pose_shaping_gamma, 0.0, 1.0);
 }

@@ -58,6 +58,11 @@ struct RewardConfig {
   // standing still d metres away earns (1 - 0.99) d per step, more than the
   // time cost 20 m out. With 1 the shaping telescopes to phi(end) - phi(start).
   double pose_shaping_gamma = 1.0;
+  // A cost per decision at which the car stands (below
+  // EnvConfig::standstill_m_s after the step) without having parked, beyond
+  // the time cost: a stall then costs more than driving on does
+  // (docs/planner_free_parker.md, "A cost for standing"). 0: none.
+  double pose_standing_cost = 0.0;
 };
 
 // The `guided` observation's route (env/route_guide.h).

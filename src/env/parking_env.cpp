@@ -167,6 +167,7 @@ StepResult ParkingEnv::step(const float* action, float* observation) {
   in.potential_before = potential_;
   potential_ = potential();
   in.potential_after = potential_;
+  in.standing = standing();
   const double r = reward(config_.reward, config_.rewards, in);
   return_ += r;
   ++length_;

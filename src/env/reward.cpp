@@ -17,6 +17,7 @@ double reward(RewardKind kind, const RewardConfig& c, const RewardInput& in) {
     // the slot would earn +distance.
     const double shaping = c.pose_shaping_scale * (c.pose_shaping_gamma * in.potential_after - in.potential_before);
     double r = shaping - c.pose_time_cost;
+    if (in.standing && !in.success) r -= c.pose_standing_cost;
     if (in.success) r += c.pose_success;
     if (in.crashed) r += c.pose_collision;
     return r;

@@ -15,6 +15,7 @@ struct RewardInput {
   // pose: the shaping potential before and after the step.
   double potential_before = 0.0;
   double potential_after = 0.0;
+  bool standing = false;   // the car stands after the step (pose: the standing cost)
 };
 
 double reward(RewardKind kind, const RewardConfig& c, const RewardInput& in);

@@ -59,6 +59,23 @@ TEST(RewardTest, PoseIsShapingPlusBonusesAndTimeCost) {
   RewardInput still;
   still.potential_before = still.potential_after = pose_potential(c, 30.0, 1.0, 0.0);
   EXPECT_DOUBLE_EQ(reward(RewardKind::kPose, c, still), -0.05);
+  still.standing = true;
+  EXPECT_DOUBLE_EQ(reward(RewardKind::kPose, c, still), -0.05) << "no standing cost unless configured";
+}
+
+TEST(RewardTest, TheStandingCostChargesAStallNotTheParkedStop) {
+  RewardConfig c;
+  c.pose_standing_cost = 0.2;
+  RewardInput in;
+  in.potential_before = in.potential_after = pose_potential(c, 3.0, 0.2, 0.5);
+  EXPECT_DOUBLE_EQ(reward(RewardKind::kPose, c, in), -0.05) << "moving";
+  in.standing = true;
+  EXPECT_DOUBLE_EQ(reward(RewardKind::kPose, c, in), -0.05 - 0.2) << "standing, not parked";
+  in.success = true;
+  EXPECT_DOUBLE_EQ(reward(RewardKind::kPose, c, in), -0.05 + 100.0) << "the stop that parks";
+  in.success = false;
+  in.crashed = true;
+  EXPECT_DOUBLE_EQ(reward(RewardKind::kPose, c, in), -0.05 - 0.2 - 50.0);
 }
 
 }  // namespace
