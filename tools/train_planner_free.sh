@@ -6,21 +6,32 @@
 # checkpoint measured on the bay tiers, angled and parallel_normal (held-out seed, strict criterion,
 # deterministic actions).
 #   tools/train_planner_free.sh [--out runs/planner_free_chain] [--from STAGE] [--to STAGE]
-#                               [--steps N] [--episodes 100] [--seed 1000] [--overwrite]
+#                               [--steps N] [--stage-steps STAGE=N]... [--episodes 100] [--seed 1000] [--overwrite]
 # --from STAGE starts the chain there, from the shipped checkpoint of the
 # stage before it (models/); --steps N trains every stage for N env steps
-# (a quick check of the chain, not the shipped parker). The seeds are the run
+# (a quick check of the chain, not the shipped parker); --stage-steps STAGE=N
+# (repeatable) trains that stage for N steps instead, so that a shorter chain
+# can keep the steps where its figures are made. The seeds are the run
 # files', so a run gives the same bytes as another with the same flags.
 # Writes OUT/<stage>/ (a run folder each) and OUT/summary.md.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 out="$root/runs/planner_free_chain" from="" to="" steps="" episodes=100 seed=1000 overwrite=0
+declare -A stage_steps=()
+stage_steps_flags=""
 while (($#)); do
   case $1 in
     --out) out=$2; shift 2 ;;
     --from) from=$2; shift 2 ;;
     --to) to=$2; shift 2 ;;
     --steps) steps=$2; shift 2 ;;
+    --stage-steps)
+      if [[ ! ${2-} =~ ^([a-z_]+)=([1-9][0-9]*)$ ]]; then
+        echo "train_planner_free: --stage-steps: expected STAGE=N (N a positive whole number), found '${2-}'" >&2; exit 2
+      fi
+      stage_steps[${BASH_REMATCH[1]}]=${BASH_REMATCH[2]}
+      stage_steps_flags+=" --stage-steps $2"
+      shift 2 ;;
     --episodes) episodes=$2; shift 2 ;;
     --seed) seed=$2; shift 2 ;;
     --overwrite) overwrite=1; shift ;;
@@ -46,6 +57,7 @@ index_of() {
 first=0 last=$((${#stages[@]} - 1))
 [[ -n $from ]] && first=$(index_of "$from")
 [[ -n $to ]] && last=$(index_of "$to")
+for stage in "${!stage_steps[@]}"; do index_of "$stage" >/dev/null; done
 if ((first > last)); then echo "train_planner_free: --from $from comes after --to $to" >&2; exit 2; fi
 if [[ -n $steps && ! $steps =~ ^[1-9][0-9]*$ ]]; then echo "train_planner_free: --steps: not a positive whole number: '$steps'" >&2; exit 2; fi
 if [[ ! $episodes =~ ^[0-9]+$ ]] || ((episodes > 10000)); then
@@ -73,7 +85,7 @@ summary="$out/summary.md"
 {
   echo "# The planner-free parker's training chain"
   echo
-  echo "\`tools/train_planner_free.sh$([[ -n $from ]] && echo " --from $from")$([[ -n $to ]] && echo " --to $to")$([[ -n $steps ]] && echo " --steps $steps")\`, $(date -u +%Y-%m-%d)."
+  echo "\`tools/train_planner_free.sh$([[ -n $from ]] && echo " --from $from")$([[ -n $to ]] && echo " --to $to")$([[ -n $steps ]] && echo " --steps $steps")$stage_steps_flags\`, $(date -u +%Y-%m-%d)."
   echo
   echo "| stage | run file | starts from | env steps | wall time (min) | training success, last window |"
   echo "|---|---|---|---|---|---|"
@@ -85,7 +97,8 @@ for ((i = first; i <= last; i++)); do
   file="scenarios/runs/${run_file[$stage]:-$stage}.yaml"
   args=(train --config "$file" --out "$out/$stage")
   [[ -n $previous ]] && args+=(--init-from "$previous")
-  [[ -n $steps ]] && args+=(--steps "$steps")
+  stage_n=${stage_steps[$stage]:-$steps}
+  [[ -n $stage_n ]] && args+=(--steps "$stage_n")
   echo "train_planner_free: stage $((i + 1)) of ${#stages[@]}: $stage ($file)" >&2
   run_logged "$out/$stage.log" "${args[@]}"
   tail -1 "$out/$stage.log" >&2
