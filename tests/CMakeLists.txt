@@ -32,6 +32,7 @@ add_executable(parkrl_tests
   env/action_map_test.cpp
   env/action_mask_test.cpp
   env/map_slot_edge_test.cpp
+  env/map_lines_test.cpp
   env/scripted_driver_test.cpp
   env/controller_test.cpp
   trainer/rl/math_test.cpp

@@ -257,6 +257,10 @@ void read_env(MapReader& r, EnvConfig& e) {
   r.boolean("rarlap_observe_heading", e.rarlap_observe_heading);
   r.boolean("ray_velocities", e.ray_velocities);
   r.boolean("map_slot_edge", e.map_slot_edge);
+  r.boolean("map_lot_bounds", e.map_lot_bounds);
+  r.boolean("map_lot_bounds_at_parallel", e.map_lot_bounds_at_parallel);
+  r.number("map_lot_bounds_within_m", e.map_lot_bounds_within_m);
+  check(e.map_lot_bounds_within_m >= 0.0, r, "map_lot_bounds_within_m", "must be >= 0 (metres from the target slot)");
   r.choice("steer_input", e.steer_input, {SteerInput::kAngle, SteerInput::kRate});
   r.choice("speed_input", e.speed_input, {SpeedInput::kSpeed, SpeedInput::kAccel});
   r.number("full_max_speed_m_s", e.full_max_speed_m_s);

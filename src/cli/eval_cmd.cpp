@@ -40,6 +40,7 @@ struct EvalFlags {
   bool action_mask = false;
   bool mask_redirect = false;
   bool map_slot_edge = false;
+  bool map_lot_bounds = false;
 };
 
 std::string print_estimate(const Estimate& e, double scale) {
@@ -129,6 +130,7 @@ int run_eval(const EvalFlags& f) {
   if (f.action_mask || f.mask_redirect) policy.config.env.action_mask.enabled = true;
   if (f.mask_redirect) policy.config.env.action_mask.redirect = true;
   if (f.map_slot_edge) policy.config.env.map_slot_edge = true;
+  if (f.map_lot_bounds) policy.config.env.map_lot_bounds = true;
   const ScenarioSpec spec = load_scenario_spec(f.scenario_file);
   std::unique_ptr<StagedDir> out;
   if (!f.out_dir.empty()) out = std::make_unique<StagedDir>(f.out_dir, f.overwrite);
@@ -176,6 +178,8 @@ CommandRun add_eval_command(CLI::App& app) {
                "(env.action_mask.redirect)");
   app.add_flag("--map-slot-edge", f->map_slot_edge,
                "the target slot's back edge from the map drawn into the low rays as a curb (env.map_slot_edge)");
+  app.add_flag("--map-lot-bounds", f->map_lot_bounds,
+               "the lot's bounds from the map drawn into every ray as a wall (env.map_lot_bounds)");
   app.add_flag("--shot-assist", f->shot_assist,
                "HOPE's hybrid: a collision-free Reeds-Shepp shot to the target, once there is one, drives the rest");
   app.parse_complete_callback([f] {

@@ -4,6 +4,7 @@ add_library(parkrl_env
   reward.cpp
   action_map.cpp
   action_mask.cpp
+  map_lines.cpp
   map_slot_edge.cpp
   parking_env.cpp
   vec_env.cpp

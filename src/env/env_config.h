@@ -3,6 +3,7 @@
 // struct, units in the names). Plain data; the trainer's YAML sets it.
 #pragma once
 
+#include <limits>
 #include <string>
 
 #include "sim/sim_config.h"
@@ -148,6 +149,19 @@ struct EnvConfig {
   // template's street (docs/planner_free_parker.md, "Streets without
   // curbs"). Bays keep what the rays see: behind a bay there may be room.
   bool map_slot_edge = false;
+  // The lot's bounds (Scenario::bounds) drawn into every ray as a wall
+  // (env/map_lines.h): the episode ends out of bounds there, and in open
+  // ground (a yard's bays with nothing behind them) the rays see nothing
+  // there and the mask does not stop the car (docs/planner_free_parker.md,
+  // "The lot's bounds drawn").
+  bool map_lot_bounds = false;
+  // Only the sides of the bounds that come within this distance of the
+  // target slot are drawn (infinity: all four), so that a lot with walls
+  // looks as it did without the key but for the sides near the slot.
+  double map_lot_bounds_within_m = std::numeric_limits<double>::infinity();
+  // false: not at a parallel target slot, where map_slot_edge draws the
+  // slot's back edge and the street looks as it did without the key.
+  bool map_lot_bounds_at_parallel = true;
   RewardConfig rewards;
   GuideConfig guide;  // observation: guided
   ActionMaskConfig action_mask;

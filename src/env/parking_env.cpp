@@ -7,6 +7,7 @@
 #include "core/error.h"
 #include "env/action_map.h"
 #include "env/action_mask.h"
+#include "env/map_lines.h"
 #include "env/map_slot_edge.h"
 #include "env/observation.h"
 #include "env/reward.h"
@@ -100,8 +101,12 @@ ParkingEnv::~ParkingEnv() = default;
 
 void ParkingEnv::scan() {
   scanner_->scan(*world_, &scan_);
-  if (draws_map_slot_edge(config_, world_->scenario().target)) {
-    draw_slot_back_edge(world_->scenario().target, world_->state().pose, layout_, config_.sim.curb_height_m, &scan_);
+  const Scenario& sc = world_->scenario();
+  if (draws_map_slot_edge(config_, sc.target)) {
+    draw_slot_back_edge(sc.target, world_->state().pose, layout_, config_.sim.curb_height_m, &scan_);
+  }
+  if (config_.map_lot_bounds && (config_.map_lot_bounds_at_parallel || !is_parallel_slot(sc.target))) {
+    draw_lot_bounds(sc.bounds, sc.target.box, config_.map_lot_bounds_within_m, world_->state().pose, layout_, &scan_);
   }
 }
 

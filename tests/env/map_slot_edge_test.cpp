@@ -7,6 +7,7 @@
 
 #include <cmath>
 
+#include "empty_scan.h"
 #include "scenario/vehicle_presets.h"
 
 namespace parkrl {
@@ -20,19 +21,7 @@ ScenarioTarget parallel_slot() {
   return t;
 }
 
-// A scan of `layout` in which every ray met nothing.
-Scan empty_scan(const RayLayout& layout) {
-  Scan s;
-  s.max_range_m = layout.max_range_m;
-  for (size_t i = 0; i < layout.rays.size(); ++i) {
-    s.range_m.push_back(layout.max_range_m);
-    s.hit_static.push_back(-1);
-    s.hit_moving.push_back(-1);
-    s.radial_velocity_m_s.push_back(0.0);
-    s.point_car_m.emplace_back(0.0, 0.0, layout.mount_height_m);
-  }
-  return s;
-}
+using test::empty_scan;
 
 TEST(MapSlotEdge, TheBackEdgeIsTheSideAwayFromTheAisle) {
   const std::array<Vec2, 2> e = slot_back_edge(parallel_slot(), 1.0);
