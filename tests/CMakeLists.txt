@@ -29,6 +29,7 @@ add_executable(parkrl_tests
   sim/world_test.cpp
   env/reward_test.cpp
   env/parking_env_test.cpp
+  env/episode_prefetch_test.cpp
   env/action_map_test.cpp
   env/action_mask_test.cpp
   env/map_slot_edge_test.cpp

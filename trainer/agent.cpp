@@ -99,7 +99,9 @@ bool all_finite(const AlignedFloats& v) {
 class PpoAgent : public Agent {
  public:
   PpoAgent(const TrainConfig& cfg, int obs, int act)
-      : ppo_(cfg.ppo, obs, act, cfg.seed), critic_warmup_steps_(cfg.imitation.critic_warmup_steps) {}
+      : ppo_(cfg.ppo, obs, act, cfg.seed), critic_warmup_steps_(cfg.imitation.critic_warmup_steps) {
+    ppo_.set_threads(resolve_threads(cfg.threads));
+  }
 
   int64_t iterate(BatchEnv& env, int64_t steps_done, double progress, EpisodeStats* episodes, LogRow* log) override {
     // Decided by the step count alone, so a resumed run freezes the same updates.

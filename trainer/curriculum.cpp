@@ -157,34 +157,30 @@ std::vector<double> Curriculum::level_success() const {
   return out;
 }
 
-Scenario Curriculum::sample(uint64_t seed) const {
-  int level = 0;
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    if (spec_.mode == CurriculumMode::kSequential) {
-      level = lesson_;
-    } else {
-      // The level is a function of the seed and the state: deterministic.
-      Rng rng(seed ^ 0xc0ffee'd00dULL);
-      const int n = static_cast<int>(spec_.lessons.size());
-      level = static_cast<int>(rng.uniform_index(n));
-      if (total_episodes_ >= spec_.warmup_episodes && rng.uniform01() < spec_.focus_share) {
-        double worst = -1e9;
-        for (int i = 0; i < n; ++i) {
-          double s = 0.0;
-          for (uint8_t x : recent_[i]) s += x;
-          const double rate = recent_[i].empty() ? 0.0 : s / recent_[i].size();
-          const double gap = spec_.lessons[i].target_success - rate;
-          if (gap > worst) {
-            worst = gap;
-            level = i;
-          }
-        }
+int64_t Curriculum::choose(uint64_t seed) const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (spec_.mode == CurriculumMode::kSequential) return lesson_;
+  // The level is a function of the seed and the state: deterministic.
+  Rng rng(seed ^ 0xc0ffee'd00dULL);
+  const int n = static_cast<int>(spec_.lessons.size());
+  int level = static_cast<int>(rng.uniform_index(n));
+  if (total_episodes_ >= spec_.warmup_episodes && rng.uniform01() < spec_.focus_share) {
+    double worst = -1e9;
+    for (int i = 0; i < n; ++i) {
+      double s = 0.0;
+      for (uint8_t x : recent_[i]) s += x;
+      const double rate = recent_[i].empty() ? 0.0 : s / recent_[i].size();
+      const double gap = spec_.lessons[i].target_success - rate;
+      if (gap > worst) {
+        worst = gap;
+        level = i;
       }
     }
   }
-  return generators_[level]->generate(seed);
+  return level;
 }
+
+Scenario Curriculum::sample(uint64_t seed) const { return draw(choose(seed), seed); }
 
 Scenario Curriculum::sample_level(int level, uint64_t seed) const { return generators_.at(static_cast<size_t>(level))->generate(seed); }
 

@@ -63,6 +63,9 @@ class Curriculum : public ScenarioSampler {
   explicit Curriculum(CurriculumSpec spec, uint64_t occupancy_seed = 1);
 
   Scenario sample(uint64_t seed) const override;
+  // The level `seed` goes to in the curriculum's state now, and that level's scenario.
+  int64_t choose(uint64_t seed) const override;
+  Scenario draw(int64_t level, uint64_t seed) const override { return sample_level(static_cast<int>(level), seed); }
   // A scenario of level `level`, whatever the lesson (imitation covers every level).
   Scenario sample_level(int level, uint64_t seed) const;
   std::string vehicle_preset() const override;

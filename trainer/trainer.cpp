@@ -151,7 +151,9 @@ TrainingSession start_session(const TrainConfig& cfg, const TrainOptions& opt, C
   TrainingSession s;
   s.curriculum = make_curriculum(cfg);
   const uint64_t seed = rank_seed(cfg.seed, comm.rank());
-  s.env = std::make_unique<ParkingBatchEnv>(std::make_unique<VecEnv>(cfg.env, s.curriculum, cfg.envs, seed, cfg.threads));
+  auto vec = std::make_unique<VecEnv>(cfg.env, s.curriculum, cfg.envs, seed, cfg.threads);
+  vec->set_prefetch(vec->threads() >= 2);  // the same bytes; faster when resets plan
+  s.env = std::make_unique<ParkingBatchEnv>(std::move(vec));
   s.agent = make_agent(cfg, s.env->observation_size(), s.env->action_size());
   s.agent->set_communicator(&comm);
   if (!warm.state_json.empty()) {

@@ -175,7 +175,9 @@ int bench_train(const BenchConfig& cfg) {
   Communicator& comm = process_communicator();
   const uint64_t seed = rank_seed(tc.seed, comm.rank());
   auto sampler = std::make_shared<GeneratorSampler>(make_generator(load_scenario_spec(tc.scenario_file)));
-  ParkingBatchEnv env(std::make_unique<VecEnv>(tc.env, sampler, tc.envs, seed, cfg.threads));
+  auto vec = std::make_unique<VecEnv>(tc.env, sampler, tc.envs, seed, cfg.threads);
+  vec->set_prefetch(vec->threads() >= 2);  // as training does
+  ParkingBatchEnv env(std::move(vec));
   auto agent = make_agent(tc, env.observation_size(), env.action_size());
   agent->set_communicator(&comm);
   agent->broadcast_weights(comm);

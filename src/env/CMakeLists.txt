@@ -8,6 +8,7 @@ add_library(parkrl_env
   map_slot_edge.cpp
   parking_env.cpp
   vec_env.cpp
+  episode_prefetch.cpp
   rollout.cpp
   builtin_controllers.cpp
   held_out_seeds.cpp

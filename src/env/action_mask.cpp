@@ -21,34 +21,68 @@ double clearance_to_box_m(const Vec2& q, double half_length_m, double half_width
 }
 
 // The body centre's pose (in the start's car frame) after the rear axle has
-// travelled the signed arc length `d_m` at curvature `k_per_m`.
-Pose2 pose_along_arc(double d_m, double k_per_m, double wheelbase_m) {
+// travelled the signed arc length `d_m` at curvature `k_per_m`, with the
+// cosine and sine of its heading (computed once: the footprint's clearance
+// rotates by them).
+struct ArcPose {
+  Pose2 pose;
+  double cos_heading, sin_heading;
+};
+
+ArcPose pose_along_arc(double d_m, double k_per_m, double wheelbase_m) {
   const double theta = k_per_m * d_m;
+  const double c = std::cos(theta), s = std::sin(theta);
   double x = d_m, y = 0.5 * k_per_m * d_m * d_m;  // the straight limit
   if (std::abs(k_per_m) > 1e-9) {
-    x = std::sin(theta) / k_per_m;
-    y = (1.0 - std::cos(theta)) / k_per_m;
+    x = s / k_per_m;
+    y = (1.0 - c) / k_per_m;
   }
   const double h = 0.5 * wheelbase_m;
-  return {-h + x + h * std::cos(theta), y + h * std::sin(theta), theta};
+  return {{-h + x + h * c, y + h * s, theta}, c, s};
 }
 
-double min_clearance_m(const Scan& scan, const Pose2& at, double half_length_m, double half_width_m) {
-  const double c = std::cos(at.heading_rad), s = std::sin(at.heading_rad);
+// The scan's hit `i` (car frame) in the footprint's frame at `at`.
+Vec2 in_footprint_frame(const Scan& scan, size_t i, const ArcPose& at) {
+  const double px = scan.point_car_m[i].x() - at.pose.x_m, py = scan.point_car_m[i].y() - at.pose.y_m;
+  return {at.cos_heading * px + at.sin_heading * py, -at.sin_heading * px + at.cos_heading * py};
+}
+
+double min_clearance_m(const Scan& scan, const ArcPose& at, double half_length_m, double half_width_m) {
   double best = std::numeric_limits<double>::infinity();
   for (size_t i = 0; i < scan.point_car_m.size(); ++i) {
     if (!scan.hit(i)) continue;
-    const double px = scan.point_car_m[i].x() - at.x_m, py = scan.point_car_m[i].y() - at.y_m;
-    best = std::min(best, clearance_to_box_m({c * px + s * py, -s * px + c * py}, half_length_m, half_width_m));
+    best = std::min(best, clearance_to_box_m(in_footprint_frame(scan, i, at), half_length_m, half_width_m));
   }
   return best;
+}
+
+// Whether min_clearance_m(...) < floor_m, found without the whole minimum:
+// the first hit nearer than the floor ends the search, and a hit whose
+// larger axis gap is already at the floor needs no hypot (hypot(a, b) >=
+// max(a, b)). The same answer, bit for bit, in a fraction of the time: the
+// mask asks this for every sample of every arc it scores.
+bool clearance_below(const Scan& scan, const ArcPose& at, double half_length_m, double half_width_m,
+                     double floor_m) {
+  for (size_t i = 0; i < scan.point_car_m.size(); ++i) {
+    if (!scan.hit(i)) continue;
+    const Vec2 q = in_footprint_frame(scan, i, at);
+    const double dx = std::abs(q.x()) - half_length_m, dy = std::abs(q.y()) - half_width_m;
+    if (dx <= 0.0 && dy <= 0.0) {
+      if (std::max(dx, dy) < floor_m) return true;
+      continue;
+    }
+    const double gap_x = std::max(dx, 0.0), gap_y = std::max(dy, 0.0);
+    if (std::max(gap_x, gap_y) >= floor_m) continue;
+    if (std::hypot(gap_x, gap_y) < floor_m) return true;
+  }
+  return false;
 }
 
 // The clearance below which the footprint counts as blocked: the margin, or
 // the car's clearance now when that is already smaller. The same for every
 // arc of a decision, so computed once.
 double blocked_below_m(const Scan& scan, const VehicleParams& vehicle, const ActionMaskConfig& mask) {
-  return std::min(mask.margin_m, min_clearance_m(scan, {0.0, 0.0, 0.0}, 0.5 * vehicle.length_m, 0.5 * vehicle.width_m) - 1e-3);
+  return std::min(mask.margin_m, min_clearance_m(scan, {{0.0, 0.0, 0.0}, 1.0, 0.0}, 0.5 * vehicle.length_m, 0.5 * vehicle.width_m) - 1e-3);
 }
 
 // free_travel_m with its threshold given and its horizon at most `horizon_m`.
@@ -60,7 +94,7 @@ double travel_m(const Scan& scan, const VehicleParams& vehicle, const ActionMask
   const int samples = static_cast<int>(std::ceil(horizon_m / mask.step_m));
   for (int i = 1; i <= samples; ++i) {
     const double d = std::min(i * mask.step_m, horizon_m);
-    if (min_clearance_m(scan, pose_along_arc(sign * d, k, vehicle.wheelbase_m), half_length, half_width) < floor_m)
+    if (clearance_below(scan, pose_along_arc(sign * d, k, vehicle.wheelbase_m), half_length, half_width, floor_m))
       return (i - 1) * mask.step_m;
   }
   return horizon_m;

@@ -110,9 +110,65 @@ void ParkingEnv::scan() {
   }
 }
 
+void ParkingEnv::prepare_next_episode() {
+  std::unique_lock<std::mutex> lock(next_mutex_);
+  if (next_) return;
+  next_.emplace();
+  next_->rng_before = rng_.state();
+  next_->seed = rng_.next_u64();
+  next_->ticket = ++next_tickets_;
+  const uint64_t seed = next_->seed, ticket = next_->ticket;
+  lock.unlock();
+  int64_t choice = 0;
+  std::optional<Scenario> scenario;
+  std::exception_ptr error;
+  try {
+    choice = sampler_->choose(seed);
+    scenario = sampler_->draw(choice, seed);
+  } catch (...) {
+    error = std::current_exception();
+  }
+  lock.lock();
+  // Kept only if no reset has taken the seed meanwhile (it then made its own).
+  if (!next_ || next_->ticket != ticket) return;
+  next_->made = true;
+  next_->choice = choice;
+  next_->scenario = std::move(scenario);
+  next_->error = error;
+}
+
+ParkingEnv::NextEpisode ParkingEnv::take_next_episode() {
+  std::lock_guard<std::mutex> lock(next_mutex_);
+  NextEpisode next;
+  if (next_) {
+    next = std::move(*next_);
+    next_.reset();
+  } else {
+    next.seed = rng_.next_u64();
+  }
+  return next;
+}
+
 void ParkingEnv::reset(float* observation) {
-  const uint64_t seed = rng_.next_u64();
-  start_episode(sampler_->sample(seed), seed, observation);
+  // A scenario still being made is not waited for: the reset makes its own.
+  NextEpisode next = take_next_episode();
+  // Made ahead under a choice the sampler still gives: the same scenario as
+  // made now (ScenarioSampler::choose). Else, or when nothing was made, now.
+  const int64_t choice = sampler_->choose(next.seed);
+  const bool made = next.made && next.choice == choice;
+  if (made && next.error) std::rethrow_exception(next.error);
+  start_episode(made ? *next.scenario : sampler_->draw(choice, next.seed), next.seed, observation);
+}
+
+std::array<uint64_t, 4> ParkingEnv::rng_state() const {
+  std::lock_guard<std::mutex> lock(next_mutex_);
+  return next_ ? next_->rng_before : rng_.state();
+}
+
+void ParkingEnv::set_rng_state(const std::array<uint64_t, 4>& s) {
+  std::lock_guard<std::mutex> lock(next_mutex_);
+  next_.reset();
+  rng_.set_state(s);
 }
 
 void ParkingEnv::reset_to(const Scenario& scenario, uint64_t scenario_seed, float* observation) {

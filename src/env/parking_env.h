@@ -1,11 +1,15 @@
 // ParkingEnv: one parking environment with Gymnasium semantics (reset, step
 // -> observation, reward, terminated, truncated, info). Owns its World, its
 // scanner and its RNG (seeded from (seed, env id)); draws every episode's
-// Scenario from a shared ScenarioSampler. One thread at a time per env.
+// Scenario from a shared ScenarioSampler. One thread at a time per env,
+// except prepare_next_episode(), which another thread may call meanwhile.
 #pragma once
 
+#include <array>
 #include <cstdint>
+#include <exception>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <string>
 
@@ -55,6 +59,13 @@ class ParkingEnv {
 
   // A new episode on a scenario drawn with the env's RNG; writes the observation.
   void reset(float* observation);
+  // Draws the next episode's seed and makes its scenario now, ahead of the
+  // reset that takes them up: the same episode as without, with the costly
+  // part done earlier, on any thread (VecEnv's prefetch). Nothing when the
+  // next episode is already drawn. reset() makes the scenario itself when
+  // it is still being made, or when the sampler has since sent the seed
+  // elsewhere (ScenarioSampler::choose).
+  void prepare_next_episode();
   // A new episode on a given scenario (evaluation on held-out seeds).
   void reset_to(const Scenario& scenario, uint64_t scenario_seed, float* observation);
   // One decision: the action (clipped to the bounds) held for control_period_s.
@@ -65,8 +76,9 @@ class ParkingEnv {
   const Episode& episode() const { return episode_; }
 
   // The RNG that draws the scenarios, for exact resumption of training.
-  std::array<uint64_t, 4> rng_state() const { return rng_.state(); }
-  void set_rng_state(const std::array<uint64_t, 4>& s) { rng_.set_state(s); }
+  // A next episode drawn ahead does not count: the state is the one before its draw.
+  std::array<uint64_t, 4> rng_state() const;
+  void set_rng_state(const std::array<uint64_t, 4>& s);
 
   // The planner's route (observation `guided`), else nullptr.
   const RouteGuide* guide() const { return guide_.get(); }
@@ -99,8 +111,25 @@ class ParkingEnv {
   bool succeeded(const SimEvents& e) const;
   void record(double reward);
 
+  // The next episode, drawn ahead by prepare_next_episode().
+  struct NextEpisode {
+    std::array<uint64_t, 4> rng_before{};  // rng_'s state before the seed's draw
+    uint64_t seed = 0;
+    uint64_t ticket = 0;  // which prepare_next_episode() call drew it
+    bool made = false;    // choice, scenario and error are set
+    int64_t choice = 0;
+    std::optional<Scenario> scenario;
+    std::exception_ptr error;  // what making it threw, thrown by the reset that takes it up
+  };
+  // The next episode's seed, and its scenario when already made.
+  NextEpisode take_next_episode();
+
   EnvConfig config_;
   std::shared_ptr<const ScenarioSampler> sampler_;
+  // rng_, next_ and next_tickets_ are shared with prepare_next_episode() on another thread.
+  mutable std::mutex next_mutex_;
+  std::optional<NextEpisode> next_;
+  uint64_t next_tickets_ = 0;
   Rng rng_;
   VehicleParams vehicle_;
   RayLayout layout_;

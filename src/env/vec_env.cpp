@@ -46,7 +46,10 @@ void VecEnv::for_each_env(F&& f) {
 }
 
 void VecEnv::reset() {
-  for_each_env([this](int i) { envs_[i]->reset(obs_.data() + static_cast<size_t>(i) * obs_size_); });
+  for_each_env([this](int i) {
+    envs_[i]->reset(obs_.data() + static_cast<size_t>(i) * obs_size_);
+    if (prefetch_) prefetch_->request(i);
+  });
 }
 
 void VecEnv::step(const float* actions) {
@@ -62,8 +65,21 @@ void VecEnv::step(const float* actions) {
       std::copy(obs, obs + obs_size_, final_obs_.data() + static_cast<size_t>(i) * obs_size_);
       if (recording_) finished_[i].push_back(env.episode());
       env.reset(obs);
+      if (prefetch_) prefetch_->request(i);
     }
   });
+}
+
+void VecEnv::set_prefetch(bool on) {
+  if (!on) {
+    prefetch_.reset();
+    return;
+  }
+  if (prefetch_) return;
+  std::vector<ParkingEnv*> envs;
+  for (auto& env : envs_) envs.push_back(env.get());
+  prefetch_ = std::make_unique<EpisodePrefetch>(std::move(envs));
+  for (int i = 0; i < num_envs(); ++i) prefetch_->request(i);
 }
 
 void VecEnv::set_recording(bool on) {

@@ -1,4 +1,4 @@
-// VecEnv: N ParkingEnvs stepped in parallel (OpenMP, static schedule), with
+// VecEnv: N ParkingEnvs stepped in parallel (OpenMP, dynamic schedule), with
 // batched row-major observation/action arrays and auto-reset. Env i's RNG
 // is seeded from (seed, i), so results do not depend on the thread count.
 // Not thread-safe itself: one caller drives it.
@@ -8,6 +8,7 @@
 #include <memory>
 #include <vector>
 
+#include "env/episode_prefetch.h"
 #include "env/parking_env.h"
 
 namespace parkrl {
@@ -39,6 +40,10 @@ class VecEnv {
   const ParkingEnv& env(int i) const { return *envs_[i]; }
   // Recording: finished episodes are kept until taken.
   void set_recording(bool on);
+  // With prefetch, a background thread makes each env's next scenario while
+  // its episode runs (env/episode_prefetch.h): the same bytes, less time
+  // when resets plan. Off by default.
+  void set_prefetch(bool on);
   std::vector<Episode> take_finished_episodes();
 
  private:
@@ -57,6 +62,7 @@ class VecEnv {
   std::vector<StepInfo> infos_;
   bool recording_ = false;
   std::vector<std::vector<Episode>> finished_;  // per env, so threads do not share
+  std::unique_ptr<EpisodePrefetch> prefetch_;    // after envs_: stopped before they go
 };
 
 }  // namespace parkrl

@@ -4,7 +4,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
+
+#include "core/rng.h"
 
 #include "env/parking_env.h"
 #include "scenario/spec_yaml.h"
@@ -49,6 +53,59 @@ TEST(ActionMaskTest, FreeTravelStopsTheMarginShortOfAWallAhead) {
   EXPECT_NEAR(free_travel_m(wall, v, 0.0, +1.0, mask), 0.9, mask.step_m + 1e-9);
   EXPECT_DOUBLE_EQ(free_travel_m(wall, v, 0.0, -1.0, mask), mask.horizon_m);  // backwards: nothing
   EXPECT_DOUBLE_EQ(free_travel_m(scan_of({}), v, 0.3, +1.0, mask), mask.horizon_m);
+}
+
+// The free travel from its definition, every hit's clearance at every
+// sample written out plainly: the mask's search, which stops at the first
+// hit below the floor and skips hypot where an axis gap decides, must give
+// the same arc length to the bit on random scans, hits inside the
+// footprint and hits at the margin included.
+double free_travel_by_definition(const Scan& scan, const VehicleParams& v, double steer_rad, double direction,
+                                 const ActionMaskConfig& mask) {
+  auto clearance = [&](double x, double y, double heading) {
+    double best = std::numeric_limits<double>::infinity();
+    for (size_t i = 0; i < scan.point_car_m.size(); ++i) {
+      if (!scan.hit(i)) continue;
+      const double px = scan.point_car_m[i].x() - x, py = scan.point_car_m[i].y() - y;
+      const double c = std::cos(heading), s = std::sin(heading);
+      const double dx = std::abs(c * px + s * py) - 0.5 * v.length_m, dy = std::abs(-s * px + c * py) - 0.5 * v.width_m;
+      best = std::min(best, dx <= 0.0 && dy <= 0.0 ? std::max(dx, dy) : std::hypot(std::max(dx, 0.0), std::max(dy, 0.0)));
+    }
+    return best;
+  };
+  const double floor = std::min(mask.margin_m, clearance(0.0, 0.0, 0.0) - 1e-3);
+  const double k = std::tan(std::clamp(steer_rad, -v.max_steer_rad, v.max_steer_rad)) / v.wheelbase_m;
+  const double h = 0.5 * v.wheelbase_m;
+  const int samples = static_cast<int>(std::ceil(mask.horizon_m / mask.step_m));
+  for (int i = 1; i <= samples; ++i) {
+    const double d = (direction >= 0.0 ? 1.0 : -1.0) * std::min(i * mask.step_m, mask.horizon_m);
+    const double theta = k * d;
+    const double x = std::abs(k) > 1e-9 ? std::sin(theta) / k : d;
+    const double y = std::abs(k) > 1e-9 ? (1.0 - std::cos(theta)) / k : 0.5 * k * d * d;
+    if (clearance(-h + x + h * std::cos(theta), y + h * std::sin(theta), theta) < floor) return (i - 1) * mask.step_m;
+  }
+  return mask.horizon_m;
+}
+
+TEST(ActionMaskTest, FreeTravelIsItsDefinitionOnRandomScans) {
+  const VehicleParams v;
+  ActionMaskConfig mask;
+  Rng rng(17);
+  int stopped_short = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    std::vector<Vec2> hits;
+    const int n = 1 + static_cast<int>(rng.uniform_index(40));
+    const double spread_m = rng.uniform(1.5, 6.0);  // some scans reach inside the footprint
+    for (int i = 0; i < n; ++i) hits.emplace_back(rng.uniform(-spread_m, spread_m), rng.uniform(-spread_m, spread_m));
+    mask.margin_m = rng.uniform(0.0, 0.3);
+    const Scan scan = scan_of(hits);
+    const double steer = rng.uniform(-1.2, 1.2) * v.max_steer_rad, direction = rng.uniform01() < 0.5 ? 1.0 : -1.0;
+    const double travel = free_travel_m(scan, v, steer, direction, mask);
+    EXPECT_EQ(travel, free_travel_by_definition(scan, v, steer, direction, mask)) << "trial " << trial;
+    stopped_short += travel < mask.horizon_m;
+  }
+  EXPECT_GT(stopped_short, 50);  // the hits do block many of the arcs
+  EXPECT_LT(stopped_short, 290);
 }
 
 TEST(ActionMaskTest, TheSpeedCapIsWhatTheCarCanBrakeFromWithinTheFreeTravel) {

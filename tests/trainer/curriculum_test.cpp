@@ -39,12 +39,15 @@ TEST(CurriculumTest, LessonsReadTheirSpecAndOverrides) {
 TEST(CurriculumTest, SequentialLessonsAdvanceOnTheirOwnEpisodesAndLogWhy) {
   Curriculum cur(parse_curriculum(kTwoLessons, test::source_path("scenarios/test_curriculum.yaml")));
   EXPECT_EQ(cur.sample(5).spec_name, "empty");
+  EXPECT_EQ(cur.choose(5), 0);  // a scenario made ahead of its reset is checked against this
   EXPECT_EQ(cur.observe(ends("empty", 19, true), 0.1), "");  // fewer than min_episodes
   EXPECT_EQ(cur.observe(ends("other", 50, true), 0.1), "");  // not this lesson's
   EXPECT_EQ(cur.observe(ends("empty", 1, true), 0.1),
             "lesson 'empty' -> 'busy': smoothed success_rate 1 >= 0.8 after 20 episodes");
   EXPECT_EQ(cur.lesson(), 1);
   EXPECT_EQ(cur.sample(5).spec_name, "busy");
+  EXPECT_EQ(cur.choose(5), 1);
+  EXPECT_EQ(cur.draw(0, 5).spec_name, "empty");  // a level's scenario, whatever the lesson
   EXPECT_EQ(cur.observe(ends("busy", 500, true), 0.5), "");  // the last lesson has no end
   // The state round-trips.
   Curriculum again(parse_curriculum(kTwoLessons, test::source_path("scenarios/test_curriculum.yaml")));

@@ -8,6 +8,7 @@
 
 #include "trainer/rl/gae.h"
 #include "trainer/rl/policy_math.h"
+#include "trainer/rl/side_by_side.h"
 #include "trainer/rl/synced_stats.h"
 
 namespace parkrl {
@@ -326,19 +327,24 @@ PpoUpdateStats Ppo::update(double progress) {
       std::fill(grads_.begin(), grads_.end(), 0.0f);
       const Eigen::Map<Eigen::VectorXf> log_std(params_.data() + log_std_offset(), act_size_);
       PpoPolicyStats ps;
-      float pl = 0.0f;
-      if (!gear_head()) {
-        mean_mb = actor_.forward(minibatch_obs_);
-        pl = ppo_policy_loss<float>(mean_mb, log_std, act_mb, old_lp, adv, clip, ent, &dmean, &dlog_std, &ps);
-      }
-      if (!actor_frozen_ && !gear_head()) {
-        actor_.backward(dmean);
-        Eigen::Map<Eigen::VectorXf>(grads_.data() + log_std_offset(), act_size_) += dlog_std;
-      }
-      v = critic_.forward(minibatch_obs_).row(0).transpose();
-      const float vl = ppo_value_loss<float>(v, ret, old_v, clip, config_.clip_value, &dv);
-      dvalue_ = (static_cast<float>(config_.value_coef) * dv).transpose();
-      critic_.backward(dvalue_);
+      float pl = 0.0f, vl = 0.0f;
+      // The actor's and the critic's gradients fill their own parts of grads_.
+      side_by_side(
+          threads_,
+          [&] {
+            if (gear_head()) return;
+            mean_mb = actor_.forward(minibatch_obs_);
+            pl = ppo_policy_loss<float>(mean_mb, log_std, act_mb, old_lp, adv, clip, ent, &dmean, &dlog_std, &ps);
+            if (actor_frozen_) return;
+            actor_.backward(dmean);
+            Eigen::Map<Eigen::VectorXf>(grads_.data() + log_std_offset(), act_size_) += dlog_std;
+          },
+          [&] {
+            v = critic_.forward(minibatch_obs_).row(0).transpose();
+            vl = ppo_value_loss<float>(v, ret, old_v, clip, config_.clip_value, &dv);
+            dvalue_ = (static_cast<float>(config_.value_coef) * dv).transpose();
+            critic_.backward(dvalue_);
+          });
       comm_->mean(grads_.data(), grads_.size());  // data-parallel: every rank steps with the mean gradient
       stats.grad_norm += clip_grad_norm(grads_.data(), grads_.size(), config_.max_grad_norm);
       // The actor and its log-std come before the critic (critic_offset).

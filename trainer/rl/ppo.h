@@ -7,7 +7,8 @@
 // (initialisation, activation, action mapping, advantage normalisation,
 // entropy, schedules' ends) are options; docs/rarlap/mlagents_fidelity.md
 // says what each does and what it measured.
-// Not thread-safe (the environment steps on its own threads).
+// Not thread-safe (the environment steps on its own threads; the update
+// may use two of its own, set_threads).
 #pragma once
 
 #include <cstdint>
@@ -171,6 +172,9 @@ class Ppo {
   // Data-parallel training: gradients and statistics are averaged over its
   // ranks (default: one process). Not owned.
   void set_communicator(Communicator* comm) { comm_ = comm; }
+  // With 2 or more, the update runs the actor's and the critic's passes on
+  // two threads (trainer/rl/side_by_side.h); the bytes are the same.
+  void set_threads(int threads) { threads_ = threads >= 2 ? 2 : 1; }
   // Parameter offsets: actor, log-std, critic.
   int actor_offset() const { return 0; }
   int log_std_offset() const { return actor_.num_params(); }
@@ -209,6 +213,7 @@ class Ppo {
   int obs_size_, act_size_;
   Rng rng_;
   Communicator* comm_ = &single_process();
+  int threads_ = 1;
   Mlp<float> actor_, critic_;
   AlignedFloats params_, grads_;
   Adam adam_;

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "trainer/rl/policy_math.h"
+#include "trainer/rl/side_by_side.h"
 #include "trainer/rl/synced_stats.h"
 
 namespace parkrl {
@@ -137,22 +138,6 @@ SacUpdateStats Sac::iterate(BatchEnv& env, int64_t env_steps, EpisodeStats* epis
   return stats;
 }
 
-template <typename A, typename B>
-void Sac::side_by_side(A&& a, B&& b) {
-  if (threads_ < 2) {
-    a();
-    b();
-    return;
-  }
-#pragma omp parallel sections num_threads(2)
-  {
-#pragma omp section
-    a();
-#pragma omp section
-    b();
-  }
-}
-
 void Sac::update(SacUpdateStats* stats) {
   sample_minibatch();
   const float alpha = std::exp(log_alpha_);
@@ -199,14 +184,14 @@ void Sac::critic_step(float alpha, SacUpdateStats* stats) {
   }
   q_next_in_.topRows(o) = next_mb_;
   q_next_in_.bottomRows(a) = next_.action;
-  side_by_side([&] { target_q1_ = q1_target_.forward(q_next_in_).row(0).transpose(); },
+  side_by_side(threads_, [&] { target_q1_ = q1_target_.forward(q_next_in_).row(0).transpose(); },
                [&] { target_q2_ = q2_target_.forward(q_next_in_).row(0).transpose(); });
   const float gamma = static_cast<float>(config_.gamma);
   y_ = rewards_mb_.array() + gamma * (1.0f - terminated_mb_.array()) *
                                  (target_q1_.array().min(target_q2_.array()) - alpha * next_.log_prob.array());
   // 0.5 mean((Q - y)^2) for each Q; the two critics' gradient spans are disjoint.
   std::fill(grads_.begin(), grads_.end(), 0.0f);
-  side_by_side(
+  side_by_side(threads_,
       [&] {
         q1_mb_ = q1_.forward(q_in_).row(0).transpose();
         d1_ = ((q1_mb_ - y_) / static_cast<float>(b)).transpose();
@@ -232,7 +217,7 @@ void Sac::actor_step(float alpha, SacUpdateStats* stats) {
   squashed_gaussian<float>(actor_out.topRows(a), actor_out.bottomRows(a), eps_, ls_min, ls_max, &cur_);
   q_in_.bottomRows(a) = cur_.action;
   std::fill(grads_.begin(), grads_.begin() + critic_offset(), 0.0f);  // the critics' span is not used here
-  side_by_side([&] { c1_ = q1_.forward(q_in_).row(0).transpose(); },
+  side_by_side(threads_, [&] { c1_ = q1_.forward(q_in_).row(0).transpose(); },
                [&] { c2_ = q2_.forward(q_in_).row(0).transpose(); });
   // dL/dQ_k is -1/B for the smaller Q of each sample, 0 for the other.
   d1_.resize(1, b);
@@ -244,7 +229,7 @@ void Sac::actor_step(float alpha, SacUpdateStats* stats) {
   }
   // Each critic's activations are still those of its c; only the gradient
   // with respect to the action is needed, not the critics' own.
-  side_by_side([&] { q1_.input_gradient(d1_, &dq1_in_); }, [&] { q2_.input_gradient(d2_, &dq2_in_); });
+  side_by_side(threads_, [&] { q1_.input_gradient(d1_, &dq1_in_); }, [&] { q2_.input_gradient(d2_, &dq2_in_); });
   d_action_ = dq1_in_.bottomRows(a) + dq2_in_.bottomRows(a);
   d_log_prob_.setConstant(b, alpha / b);
   squashed_gaussian_backward<float>(actor_out.bottomRows(a), eps_, ls_min, ls_max, cur_, d_action_, d_log_prob_,

@@ -107,9 +107,6 @@ class Sac {
   void actor_step(float alpha, SacUpdateStats* stats);
   void temperature_step();
   void polyak_step();
-  // a() and b() at once on two threads (or one after the other).
-  template <typename A, typename B>
-  void side_by_side(A&& a, B&& b);
   void normalize(const float* raw, float* out, int n) const;
   // The actor's output (means, raw log-stds) for raw observations.
   const Matrix& actor_output(const float* raw_obs, int n);

@@ -26,9 +26,10 @@ PpoConfig probe_config(double gamma = 0.9) {
   return c;
 }
 
-Ppo train(Probe probe, int iterations, PpoConfig cfg = probe_config(), int horizon = 10) {
+Ppo train(Probe probe, int iterations, PpoConfig cfg = probe_config(), int horizon = 10, int threads = 1) {
   ProbeEnv env(probe, 8, 11, horizon);
   Ppo ppo(cfg, 1, 1, 5);
+  ppo.set_threads(threads);
   env.reset();
   for (int i = 0; i < iterations; ++i) ppo.iterate(env, static_cast<double>(i) / iterations, nullptr);
   return ppo;
@@ -186,6 +187,15 @@ TEST(PpoTest, SameSeedGivesIdenticalWeights) {
   const Ppo a = train(Probe::kIdentity, 5);
   const Ppo b = train(Probe::kIdentity, 5);
   EXPECT_EQ(a.params(), b.params());
+}
+
+// The actor's and the critic's passes side by side on two threads compute
+// what one thread does.
+TEST(PpoTest, TwoUpdateThreadsGiveTheWeightsOfOne) {
+  const Ppo one = train(Probe::kIdentity, 8, probe_config(), 10, 1);
+  const Ppo two = train(Probe::kIdentity, 8, probe_config(), 10, 2);
+  EXPECT_EQ(one.params(), two.params());
+  EXPECT_NE(one.params(), train(Probe::kIdentity, 7, probe_config(), 10, 1).params());  // the updates do move them
 }
 
 }  // namespace
