@@ -137,9 +137,9 @@ void ParkingEnv::prepare_next_episode() {
   next_->error = error;
 }
 
-ParkingEnv::NextEpisode ParkingEnv::take_next_episode() {
+PreparedEpisode ParkingEnv::take_next_episode() {
   std::lock_guard<std::mutex> lock(next_mutex_);
-  NextEpisode next;
+  PreparedEpisode next;
   if (next_) {
     next = std::move(*next_);
     next_.reset();
@@ -151,7 +151,7 @@ ParkingEnv::NextEpisode ParkingEnv::take_next_episode() {
 
 void ParkingEnv::reset(float* observation) {
   // A scenario still being made is not waited for: the reset makes its own.
-  NextEpisode next = take_next_episode();
+  PreparedEpisode next = take_next_episode();
   // Made ahead under a choice the sampler still gives: the same scenario as
   // made now (ScenarioSampler::choose). Else, or when nothing was made, now.
   const int64_t choice = sampler_->choose(next.seed);

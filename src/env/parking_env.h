@@ -48,6 +48,19 @@ struct StepResult {
   StepInfo info;
 };
 
+// The next episode of a ParkingEnv, drawn ahead by prepare_next_episode().
+// (Outside the class: a nested struct with member initialisers is not yet
+// default-constructible inside it, for clang.)
+struct PreparedEpisode {
+  std::array<uint64_t, 4> rng_before{};  // the env RNG's state before the seed's draw
+  uint64_t seed = 0;
+  uint64_t ticket = 0;  // which prepare_next_episode() call drew it
+  bool made = false;    // choice, scenario and error are set
+  int64_t choice = 0;
+  std::optional<Scenario> scenario;
+  std::exception_ptr error;  // what making it threw, thrown by the reset that takes it up
+};
+
 class ParkingEnv {
  public:
   ParkingEnv(const EnvConfig& config, std::shared_ptr<const ScenarioSampler> sampler, uint64_t seed,
@@ -111,24 +124,14 @@ class ParkingEnv {
   bool succeeded(const SimEvents& e) const;
   void record(double reward);
 
-  // The next episode, drawn ahead by prepare_next_episode().
-  struct NextEpisode {
-    std::array<uint64_t, 4> rng_before{};  // rng_'s state before the seed's draw
-    uint64_t seed = 0;
-    uint64_t ticket = 0;  // which prepare_next_episode() call drew it
-    bool made = false;    // choice, scenario and error are set
-    int64_t choice = 0;
-    std::optional<Scenario> scenario;
-    std::exception_ptr error;  // what making it threw, thrown by the reset that takes it up
-  };
   // The next episode's seed, and its scenario when already made.
-  NextEpisode take_next_episode();
+  PreparedEpisode take_next_episode();
 
   EnvConfig config_;
   std::shared_ptr<const ScenarioSampler> sampler_;
   // rng_, next_ and next_tickets_ are shared with prepare_next_episode() on another thread.
   mutable std::mutex next_mutex_;
-  std::optional<NextEpisode> next_;
+  std::optional<PreparedEpisode> next_;
   uint64_t next_tickets_ = 0;
   Rng rng_;
   VehicleParams vehicle_;
