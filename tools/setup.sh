@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Installs the Debian packages parkrl needs (only those missing) and exports
-# SUMO_HOME (and OMP_WAIT_POLICY). Idempotent; safe to source (`. tools/setup.sh`) or to run.
+# SUMO_HOME. Idempotent; safe to source (`. tools/setup.sh`) or to run.
 set -euo pipefail
 
 PARKRL_PACKAGES=(
@@ -34,7 +34,3 @@ fi
 # SUMO_HOME is only set in login shells (docs/toolchain.md); without it SUMO cannot
 # resolve its XML schemas offline.
 export SUMO_HOME=${SUMO_HOME:-/usr/share/sumo}
-# OpenMP threads that wait sleep instead of spinning: the core is then free
-# for the thread that makes the envs' next scenarios (docs/architecture.md,
-# "Scenarios made ahead"). Timing only; the bytes are the same.
-export OMP_WAIT_POLICY=${OMP_WAIT_POLICY:-passive}

@@ -67,6 +67,11 @@ if [[ ! $seed =~ ^[0-9]+$ ]]; then echo "train_planner_free: --seed: not a whole
 if [[ -e $out && $overwrite == 0 ]]; then echo "train_planner_free: $out exists (--overwrite replaces it)" >&2; exit 2; fi
 
 . "$root/tools/parkrl_binary.sh"
+# OpenMP threads that wait sleep instead of spinning, so that the thread
+# making the envs' next scenarios gets their core (docs/architecture.md,
+# "Scenarios made ahead"): 0.78 of the time against 0.86 on these runs.
+# Timing only; the bytes are the same.
+export OMP_WAIT_POLICY=${OMP_WAIT_POLICY:-passive}
 . "$root/tools/lib/artefacts.sh"  # progress_column, metric_percent
 # parkrl ARGS... with its output in log $1; a failure ends the chain with
 # parkrl's own error line and exit status.
