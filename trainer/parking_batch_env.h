@@ -32,4 +32,10 @@ class ParkingBatchEnv : public BatchEnv {
   std::unique_ptr<VecEnv> vec_;
 };
 
+// Training's envs (parkrl train, parkrl bench train): `envs` ParkingEnvs on
+// `threads` threads, each env's next scenario made ahead whenever there are
+// two or more (VecEnv::set_prefetch: the same bytes, less time).
+std::unique_ptr<ParkingBatchEnv> make_training_env(const EnvConfig& config, std::shared_ptr<const ScenarioSampler> sampler,
+                                                   int envs, uint64_t seed, int threads);
+
 }  // namespace parkrl

@@ -151,9 +151,7 @@ TrainingSession start_session(const TrainConfig& cfg, const TrainOptions& opt, C
   TrainingSession s;
   s.curriculum = make_curriculum(cfg);
   const uint64_t seed = rank_seed(cfg.seed, comm.rank());
-  auto vec = std::make_unique<VecEnv>(cfg.env, s.curriculum, cfg.envs, seed, cfg.threads);
-  vec->set_prefetch(vec->threads() >= 2);  // the same bytes; faster when resets plan
-  s.env = std::make_unique<ParkingBatchEnv>(std::move(vec));
+  s.env = make_training_env(cfg.env, s.curriculum, cfg.envs, seed, cfg.threads);
   s.agent = make_agent(cfg, s.env->observation_size(), s.env->action_size());
   s.agent->set_communicator(&comm);
   if (!warm.state_json.empty()) {

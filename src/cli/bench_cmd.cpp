@@ -175,9 +175,8 @@ int bench_train(const BenchConfig& cfg) {
   Communicator& comm = process_communicator();
   const uint64_t seed = rank_seed(tc.seed, comm.rank());
   auto sampler = std::make_shared<GeneratorSampler>(make_generator(load_scenario_spec(tc.scenario_file)));
-  auto vec = std::make_unique<VecEnv>(tc.env, sampler, tc.envs, seed, cfg.threads);
-  vec->set_prefetch(vec->threads() >= 2);  // as training does
-  ParkingBatchEnv env(std::move(vec));
+  const std::unique_ptr<ParkingBatchEnv> envs = make_training_env(tc.env, sampler, tc.envs, seed, cfg.threads);
+  ParkingBatchEnv& env = *envs;
   auto agent = make_agent(tc, env.observation_size(), env.action_size());
   agent->set_communicator(&comm);
   agent->broadcast_weights(comm);
