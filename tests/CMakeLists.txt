@@ -18,6 +18,7 @@ add_executable(parkrl_tests
   scenario/traffic_scenario_test.cpp
   sim/world_traffic_test.cpp
   plan/traffic_yield_test.cpp
+  plan/parking_manoeuvres_test.cpp
   scenario/spec_yaml_test.cpp
   scenario/generator_test.cpp
   scenario/scenario_json_test.cpp

@@ -70,15 +70,16 @@ double scenarios_per_second(const ScenarioGenerator& gen, double seconds) {
 int bench_generate(const BenchConfig& cfg) {
   ScenarioSpec spec = load_scenario_spec(cfg.scenario_file);
   spec.occupancy.source = OccupancySource::kRandom;
-  const ScenarioGenerator random_gen(spec);
-  std::cout << "generate(random): " << static_cast<long>(scenarios_per_second(random_gen, cfg.seconds)) << " scenarios/s\n";
+  // As every command makes them: with the planner's parts that the spec asks for.
+  const auto random_gen = make_generator(spec);
+  std::cout << "generate(random): " << static_cast<long>(scenarios_per_second(*random_gen, cfg.seconds)) << " scenarios/s\n";
   spec.occupancy.source = OccupancySource::kSumo;
   const auto t0 = std::chrono::steady_clock::now();
-  const ScenarioGenerator sumo_gen(spec);
+  const auto sumo_gen = make_generator(spec);
   const double sumo_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  std::printf("generate(sumo) setup: %.2f s for %zu SUMO snapshots\n", sumo_s, sumo_gen.sumo_snapshots().size());
+  std::printf("generate(sumo) setup: %.2f s for %zu SUMO snapshots\n", sumo_s, sumo_gen->sumo_snapshots().size());
   std::fflush(stdout);  // before the next std::cout line
-  std::cout << "generate(sumo): " << static_cast<long>(scenarios_per_second(sumo_gen, cfg.seconds)) << " scenarios/s\n";
+  std::cout << "generate(sumo): " << static_cast<long>(scenarios_per_second(*sumo_gen, cfg.seconds)) << " scenarios/s\n";
   return 0;
 }
 
@@ -112,8 +113,8 @@ int bench_sim(const BenchConfig& cfg) {
   }
   // An episode change: another scenario's statics into the same World, then a reset.
   std::vector<Scenario> lots;
-  const ScenarioGenerator gen(spec);
-  for (uint64_t seed = 0; seed < 64; ++seed) lots.push_back(gen.generate(seed));
+  const auto gen = make_generator(spec);
+  for (uint64_t seed = 0; seed < 64; ++seed) lots.push_back(gen->generate(seed));
   World world(sc, car);
   using clock = std::chrono::steady_clock;
   const auto t0 = clock::now();

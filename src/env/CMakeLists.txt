@@ -15,6 +15,7 @@ add_library(parkrl_env
   scripted_driver.cpp
   route_guide.cpp
   planner_driver.cpp
+  standing_traffic.cpp
   traffic_wait.cpp
   shot_assist.cpp
   demonstrations.cpp

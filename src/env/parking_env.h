@@ -143,6 +143,7 @@ class ParkingEnv {
   std::unique_ptr<RayScanner> scanner_;
   Scan scan_;
   std::unique_ptr<RouteGuide> guide_;
+  Scenario guide_scenario_;  // what the guide plans on where the lot has traffic
 
   // Episode state.
   uint64_t scenario_seed_ = 0;

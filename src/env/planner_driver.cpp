@@ -5,6 +5,7 @@
 
 #include "core/error.h"
 #include "env/action_map.h"
+#include "env/standing_traffic.h"
 #include "env/traffic_wait.h"
 
 namespace parkrl {
@@ -65,7 +66,8 @@ bool PlannerDriver::plan(const ParkingEnv& env) {
   }
   route_ = std::make_unique<RoutePlanner>(env.vehicle(), config_);  // this env's car
   yields_ = 0;
-  route_->begin(env.world().scenario());
+  planned_on_ = with_standing_traffic(env.world().scenario(), env.world().traffic());
+  route_->begin(planned_on_);
   return route_->plan(env.world().state().pose);
 }
 

@@ -1,7 +1,9 @@
 // PlannerDriver: the classical parker in the environment. At each reset it
 // plans a route (plan/route_planner.h: Hybrid A*, tracking, replans from
 // where the car is when it leaves the route) from the car's pose to the
-// target, and drives it through the env's own `full` action space. The
+// target, and drives it through the env's own `full` action space. Moving
+// vehicles that stand in a space at the reset (a car still parked before it
+// pulls out) are obstacles of the plan, as the parked cars are. The
 // baseline of the tiers table and the teacher of learned parkers. One driver
 // per env; not thread-safe.
 #pragma once
@@ -58,6 +60,8 @@ class PlannerDriver : public Controller {
 
   PlannerDriverConfig config_;
   std::unique_ptr<RoutePlanner> route_;  // made at each plan, for the env's vehicle
+  // What the route planner plans on (env/standing_traffic.h).
+  Scenario planned_on_;
   int yields_ = 0;  // decisions of this episode at which the car waited for moving traffic
 };
 

@@ -73,13 +73,14 @@ class ShotAssist {
   // Whether the shot being driven has failed, from its last command.
   bool failed(const TrackerCommand& cmd, const VehicleState& s, const ParkingEnv& env);
   void start_shot();
-  // What the shot is checked against: the env's scenario, and with the env's
-  // map_slot_edge the curb drawn there (kept in with_edge_).
+  // What the shot is checked against: the env's scenario, with the traffic
+  // that stands in a space as parked cars (env/standing_traffic.h) and with
+  // the env's map_slot_edge the curb drawn there (kept in with_edge_).
   const Scenario& shot_scenario(const ParkingEnv& env);
 
   ShotAssistConfig config_;
   std::unique_ptr<RoutePlanner> route_;  // made at each reset, for the env's vehicle
-  Scenario with_edge_;  // the scenario with the drawn curb, when the route planner keeps it
+  Scenario with_edge_;  // the scenario with those, when the route planner keeps it
   bool driving_ = false;
   int step_ = 0;
   int took_over_at_ = -1;

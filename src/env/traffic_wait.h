@@ -11,6 +11,13 @@
 
 namespace parkrl {
 
+// A present vehicle as the speed planning sees it. One that stands (a car
+// parked before it pulls out, one queued) is passed as closely as a parked
+// car: its box shrunk so that config.clearance_m keeps 0.05 m to it (the
+// planner's slot margin). At clearance_m, a car standing beside the target
+// slot would hold the car at the slot's mouth until it left.
+MovingObstacle yield_obstacle(const TrafficNow& vehicle, const TrafficYieldConfig& config);
+
 // False on a lot without traffic. `speed_m_s`: the command's (signed).
 bool must_wait_for_traffic(const ParkingEnv& env, const PathTracker& route, double speed_m_s,
                            const TrafficYieldConfig& config);

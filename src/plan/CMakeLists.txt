@@ -11,6 +11,7 @@ add_library(parkrl_plan
   traffic_yield.cpp
   path_tracker.cpp
   checked_generator.cpp
+  manoeuvre_path.cpp
 )
 target_link_libraries(parkrl_plan PUBLIC parkrl_scenario parkrl_core PRIVATE ${OMPL_LIBRARIES})
 # OMPL's headers (and the Boost they pull in) only inside reeds_shepp.cpp.

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "plan/hybrid_astar.h"
+#include "plan/manoeuvre_path.h"
 #include "scenario/vehicle_presets.h"
 
 namespace parkrl {
@@ -48,7 +49,10 @@ std::shared_ptr<const ScenarioGenerator> make_generator(const ScenarioSpec& spec
   if (spec.feasibility.require_path) check = planner_check(spec.feasibility);
   PathStart path_start;
   if (spec.start.mode == StartMode::kPath) path_start = planner_path_start(spec.feasibility);
-  return std::make_shared<const ScenarioGenerator>(spec, occupancy_seed, std::move(check), std::move(path_start));
+  ManoeuvrePath manoeuvre_path;
+  if (spec.traffic.parking_manoeuvres) manoeuvre_path = planner_manoeuvre_path();
+  return std::make_shared<const ScenarioGenerator>(spec, occupancy_seed, std::move(check), std::move(path_start),
+                                                   std::move(manoeuvre_path));
 }
 
 }  // namespace parkrl

@@ -30,7 +30,8 @@ ScenarioCheck planner_check(const FeasibilitySpec& feasibility);
 PathStart planner_path_start(const FeasibilitySpec& feasibility);
 
 // A generator for `spec`, with the planner check installed when the spec
-// asks for it, and the planner's start placement when its start is on a path.
+// asks for it, the planner's start placement when its start is on a path,
+// and the manoeuvre paths (plan/manoeuvre_path.h) when its traffic parks.
 std::shared_ptr<const ScenarioGenerator> make_generator(const ScenarioSpec& spec, uint64_t occupancy_seed = 1);
 
 }  // namespace parkrl

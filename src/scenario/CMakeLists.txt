@@ -3,6 +3,7 @@ add_library(parkrl_scenario
   occupancy.cpp
   generator.cpp
   traffic_departures.cpp
+  parking_manoeuvres.cpp
   scenario_json.cpp
   scenario_export.cpp
   vehicle_presets.cpp

@@ -11,6 +11,7 @@
 #include "scenario/vehicle_presets.h"
 #include "sumo/readers.h"
 
+#include "parking_manoeuvres.h"
 #include "traffic_departures.h"
 
 namespace parkrl {
@@ -395,13 +396,19 @@ Attempt generate_once(const LotSpec& lot, const ScenarioSpec& spec, const Vehicl
 // vehicle whose track ever comes within kStartClearanceM of the car's
 // start footprint is dropped (by construction none should): the car must
 // be safe where it stands.
-void add_traffic(Scenario& sc, const LotSpec& lot, const ScenarioSpec& spec, uint64_t seed, int attempt) {
+void add_traffic(Scenario& sc, const LotSpec& lot, const ScenarioSpec& spec, const ManoeuvrePath& manoeuvre_path,
+                 uint64_t seed, int attempt) {
   constexpr double kStartClearanceM = 0.3;
   constexpr uint64_t kTrafficStream = 0x7aff1c;
   Rng rng = Rng::stream(seed ^ kTrafficStream, static_cast<uint64_t>(attempt));
-  const std::vector<TrafficDeparture> departures = draw_traffic_departures(sc, spec.traffic, spec.parked_cars, rng);
+  std::vector<TrafficDeparture> departures = draw_traffic_departures(sc, spec.traffic, spec.parked_cars, rng);
+  std::vector<PlannedManoeuvre> manoeuvres;
+  if (spec.traffic.parking_manoeuvres) {
+    manoeuvres = draw_parking_manoeuvres(sc, spec.traffic, spec.parked_cars, manoeuvre_path, rng, &departures);
+  }
   ScenarioTraffic traffic =
       simulate_traffic(lot, departures, {spec.traffic.horizon_s, spec.traffic.period_s}, rng.next_u64());
+  join_parking_manoeuvres(manoeuvres, spec.traffic, &traffic);
   const OrientedBox start_box = footprint(sc.start, sc.vehicle);
   std::erase_if(traffic.vehicles, [&](const TrafficVehicle& v) {
     for (const Pose2& p : v.poses) {
@@ -411,24 +418,33 @@ void add_traffic(Scenario& sc, const LotSpec& lot, const ScenarioSpec& spec, uin
   });
   traffic.holds_for_car = spec.traffic.reactive;
   sc.traffic = std::move(traffic);
+  remove_leaving_cars(sc);  // after the drops above: a car that does not leave stays parked
 }
 
 }  // namespace
 
 ScenarioGenerator::ScenarioGenerator(ScenarioSpec spec, uint64_t occupancy_seed, ScenarioCheck check,
-                                     PathStart path_start)
+                                     PathStart path_start, ManoeuvrePath manoeuvre_path)
     : ScenarioGenerator(load_spec_lot(spec), ScenarioSpec(spec), occupancy_seed, std::move(check),
-                        std::move(path_start)) {}  // copy: argument order is unspecified
+                        std::move(path_start), std::move(manoeuvre_path)) {}  // copy: argument order is unspecified
 
 ScenarioGenerator::ScenarioGenerator(LotSpec lot, ScenarioSpec spec, uint64_t occupancy_seed, ScenarioCheck check,
-                                     PathStart path_start)
-    : lot_(std::move(lot)), spec_(std::move(spec)), check_(std::move(check)), path_start_(std::move(path_start)) {
+                                     PathStart path_start, ManoeuvrePath manoeuvre_path)
+    : lot_(std::move(lot)),
+      spec_(std::move(spec)),
+      check_(std::move(check)),
+      path_start_(std::move(path_start)),
+      manoeuvre_path_(std::move(manoeuvre_path)) {
   if (spec_.feasibility.require_path && !check_) {
     throw InputError(spec_.file + ": key 'feasibility.require_path' needs the planner's check, which this command does not install");
   }
   if (spec_.start.mode == StartMode::kPath && !path_start_) {
     throw_input_error(spec_.file, spec_.line_of("start.mode"),
                       "key 'start.mode': path needs the planner, which this command does not install");
+  }
+  if (spec_.traffic.source == TrafficSource::kSumo && spec_.traffic.parking_manoeuvres && !manoeuvre_path_) {
+    throw_input_error(spec_.file, spec_.line_of("traffic.parking_manoeuvres"),
+                      "key 'traffic.parking_manoeuvres': needs the planner, which this command does not install");
   }
   vehicle_ = vehicle_dims(spec_.vehicle, spec_.file, spec_.line_of("vehicle"));
   check_sensor_preset(spec_.sensor, spec_.file, spec_.line_of("sensor"));
@@ -501,7 +517,9 @@ Scenario ScenarioGenerator::generate(uint64_t seed) const {
           continue;
         }
       }
-      if (spec_.traffic.source == TrafficSource::kSumo) add_traffic(*a.scenario, lot_, spec_, seed, attempt);
+      if (spec_.traffic.source == TrafficSource::kSumo) {
+        add_traffic(*a.scenario, lot_, spec_, manoeuvre_path_, seed, attempt);
+      }
       ++accepted_;
       return std::move(*a.scenario);
     }

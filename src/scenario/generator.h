@@ -24,17 +24,42 @@ using ScenarioCheck = std::function<std::string(const Scenario&)>;
 // start, `remaining` (0-1) of the path's length short of the goal; "" when
 // placed, else why not (start.mode path; thread-safe).
 using PathStart = std::function<std::string(Scenario&, double remaining)>;
+// One pose of a manoeuvre's path: the body centre and the gear that reaches it.
+struct ManoeuvrePose {
+  Pose2 centre;
+  int gear = 1;  // +1 forward, -1 reverse
+};
+// A car of length_m x width_m that drives from one of `lane_poses` (body
+// centres, world frame; in the order of preference) into `space`, parked
+// at one of `headings_rad`.
+struct ManoeuvreQuery {
+  double length_m = 4.6;
+  double width_m = 1.9;
+  OrientedBox space;
+  std::vector<double> headings_rad;
+  std::vector<Pose2> lane_poses;
+};
+// The path found: from lane_poses[lane_pose] (excluded) into the space (its
+// end included), poses at most 0.1 m apart; lane_pose -1 when none is.
+struct ManoeuvreFound {
+  int lane_pose = -1;
+  std::vector<ManoeuvrePose> path;
+};
+// Finds the paths of traffic.parking_manoeuvres, clear of the scenario's
+// statics (thread-safe; plan/manoeuvre_path.h).
+using ManoeuvrePath = std::function<ManoeuvreFound(const Scenario&, const ManoeuvreQuery&)>;
 
 class ScenarioGenerator {
  public:
   // Loads the spec's lot. `occupancy_seed` seeds the SUMO run when the spec
   // asks for SUMO occupancy. Throws InputError for a spec the lot cannot meet.
   // `check` is the feasibility oracle that spec.feasibility.require_path needs.
-  // `path_start` places the starts that start.mode path asks for.
+  // `path_start` places the starts that start.mode path asks for, and
+  // `manoeuvre_path` finds the paths of traffic.parking_manoeuvres.
   explicit ScenarioGenerator(ScenarioSpec spec, uint64_t occupancy_seed = 1, ScenarioCheck check = {},
-                             PathStart path_start = {});
+                             PathStart path_start = {}, ManoeuvrePath manoeuvre_path = {});
   ScenarioGenerator(LotSpec lot, ScenarioSpec spec, uint64_t occupancy_seed = 1, ScenarioCheck check = {},
-                    PathStart path_start = {});
+                    PathStart path_start = {}, ManoeuvrePath manoeuvre_path = {});
 
   // Redraws up to spec.max_attempts times until the scenario is feasible
   // (free target, start clear of obstacles, and the check's approval when
@@ -57,6 +82,7 @@ class ScenarioGenerator {
   std::vector<OccupancySnapshot> snapshots_;
   ScenarioCheck check_;
   PathStart path_start_;
+  ManoeuvrePath manoeuvre_path_;
   mutable std::atomic<long> rejected_{0};
   mutable std::atomic<long> accepted_{0};
 };

@@ -81,7 +81,8 @@ SumoFiles export_scenario_to_sumo(const Scenario& sc, const std::string& dir, co
     // second (a whole number of periods), at the step length it was recorded at.
     const double start_s = traffic_start_s(sc);
     for (const TrafficVehicle& v : sc.traffic.vehicles) {
-      out.traffic.push_back({v.id, v.edge_id, start_s + v.depart_s, v.depart_pos_m, v.length_m, v.width_m, v.max_speed_m_s});
+      out.traffic.push_back({v.id, v.edge_id, start_s + v.depart_s, v.depart_pos_m, v.length_m, v.width_m,
+                             v.max_speed_m_s, v.depart_standing, v.stop_pos_m, v.stop_s});
     }
     std::stable_sort(out.traffic.begin(), out.traffic.end(),
                      [](const ExportTraffic& a, const ExportTraffic& b) { return a.depart_s < b.depart_s; });

@@ -58,9 +58,16 @@ Json traffic_json(const ScenarioTraffic& traffic) {
   for (const TrafficVehicle& v : traffic.vehicles) {
     Json poses = Json::array();
     for (const Pose2& p : v.poses) poses.push_back(Json::array({p.x_m, p.y_m, p.heading_rad}));
-    vehicles.push_back({{"id", v.id}, {"length_m", v.length_m}, {"width_m", v.width_m}, {"edge_id", v.edge_id},
-                        {"depart_s", v.depart_s}, {"depart_pos_m", v.depart_pos_m}, {"max_speed_m_s", v.max_speed_m_s},
-                        {"start_s", v.start_s}, {"poses", poses}});
+    Json jv = {{"id", v.id}, {"length_m", v.length_m}, {"width_m", v.width_m}, {"edge_id", v.edge_id},
+               {"depart_s", v.depart_s}, {"depart_pos_m", v.depart_pos_m}, {"max_speed_m_s", v.max_speed_m_s},
+               {"start_s", v.start_s}, {"poses", poses}};
+    if (v.depart_standing) jv["depart_standing"] = true;  // these three absent for a vehicle that only drives a lane
+    if (v.stop_pos_m >= 0.0) jv["stop"] = {{"pos_m", v.stop_pos_m}, {"duration_s", v.stop_s}};
+    if (v.manoeuvre != TrafficManoeuvre::kNone) {
+      jv["manoeuvre"] = {{"kind", to_string(v.manoeuvre)}, {"slot_id", v.slot_id},
+                         {"start_s", v.manoeuvre_start_s}, {"end_s", v.manoeuvre_end_s}};
+    }
+    vehicles.push_back(std::move(jv));
   }
   Json j = {{"period_s", traffic.period_s}};
   if (traffic.holds_for_car) j["holds_for_car"] = true;  // absent for a pure replay
@@ -90,6 +97,28 @@ ScenarioTraffic traffic_from(const Json& j) {
     t.depart_pos_m = number(v.at("depart_pos_m"));
     t.max_speed_m_s = number(v.at("max_speed_m_s"));
     t.start_s = number(v.at("start_s"));
+    t.depart_standing = v.value("depart_standing", false);
+    if (v.contains("stop")) {
+      t.stop_pos_m = number(v.at("stop").at("pos_m"));
+      t.stop_s = number(v.at("stop").at("duration_s"));
+      if (!(t.stop_pos_m >= 0.0 && t.stop_s >= 0.0)) {
+        throw std::invalid_argument("traffic vehicle '" + t.id + "': a stop's pos_m and duration_s must be >= 0");
+      }
+    }
+    if (v.contains("manoeuvre")) {
+      const Json& m = v.at("manoeuvre");
+      const std::string kind = m.at("kind").get<std::string>();
+      if (kind == to_string(TrafficManoeuvre::kLeave)) {
+        t.manoeuvre = TrafficManoeuvre::kLeave;
+      } else if (kind == to_string(TrafficManoeuvre::kEnter)) {
+        t.manoeuvre = TrafficManoeuvre::kEnter;
+      } else {
+        throw std::invalid_argument("traffic vehicle '" + t.id + "': unknown manoeuvre '" + kind + "' (leave, enter)");
+      }
+      t.slot_id = m.at("slot_id").get<std::string>();
+      t.manoeuvre_start_s = number(m.at("start_s"));
+      t.manoeuvre_end_s = number(m.at("end_s"));
+    }
     if (!(t.length_m > 0.0 && t.width_m > 0.0)) throw std::invalid_argument("traffic vehicle '" + t.id + "' has a size <= 0");
     poses += v.at("poses").size();
     if (poses > kMaxPoses) throw std::invalid_argument("traffic holds more than 200000 poses (docs/input_limits.md)");

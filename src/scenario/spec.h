@@ -128,6 +128,13 @@ struct TrafficSpec {
   // true: its vehicles hold on their tracks while the car stands in their
   // way ahead (ScenarioTraffic::holds_for_car); false: pure replay.
   bool reactive = false;
+  // Vehicles that pull out of a parked car's space, and vehicles that
+  // drive in and take a free one, besides `vehicles` (docs/traffic.md,
+  // "Parking manoeuvres"). Counts drawn per scenario; a manoeuvre with no
+  // collision-free path is left out.
+  bool parking_manoeuvres = false;
+  Range leaving{1.0, 2.0};
+  Range entering{1.0, 2.0};
 };
 
 struct ScenarioSpec {

@@ -245,7 +245,12 @@ void read_traffic(MapReader& m, TrafficSpec& out) {
   m.number("horizon_s", out.horizon_s);
   m.number("period_s", out.period_s);
   m.boolean("reactive", out.reactive);
+  m.boolean("parking_manoeuvres", out.parking_manoeuvres);
+  m.range("leaving", out.leaving);
+  m.range("entering", out.entering);
   check_within(m, "vehicles", out.vehicles, 0.0, lim::kMaxTrafficVehicles);
+  check_within(m, "leaving", out.leaving, 0.0, lim::kMaxTrafficVehicles);
+  check_within(m, "entering", out.entering, 0.0, lim::kMaxTrafficVehicles);
   check_within(m, "departures_s", out.departures_s, 0.0, lim::kMaxTrafficHorizonS);
   check(out.speed_m_s.lo > 0.0, m, "speed_m_s", "must be > 0");
   check_within(m, "speed_m_s", out.speed_m_s, 0.0, lim::kMaxTrafficSpeedM_S);
@@ -254,7 +259,8 @@ void read_traffic(MapReader& m, TrafficSpec& out) {
   check(out.horizon_s > 0.0, m, "horizon_s", "must be > 0");
   check_within(m, "horizon_s", out.horizon_s, 0.0, lim::kMaxTrafficHorizonS);
   check_within(m, "period_s", out.period_s, lim::kMinTrafficPeriodS, 1.0);
-  const double poses = out.vehicles.hi * out.horizon_s / out.period_s;
+  const double most = out.vehicles.hi + (out.parking_manoeuvres ? out.leaving.hi + out.entering.hi : 0.0);
+  const double poses = most * out.horizon_s / out.period_s;
   check(poses <= lim::kMaxTrafficPoses, m, "horizon_s",
         "vehicles x horizon_s / period_s must be at most 200000 poses (docs/input_limits.md), found " +
             std::to_string(static_cast<long long>(poses)));
@@ -452,6 +458,11 @@ std::string scenario_spec_to_yaml(const ScenarioSpec& spec) {
     out << YAML::Key << "horizon_s" << YAML::Value << t.horizon_s;
     out << YAML::Key << "period_s" << YAML::Value << t.period_s;
     out << YAML::Key << "reactive" << YAML::Value << t.reactive;
+    if (t.parking_manoeuvres) {  // absent otherwise: the dumps of specs without it stay as they were
+      out << YAML::Key << "parking_manoeuvres" << YAML::Value << true;
+      emit_range(out, "leaving", t.leaving);
+      emit_range(out, "entering", t.entering);
+    }
     out << YAML::EndMap;
   }
   out << YAML::EndMap;

@@ -8,6 +8,8 @@ namespace {
 
 double draw(const Range& r, Rng& rng) { return r.lo == r.hi ? r.lo : rng.uniform(r.lo, r.hi); }
 
+}  // namespace
+
 // SUMO's lane positions run over its lane length, which may differ from the
 // drawn shape's (LaneSpec::geometry_factor).
 double to_sumo_pos_m(const ScenarioLane& lane, double s_m) {
@@ -15,7 +17,10 @@ double to_sumo_pos_m(const ScenarioLane& lane, double s_m) {
   return shape_m > 0.0 && lane.length_m > 0.0 ? s_m * lane.length_m / shape_m : s_m;
 }
 
-}  // namespace
+bool enters_clear_of_car(const Scenario& sc, const ScenarioLane& lane, double length_m, double clearance_m) {
+  const Vec2 entry = polyline_point_at(lane.shape_m, 0.5 * length_m);
+  return (entry - sc.start.position()).norm() >= clearance_m && (entry - sc.target.box.centre_m).norm() >= clearance_m;
+}
 
 const ScenarioLane* start_lane(const Scenario& sc) {
   const Vec2 p = sc.start.position();
@@ -59,11 +64,7 @@ std::vector<TrafficDeparture> draw_traffic_departures(const Scenario& sc, const 
       d.depart_s = 0.0;
       d.depart_pos_m = to_sumo_pos_m(lane, first_m + where_u * (last_m - first_m));
     } else {
-      const Vec2 entry = polyline_point_at(lane.shape_m, 0.5 * d.length_m);
-      if ((entry - sc.start.position()).norm() < spec.entry_clearance_m ||
-          (entry - sc.target.box.centre_m).norm() < spec.entry_clearance_m) {
-        continue;
-      }
+      if (!enters_clear_of_car(sc, lane, d.length_m, spec.entry_clearance_m)) continue;
       d.depart_s = when_s;
       d.depart_pos_m = to_sumo_pos_m(lane, d.length_m);  // fully on the lane at its start
     }

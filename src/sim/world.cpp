@@ -175,12 +175,15 @@ void World::Impl::advance_traffic(double dt_s) {
   }
 }
 
-// The vehicle's next footprint, grown kHoldGapM forwards, meets the car or
+// The vehicle's next footprint, grown kHoldGapM the way it moves (forwards,
+// or backwards for one that reverses out of a space), meets the car or
 // another vehicle: a driver would stop there. Sideways it does not look:
 // a car that drives into a vehicle's side is hit.
 bool World::Impl::blocked_ahead(size_t i, const OrientedBox& next) const {
   constexpr double kHoldGapM = 1.0;
-  const OrientedBox ahead{next.centre_m + 0.5 * kHoldGapM * heading_dir(next.heading_rad), next.heading_rad,
+  const TrafficNow& now = traffic_now[i];
+  const double way = now.present && (next.centre_m - now.box.centre_m).dot(heading_dir(next.heading_rad)) < 0.0 ? -1.0 : 1.0;
+  const OrientedBox ahead{next.centre_m + way * 0.5 * kHoldGapM * heading_dir(next.heading_rad), next.heading_rad,
                           next.length_m + kHoldGapM, next.width_m};
   if (overlaps(ahead, state.footprint)) return true;
   for (size_t j = 0; j < traffic_now.size(); ++j) {

@@ -34,7 +34,12 @@ void add_departures(const std::vector<TrafficDeparture>& departures) {
     libsumo::VehicleType::setMaxSpeed(type, d.max_speed_m_s);
     libsumo::VehicleType::setImperfection(type, 0.0);
     libsumo::VehicleType::setSpeedDeviation(type, 0.0);
-    libsumo::Vehicle::add(id, route->second, type, sumo_number(d.depart_s), "first", sumo_number(d.depart_pos_m), "max");
+    const std::string arrival = d.stop_pos_m >= 0.0 ? sumo_number(d.stop_pos_m) : std::string("max");
+    libsumo::Vehicle::add(id, route->second, type, sumo_number(d.depart_s), "first", sumo_number(d.depart_pos_m),
+                          d.depart_standing ? "0" : "max", "current", arrival);
+    // A stop set before the vehicle enters holds (measured with SUMO
+    // 1.15: it stops at the position to the centimetre, then arrives there).
+    if (d.stop_pos_m >= 0.0) libsumo::Vehicle::setStop(id, d.edge_id, d.stop_pos_m, 0, d.stop_s);
   }
 }
 
@@ -53,6 +58,9 @@ void record(double time_s, const std::vector<TrafficDeparture>& departures, std:
       v.edge_id = d.edge_id;
       v.depart_s = d.depart_s;
       v.depart_pos_m = d.depart_pos_m;
+      v.depart_standing = d.depart_standing;
+      v.stop_pos_m = d.stop_pos_m;
+      v.stop_s = d.stop_s;
       v.max_speed_m_s = d.max_speed_m_s;
       v.start_s = time_s;
     }

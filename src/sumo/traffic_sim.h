@@ -14,7 +14,10 @@
 namespace parkrl {
 
 // One vehicle to insert: on the first lane of `edge_id`, at depart_pos_m
-// along it (its front bumper), at depart_s, at the lane's speed.
+// along it (its front bumper), at depart_s, at the lane's speed (standing,
+// with depart_standing: a car that has just pulled out of a space). With
+// stop_pos_m >= 0 it stops there for stop_s and then leaves the net: a car
+// that turns into a space (SUMO's part of it; parkrl drives the turn).
 struct TrafficDeparture {
   std::string edge_id;
   double depart_s = 0.0;
@@ -22,6 +25,9 @@ struct TrafficDeparture {
   double length_m = 4.6;
   double width_m = 1.85;
   double max_speed_m_s = 8.0;  // SUMO's desired speed is the lower of this and the lane's
+  bool depart_standing = false;
+  double stop_pos_m = -1.0;
+  double stop_s = 0.0;
 };
 
 struct TrafficRun {

@@ -5,6 +5,15 @@
 
 namespace parkrl {
 
+const char* to_string(TrafficManoeuvre m) {
+  switch (m) {
+    case TrafficManoeuvre::kNone: return "none";
+    case TrafficManoeuvre::kLeave: return "leave";
+    case TrafficManoeuvre::kEnter: return "enter";
+  }
+  return "?";
+}
+
 namespace {
 
 // The segment [k, k + 1] of the track that holds time_s, and where in it

@@ -139,8 +139,15 @@ std::string routes_xml(const SumoExport& lot) {
     set(veh, "depart", t.depart_s);
     set(veh, "departLane", std::string("first"));
     set(veh, "departPos", t.depart_pos_m);
-    set(veh, "departSpeed", std::string("max"));
+    set(veh, "departSpeed", std::string(t.depart_standing ? "0" : "max"));
+    if (t.stop_pos_m >= 0.0) set(veh, "arrivalPos", t.stop_pos_m);
     set(veh.append_child("route"), "edges", t.edge_id);
+    if (t.stop_pos_m >= 0.0) {
+      pugi::xml_node stop = veh.append_child("stop");
+      set(stop, "lane", t.edge_id + "_0");
+      set(stop, "endPos", t.stop_pos_m);
+      set(stop, "duration", t.stop_s);
+    }
   }
   return to_text(doc);
 }

@@ -29,7 +29,9 @@ struct ExportVehicle {
 };
 
 // A moving vehicle, departing as it did in parkrl's SUMO run
-// (sumo/traffic_sim.h), `depart_s` shifted to the export's timeline.
+// (sumo/traffic_sim.h), `depart_s` shifted to the export's timeline: at
+// the lane's speed or standing, and with stop_pos_m >= 0 stopping there
+// (on the edge's first lane) for stop_s, then arriving there.
 struct ExportTraffic {
   std::string id;
   std::string edge_id;
@@ -38,6 +40,9 @@ struct ExportTraffic {
   double length_m = 4.6;
   double width_m = 1.85;
   double max_speed_m_s = 8.0;
+  bool depart_standing = false;
+  double stop_pos_m = -1.0;
+  double stop_s = 0.0;
 };
 
 struct SumoExport {

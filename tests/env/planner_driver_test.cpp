@@ -14,6 +14,8 @@
 #include "support/plan_scenes.h"
 #include "env/demonstrations.h"
 #include "env/shot_assist.h"
+#include "env/standing_traffic.h"
+#include "env/traffic_wait.h"
 #include "scenario/spec_yaml.h"
 #include "test_paths.h"
 
@@ -68,6 +70,42 @@ TEST(PlannerDriver, FallsBackToFullLockWhereItsFirstSearchFindsNoWayIn) {
   // 1.33 car lengths is 1.52 m more than the car, within the driver's
   // 1.55 m: the full-lock search alone, without the first's spent budget.
   EXPECT_LT(r.expansions, first.expansions);
+}
+
+// A car standing in a space at the reset (one that will pull out) is an
+// obstacle of the plan; one standing in a lane, or one that moves, is not:
+// the speed planning waits for those.
+TEST(PlannerDriver, PlansAroundTrafficThatStandsInASpace) {
+  Scenario sc;
+  sc.slots.push_back({"s0", "area", "lane", {{0.0, 5.0}, M_PI / 2, 5.0, 2.5}, true});
+  sc.traffic.vehicles.resize(3);
+  for (size_t i = 0; i < 3; ++i) sc.traffic.vehicles[i].id = "traffic" + std::to_string(i);
+  std::vector<TrafficNow> now(3);
+  now[0] = {true, {{0.1, 5.0}, M_PI / 2, 4.5, 1.8}, Vec2::Zero(), 0.0};    // parked in s0
+  now[1] = {true, {{0.0, 0.0}, 0.0, 4.5, 1.8}, Vec2::Zero(), 0.0};         // standing in the lane
+  now[2] = {true, {{0.0, 5.2}, M_PI / 2, 4.5, 1.8}, Vec2(0.0, -0.5), 0.0}; // pulling out of s0
+  const Scenario planned = with_standing_traffic(sc, now);
+  ASSERT_EQ(planned.statics.size(), 1u);
+  EXPECT_EQ(planned.statics[0].id, "standing:traffic0");
+  EXPECT_EQ(planned.statics[0].kind, StaticKind::kParkedCar);
+  EXPECT_EQ(planned.statics[0].box.centre_m, Vec2(0.1, 5.0));
+  EXPECT_TRUE(planned.traffic.empty());
+}
+
+// The speed planning keeps 0.5 m to a moving vehicle and 0.05 m to a standing one.
+TEST(PlannerDriver, WaitsForMovingTrafficAndPassesStandingTrafficAsAParkedCar) {
+  const TrafficYieldConfig config;  // clearance 0.5 m
+  const TrafficNow standing{true, {{0.0, 0.0}, 0.0, 4.5, 1.8}, Vec2::Zero(), 0.0};
+  TrafficNow moving = standing;
+  moving.velocity_m_s = Vec2(1.0, 0.0);
+  const MovingObstacle s = yield_obstacle(standing, config), m = yield_obstacle(moving, config);
+  EXPECT_NEAR(s.box.length_m, 4.5 - 0.9, 1e-12);
+  EXPECT_NEAR(s.box.width_m, 1.8 - 0.9, 1e-12);
+  EXPECT_EQ(m.box.length_m, 4.5);
+  // A car beside it, 0.3 m from its side: a conflict with the moving one only.
+  const OrientedBox beside{{0.0, 0.9 + 0.3 + 0.95}, 0.0, 4.6, 1.9};
+  EXPECT_LT(box_distance_m(beside, m.box), config.clearance_m);
+  EXPECT_GT(box_distance_m(beside, s.box), config.clearance_m);
 }
 
 TEST(PlannerDriver, RefusesTheRarlapControlMode) {

@@ -11,6 +11,7 @@
 #include <cstdlib>
 #include <filesystem>
 
+#include "plan/checked_generator.h"
 #include "scenario/generator.h"
 #include "scenario/spec_yaml.h"
 #include "sumo/occupancy_sim.h"
@@ -61,21 +62,34 @@ TEST_P(Export, SumoLoadsAndParksTheCars) {
 INSTANTIATE_TEST_SUITE_P(Lots, Export, ::testing::Values("bay", "rarlap", "parallel"));
 
 // SUMO itself, on the exported files, drives the scenario's moving traffic
-// along the tracks parkrl recorded (0.05 m), from traffic_start_s on.
+// along the tracks parkrl recorded (0.05 m), from traffic_start_s on: the
+// lane parts of cars that park or unpark too (SUMO has no path between the
+// lane and a space: a leaving car appears on the lane where its path ends,
+// an entering one stands at its stop while parkrl drives it in).
 class ExportTraffic : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(ExportTraffic, SumoReplaysTheRecordedTracks) {
   ensure_sumo_home();
-  // The first seed whose traffic drives 300 poses or more in all.
-  const ScenarioGenerator gen(load_scenario_spec(test::source_path("scenarios/" + GetParam() + ".yaml")));
+  // The first seed whose traffic drives 300 poses or more in all (and, with
+  // manoeuvres, has a car that leaves and one that enters).
+  const auto generator = make_generator(load_scenario_spec(test::source_path("scenarios/" + GetParam() + ".yaml")));
+  const ScenarioGenerator& gen = *generator;
   auto poses_of = [](const Scenario& s) {
     size_t n = 0;
     for (const TrafficVehicle& v : s.traffic.vehicles) n += v.poses.size();
     return n;
   };
+  const bool manoeuvres = gen.spec().traffic.parking_manoeuvres;
+  auto has = [](const Scenario& s, TrafficManoeuvre m) {
+    return std::any_of(s.traffic.vehicles.begin(), s.traffic.vehicles.end(),
+                       [&](const TrafficVehicle& v) { return v.manoeuvre == m; });
+  };
+  auto wanted = [&](const Scenario& s) {
+    return poses_of(s) >= 300 && (!manoeuvres || (has(s, TrafficManoeuvre::kLeave) && has(s, TrafficManoeuvre::kEnter)));
+  };
   Scenario sc = gen.generate(1);
-  for (uint64_t seed = 2; seed < 20 && poses_of(sc) < 300; ++seed) sc = gen.generate(seed);
-  ASSERT_GE(poses_of(sc), 300u);
+  for (uint64_t seed = 2; seed < 40 && !wanted(sc); ++seed) sc = gen.generate(seed);
+  ASSERT_TRUE(wanted(sc));
   const fs::path dir = test::temp_dir("export_traffic_" + GetParam());
   const SumoFiles files = export_scenario_to_sumo(sc, dir.string(), "lot");
   const std::string cmd = "cd " + dir.string() + " && sumo -c " + files.config +
@@ -94,6 +108,12 @@ TEST_P(ExportTraffic, SumoReplaysTheRecordedTracks) {
       const auto box = traffic_box_at(v, period_s, t_s);
       const std::vector<std::string> ids = libsumo::Vehicle::getIDList();
       const bool in_sumo = std::find(ids.begin(), ids.end(), v.id) != ids.end();
+      const double eps_s = 1e-6;
+      if (v.manoeuvre == TrafficManoeuvre::kLeave && t_s < v.depart_s - eps_s) {
+        ASSERT_FALSE(in_sumo) << v.id << " at " << t_s << " s";  // parked or on its path: parkrl's
+        continue;
+      }
+      if (v.manoeuvre == TrafficManoeuvre::kEnter && t_s > v.manoeuvre_start_s + eps_s) continue;
       ASSERT_EQ(box.has_value(), in_sumo) << v.id << " at " << t_s << " s";
       if (!box) continue;
       const libsumo::TraCIPosition p = libsumo::Vehicle::getPosition(v.id);
@@ -108,7 +128,8 @@ TEST_P(ExportTraffic, SumoReplaysTheRecordedTracks) {
   fs::remove_all(dir);
 }
 
-INSTANTIATE_TEST_SUITE_P(Tiers, ExportTraffic, ::testing::Values("bay_traffic", "parallel_traffic", "bay_sumo_traffic"));
+INSTANTIATE_TEST_SUITE_P(Tiers, ExportTraffic,
+                         ::testing::Values("bay_traffic", "parallel_traffic", "bay_sumo_traffic", "bay_manoeuvres"));
 
 }  // namespace
 }  // namespace parkrl

@@ -80,6 +80,26 @@ TEST(WorldTraffic, AReactiveVehicleHoldsBehindTheStandingCarAndItsFollowerBehind
   EXPECT_NEAR(now[1].box.centre_m.x() + 2.25, now[0].box.centre_m.x() - 2.25 - 1.0, 0.11);
 }
 
+TEST(WorldTraffic, AReactiveVehicleThatReversesHoldsForTheCarBehindIt) {
+  const VehicleParams car = vehicle_preset("passenger", "test");
+  // Heading +x but backing towards the car at 1 m/s, as a car pulls out of
+  // a space backwards: its rear (centre - 2.25 m) stops 1 m short of the
+  // car's front (2.3 m).
+  TrafficVehicle reversing = driving(12.0, -1.0, 0.0, 10.0);
+  Scenario sc = scene_with({reversing});
+  sc.traffic.holds_for_car = true;
+  World world(sc, car);
+  world.reset({0.0, 0.0, 0.0});
+  for (int i = 0; i < 500; ++i) {
+    world.step(stand());
+    ASSERT_FALSE(world.events().collision) << "at " << world.time_s() << " s";
+  }
+  const TrafficNow& now = world.traffic()[0];
+  ASSERT_TRUE(now.present);
+  EXPECT_NEAR(now.box.centre_m.x() - 2.25, 2.3 + 1.0, 0.03);
+  EXPECT_EQ(now.velocity_m_s, Vec2::Zero());
+}
+
 TEST(WorldTraffic, AVehicleIsNotThereBeforeItsStartOrAfterItsTrack) {
   const VehicleParams car = vehicle_preset("passenger", "test");
   // Standing where it overlaps the car's front by 0.55 m, but only from 1 s to 1.5 s.

@@ -21,6 +21,13 @@ namespace parkrl {
 std::vector<TrafficDeparture> draw_traffic_departures(const Scenario& scenario, const TrafficSpec& spec,
                                                       const ParkedCarSpec& cars, Rng& rng);
 
+// A lane's arc length along its drawn shape as SUMO's lane position.
+double to_sumo_pos_m(const ScenarioLane& lane, double s_m);
+
+// Whether a vehicle length_m long that enters `lane` at its start is at
+// least clearance_m from the car's start and its target's centre.
+bool enters_clear_of_car(const Scenario& sc, const ScenarioLane& lane, double length_m, double clearance_m);
+
 // The lane the car starts in: the nearest whose direction is within 90
 // degrees of the car's heading, when the car stands within it; else nullptr.
 const ScenarioLane* start_lane(const Scenario& scenario);

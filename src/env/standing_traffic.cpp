@@ -1,0 +1,23 @@
+#include "env/standing_traffic.h"
+
+#include <algorithm>
+
+namespace parkrl {
+
+Scenario with_standing_traffic(const Scenario& scenario, const std::vector<TrafficNow>& traffic) {
+  constexpr double kStandingM_S = 0.05;
+  Scenario out = scenario;
+  out.traffic = {};  // the route planner reads the statics alone
+  for (size_t i = 0; i < traffic.size(); ++i) {
+    if (!traffic[i].present || traffic[i].velocity_m_s.norm() >= kStandingM_S) continue;
+    const Vec2 c = traffic[i].box.centre_m;
+    if (std::none_of(scenario.slots.begin(), scenario.slots.end(),
+                     [&](const ScenarioSlot& s) { return s.box.contains(c); })) {
+      continue;
+    }
+    out.statics.push_back({"standing:" + scenario.traffic.vehicles[i].id, StaticKind::kParkedCar, traffic[i].box});
+  }
+  return out;
+}
+
+}  // namespace parkrl
