@@ -12,7 +12,7 @@ namespace parkrl {
 // collision-free Reeds-Shepp curve, plain or into a funnel) with the
 // passenger preset at the other car's size, from each lane pose in turn.
 // No search: on the bay lots it found no path that the shots had not
-// (docs/traffic.md, "Parking manoeuvres") and cost a third of the
+// (docs/traffic.md, "Parking manoeuvres") and took a quarter of the
 // generation's time.
 ManoeuvrePath planner_manoeuvre_path();
 
