@@ -187,14 +187,8 @@ void ParkingEnv::start_episode(const Scenario& scenario, uint64_t scenario_seed,
   scanner_->reseed(scenario_seed ^ 0x5ca9'5eedULL);
   scan();
   if (guide_) {
-    // The guide's route planner keeps its scenario: a static lot's own, or
-    // with traffic the one with the cars standing in a space as parked cars.
-    const Scenario* planned_on = &world_->scenario();
-    if (!planned_on->traffic.empty()) {
-      guide_scenario_ = with_standing_traffic(*planned_on, world_->traffic());
-      planned_on = &guide_scenario_;
-    }
-    guide_->begin(*planned_on, world_->state(), config_.control_period_s);
+    guide_->begin(scenario_to_plan_on(world_->scenario(), world_->traffic(), &guide_scenario_), world_->state(),
+                  config_.control_period_s);
   }
   scenario_seed_ = scenario_seed;
   std::fill(action_.begin(), action_.end(), 0.0);

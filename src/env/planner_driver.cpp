@@ -66,8 +66,7 @@ bool PlannerDriver::plan(const ParkingEnv& env) {
   }
   route_ = std::make_unique<RoutePlanner>(env.vehicle(), config_);  // this env's car
   yields_ = 0;
-  planned_on_ = with_standing_traffic(env.world().scenario(), env.world().traffic());
-  route_->begin(planned_on_);
+  route_->begin(scenario_to_plan_on(env.world().scenario(), env.world().traffic(), &planned_on_));
   return route_->plan(env.world().state().pose);
 }
 

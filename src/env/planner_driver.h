@@ -60,7 +60,7 @@ class PlannerDriver : public Controller {
 
   PlannerDriverConfig config_;
   std::unique_ptr<RoutePlanner> route_;  // made at each plan, for the env's vehicle
-  // What the route planner plans on (env/standing_traffic.h).
+  // What the route planner plans on where the lot has traffic (env/standing_traffic.h).
   Scenario planned_on_;
   int yields_ = 0;  // decisions of this episode at which the car waited for moving traffic
 };

@@ -37,16 +37,15 @@ PlannerConfig shot_planner(const ShotAssistConfig& config, const ParkingEnv& env
 }  // namespace
 
 const Scenario& ShotAssist::shot_scenario(const ParkingEnv& env) {
-  const Scenario& scenario = env.world().scenario();
-  const bool edge = draws_map_slot_edge(env.config(), scenario.target);
-  if (!edge && scenario.traffic.empty()) return scenario;
   // Traffic that stands in a space is a parked car to the shot, as to the
   // planner controller (env/standing_traffic.h).
-  with_edge_ = with_standing_traffic(scenario, env.world().traffic());
+  const Scenario& scenario = scenario_to_plan_on(env.world().scenario(), env.world().traffic(), &with_edge_);
+  if (!draws_map_slot_edge(env.config(), scenario.target)) return scenario;
   // The rays and the mask see the slot's edge drawn from the map as a curb:
   // the shot is checked against one there too, or the mask holds a shot
   // that crosses it.
-  if (edge) with_edge_.statics.push_back(map_slot_edge_curb(scenario.target));
+  if (&scenario != &with_edge_) with_edge_ = scenario;
+  with_edge_.statics.push_back(map_slot_edge_curb(scenario.target));
   return with_edge_;
 }
 

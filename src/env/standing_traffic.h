@@ -14,8 +14,19 @@
 
 namespace parkrl {
 
+// Whether a present vehicle stands: slower than 0.05 m/s (a held one has
+// velocity 0). The speed planning passes such a one as a parked car too
+// (env/traffic_wait.h).
+bool stands(const TrafficNow& vehicle);
+
 // `scenario` with the vehicles of `traffic` (the world's, now) that stand
 // in a space as parked cars, and no moving traffic.
 Scenario with_standing_traffic(const Scenario& scenario, const std::vector<TrafficNow>& traffic);
+
+// What to plan on: `scenario` itself on a lot without traffic (no copy),
+// else with_standing_traffic() written into *storage, which the caller
+// keeps while the route planner holds the reference.
+const Scenario& scenario_to_plan_on(const Scenario& scenario, const std::vector<TrafficNow>& traffic,
+                                    Scenario* storage);
 
 }  // namespace parkrl

@@ -3,14 +3,15 @@
 #include <algorithm>
 #include <vector>
 
+#include "env/standing_traffic.h"
 #include "plan/rear_axle.h"
 
 namespace parkrl {
 
 MovingObstacle yield_obstacle(const TrafficNow& vehicle, const TrafficYieldConfig& config) {
-  constexpr double kStandingM_S = 0.05, kStandingClearanceM = 0.05;
+  constexpr double kStandingClearanceM = 0.05;
   OrientedBox box = vehicle.box;
-  if (vehicle.velocity_m_s.norm() < kStandingM_S) {
+  if (stands(vehicle)) {
     const double shrink_m = 2.0 * std::max(0.0, config.clearance_m - kStandingClearanceM);
     box.length_m = std::max(0.01, box.length_m - shrink_m);
     box.width_m = std::max(0.01, box.width_m - shrink_m);

@@ -12,6 +12,7 @@
 #include "sumo/readers.h"
 
 #include "parking_manoeuvres.h"
+#include "range_draw.h"
 #include "traffic_departures.h"
 
 namespace parkrl {
@@ -32,8 +33,6 @@ std::string format_m(double m) {
 
 // Parallel slots lie within about 25 degrees of their lane (cos 25 deg = 0.906).
 constexpr double kParallelSlotCos = 0.9;
-
-double draw(const Range& r, Rng& rng) { return r.lo == r.hi ? r.lo : rng.uniform(r.lo, r.hi); }
 
 struct LaneHit {
   const ScenarioLane* lane = nullptr;
@@ -290,7 +289,7 @@ void place_parked_cars(Scenario& sc, const std::vector<SlotOccupancy>& occupancy
     car.heading_rad = slot.heading_rad + (hj > 0.0 ? deg_to_rad(rng.uniform(-hj, hj)) : 0.0);
     if (rng.bernoulli(pc.flip_probability)) car.heading_rad += kPi;
     car.heading_rad = wrap_angle_rad(car.heading_rad);
-    sc.statics.push_back({"car:" + sc.slots[i].id, StaticKind::kParkedCar, car});
+    sc.statics.push_back({parked_car_id(sc.slots[i].id), StaticKind::kParkedCar, car});
   }
 }
 

@@ -5,6 +5,7 @@
 #include <optional>
 #include <utility>
 
+#include "range_draw.h"
 #include "traffic_departures.h"
 
 namespace parkrl {
@@ -29,8 +30,6 @@ constexpr double kStopToleranceM = 0.05;
 constexpr int kMaxTries = 6;
 // A lane within this of a space's centre may be the one its car uses.
 constexpr double kLaneReachM = 8.0;
-
-double draw(const Range& r, Rng& rng) { return r.lo == r.hi ? r.lo : rng.uniform(r.lo, r.hi); }
 
 // The arc length travelled after `t_s` of a run `length_m` long that starts
 // and ends standing: accelerate, cruise, brake (a triangle when short).
@@ -151,12 +150,6 @@ TrafficVehicle* find_vehicle(ScenarioTraffic* traffic, size_t departure) {
   return nullptr;
 }
 
-}  // namespace
-
-std::string parked_car_id(const std::string& slot_id) { return "car:" + slot_id; }
-
-namespace {
-
 struct Placed {
   PlannedManoeuvre manoeuvre;
   TrafficDeparture departure;
@@ -269,11 +262,12 @@ std::vector<PlannedManoeuvre> draw_parking_manoeuvres(const Scenario& sc, const 
   const ScenarioLane* own = start_lane(sc);
   const double car_front_s_m =
       own ? polyline_project(own->shape_m, sc.start.position()).s_m + 0.5 * sc.vehicle.length_m : 0.0;
-  // The lanes a car in `slot` may join or leave: those within kLaneReachM
-  // of it, its own first. Joining: in the car's own lane only ahead of the
-  // car, driving away (SUMO's cars do not see the car). Leaving: not the
-  // car's own lane (it would come from behind the car), and one that
-  // starts away from the car (for the longest car drawn).
+  // The lanes a car in `slot` may use: those within kLaneReachM of it, the
+  // slot's own first. A leaving car joins one (`joining`): in the car's own
+  // lane only ahead of the car, driving away (SUMO's cars do not see the
+  // car). An entering car comes along one: not the car's own lane (it
+  // would come from behind the car), and one that starts away from the car
+  // (for the longest car drawn).
   auto lanes_for = [&](const ScenarioSlot& slot, bool joining) {
     std::vector<LaneChoice> out;
     const ScenarioLane* mine = lane_of(sc, slot);

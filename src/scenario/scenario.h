@@ -31,6 +31,9 @@ struct ScenarioSlot {
   bool occupied = false;
 };
 
+// The id of the static parked car that stands in the slot `slot_id`.
+inline std::string parked_car_id(const std::string& slot_id) { return "car:" + slot_id; }
+
 struct ScenarioTarget {
   int slot = -1;                         // index into Scenario::slots
   OrientedBox box;                       // the slot

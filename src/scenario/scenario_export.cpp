@@ -57,7 +57,7 @@ SumoFiles export_scenario_to_sumo(const Scenario& sc, const std::string& dir, co
       continue;
     }
     for (size_t i = 0; i < sc.slots.size(); ++i) {
-      if (s.id == "car:" + sc.slots[i].id) cars[i] = &s;
+      if (s.id == parked_car_id(sc.slots[i].id)) cars[i] = &s;
     }
   }
   for (size_t i = 0; i < sc.slots.size(); ++i) {

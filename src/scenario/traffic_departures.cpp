@@ -2,13 +2,9 @@
 
 #include <cmath>
 
+#include "range_draw.h"
+
 namespace parkrl {
-
-namespace {
-
-double draw(const Range& r, Rng& rng) { return r.lo == r.hi ? r.lo : rng.uniform(r.lo, r.hi); }
-
-}  // namespace
 
 // SUMO's lane positions run over its lane length, which may differ from the
 // drawn shape's (LaneSpec::geometry_factor).

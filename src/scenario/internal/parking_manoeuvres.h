@@ -54,7 +54,4 @@ void join_parking_manoeuvres(const std::vector<PlannedManoeuvre>& manoeuvres, co
 // leaving vehicles pull out of: they are traffic now.
 void remove_leaving_cars(Scenario& sc);
 
-// The static id of the parked car in slot `slot_id`.
-std::string parked_car_id(const std::string& slot_id);
-
 }  // namespace parkrl
