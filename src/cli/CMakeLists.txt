@@ -1,7 +1,9 @@
 add_library(parkrl_cli_lib
   app.cpp
   flag_checks.cpp
+  key_value_flag.cpp
   tracker_flag.cpp
+  traffic_flag.cpp
   atomic_dir.cpp
   generate_cmd.cpp
   bench_cmd.cpp

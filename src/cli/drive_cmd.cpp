@@ -19,6 +19,7 @@
 #include "cli/flag_checks.h"
 #include "cli/episode_caption.h"
 #include "cli/tracker_flag.h"
+#include "cli/traffic_flag.h"
 #include "core/error.h"
 #include "plan/checked_generator.h"
 #include "env/held_out_seeds.h"
@@ -49,6 +50,7 @@ struct DriveConfig {
   int replan_every = 1;  // replan: decisions between fresh plans
   std::string tracker;   // planner: its tracker's settings (cli/tracker_flag.h)
   bool no_traffic_yield = false;  // planner: drive on blind to moving traffic
+  std::string traffic;   // planner: its settings against moving traffic (cli/traffic_flag.h)
   std::string sensor;    // a sensor preset overriding the scenario's; empty: the scenario's
   bool action_mask = false;    // the rays' action mask over every controller's command (env.action_mask)
   bool mask_redirect = false;  // ... and its redirect of blocked arcs
@@ -112,6 +114,8 @@ void write_drive_metrics(const StagedDir& out, const DriveConfig& cfg, const std
     nlohmann::ordered_json stats{{"format", "parkrl.planner_stats.v1"},
                                  {"planning_time_ms_per_episode", 1e3 * planning_s / cfg.episodes}};
     if (!cfg.tracker.empty()) stats["tracker"] = cfg.tracker;  // the settings that differ from the defaults
+    if (!cfg.traffic.empty()) stats["traffic"] = cfg.traffic;
+    if (cfg.no_traffic_yield) stats["traffic_yield"] = false;
     write_text(out.path() / "planner.json", stats.dump() + "\n");
   }
 }
@@ -138,6 +142,10 @@ void check_drive_flags(const DriveConfig& cfg) {
     if (cfg.controller != "planner") throw InputError("--tracker: only --controller planner drives the path tracker it sets");
     parse_tracker_flag(cfg.tracker, TrackerConfig{});
   }
+  if (!cfg.traffic.empty()) {
+    if (cfg.controller != "planner") throw InputError("--traffic: only --controller planner has the settings it sets");
+    parse_traffic_flag(cfg.traffic, PlannerDriverConfig{});
+  }
   if (cfg.no_traffic_yield && cfg.controller != "planner") {
     throw InputError("--no-traffic-yield: only --controller planner waits for moving traffic");
   }
@@ -148,6 +156,7 @@ int run_drive(const DriveConfig& cfg) {
   options.replan_every = cfg.replan_every;
   options.seed = cfg.seed;
   options.planner.tracker = parse_tracker_flag(cfg.tracker, options.planner.tracker);
+  options.planner = parse_traffic_flag(cfg.traffic, options.planner);
   options.planner.yield_to_traffic = !cfg.no_traffic_yield;
   const std::unique_ptr<Controller> controller = make_builtin_controller(cfg.controller, options);
   const EnvConfig env_cfg = drive_env_config(cfg, *controller);
@@ -215,6 +224,8 @@ CommandRun add_drive_command(CLI::App& app) {
   app.add_option("--tracker", cfg->tracker, "planner: its path tracker's settings, KEY=VALUE,... (" + tracker_flag_keys() + ")");
   app.add_flag("--no-traffic-yield", cfg->no_traffic_yield,
                "planner: no speed planning against moving traffic (it drives its route blind to it)");
+  app.add_option("--traffic", cfg->traffic,
+                 "planner: its settings against moving traffic, KEY=VALUE,... (" + traffic_flag_keys() + "; 0/1 switch a part)");
   app.add_option("--sensor", cfg->sensor, "a sensor preset in place of the scenario's (for example lidar120_low)");
   app.add_flag("--action-mask", cfg->action_mask,
                "the rays' action mask over the controller's command: its speed capped to the arc's sensed free travel");

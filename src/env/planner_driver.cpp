@@ -1,5 +1,6 @@
 #include "env/planner_driver.h"
 
+#include <cmath>
 #include <cstdio>
 #include <limits>
 
@@ -66,8 +67,31 @@ bool PlannerDriver::plan(const ParkingEnv& env) {
   }
   route_ = std::make_unique<RoutePlanner>(env.vehicle(), config_);  // this env's car
   yields_ = 0;
-  route_->begin(scenario_to_plan_on(env.world().scenario(), env.world().traffic(), &planned_on_));
+  escapes_ = 0;
+  waiting_ = 0;
+  blocked_replans_ = 0;
+  const Scenario& on = scenario_to_plan_on(env.world().scenario(), env.world().traffic(), &planned_on_);
+  statics_.reset();
+  if (&on == &planned_on_) set_statics(on, env.vehicle());  // a lot with traffic
+  route_->begin(on);
   return route_->plan(env.world().state().pose);
+}
+
+void PlannerDriver::set_statics(const Scenario& planned_on, const VehicleParams& vehicle) {
+  statics_ = std::make_unique<FootprintChecker>(planned_on, vehicle.length_m, vehicle.width_m,
+                                                config_.traffic_escape.statics_margin_m);
+}
+
+void PlannerDriver::replan_around_standing(const ParkingEnv& env) {
+  ++blocked_replans_;
+  waiting_ = 0;
+  // The route planner keeps the scenario it plans on by reference: the
+  // old one stays until the new one has a route.
+  auto around = std::make_unique<Scenario>(
+      with_standing_traffic(env.world().scenario(), env.world().traffic(), StandingIn::kAnywhere));
+  if (!route_->replan_on(*around, env.world().state().pose)) return;
+  set_statics(*around, env.vehicle());
+  planned_around_ = std::move(around);
 }
 
 const PlanResult& PlannerDriver::last_plan() const {
@@ -82,18 +106,39 @@ void PlannerDriver::act(const ParkingEnv& env, const float* /*observation*/, flo
   if (cmd.speed_m_s != 0.0 && must_wait(env, cmd)) {
     cmd.speed_m_s = 0.0;  // brake, the steering kept
     ++yields_;
+    ++waiting_;
+  } else {
+    waiting_ = 0;
+  }
+  if (route_ && waiting_ * env.config().control_period_s >= config_.blocked_replan_after_s &&
+      blocked_replans_ < config_.max_blocked_replans && std::abs(s.speed_m_s) < config_.tracker.replan_below_m_s) {
+    replan_around_standing(env);
   }
   command_to_full_action(env.config(), env.vehicle(), cmd.steer_rad, cmd.speed_m_s, action);
 }
 
-bool PlannerDriver::must_wait(const ParkingEnv& env, const TrackerCommand& cmd) const {
-  return config_.yield_to_traffic && route_ &&
-         must_wait_for_traffic(env, route_->tracker(), cmd.speed_m_s, config_.traffic_yield);
+bool PlannerDriver::must_wait(const ParkingEnv& env, const TrackerCommand& cmd) {
+  if (!config_.yield_to_traffic || !route_) return false;
+  const YieldAdvice advice = traffic_advice(env, route_->tracker(), cmd.speed_m_s, config_.traffic_yield);
+  if (advice != YieldAdvice::kEvade || !config_.escape_traffic || !statics_) return advice == YieldAdvice::kWait;
+  const std::optional<std::vector<GearPose>> escape =
+      escape_path(env.world().state().pose, env.world().state().speed_m_s, env.world().state().steer_rad, env.vehicle(),
+                  *statics_, traffic_obstacles(env, config_.traffic_yield),
+                  config_.traffic_yield, config_.traffic_escape);
+  if (!escape) return false;  // no way out: driving on is as good as standing
+  route_->detour(*escape);
+  ++escapes_;
+  return true;  // stand this decision; the detour's command from the next
 }
 
 std::string PlannerDriver::planning_note() const {
   std::string note = describe_plan(last_plan(), planning_time_s(), replans());
   if (yields_ > 0) note += ", waited " + std::to_string(yields_) + " decisions for traffic";
+  if (escapes_ > 0) note += ", " + std::to_string(escapes_) + (escapes_ == 1 ? " escape" : " escapes") + " from traffic";
+  if (blocked_replans_ > 0) {
+    note += ", " + std::to_string(blocked_replans_) + (blocked_replans_ == 1 ? " replan" : " replans") +
+            " around standing traffic";
+  }
   return note;
 }
 

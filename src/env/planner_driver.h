@@ -14,6 +14,8 @@
 #include "env/controller.h"
 #include "env/parking_env.h"
 #include "plan/route_planner.h"
+#include "plan/footprint_checker.h"
+#include "plan/traffic_escape.h"
 #include "plan/traffic_yield.h"
 
 namespace parkrl {
@@ -23,6 +25,15 @@ namespace parkrl {
 struct PlannerDriverConfig : RoutePlannerConfig {
   bool yield_to_traffic = true;
   TrafficYieldConfig traffic_yield;
+  // Where waiting would not help, a short drive out of the way, then a
+  // route planned again (plan/traffic_escape.h); off: drive on.
+  bool escape_traffic = true;
+  TrafficEscapeConfig traffic_escape;
+  // After waiting this long in a row, a route planned again with every
+  // vehicle that stands as an obstacle (one held for the car, or queued,
+  // may stand in its way for good), at most `max_blocked_replans` times.
+  double blocked_replan_after_s = 3.0;
+  int max_blocked_replans = 3;
 };
 // The planner row's: `parkrl plan`'s search bounded by its expansion count
 // alone (no wall clock, so that a seed drives the same episodes at any load
@@ -55,14 +66,23 @@ class PlannerDriver : public Controller {
   bool has_path() const { return route_ && route_->has_route(); }
 
  private:
-  // Whether driving on would meet moving traffic now (config_.traffic_yield).
-  bool must_wait(const ParkingEnv& env, const TrackerCommand& command) const;
+  // Whether the car should stand for moving traffic now (config_.traffic_yield);
+  // may put the route planner on a detour out of the way instead.
+  bool must_wait(const ParkingEnv& env, const TrackerCommand& command);
+  // The route again, around every standing vehicle (blocked_replan_after_s).
+  void replan_around_standing(const ParkingEnv& env);
+  void set_statics(const Scenario& planned_on, const VehicleParams& vehicle);
 
   PlannerDriverConfig config_;
   std::unique_ptr<RoutePlanner> route_;  // made at each plan, for the env's vehicle
   // What the route planner plans on where the lot has traffic (env/standing_traffic.h).
   Scenario planned_on_;
+  std::unique_ptr<Scenario> planned_around_;  // ... and the last replan's around standing vehicles
+  std::unique_ptr<FootprintChecker> statics_;  // of what is planned on, for the escapes; on a lot with traffic
   int yields_ = 0;  // decisions of this episode at which the car waited for moving traffic
+  int escapes_ = 0;  // detours out of moving traffic's way this episode
+  int waiting_ = 0;  // decisions in a row at which the car waited
+  int blocked_replans_ = 0;
 };
 
 }  // namespace parkrl

@@ -9,16 +9,15 @@ bool stands(const TrafficNow& vehicle) {
   return vehicle.velocity_m_s.norm() < kStandingM_S;
 }
 
-Scenario with_standing_traffic(const Scenario& scenario, const std::vector<TrafficNow>& traffic) {
+Scenario with_standing_traffic(const Scenario& scenario, const std::vector<TrafficNow>& traffic, StandingIn where) {
   Scenario out = scenario;
   out.traffic = {};  // the route planner reads the statics alone
   for (size_t i = 0; i < traffic.size(); ++i) {
     if (!traffic[i].present || !stands(traffic[i])) continue;
     const Vec2 c = traffic[i].box.centre_m;
-    if (std::none_of(scenario.slots.begin(), scenario.slots.end(),
-                     [&](const ScenarioSlot& s) { return s.box.contains(c); })) {
-      continue;
-    }
+    const bool in_a_space = std::any_of(scenario.slots.begin(), scenario.slots.end(),
+                                        [&](const ScenarioSlot& s) { return s.box.contains(c); });
+    if (where == StandingIn::kSpaces && !in_a_space) continue;
     out.statics.push_back({"standing:" + scenario.traffic.vehicles[i].id, StaticKind::kParkedCar, traffic[i].box});
   }
   return out;

@@ -19,9 +19,15 @@ namespace parkrl {
 // (env/traffic_wait.h).
 bool stands(const TrafficNow& vehicle);
 
+// Which standing vehicles become parked cars: those in a space (what a
+// route is planned on at a reset), or every one (a replan around a vehicle
+// that has stood in the car's way for a while: PlannerDriver).
+enum class StandingIn { kSpaces, kAnywhere };
+
 // `scenario` with the vehicles of `traffic` (the world's, now) that stand
-// in a space as parked cars, and no moving traffic.
-Scenario with_standing_traffic(const Scenario& scenario, const std::vector<TrafficNow>& traffic);
+// (in a space, or anywhere) as parked cars, and no moving traffic.
+Scenario with_standing_traffic(const Scenario& scenario, const std::vector<TrafficNow>& traffic,
+                               StandingIn where = StandingIn::kSpaces);
 
 // What to plan on: `scenario` itself on a lot without traffic (no copy),
 // else with_standing_traffic() written into *storage, which the caller

@@ -9,6 +9,8 @@
 #include "plan/path_tracker.h"
 #include "plan/traffic_yield.h"
 
+#include <vector>
+
 namespace parkrl {
 
 // A present vehicle as the speed planning sees it. One that stands (a car
@@ -18,7 +20,15 @@ namespace parkrl {
 // slot would hold the car at the slot's mouth until it left.
 MovingObstacle yield_obstacle(const TrafficNow& vehicle, const TrafficYieldConfig& config);
 
-// False on a lot without traffic. `speed_m_s`: the command's (signed).
+// The present vehicles as the speed planning sees them (yield_obstacle).
+std::vector<MovingObstacle> traffic_obstacles(const ParkingEnv& env, const TrafficYieldConfig& config);
+
+// The speed planning's advice for the car driving on along `route` now:
+// kDriveOn on a lot without traffic. `speed_m_s`: the command's (signed).
+YieldAdvice traffic_advice(const ParkingEnv& env, const PathTracker& route, double speed_m_s,
+                           const TrafficYieldConfig& config);
+
+// traffic_advice() == kWait.
 bool must_wait_for_traffic(const ParkingEnv& env, const PathTracker& route, double speed_m_s,
                            const TrafficYieldConfig& config);
 

@@ -8,6 +8,7 @@ add_library(parkrl_plan
   fallback_planner.cpp
   parallel_gap.cpp
   route_planner.cpp
+  traffic_escape.cpp
   traffic_yield.cpp
   path_tracker.cpp
   checked_generator.cpp

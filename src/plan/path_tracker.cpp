@@ -173,11 +173,8 @@ bool PathTracker::tight_ahead(const Segment& seg) const {
   return false;
 }
 
-Pose2 PathTracker::rear_ahead(double ahead_m) const {
-  if (segments_.empty()) return {};
-  if (finished()) return segments_.back().rear.back();
-  const Segment& seg = segments_[static_cast<size_t>(current_)];
-  const double s = std::clamp(driven_m_ + ahead_m, 0.0, seg.s_m.back());
+Pose2 PathTracker::rear_at(const Segment& seg, double s_m) {
+  const double s = std::clamp(s_m, 0.0, seg.s_m.back());
   const size_t j = static_cast<size_t>(std::lower_bound(seg.s_m.begin(), seg.s_m.end(), s) - seg.s_m.begin());
   if (j == 0) return seg.rear.front();
   if (j >= seg.rear.size()) return seg.rear.back();
@@ -188,6 +185,32 @@ Pose2 PathTracker::rear_ahead(double ahead_m) const {
   const Pose2& b = seg.rear[j];
   return {a.x_m + f * (b.x_m - a.x_m), a.y_m + f * (b.y_m - a.y_m),
           wrap_angle_rad(a.heading_rad + f * wrap_angle_rad(b.heading_rad - a.heading_rad))};
+}
+
+Pose2 PathTracker::rear_ahead(double ahead_m) const {
+  if (segments_.empty()) return {};
+  if (finished()) return segments_.back().rear.back();
+  return rear_at(segments_[static_cast<size_t>(current_)], driven_m_ + ahead_m);
+}
+
+Pose2 PathTracker::rear_beyond(double ahead_m) const {
+  if (segments_.empty()) return {};
+  if (finished()) return segments_.back().rear.back();
+  double s = driven_m_ + ahead_m;
+  size_t i = static_cast<size_t>(current_);
+  while (i + 1 < segments_.size() && s > segments_[i].s_m.back()) {
+    s -= segments_[i].s_m.back();
+    ++i;
+  }
+  return rear_at(segments_[i], s);
+}
+
+std::vector<double> PathTracker::segment_lengths_ahead_m() const {
+  std::vector<double> lengths;
+  if (finished()) return lengths;
+  lengths.push_back(preview().remaining_m);
+  for (size_t i = static_cast<size_t>(current_) + 1; i < segments_.size(); ++i) lengths.push_back(segments_[i].s_m.back());
+  return lengths;
 }
 
 }  // namespace parkrl

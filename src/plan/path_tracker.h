@@ -87,6 +87,12 @@ class PathTracker {
   // segment, clamped to the segment's end (ground frame). After the last
   // segment: the path's final pose.
   Pose2 rear_ahead(double ahead_m) const;
+  // The same, but past a cusp into the segments after it (clamped to the
+  // path's end): where the car will be, for the speed planning.
+  Pose2 rear_beyond(double ahead_m) const;
+  // The lengths still to drive, segment by segment: the current one's rest
+  // first, then each later one's. Empty when finished.
+  std::vector<double> segment_lengths_ahead_m() const;
 
  private:
   struct Segment {
@@ -97,6 +103,8 @@ class PathTracker {
     int gear = 1;
   };
   Pose2 rear_of(const Pose2& centre) const;
+  // The pose at driven distance s_m along segment `seg` (clamped to it).
+  static Pose2 rear_at(const Segment& seg, double s_m);
   // A slot-margin pose within tight_lookahead_m beyond the progress.
   bool tight_ahead(const Segment& seg) const;
   // command()'s stages: the progress along the segment (the nearest path

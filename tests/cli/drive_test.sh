@@ -64,6 +64,14 @@ if ! grep -q '^drive: [0-9]* collisions, [0-9]* of them with moving traffic$' <<
 fi
 expect_error traffic_yield_scripted "parkrl: error: --no-traffic-yield: only --controller planner waits for moving traffic" \
   drive --no-traffic-yield
+# --traffic sets the planner's parts against moving traffic, and planner.json says which.
+"$parkrl" drive --controller planner --scenario scenarios/bay_traffic.yaml --episodes 1 --traffic escape=0 \
+  --out "$tmp/no_escape" >/dev/null
+if ! grep -q '"traffic":"escape=0"' "$tmp/no_escape/planner.json"; then echo "FAIL traffic flag: $(cat "$tmp/no_escape/planner.json")"; fail=1; fi
+expect_error traffic_scripted "parkrl: error: --traffic: only --controller planner has the settings it sets" \
+  drive --traffic escape=0
+expect_error traffic_switch "parkrl: error: --traffic: escape must be a whole number in [0, 1], found '2'" \
+  drive --controller planner --traffic escape=2
 expect_error mask_margin_alone "parkrl: error: --mask-slot-margin: sets a margin of the action mask; add --action-mask or --mask-redirect" \
   drive --mask-slot-margin 0.03
 expect_error mask_margin_bound "parkrl: error: --mask-margin: must be in [0, 1] m, found 2" drive --action-mask --mask-margin 2

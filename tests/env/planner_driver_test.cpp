@@ -13,6 +13,7 @@
 #include "plan/fallback_planner.h"
 #include "support/plan_scenes.h"
 #include "env/demonstrations.h"
+#include "env/held_out_seeds.h"
 #include "env/shot_assist.h"
 #include "env/standing_traffic.h"
 #include "env/traffic_wait.h"
@@ -90,6 +91,38 @@ TEST(PlannerDriver, PlansAroundTrafficThatStandsInASpace) {
   EXPECT_EQ(planned.statics[0].kind, StaticKind::kParkedCar);
   EXPECT_EQ(planned.statics[0].box.centre_m, Vec2(0.1, 5.0));
   EXPECT_TRUE(planned.traffic.empty());
+  // Around a vehicle that has stood in the way: every one that stands.
+  const Scenario around = with_standing_traffic(sc, now, StandingIn::kAnywhere);
+  ASSERT_EQ(around.statics.size(), 2u);
+  EXPECT_EQ(around.statics[1].id, "standing:traffic1");
+}
+
+// A held-out bay_traffic scene (seed 1000, episode 69: `parkrl drive
+// --controller planner --scenario scenarios/bay_traffic.yaml --seed 1000`)
+// in which the car, backing across the far lane, would be met by a vehicle
+// that does not brake whether it drives on or stands: it gets out of the
+// way, plans again and parks; without the escape it is hit.
+TEST(PlannerDriver, GetsOutOfTheWayWhereStandingWouldBeMetAndParks) {
+  for (bool escape : {true, false}) {
+    EnvConfig cfg;
+    cfg.max_steps = 600;
+    auto sampler = std::make_shared<GeneratorSampler>(
+        make_generator(load_scenario_spec(test::source_path("scenarios/bay_traffic.yaml"))));
+    ParkingEnv env(cfg, sampler, 1000);
+    PlannerDriverConfig config = planner_driver_config();
+    config.escape_traffic = escape;
+    PlannerDriver driver(config);
+    std::vector<float> obs(env.spec().observation_size);
+    const uint64_t scenario_seed = eval_scenario_seed(1000, 69);
+    env.reset_to(sampler->sample(scenario_seed), scenario_seed, obs.data());
+    const StepResult r = rollout(env, driver, obs.data());
+    if (escape) {
+      EXPECT_TRUE(r.info.parked) << driver.planning_note();
+      EXPECT_NE(driver.planning_note().find("1 escape"), std::string::npos) << driver.planning_note();
+    } else {
+      EXPECT_TRUE(r.info.collision_moving) << driver.planning_note();
+    }
+  }
 }
 
 // The speed planning keeps 0.5 m to a moving vehicle and 0.05 m to a standing one.

@@ -102,6 +102,27 @@ TEST(PathTracker, PreviewsTheRouteAheadOfTheCar) {
   EXPECT_NEAR(p.remaining_m, 7.0, 0.03);
 }
 
+// Past a cusp, for the speed planning: the lengths still to drive segment
+// by segment, and where the car will be in the segment after the cusp.
+TEST(PathTracker, PreviewsTheRouteBeyondACusp) {
+  // 5 m forwards along x, then 3 m back: one cusp at x = 5 (body centre).
+  std::vector<GearPose> path;
+  for (int i = 0; i <= 100; ++i) path.push_back({{0.05 * i, 0.0, 0.0}, 1});
+  for (int i = 99; i >= 40; --i) path.push_back({{0.05 * i, 0.0, 0.0}, -1});
+  PathTracker tracker(kCar);
+  tracker.set_path(path);
+  tracker.command({1.0, 0.0, 0.0}, 1.0, 0.0, 0.1);
+  const std::vector<double> lengths = tracker.segment_lengths_ahead_m();
+  ASSERT_EQ(lengths.size(), 2u);
+  EXPECT_NEAR(lengths[0], 4.0, 0.03);
+  EXPECT_NEAR(lengths[1], 3.0, 1e-6);
+  const double half_wheelbase_m = 0.5 * kCar.wheelbase_m;
+  EXPECT_NEAR(tracker.rear_ahead(6.0).x_m, 5.0 - half_wheelbase_m, 1e-6) << "clamped at the cusp";
+  EXPECT_NEAR(tracker.rear_beyond(2.0).x_m, 3.0 - half_wheelbase_m, 0.03) << "before the cusp, as rear_ahead";
+  EXPECT_NEAR(tracker.rear_beyond(6.0).x_m, 3.0 - half_wheelbase_m, 0.03) << "2 m back from the cusp";
+  EXPECT_NEAR(tracker.rear_beyond(100.0).x_m, 2.0 - half_wheelbase_m, 1e-6) << "clamped at the goal";
+}
+
 // A car standing 20 cm short of a cusp goes on to the next segment with a
 // standing tolerance of 30 cm, and is driven on to the cusp without one.
 TEST(PathTracker, StandingToleranceEndsASegmentShortOfItsEnd) {

@@ -29,9 +29,36 @@ TEST(TrafficYield, WaitsForAVehicleThatWouldCrossItsWay) {
 }
 
 TEST(TrafficYield, DoesNotWaitWhereWaitingDoesNotHelp) {
-  // From behind in the car's lane: standing still is hit as well.
+  // From behind in the car's lane: standing still is hit as well, so the
+  // advice is to get out of the way.
   const std::vector<MovingObstacle> behind = {vehicle({-10.0, 0.0}, 0.0, {5.0, 0.0})};
   EXPECT_FALSE(must_yield(car_after, 2.0, behind));
+  EXPECT_EQ(advise_yield(car_after, 2.0, behind), YieldAdvice::kEvade);
+  EXPECT_EQ(advise_yield(car_after, 2.0, {vehicle({12.0, 18.0}, -kPi / 2, {0.0, -3.0})}), YieldAdvice::kWait);
+  EXPECT_EQ(advise_yield(car_after, 2.0, {}), YieldAdvice::kDriveOn);
+}
+
+TEST(TrafficYield, LooksFurtherAheadForTheCarStandingThanForItsRoute) {
+  // Head-on down the car's lane from 45 m at 3 m/s: driving on at 2 m/s
+  // meets it after ~8 s, standing after ~13.5 s. Over the route's horizon
+  // alone (10 s) standing would look safe and the car would wait in the lane.
+  const std::vector<MovingObstacle> head_on = {vehicle({45.0, 0.0}, kPi, {-3.0, 0.0})};
+  EXPECT_EQ(advise_yield(car_after, 2.0, head_on), YieldAdvice::kEvade);
+  TrafficYieldConfig short_look;
+  short_look.standing_horizon_s = 10.0;
+  EXPECT_EQ(advise_yield(car_after, 2.0, head_on, short_look), YieldAdvice::kWait);
+}
+
+TEST(TrafficYield, TheRouteIsPredictedWithAPauseAtEachCusp) {
+  // 2 m, a cusp, then 3 m, at 1 m/s with 2 s at the cusp.
+  const std::vector<double> segments = {2.0, 3.0};
+  EXPECT_DOUBLE_EQ(route_distance_m(0.0, 1.0, segments, 2.0), 0.0);
+  EXPECT_DOUBLE_EQ(route_distance_m(1.0, 1.0, segments, 2.0), 1.0);
+  EXPECT_DOUBLE_EQ(route_distance_m(3.0, 1.0, segments, 2.0), 2.0);  // standing at the cusp
+  EXPECT_DOUBLE_EQ(route_distance_m(4.0, 1.0, segments, 2.0), 2.0);
+  EXPECT_DOUBLE_EQ(route_distance_m(5.5, 1.0, segments, 2.0), 3.5);
+  EXPECT_DOUBLE_EQ(route_distance_m(60.0, 1.0, segments, 2.0), 5.0);  // stands at the goal
+  EXPECT_DOUBLE_EQ(route_distance_m(5.0, 1.0, {}, 2.0), 0.0);
 }
 
 TEST(TrafficYield, TheCarsLeastPredictedSpeedCountsForACarThatStands) {
