@@ -2,10 +2,14 @@
 // a car pushed off its route is stopped, then planned for from where it
 // stands, within the replan budget and no further; a replan that finds
 // nothing leaves a stop with the wheels centred; the fallback search
-// finds what the first cannot; a shot replaces the route only when clear.
+// finds what the first cannot; a shot replaces the route only when clear;
+// a detour is driven to its end and the route planned again from there; a
+// replan on another scenario keeps the old route where it finds none.
 #include "plan/route_planner.h"
 
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 #include "support/plan_scenes.h"
 
@@ -106,6 +110,58 @@ TEST(RoutePlanner, AShotReplacesTheRouteOnlyWhenItIsClear) {
   ASSERT_TRUE(route.shoot(near_end));
   EXPECT_LT(route.last_plan().path.length_m, length_m);
   EXPECT_NEAR(route.last_plan().path.poses.front().pose.x_m, near_end.x_m, 1e-9);
+}
+
+TEST(RoutePlanner, ADetourIsDrivenToItsEndThenTheRouteIsPlannedFromThere) {
+  const Scenario sc = test::parallel_street(8.0);
+  RoutePlanner route(kCar, by_expansions(0));  // no off-route replans: the detour's does not count
+  route.begin(sc);
+  ASSERT_TRUE(route.plan(sc.start));
+  // One metre straight back from the start (body centre, reverse gear).
+  std::vector<GearPose> back;
+  for (int i = 0; i <= 20; ++i) {
+    const double d = -0.05 * i;
+    back.push_back({{sc.start.x_m + d * std::cos(sc.start.heading_rad), sc.start.y_m + d * std::sin(sc.start.heading_rad),
+                     sc.start.heading_rad},
+                    -1});
+  }
+  route.detour(back);
+  const TrackerCommand along = route.command(sc.start, 0.0, 0.0, 0.1);
+  EXPECT_LT(along.speed_m_s, 0.0) << "backwards, along the detour";
+  // At its end, still rolling: a stop, and no route yet.
+  const Pose2 end = back.back().pose;
+  EXPECT_EQ(route.command(end, -0.5, 0.0, 0.1).speed_m_s, 0.0);
+  EXPECT_NEAR(route.last_plan().path.poses.front().pose.x_m, sc.start.x_m, 1e-9);
+  // Standing there: a route from where it ends.
+  route.command(end, 0.0, 0.0, 0.1);
+  ASSERT_TRUE(route.has_route());
+  EXPECT_EQ(route.replans(), 0);
+  const Pose2& first = route.last_plan().path.poses.front().pose;
+  EXPECT_NEAR(first.x_m, end.x_m, 1e-9);
+  EXPECT_NEAR(first.y_m, end.y_m, 1e-9);
+}
+
+TEST(RoutePlanner, AReplanOnAnotherScenarioKeepsTheRouteWhereItFindsNone) {
+  const Scenario sc = test::parallel_street(8.0);
+  RoutePlanner route(kCar, by_expansions(3));
+  route.begin(sc);
+  ASSERT_TRUE(route.plan(sc.start));
+  const double length_m = route.last_plan().path.length_m;
+  // A car standing in the target slot: no way in.
+  Scenario blocked = sc;
+  blocked.statics.push_back({"standing:in_the_slot", StaticKind::kParkedCar, sc.target.box});
+  EXPECT_FALSE(route.replan_on(blocked, sc.start));
+  ASSERT_TRUE(route.has_route());
+  EXPECT_DOUBLE_EQ(route.last_plan().path.length_m, length_m);
+  EXPECT_GT(route.planning_time_s(), 0.0);
+  // The planner is back on its scenario: the same search finds the same route.
+  ASSERT_TRUE(route.plan(sc.start));
+  EXPECT_DOUBLE_EQ(route.last_plan().path.length_m, length_m);
+  // Around a car standing clear of the way, a route on the new scenario.
+  Scenario beside = sc;
+  beside.statics.push_back({"standing:far", StaticKind::kParkedCar, {{sc.start.x_m - 20.0, sc.start.y_m}, 0.0, 4.5, 1.8}});
+  EXPECT_TRUE(route.replan_on(beside, sc.start));
+  EXPECT_EQ(route.replans(), 0);
 }
 
 }  // namespace
