@@ -3,7 +3,9 @@
 // where the car is when it leaves the route) from the car's pose to the
 // target, and drives it through the env's own `full` action space. Moving
 // vehicles that stand in a space at the reset (a car still parked before it
-// pulls out) are obstacles of the plan, as the parked cars are. The
+// pulls out) are obstacles of the plan, as the parked cars are; against the
+// others it waits, gets out of their way, or plans around those that stand
+// in its way (docs/traffic.md, "The planner's speed planning"). The
 // baseline of the tiers table and the teacher of learned parkers. One driver
 // per env; not thread-safe.
 #pragma once
@@ -13,8 +15,8 @@
 
 #include "env/controller.h"
 #include "env/parking_env.h"
-#include "plan/route_planner.h"
 #include "plan/footprint_checker.h"
+#include "plan/route_planner.h"
 #include "plan/traffic_escape.h"
 #include "plan/traffic_yield.h"
 
