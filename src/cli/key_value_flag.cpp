@@ -1,28 +1,18 @@
 #include "cli/key_value_flag.h"
 
 #include <cmath>
-#include <cstdio>
 #include <cstdlib>
 #include <sstream>
 
 #include "core/error.h"
+#include "scenario/yaml_reader.h"
 
 namespace parkrl {
-
-namespace {
-
-std::string number(double v) {
-  char text[32];
-  std::snprintf(text, sizeof(text), "%g", v);
-  return text;
-}
-
-}  // namespace
 
 std::string describe_keys(const std::vector<NumberKey>& keys) {
   std::string out;
   for (const NumberKey& k : keys) {
-    out += std::string(out.empty() ? "" : ", ") + k.name + " [" + number(k.lo) + ", " + number(k.hi) + "]";
+    out += std::string(out.empty() ? "" : ", ") + k.name + " [" + yaml_number(k.lo) + ", " + yaml_number(k.hi) + "]";
   }
   return out;
 }
@@ -48,7 +38,7 @@ void parse_key_values(const std::string& flag, const std::string& text, const st
     const double v = std::strtod(value.c_str(), &end);
     if (value.empty() || *end != '\0' || !(v >= k.lo && v <= k.hi) || (k.integer && v != std::floor(v))) {
       throw InputError(flag + ": " + key + " must be " + (k.integer ? "a whole number" : "a number") + " in [" +
-                       number(k.lo) + ", " + number(k.hi) + "], found '" + value + "'");
+                       yaml_number(k.lo) + ", " + yaml_number(k.hi) + "], found '" + value + "'");
     }
     set(found, v);
   }

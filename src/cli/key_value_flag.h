@@ -25,4 +25,13 @@ void parse_key_values(const std::string& flag, const std::string& text, const st
 // "name [lo, hi], ...", for the help text and the errors.
 std::string describe_keys(const std::vector<NumberKey>& keys);
 
+// The keys of a flag's table, whose entries each hold theirs as `key`.
+template <class Entry>
+std::vector<NumberKey> number_keys_of(const std::vector<Entry>& table) {
+  std::vector<NumberKey> keys;
+  keys.reserve(table.size());
+  for (const Entry& entry : table) keys.push_back(entry.key);
+  return keys;
+}
+
 }  // namespace parkrl

@@ -31,18 +31,12 @@ const std::vector<TrackerKey>& tracker_keys() {
   return keys;
 }
 
-std::vector<NumberKey> number_keys() {
-  std::vector<NumberKey> keys;
-  for (const TrackerKey& k : tracker_keys()) keys.push_back(k.key);
-  return keys;
-}
-
 }  // namespace
 
-std::string tracker_flag_keys() { return describe_keys(number_keys()); }
+std::string tracker_flag_keys() { return describe_keys(number_keys_of(tracker_keys())); }
 
 TrackerConfig parse_tracker_flag(const std::string& text, TrackerConfig base) {
-  parse_key_values("--tracker", text, number_keys(), [&](size_t key, double value) {
+  parse_key_values("--tracker", text, number_keys_of(tracker_keys()), [&](size_t key, double value) {
     base.*(tracker_keys()[key].field) = value;
   });
   return base;

@@ -29,18 +29,13 @@ const std::vector<TrafficKey>& traffic_keys() {
   return keys;
 }
 
-std::vector<NumberKey> number_keys() {
-  std::vector<NumberKey> keys;
-  for (const TrafficKey& k : traffic_keys()) keys.push_back(k.key);
-  return keys;
-}
-
 }  // namespace
 
-std::string traffic_flag_keys() { return describe_keys(number_keys()); }
+std::string traffic_flag_keys() { return describe_keys(number_keys_of(traffic_keys())); }
 
 PlannerDriverConfig parse_traffic_flag(const std::string& text, PlannerDriverConfig base) {
-  parse_key_values("--traffic", text, number_keys(), [&](size_t key, double value) { traffic_keys()[key].set(base, value); });
+  parse_key_values("--traffic", text, number_keys_of(traffic_keys()),
+                   [&](size_t key, double value) { traffic_keys()[key].set(base, value); });
   return base;
 }
 
