@@ -25,6 +25,9 @@ parkrl="${PARKRL_BUILD_DIR:-$root/build}/src/cli/parkrl"
 steps=${PARKRL_RUN_STEPS:-1500000}
 model=${PARKRL_MODEL:-models/guided_parker}
 free_model=models/planner_free_masked_edge_half  # the planner-free parker the report sets beside it
+# ... evaluated with its mask's margin at parallel slots growing with the car's speed, which it did not
+# train with (docs/planner_free_parker.md, "A margin that grows with speed").
+free_flags="--mask slot_speed_margin_s=0.04"
 tier_episodes=${PARKRL_TIER_EPISODES:-20}
 out="$root/runs/default"
 mkdir -p "$out"
@@ -48,7 +51,7 @@ cd "$root"
   --out "$out/guided" --images 0 --overwrite
 "$parkrl" render --from "$out/guided" --episodes 16 --videos 2 --colour gear --overlay --out "$out/figures_guided" --overwrite
 "$root/tools/benchmark_tiers.sh" --episodes "$tier_episodes" --seed 1000 --checkpoint "$model" --planner-free "$free_model" \
-  --feasibility 0 --out "$out/tiers"
+  --planner-free-flags "$free_flags" --feasibility 0 --out "$out/tiers"
 # 2d. Learning happens: a short guided run (imitation of the route's
 #     tracker, then PPO), evaluated on the default lot.
 "$parkrl" train --config scenarios/runs/guided_short.yaml --out "$out/guided_short" --overwrite
@@ -68,7 +71,7 @@ cd "$root"
   --deterministic --out "$out/planner_free_longer_bay_complex" --images 0 --overwrite
 for tier in bay_complex parallel_normal heldout_street; do
   "$parkrl" eval --checkpoint "$free_model" --scenario "scenarios/$tier.yaml" --episodes 50 --seed 1000 \
-    --deterministic --out "$out/planner_free_masked_$tier" --images 0 --overwrite
+    --deterministic $free_flags --out "$out/planner_free_masked_$tier" --images 0 --overwrite
 done
 "$parkrl" render --from "$out/planner_free_masked_parallel_normal" --episodes 16 --colour gear \
   --out "$out/figures_planner_free_parallel" --overwrite
@@ -199,6 +202,7 @@ planner_free_longer_steps=$(total_steps models/planner_free_longer)
   echo "the bay tiers, then angled started on the planner's path, the bay lot without its walls, parallel_normal with the"
   echo "mask's margin 0.03 m at the slot, aisles up to 2.5 m narrower, then parallel_complex and bay_easy too, then"
   echo "with the target slot's back edge from the map drawn into its low rays as a curb (\`env.map_slot_edge\`);"
+  echo "evaluated with \`$free_flags\`: at a parallel slot the mask's margin grows by 0.04 m per m/s of speed;"
   echo "\`tools/train_planner_free.sh\` runs the whole chain)"
   echo "it parks $(rate_of planner_free_masked success_rate) %, collides in $(rate_of planner_free_masked collision_rate) % and leaves the lot in $(rate_of planner_free_masked out_of_bounds_rate) %."
   echo "On parallel_normal it parks $(rate_of planner_free_masked success_rate parallel_normal) % and collides in $(rate_of planner_free_masked collision_rate parallel_normal) % (50 held-out scenarios,"

@@ -231,12 +231,16 @@ void read_action_mask(MapReader& m, ActionMaskConfig& c) {
   m.number("slot_margin_m", c.slot_margin_m);
   m.number("slot_within_m", c.slot_within_m);
   m.boolean("slot_margin_parallel_only", c.slot_margin_parallel_only);
+  m.number("speed_margin_s", c.speed_margin_s);
+  m.number("slot_speed_margin_s", c.slot_speed_margin_s);
   bounded(m, "min_travel_m", c.min_travel_m, 0.0, 10.0);
   bounded(m, "arcs", c.arcs, 1, 1001);
   bounded(m, "redirect_speed_m_s", c.redirect_speed_m_s, 0.0, 50.0, true);
   bounded(m, "margin_m", c.margin_m, 0.0, 2.0);
   if (!(c.slot_margin_m < 0.0)) bounded(m, "slot_margin_m", c.slot_margin_m, 0.0, 2.0);
   bounded(m, "slot_within_m", c.slot_within_m, 0.0, 50.0);
+  bounded(m, "speed_margin_s", c.speed_margin_s, 0.0, 2.0);
+  if (!(c.slot_speed_margin_s < 0.0)) bounded(m, "slot_speed_margin_s", c.slot_speed_margin_s, 0.0, 2.0);
   bounded(m, "brake_m_s2", c.brake_m_s2, 0.0, 100.0, true);
   bounded(m, "horizon_m", c.horizon_m, 0.0, 50.0, true);
   bounded(m, "step_m", c.step_m, 0.001, 1.0);

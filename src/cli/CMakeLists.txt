@@ -4,6 +4,7 @@ add_library(parkrl_cli_lib
   key_value_flag.cpp
   tracker_flag.cpp
   traffic_flag.cpp
+  mask_flag.cpp
   atomic_dir.cpp
   generate_cmd.cpp
   bench_cmd.cpp

@@ -12,6 +12,7 @@
 #include "cli/commands.h"
 #include "cli/flag_checks.h"
 #include "cli/episode_caption.h"
+#include "cli/mask_flag.h"
 #include "core/error.h"
 #include "render/episode_view.h"
 #include "scenario/episode_json.h"
@@ -41,6 +42,7 @@ struct EvalFlags {
   bool mask_redirect = false;
   bool map_slot_edge = false;
   bool map_lot_bounds = false;
+  std::string mask;  // the mask's settings for this evaluation (cli/mask_flag.h); turns it on
 };
 
 std::string print_estimate(const Estimate& e, double scale) {
@@ -59,6 +61,15 @@ MetricsContext eval_context(const EvalFlags& f, const LoadedPolicy& policy) {
   ctx.seed = f.seed;
   ctx.deterministic = f.deterministic;
   ctx.control = policy.config.env.control == ControlMode::kRarlap ? "rarlap" : "full";
+  auto add = [&](bool on, const std::string& flag) {
+    if (on) ctx.settings += (ctx.settings.empty() ? "" : " ") + flag;
+  };
+  add(f.action_mask, "--action-mask");
+  add(f.mask_redirect, "--mask-redirect");
+  add(!f.mask.empty(), "--mask " + f.mask);
+  add(f.map_slot_edge, "--map-slot-edge");
+  add(f.map_lot_bounds, "--map-lot-bounds");
+  add(f.shot_assist, "--shot-assist");
   const std::filesystem::path log = std::filesystem::path(f.run_dir) / "progress.csv";
   if (std::filesystem::exists(log)) {
     try {
@@ -129,6 +140,10 @@ int run_eval(const EvalFlags& f) {
   LoadedPolicy policy = load_policy(f.run_dir);
   if (f.action_mask || f.mask_redirect) policy.config.env.action_mask.enabled = true;
   if (f.mask_redirect) policy.config.env.action_mask.redirect = true;
+  if (!f.mask.empty()) {
+    policy.config.env.action_mask = parse_mask_flag(f.mask, policy.config.env.action_mask);
+    policy.config.env.action_mask.enabled = true;
+  }
   if (f.map_slot_edge) policy.config.env.map_slot_edge = true;
   if (f.map_lot_bounds) policy.config.env.map_lot_bounds = true;
   const ScenarioSpec spec = load_scenario_spec(f.scenario_file);
@@ -176,6 +191,9 @@ CommandRun add_eval_command(CLI::App& app) {
   app.add_flag("--mask-redirect", f->mask_redirect,
                "the action mask, and a blocked command becomes the nearest free arc of either gear "
                "(env.action_mask.redirect)");
+  app.add_option("--mask", f->mask,
+                 "the action mask, on, with these settings for this evaluation, KEY=VALUE,... (" + mask_flag_keys() +
+                     "; redirect 0/1)");
   app.add_flag("--map-slot-edge", f->map_slot_edge,
                "the target slot's back edge from the map drawn into the low rays as a curb (env.map_slot_edge)");
   app.add_flag("--map-lot-bounds", f->map_lot_bounds,
@@ -185,6 +203,7 @@ CommandRun add_eval_command(CLI::App& app) {
   app.parse_complete_callback([f] {
     require_flag_in("--episodes", f->episodes, 1, kMaxEpisodesFlag);
     require_flag_in("--images", f->images, 0, kMaxEpisodesFlag);
+    parse_mask_flag(f->mask, ActionMaskConfig{});  // a bad key or value ends here, before any work
   });
   return [f] { return run_eval(*f); };
 }

@@ -34,4 +34,20 @@ std::vector<NumberKey> number_keys_of(const std::vector<Entry>& table) {
   return keys;
 }
 
+// A flag's entry that sets one setting of a Config.
+template <class Config>
+struct SettingKey {
+  NumberKey key;
+  std::function<void(Config&, double)> set;
+};
+
+// `base` with the settings of `text` set by the table's entries; throws as
+// parse_key_values does.
+template <class Config>
+Config apply_key_values(const std::string& flag, const std::string& text,
+                        const std::vector<SettingKey<Config>>& table, Config base) {
+  parse_key_values(flag, text, number_keys_of(table), [&](size_t key, double value) { table[key].set(base, value); });
+  return base;
+}
+
 }  // namespace parkrl

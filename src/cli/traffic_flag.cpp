@@ -1,6 +1,5 @@
 #include "cli/traffic_flag.h"
 
-#include <functional>
 #include <vector>
 
 #include "cli/key_value_flag.h"
@@ -9,10 +8,7 @@ namespace parkrl {
 
 namespace {
 
-struct TrafficKey {
-  NumberKey key;
-  std::function<void(PlannerDriverConfig&, double)> set;
-};
+using TrafficKey = SettingKey<PlannerDriverConfig>;
 
 const std::vector<TrafficKey>& traffic_keys() {
   static const std::vector<TrafficKey> keys = {
@@ -34,9 +30,7 @@ const std::vector<TrafficKey>& traffic_keys() {
 std::string traffic_flag_keys() { return describe_keys(number_keys_of(traffic_keys())); }
 
 PlannerDriverConfig parse_traffic_flag(const std::string& text, PlannerDriverConfig base) {
-  parse_key_values("--traffic", text, number_keys_of(traffic_keys()),
-                   [&](size_t key, double value) { traffic_keys()[key].set(base, value); });
-  return base;
+  return apply_key_values("--traffic", text, traffic_keys(), base);
 }
 
 }  // namespace parkrl

@@ -120,15 +120,18 @@ ActionMaskConfig mask_near_slot(const ActionMaskConfig& mask, const ScenarioTarg
   if (mask.slot_margin_m >= 0.0 && target.box.distance_m({body.x_m, body.y_m}) <= mask.slot_within_m &&
       (!mask.slot_margin_parallel_only || is_parallel_slot(target))) {
     out.margin_m = mask.slot_margin_m;
+    if (mask.slot_speed_margin_s >= 0.0) out.speed_margin_s = mask.slot_speed_margin_s;
   }
   return out;
 }
 
-MaskedCommand masked_command(const Scan& scan, const VehicleParams& vehicle, const ActionMaskConfig& mask,
+MaskedCommand masked_command(const Scan& scan, const VehicleParams& vehicle, const ActionMaskConfig& mask_at_rest,
                              double current_steer_rad, double current_speed_m_s, double steer_rad, double speed_m_s,
                              double period_s) {
   MaskedCommand out{steer_rad, 0.0, false};
   if (speed_m_s == 0.0) return out;
+  ActionMaskConfig mask = mask_at_rest;
+  mask.margin_m += mask.speed_margin_s * std::abs(current_speed_m_s);
   const double floor = blocked_below_m(scan, vehicle, mask);
   // The free travel of an arc looked at as far as `needed_m`: the lesser of
   // its own and the actuator's current angle's (`current_m`, asked for only

@@ -32,6 +32,7 @@ double free_travel_m(const Scan& scan, const VehicleParams& vehicle, double stee
 // slot_margin_m when that is set, the body centre lies within
 // slot_within_m of the target slot's box (world frame) and, with
 // slot_margin_parallel_only, the slot is a parallel one; else margin_m.
+// There, slot_speed_margin_s (when set) replaces speed_margin_s.
 ActionMaskConfig mask_near_slot(const ActionMaskConfig& mask, const ScenarioTarget& target, const Pose2& body);
 
 struct MaskedCommand {
@@ -49,8 +50,9 @@ struct MaskedCommand {
 // min_travel_m and what the commanded speed needs to brake becomes the
 // nearest free one (the steering's share of full lock apart, a gear change
 // counting as 2) at no more than redirect_speed_m_s, or a stop if none is
-// free. A stop is always allowed.
-MaskedCommand masked_command(const Scan& scan, const VehicleParams& vehicle, const ActionMaskConfig& mask,
+// free. A stop is always allowed. The margin is mask_at_rest's plus
+// speed_margin_s times |current_speed_m_s|.
+MaskedCommand masked_command(const Scan& scan, const VehicleParams& vehicle, const ActionMaskConfig& mask_at_rest,
                              double current_steer_rad, double current_speed_m_s, double steer_rad, double speed_m_s,
                              double period_s);
 

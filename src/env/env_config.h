@@ -101,6 +101,15 @@ struct ActionMaskConfig {
   double slot_margin_m = -1.0;
   double slot_within_m = 1.5;
   bool slot_margin_parallel_only = false;  // only at a parallel slot (a bay keeps margin_m)
+  // The margin grows by this (m per m/s) times the car's speed now, so that
+  // a fast car keeps more room than a creeping one: a corner between two
+  // rays is missed by more the further the car travels per decision
+  // (docs/planner_free_parker.md, "A margin that grows with speed"). 0: none.
+  double speed_margin_s = 0.0;
+  // Where slot_margin_m holds, slot_speed_margin_s instead (a bay's tight
+  // turns need the room that a parallel slot's corners do not). Negative:
+  // speed_margin_s there too.
+  double slot_speed_margin_s = -1.0;
 };
 
 // The scale of EnvConfig::ray_velocities: a lot's traffic is slower.

@@ -32,6 +32,17 @@ if ! grep -Eq "imitation: cloning .* gear cross-entropy [0-9.]+, accuracy [0-9.]
 fi
 out=$("$parkrl" eval --checkpoint "$tmp/gear" --scenario scenarios/bay_easy.yaml --episodes 1 --deterministic 2>&1)
 if [[ $? -ne 0 ]]; then echo "FAIL eval gear: $out"; fail=1; fi
+# --mask sets the action mask's settings for one evaluation and turns it on; a bad value ends before any work.
+# The metrics say what the evaluation changed.
+out=$("$parkrl" eval --checkpoint "$tmp/gear" --scenario scenarios/bay_easy.yaml --episodes 1 --deterministic \
+  --mask slot_speed_margin_s=0.04,redirect=1 --out "$tmp/eval_mask" 2>&1)
+if [[ $? -ne 0 ]] || ! grep -q 'action mask with redirects' <<<"$out"; then echo "FAIL eval --mask: $out"; fail=1; fi
+if ! grep -q '"settings": "--mask slot_speed_margin_s=0.04,redirect=1"' "$tmp/eval_mask/metrics.json" ||
+   ! grep -q 'Evaluated with `--mask slot_speed_margin_s=0.04,redirect=1`.' "$tmp/eval_mask/metrics.md"; then
+  echo "FAIL eval --mask: the metrics do not say it: $(head -c 400 "$tmp/eval_mask/metrics.json")"; fail=1
+fi
+expect_error eval_mask "parkrl: error: --mask: slot_speed_margin_s must be a number in [0, 2], found '9'" \
+  eval --checkpoint "$tmp/gear" --scenario scenarios/bay_easy.yaml --mask slot_speed_margin_s=9
 out=$("$parkrl" bench decide --checkpoint "$tmp/run" --scenario scenarios/bay_easy.yaml --episodes 1 2>&1)
 code=$?
 row=$(printf '%s\n' "$out" | grep '^bay_easy ')

@@ -172,6 +172,20 @@ TEST(ActionMaskTest, ARedirectTakesTheNearestFreeArcAndTheOtherGearLast) {
   EXPECT_DOUBLE_EQ(masked_speed(wall, v, mask, 0.0, 0.2, 0.0, 2.0), 0.0);
 }
 
+TEST(ActionMaskTest, TheSpeedMarginKeepsAFastCarFurtherBack) {
+  const VehicleParams v;
+  ActionMaskConfig mask;  // margin 0.1 m, brake 2.5 m/s^2, sampled every 0.05 m
+  const Scan wall = scan_of(wall_ahead(v, 1.02));  // off the 0.05 m samples
+  const double moving_m_s = 2.0;
+  // Without it: 0.9 m free, 0.2 m of it this decision's drift (masked_speed's period is 0.1 s).
+  EXPECT_NEAR(masked_speed(wall, v, mask, 0.0, 0.0, moving_m_s, 2.5), std::sqrt(2.0 * 2.5 * (0.9 - 0.2)), 0.02);
+  // 0.1 s: 0.2 m more margin at 2 m/s, so 0.7 m free.
+  mask.speed_margin_s = 0.1;
+  EXPECT_NEAR(masked_speed(wall, v, mask, 0.0, 0.0, moving_m_s, 2.5), std::sqrt(2.0 * 2.5 * (0.7 - 0.2)), 0.02);
+  // A standing car keeps the margin at rest.
+  EXPECT_NEAR(masked_speed(wall, v, mask, 0.0, 0.0, 0.0, 2.5), std::sqrt(2.0 * 2.5 * 0.9), 0.02);
+}
+
 TEST(ActionMaskTest, TheSlotMarginHoldsOnlyNearTheTargetSlot) {
   ActionMaskConfig mask;  // margin 0.1 m, no slot margin
   ScenarioTarget slot;    // a parallel slot: x in [7, 13], y in [0.75, 3.25], entered from its long side at y = 0.75
@@ -192,6 +206,12 @@ TEST(ActionMaskTest, TheSlotMarginHoldsOnlyNearTheTargetSlot) {
   EXPECT_EQ(near.redirect, mask.redirect);
   EXPECT_DOUBLE_EQ(near.min_travel_m, mask.min_travel_m);
   EXPECT_DOUBLE_EQ(near.slot_margin_m, mask.slot_margin_m);
+  EXPECT_DOUBLE_EQ(near.speed_margin_s, mask.speed_margin_s);
+  // The slot's speed margin, when set, holds where its margin does.
+  mask.speed_margin_s = 0.01;
+  mask.slot_speed_margin_s = 0.05;
+  EXPECT_DOUBLE_EQ(mask_near_slot(mask, slot, {10.0, 2.0, 0.0}).speed_margin_s, 0.05);
+  EXPECT_DOUBLE_EQ(mask_near_slot(mask, slot, {14.6, 2.0, 0.0}).speed_margin_s, 0.01);
   // Only at a parallel slot: the same box as a bay entered from its short side keeps the margin.
   mask.slot_margin_parallel_only = true;
   EXPECT_DOUBLE_EQ(mask_near_slot(mask, slot, {10.0, 2.0, 0.0}).margin_m, 0.03);

@@ -65,6 +65,7 @@ std::string metrics_to_json(const EvalMetrics& m, const std::vector<EpisodeSumma
   j["seed"] = c.seed;
   j["deterministic"] = c.deterministic;
   j["control"] = c.control;
+  if (!c.settings.empty()) j["settings"] = c.settings;
   // Top-level values, each in its unit (rates in [0, 1]).
   for (const Row& r : rows(m)) j[r.key] = number(r.est->value);
   if (c.training_steps >= 0) {
@@ -95,6 +96,7 @@ std::string metrics_to_markdown(const EvalMetrics& m, const MetricsContext& c) {
   out += "Scenario `" + c.scenario_file + "`, " + std::to_string(m.episodes) + " held-out episodes (seed " +
          std::to_string(c.seed) + "), " + (c.deterministic ? "deterministic" : "sampled") + " actions, success = " +
          (c.control == "rarlap" ? "the paper's trigger" : "parked (the strict criterion)") + ".";
+  if (!c.settings.empty()) out += " Evaluated with `" + c.settings + "`.";
   if (c.training_steps >= 0) {
     char b[160];
     if (c.imitation_wall_s > 0.0) {

@@ -19,6 +19,9 @@ struct MetricsContext {
   int64_t training_steps = -1;     // from the run's progress.csv; -1 unknown
   double training_wall_s = -1.0;
   double imitation_wall_s = 0.0;   // before the steps, from imitation.csv (0: none)
+  // What the evaluation changed from the run's own settings, as its flags
+  // (for example "--mask slot_speed_margin_s=0.04"); empty: nothing.
+  std::string settings;
 };
 
 std::string metrics_to_json(const EvalMetrics& m, const std::vector<EpisodeSummary>& episodes, const MetricsContext& c);

@@ -1,0 +1,48 @@
+# planner_free_masked_edge_half.yaml trained on from the shipped checkpoint
+# with a mask margin at parallel slots that grows with the car's speed
+# (env.action_mask.slot_speed_margin_s: 0.04 m per m/s on the 0.03 m slot
+# margin), for half as many steps. Measured and not shipped: the shipped
+# checkpoint with that margin at evaluation does as well
+# (docs/planner_free_parker.md, "A margin that grows with speed").
+name: planner_free_masked_slot_speed
+algo: ppo
+curriculum: ../curriculum_planner_free_edge_half.yaml
+init_from: ../../models/planner_free_masked_edge_half
+init_from_log_std: -0.5
+env:
+  control: full
+  observation: slot
+  sensor: lidar120_low
+  reward: pose
+  map_slot_edge: true
+  max_steps: 600
+  action_mask: {enabled: true, redirect: true, slot_margin_m: 0.03, slot_margin_parallel_only: true,
+                slot_speed_margin_s: 0.04}
+imitation:
+  critic_warmup_steps: 49152
+ppo:
+  buffer_size: 4096
+  minibatch_size: 512
+  epochs: 8
+  learning_rate: 3.0e-5
+  learning_rate_schedule: linear
+  entropy_coef: 0.0
+  clip: 0.1
+  clip_schedule: constant
+  gae_lambda: 0.95
+  gamma: 0.99
+  hidden_units: 256
+  hidden_layers: 2
+  activation: tanh
+  normalize_observations: true
+  scale_rewards: true
+  clip_value: false
+  max_grad_norm: 0.5
+  init_log_std: -0.5
+  adam_eps: 1.0e-5
+envs: 16
+threads: 2
+seed: 1
+total_steps: 1003520
+checkpoint_every_steps: 491520
+log_every_steps: 40960
