@@ -25,9 +25,9 @@ parkrl="${PARKRL_BUILD_DIR:-$root/build}/src/cli/parkrl"
 steps=${PARKRL_RUN_STEPS:-1500000}
 model=${PARKRL_MODEL:-models/guided_parker}
 free_model=models/planner_free_masked_edge_half  # the planner-free parker the report sets beside it
-# ... evaluated with its mask's margin at parallel slots growing with the car's speed, which it did not
-# train with (docs/planner_free_parker.md, "A margin that grows with speed").
-free_flags="--mask slot_speed_margin_s=0.04"
+# ... evaluated with its action mask set as it did not train with: a margin that grows with the car's speed
+# and the lot's bounds from the map (docs/planner_free_parker.md, "The mask at evaluation").
+free_flags="--mask margin_m=0.03,speed_margin_s=0.03,slot_speed_margin_s=0.04,lot_bounds=1"
 tier_episodes=${PARKRL_TIER_EPISODES:-20}
 out="$root/runs/default"
 mkdir -p "$out"
@@ -202,7 +202,7 @@ planner_free_longer_steps=$(total_steps models/planner_free_longer)
   echo "the bay tiers, then angled started on the planner's path, the bay lot without its walls, parallel_normal with the"
   echo "mask's margin 0.03 m at the slot, aisles up to 2.5 m narrower, then parallel_complex and bay_easy too, then"
   echo "with the target slot's back edge from the map drawn into its low rays as a curb (\`env.map_slot_edge\`);"
-  echo "evaluated with \`$free_flags\`: at a parallel slot the mask's margin grows by 0.04 m per m/s of speed;"
+  echo "evaluated with \`$free_flags\`: the mask's margin grows with the car's speed, and it stops the car at the lot's bounds;"
   echo "\`tools/train_planner_free.sh\` runs the whole chain)"
   echo "it parks $(rate_of planner_free_masked success_rate) %, collides in $(rate_of planner_free_masked collision_rate) % and leaves the lot in $(rate_of planner_free_masked out_of_bounds_rate) %."
   echo "On parallel_normal it parks $(rate_of planner_free_masked success_rate parallel_normal) % and collides in $(rate_of planner_free_masked collision_rate parallel_normal) % (50 held-out scenarios,"

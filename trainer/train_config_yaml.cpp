@@ -233,6 +233,7 @@ void read_action_mask(MapReader& m, ActionMaskConfig& c) {
   m.boolean("slot_margin_parallel_only", c.slot_margin_parallel_only);
   m.number("speed_margin_s", c.speed_margin_s);
   m.number("slot_speed_margin_s", c.slot_speed_margin_s);
+  m.boolean("lot_bounds", c.lot_bounds);
   bounded(m, "min_travel_m", c.min_travel_m, 0.0, 10.0);
   bounded(m, "arcs", c.arcs, 1, 1001);
   bounded(m, "redirect_speed_m_s", c.redirect_speed_m_s, 0.0, 50.0, true);

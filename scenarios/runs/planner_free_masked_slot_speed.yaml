@@ -3,7 +3,7 @@
 # (env.action_mask.slot_speed_margin_s: 0.04 m per m/s on the 0.03 m slot
 # margin), for half as many steps. Measured and not shipped: the shipped
 # checkpoint with that margin at evaluation does as well
-# (docs/planner_free_parker.md, "A margin that grows with speed").
+# (docs/planner_free_parker.md, "The mask at evaluation").
 name: planner_free_masked_slot_speed
 algo: ppo
 curriculum: ../curriculum_planner_free_edge_half.yaml

@@ -16,6 +16,7 @@
 #include "cli/bench_plan.h"
 #include "cli/commands.h"
 #include "cli/flag_checks.h"
+#include "cli/mask_flag.h"
 #include "core/error.h"
 #include "core/rng.h"
 #include "plan/checked_generator.h"
@@ -51,6 +52,7 @@ struct BenchConfig {
   int episodes = 50;  // plan
   CloneBenchConfig clone;
   std::string checkpoint;  // decide
+  std::string mask;        // decide: the action mask's settings (cli/mask_flag.h); empty: the run's
 };
 
 // Generates for about `seconds` and returns scenarios per second.
@@ -216,6 +218,8 @@ void check_bench_flags(const BenchConfig& cfg) {
   require_flag_in("--episodes", cfg.episodes, 1, kMaxEpisodesFlag);
   if (cfg.what == "clone") check_clone_flags(cfg.clone);
   if (cfg.what == "decide" && cfg.checkpoint.empty()) throw InputError("bench decide: --checkpoint RUN is required");
+  if (!cfg.mask.empty() && cfg.what != "decide") throw InputError("bench: --mask: only decide drives the action mask");
+  parse_mask_flag(cfg.mask, ActionMaskConfig{});
   static const char* const kKnown[] = {"generate", "sim", "env", "train", "plan", "clone", "decide"};
   if (std::find(std::begin(kKnown), std::end(kKnown), cfg.what) == std::end(kKnown)) {
     throw InputError("bench: unknown benchmark '" + cfg.what + "' (known: generate, sim, env, train, plan, clone, decide)");
@@ -233,7 +237,7 @@ int run_bench(const BenchConfig& cfg) {
   }
   if (cfg.what == "decide") {
     return bench_decide(cfg.checkpoint, cfg.scenario_set ? std::vector<std::string>{cfg.scenario_file} : cfg.tiers,
-                        cfg.episodes);
+                        cfg.episodes, cfg.mask);
   }
   if (cfg.what == "clone") {
     CloneBenchConfig c = cfg.clone;
@@ -254,6 +258,7 @@ CommandRun add_bench_command(CLI::App& app) {
       ->each([cfg](const std::string&) { cfg->scenario_set = true; });
   app.add_option("--episodes", cfg->episodes, "plan, decide: scenarios per tier")->capture_default_str();
   app.add_option("--checkpoint", cfg->checkpoint, "decide: a planner-free policy's run folder");
+  app.add_option("--mask", cfg->mask, "decide: the action mask's settings, KEY=VALUE,... as parkrl eval --mask takes them");
   app.add_option("--demos", cfg->clone.demo_episodes, "clone: planner demonstrations (episodes)")->capture_default_str();
   app.add_option("--epochs", cfg->clone.epochs, "clone: behaviour-cloning epochs")->capture_default_str();
   app.add_option("--dagger", cfg->clone.dagger_rounds, "clone: DAgger rounds after cloning")->capture_default_str();

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cstdio>
 
+#include "cli/mask_flag.h"
 #include "core/error.h"
 #include "plan/checked_generator.h"
 #include "env/held_out_seeds.h"
@@ -36,8 +37,9 @@ constexpr uint64_t kEvalSeed = 1000;  // parkrl eval's default: the tiers table'
 // copy changes nothing in the episode.
 class DecisionTimer : public Controller {
  public:
-  DecisionTimer(LoadedPolicy& policy, const EnvConfig& env_cfg, RayScanner& scanner, std::vector<double>* decide_us)
-      : policy_(policy), env_cfg_(env_cfg), scanner_(scanner), decide_us_(decide_us) {}
+  DecisionTimer(LoadedPolicy& policy, const EnvConfig& env_cfg, const RayLayout& layout, RayScanner& scanner,
+                std::vector<double>* decide_us)
+      : policy_(policy), env_cfg_(env_cfg), layout_(layout), scanner_(scanner), decide_us_(decide_us) {}
   void reset(const ParkingEnv&) override {}
   void act(const ParkingEnv& env, const float* observation, float* action) override {
     const int act_n = env.spec().action_size;
@@ -50,11 +52,9 @@ class DecisionTimer : public Controller {
     build_observation(env_cfg_.observation, in, timed_obs_.data());
     policy_.agent->act_deterministic(timed_obs_.data(), 1, timed_action_.data());
     if (env_cfg_.action_mask.enabled && act_n == 2) {  // the mask is part of a masked policy's decision
-      const VehicleState& now = env.world().state();
-      const ActionMaskConfig mask = mask_near_slot(env_cfg_.action_mask, env.world().scenario().target, now.pose);
-      masked_speed_m_s_ = masked_command(scan_, env.vehicle(), mask, now.steer_rad, now.speed_m_s,
-                                         full_action_steer_rad(env.vehicle(), timed_action_[0]),
-                                         full_action_speed_m_s(env_cfg_, timed_action_[1]), env_cfg_.control_period_s)
+      masked_speed_m_s_ = mask_command_at(scan_, layout_, env.world().scenario(), env.vehicle(), env_cfg_.action_mask,
+                                          env.world().state(), full_action_steer_rad(env.vehicle(), timed_action_[0]),
+                                          full_action_speed_m_s(env_cfg_, timed_action_[1]), env_cfg_.control_period_s)
                               .speed_m_s;
     }
     decide_us_->push_back(1e6 * seconds_since(t0));
@@ -64,6 +64,7 @@ class DecisionTimer : public Controller {
  private:
   LoadedPolicy& policy_;
   const EnvConfig& env_cfg_;
+  const RayLayout& layout_;
   RayScanner& scanner_;
   Scan scan_;
   std::vector<float> timed_obs_, timed_action_;
@@ -73,8 +74,13 @@ class DecisionTimer : public Controller {
 
 }  // namespace
 
-int bench_decide(const std::string& checkpoint, const std::vector<std::string>& spec_files, int episodes) {
+int bench_decide(const std::string& checkpoint, const std::vector<std::string>& spec_files, int episodes,
+                 const std::string& mask) {
   LoadedPolicy policy = load_policy(checkpoint);
+  if (!mask.empty()) {
+    policy.config.env.action_mask = parse_mask_flag(mask, policy.config.env.action_mask);
+    policy.config.env.action_mask.enabled = true;
+  }
   const EnvConfig& env_cfg = policy.config.env;
   if (env_cfg.observation == ObservationKind::kGuided) {
     throw InputError("bench decide: the checkpoint in " + checkpoint +
@@ -92,10 +98,11 @@ int bench_decide(const std::string& checkpoint, const std::vector<std::string>& 
                        " observations, the checkpoint in " + checkpoint + " expects " +
                        std::to_string(policy.observation_size));
     }
-    RayScanner scanner(ray_layout_preset(env_cfg.sensor.empty() ? spec.sensor : env_cfg.sensor, file));
+    const RayLayout layout = ray_layout_preset(env_cfg.sensor.empty() ? spec.sensor : env_cfg.sensor, file);
+    RayScanner scanner(layout);
     std::vector<float> obs(env.spec().observation_size);
     std::vector<double> decide_us, plan_ms;
-    DecisionTimer timer(policy, env_cfg, scanner, &decide_us);
+    DecisionTimer timer(policy, env_cfg, layout, scanner, &decide_us);
     int planned = 0;
     for (int i = 0; i < episodes; ++i) {
       const uint64_t scenario_seed = eval_scenario_seed(kEvalSeed, i);

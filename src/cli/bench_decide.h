@@ -9,7 +9,10 @@
 namespace parkrl {
 
 // Drives `episodes` held-out scenarios (parkrl eval's, seed 1000) of each
-// spec with the checkpoint's policy; prints a row per spec.
-int bench_decide(const std::string& checkpoint, const std::vector<std::string>& spec_files, int episodes);
+// spec with the checkpoint's policy; prints a row per spec. `mask`: the
+// action mask's settings as `parkrl eval --mask` takes them (empty: the
+// run's own).
+int bench_decide(const std::string& checkpoint, const std::vector<std::string>& spec_files, int episodes,
+                 const std::string& mask = "");
 
 }  // namespace parkrl

@@ -193,7 +193,7 @@ CommandRun add_eval_command(CLI::App& app) {
                "(env.action_mask.redirect)");
   app.add_option("--mask", f->mask,
                  "the action mask, on, with these settings for this evaluation, KEY=VALUE,... (" + mask_flag_keys() +
-                     "; redirect 0/1)");
+                     "; redirect and lot_bounds 0/1)");
   app.add_flag("--map-slot-edge", f->map_slot_edge,
                "the target slot's back edge from the map drawn into the low rays as a curb (env.map_slot_edge)");
   app.add_flag("--map-lot-bounds", f->map_lot_bounds,

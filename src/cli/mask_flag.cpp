@@ -22,6 +22,7 @@ const std::vector<MaskKey>& mask_keys() {
       {{"min_travel_m", 0.0, 10.0}, [](ActionMaskConfig& c, double v) { c.min_travel_m = v; }},
       {{"redirect_speed_m_s", 0.01, 50.0}, [](ActionMaskConfig& c, double v) { c.redirect_speed_m_s = v; }},
       {{"redirect", 0, 1, true}, [](ActionMaskConfig& c, double v) { c.redirect = v != 0.0; }},
+      {{"lot_bounds", 0, 1, true}, [](ActionMaskConfig& c, double v) { c.lot_bounds = v != 0.0; }},
   };
   return keys;
 }

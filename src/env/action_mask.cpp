@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "core/geometry.h"
+#include "env/map_lines.h"
 
 namespace parkrl {
 
@@ -179,6 +180,20 @@ MaskedCommand masked_command(const Scan& scan, const VehicleParams& vehicle, con
     }
   }
   return out;
+}
+
+MaskedCommand mask_command_at(const Scan& scan, const RayLayout& layout, const Scenario& scenario,
+                              const VehicleParams& vehicle, const ActionMaskConfig& mask, const VehicleState& now,
+                              double steer_rad, double speed_m_s, double period_s) {
+  const ActionMaskConfig here = mask_near_slot(mask, scenario.target, now.pose);
+  if (!here.lot_bounds) {
+    return masked_command(scan, vehicle, here, now.steer_rad, now.speed_m_s, steer_rad, speed_m_s, period_s);
+  }
+  // The lot's bounds for the mask alone: the observation keeps the rays as they were.
+  Scan bounded = scan;
+  draw_lot_bounds(scenario.bounds, scenario.target.box, std::numeric_limits<double>::infinity(), now.pose, layout,
+                  &bounded);
+  return masked_command(bounded, vehicle, here, now.steer_rad, now.speed_m_s, steer_rad, speed_m_s, period_s);
 }
 
 }  // namespace parkrl

@@ -13,8 +13,10 @@
 #include "core/geometry.h"
 #include "env/env_config.h"
 #include "scenario/scenario.h"
+#include "scenario/ray_layout.h"
 #include "scenario/vehicle_params.h"
 #include "sim/scan.h"
+#include "sim/vehicle_state.h"
 
 namespace parkrl {
 
@@ -55,5 +57,13 @@ struct MaskedCommand {
 MaskedCommand masked_command(const Scan& scan, const VehicleParams& vehicle, const ActionMaskConfig& mask_at_rest,
                              double current_steer_rad, double current_speed_m_s, double steer_rad, double speed_m_s,
                              double period_s);
+
+// masked_command for the car at `now` in `scenario`: the mask's settings
+// near its target slot (mask_near_slot), and with mask.lot_bounds the lot's
+// bounds drawn into a copy of the scan (taken with `layout`) for the mask
+// alone. What the env and `parkrl bench decide` apply to a command.
+MaskedCommand mask_command_at(const Scan& scan, const RayLayout& layout, const Scenario& scenario,
+                              const VehicleParams& vehicle, const ActionMaskConfig& mask, const VehicleState& now,
+                              double steer_rad, double speed_m_s, double period_s);
 
 }  // namespace parkrl

@@ -104,12 +104,17 @@ struct ActionMaskConfig {
   // The margin grows by this (m per m/s) times the car's speed now, so that
   // a fast car keeps more room than a creeping one: a corner between two
   // rays is missed by more the further the car travels per decision
-  // (docs/planner_free_parker.md, "A margin that grows with speed"). 0: none.
+  // (docs/planner_free_parker.md, "The mask at evaluation"). 0: none.
   double speed_margin_s = 0.0;
   // Where slot_margin_m holds, slot_speed_margin_s instead (a bay's tight
   // turns need the room that a parallel slot's corners do not). Negative:
   // speed_margin_s there too.
   double slot_speed_margin_s = -1.0;
+  // The mask also stops the car at the lot's bounds (Scenario::bounds, where
+  // an episode ends out of bounds), drawn into its own copy of the scan
+  // (env/map_lines.h); the observation's rays do not see them, unlike with
+  // EnvConfig::map_lot_bounds.
+  bool lot_bounds = false;
 };
 
 // The scale of EnvConfig::ray_velocities: a lot's traffic is slower.

@@ -302,9 +302,8 @@ VehicleControl ParkingEnv::control_from_action() {
   }
   if (config_.action_mask.enabled) {
     const VehicleState& now = world_->state();
-    const ActionMaskConfig mask = mask_near_slot(config_.action_mask, world_->scenario().target, now.pose);
-    const MaskedCommand m = masked_command(scan_, vehicle_, mask, now.steer_rad, now.speed_m_s,
-                                           steer_command_rad_, speed_command_m_s_, dt);
+    const MaskedCommand m = mask_command_at(scan_, layout_, world_->scenario(), vehicle_, config_.action_mask, now,
+                                            steer_command_rad_, speed_command_m_s_, dt);
     steer_command_rad_ = m.steer_rad;
     speed_command_m_s_ = m.speed_m_s;
   }

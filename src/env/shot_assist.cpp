@@ -12,12 +12,7 @@
 
 namespace parkrl {
 
-namespace {
-
-// The shot's planner with clearances: where the env's mask is on, at least
-// the mask's (at the slot and away from it) plus the allowance, else the
-// planner's own plus the allowance.
-PlannerConfig shot_planner(const ShotAssistConfig& config, const ParkingEnv& env) {
+PlannerConfig shot_planner_config(const ShotAssistConfig& config, const ParkingEnv& env) {
   PlannerConfig p = config.planner;
   const double allow_m = config.clearance_allowance_m;
   if (allow_m < 0.0) return p;
@@ -29,12 +24,14 @@ PlannerConfig shot_planner(const ShotAssistConfig& config, const ParkingEnv& env
   }
   const ScenarioTarget& target = env.world().scenario().target;
   const Pose2 in_slot{target.box.centre_m.x(), target.box.centre_m.y(), target.box.heading_rad};
-  p.margin_m = std::max(p.margin_m, mask.margin_m + allow_m);
-  p.slot_margin_m = std::max(p.slot_margin_m, mask_near_slot(mask, target, in_slot).margin_m + allow_m);
+  // The mask keeps more room from a faster car: the shot keeps what the
+  // mask asks at the fastest the tracker drives it.
+  const double top_m_s = std::max(config.tracker.cruise_forward_m_s, config.tracker.cruise_reverse_m_s);
+  const ActionMaskConfig at_slot = mask_near_slot(mask, target, in_slot);
+  p.margin_m = std::max(p.margin_m, mask.margin_m + mask.speed_margin_s * top_m_s + allow_m);
+  p.slot_margin_m = std::max(p.slot_margin_m, at_slot.margin_m + at_slot.speed_margin_s * top_m_s + allow_m);
   return p;
 }
-
-}  // namespace
 
 const Scenario& ShotAssist::shot_scenario(const ParkingEnv& env) {
   // Traffic that stands in a space is a parked car to the shot, as to the
@@ -54,7 +51,7 @@ ShotAssist::~ShotAssist() = default;
 
 void ShotAssist::reset(const ParkingEnv& env) {
   RoutePlannerConfig route;
-  route.planner = shot_planner(config_, env);
+  route.planner = shot_planner_config(config_, env);
   route.tracker = config_.tracker;
   route.max_replans = 0;  // a shot is driven as it is, or given up
   route_ = std::make_unique<RoutePlanner>(env.vehicle(), route);

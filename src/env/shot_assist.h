@@ -51,6 +51,12 @@ struct ShotAssistConfig {
   TrackerConfig tracker;
 };
 
+// The planner that looks for a shot, with its clearances: where the env's
+// mask is on, at least the mask's (at the slot and away from it, with its
+// speed margin at the tracker's top speed) plus the allowance, else the
+// planner's own plus the allowance.
+PlannerConfig shot_planner_config(const ShotAssistConfig& config, const ParkingEnv& env);
+
 class ShotAssist {
  public:
   explicit ShotAssist(const ShotAssistConfig& config = {});

@@ -43,13 +43,18 @@ if ! grep -q '"settings": "--mask slot_speed_margin_s=0.04,redirect=1"' "$tmp/ev
 fi
 expect_error eval_mask "parkrl: error: --mask: slot_speed_margin_s must be a number in [0, 2], found '9'" \
   eval --checkpoint "$tmp/gear" --scenario scenarios/bay_easy.yaml --mask slot_speed_margin_s=9
-out=$("$parkrl" bench decide --checkpoint "$tmp/run" --scenario scenarios/bay_easy.yaml --episodes 1 2>&1)
+out=$("$parkrl" bench decide --checkpoint "$tmp/run" --scenario scenarios/bay_easy.yaml --episodes 1 \
+  --mask lot_bounds=1,speed_margin_s=0.03 2>&1)
 code=$?
 row=$(printf '%s\n' "$out" | grep '^bay_easy ')
 if [[ $code -ne 0 || -z "$row" ]]; then echo "FAIL decide: exit $code, '$out'"; fail=1; fi
 # decisions, median and p99 (us), planned share, planner median and p95 (ms), ratio
 if ! printf '%s\n' "$row" | grep -Eq '^bay_easy +[1-9][0-9]* +[0-9.]+ +[0-9.]+ +100% +[0-9.]+ +[0-9.]+ +[0-9]+x$'; then
   echo "FAIL decide: row '$row'"; fail=1
+fi
+err=$("$parkrl" bench env --mask lot_bounds=1 2>&1 >/dev/null)
+if [[ $? -ne 2 || "$err" != "parkrl: error: bench: --mask: only decide drives the action mask" ]]; then
+  echo "FAIL bench --mask: '$err'"; fail=1
 fi
 err=$("$parkrl" bench decide --checkpoint models/guided_parker --episodes 1 2>&1 >/dev/null)
 code=$?

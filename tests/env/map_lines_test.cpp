@@ -107,6 +107,35 @@ TEST(MapLines, TheDrawnBoundsKeepAMaskedCarInAnOpenLot) {
   EXPECT_EQ(left_the_lot[true], 0);
 }
 
+// The same lot with the bounds given to the mask alone
+// (action_mask.lot_bounds): the car stays in, and the rays that the policy
+// observes never see a drawn line.
+TEST(MapLines, TheMaskAloneKeepsTheCarInAndTheRaysSeeNoLine) {
+  ScenarioSpec spec = load_scenario_spec(test::source_path("scenarios/bay.yaml"));
+  spec.lot.walls = false;
+  const auto sampler = std::make_shared<GeneratorSampler>(std::make_shared<const ScenarioGenerator>(spec));
+  const float straight[2] = {0.0f, 1.0f};
+  EnvConfig cfg;
+  cfg.max_steps = 300;
+  cfg.sensor = "lidar120";
+  cfg.action_mask.enabled = true;
+  cfg.action_mask.lot_bounds = true;
+  for (uint64_t seed = 1; seed <= 6; ++seed) {
+    ParkingEnv env(cfg, sampler, seed);
+    std::vector<float> obs(env.spec().observation_size);
+    env.reset(obs.data());
+    StepResult r;
+    int drawn_hits = 0;
+    for (int i = 0; i < cfg.max_steps && !r.terminated && !r.truncated; ++i) {
+      r = env.step(straight, obs.data());
+      for (const int hit : std::as_const(env).scan().hit_static) drawn_hits += hit == Scan::kMapLine ? 1 : 0;
+    }
+    EXPECT_FALSE(r.info.collision) << "seed " << seed;
+    EXPECT_FALSE(r.info.out_of_bounds) << "seed " << seed;
+    EXPECT_EQ(drawn_hits, 0) << "seed " << seed;
+  }
+}
+
 // At a parallel slot the key map_lot_bounds_at_parallel leaves the bounds
 // out: the scan is the one without the key.
 TEST(MapLines, TheBoundsCanBeLeftOutAtParallelSlots) {

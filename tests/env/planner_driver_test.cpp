@@ -238,6 +238,32 @@ TEST(ShotAssist, GivesUpAShotThatTheMaskHoldsAndKeepsTheMasksClearanceByDefault)
   EXPECT_EQ(parked, shots);
 }
 
+// A mask whose margin grows with the speed holds a fast car further from
+// the neighbours: the shot is checked at the margins the mask asks at the
+// fastest the tracker drives it, away from the slot and at it.
+TEST(ShotAssist, KeepsTheMasksSpeedMarginAtTheTrackersTopSpeed) {
+  ActionMaskConfig speedy;
+  speedy.enabled = true;
+  speedy.margin_m = 0.03;
+  speedy.speed_margin_s = 0.1;
+  speedy.slot_margin_m = 0.02;
+  speedy.slot_speed_margin_s = 0.2;
+  auto owned = full_env("scenarios/bay_normal.yaml", 600, 11, speedy);
+  ParkingEnv& env = *owned;
+  std::vector<float> obs(env.spec().observation_size);
+  env.reset(obs.data());
+  const ShotAssistConfig config;  // cruising at 1.5 m/s forwards, 1.0 m/s backwards; 0.03 m allowance
+  const double top_m_s = std::max(config.tracker.cruise_forward_m_s, config.tracker.cruise_reverse_m_s);
+  const PlannerConfig p = shot_planner_config(config, env);
+  EXPECT_NEAR(p.margin_m, 0.03 + 0.1 * top_m_s + 0.03, 1e-12);
+  EXPECT_NEAR(p.slot_margin_m, 0.02 + 0.2 * top_m_s + 0.03, 1e-12);
+  speedy.speed_margin_s = 0.0;  // as before the speed margins: the mask's margins plus the allowance
+  speedy.slot_speed_margin_s = -1.0;
+  auto still = full_env("scenarios/bay_normal.yaml", 600, 11, speedy);
+  still->reset(obs.data());
+  EXPECT_NEAR(shot_planner_config(config, *still).margin_m, std::max(config.planner.margin_m, 0.06), 1e-12);
+}
+
 // On bay_traffic the shot stands for the moving cars it would meet, as the
 // planner controller does, and so meets them less often than a shot that
 // drives blind.
