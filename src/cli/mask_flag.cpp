@@ -10,7 +10,8 @@ namespace {
 
 using MaskKey = SettingKey<ActionMaskConfig>;
 
-// The bounds are the run file's (trainer/train_config_yaml.cpp).
+// Within the run file's bounds (trainer/train_config_yaml.cpp), an open
+// lower bound there as a small positive one here.
 const std::vector<MaskKey>& mask_keys() {
   static const std::vector<MaskKey> keys = {
       {{"margin_m", 0.0, 2.0}, [](ActionMaskConfig& c, double v) { c.margin_m = v; }},
