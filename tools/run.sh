@@ -127,7 +127,8 @@ planner_free_longer_steps=$(total_steps models/planner_free_longer)
   echo "Parked % (collisions %) on $tier_episodes held-out episodes per tier (seed 1000), from the aisle lane, the strict"
   echo "criterion (95 % of the footprint in the slot, within 5 deg, stopped), deterministic actions. The learned parker"
   echo "(\`$model\`) drives the planner's route: Hybrid A* plans at every reset and replan. The planner-free parker"
-  echo "(\`$free_model\`) calls no planner when it decides. The planner is Hybrid A* and its tracker."
+  echo "(\`$free_model\`, its action mask set by \`$free_flags\`) calls no planner when it decides. The planner is"
+  echo "Hybrid A* and its tracker."
   echo "Each cell comes from \`tiers/TIER/CONTROLLER/metrics.json\` of this run; the sections below say how each was made."
   echo
   echo "| tier | learned parker (the planner's route) | planner-free parker | planner |"
