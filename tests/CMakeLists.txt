@@ -90,6 +90,7 @@ gtest_discover_tests(parkrl_onnx_tests PROPERTIES ENVIRONMENT "SUMO_HOME=/usr/sh
 # The command line's parsing and flag checks (the CLI library; nothing runs).
 add_executable(parkrl_cli_tests cli/flags_test.cpp cli/tracker_flag_test.cpp cli/traffic_flag_test.cpp cli/mask_flag_test.cpp)
 target_include_directories(parkrl_cli_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(parkrl_cli_tests PRIVATE PARKRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(parkrl_cli_tests PRIVATE parkrl_cli_lib CLI11::CLI11 GTest::gtest_main)
 gtest_discover_tests(parkrl_cli_tests DISCOVERY_TIMEOUT 60)
 

@@ -77,10 +77,7 @@ class DecisionTimer : public Controller {
 int bench_decide(const std::string& checkpoint, const std::vector<std::string>& spec_files, int episodes,
                  const std::string& mask) {
   LoadedPolicy policy = load_policy(checkpoint);
-  if (!mask.empty()) {
-    policy.config.env.action_mask = parse_mask_flag(mask, policy.config.env.action_mask);
-    policy.config.env.action_mask.enabled = true;
-  }
+  policy.config.env.action_mask = parse_mask_flag(mask, policy.config.env.action_mask);
   const EnvConfig& env_cfg = policy.config.env;
   if (env_cfg.observation == ObservationKind::kGuided) {
     throw InputError("bench decide: the checkpoint in " + checkpoint +

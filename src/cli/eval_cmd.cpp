@@ -140,10 +140,7 @@ int run_eval(const EvalFlags& f) {
   LoadedPolicy policy = load_policy(f.run_dir);
   if (f.action_mask || f.mask_redirect) policy.config.env.action_mask.enabled = true;
   if (f.mask_redirect) policy.config.env.action_mask.redirect = true;
-  if (!f.mask.empty()) {
-    policy.config.env.action_mask = parse_mask_flag(f.mask, policy.config.env.action_mask);
-    policy.config.env.action_mask.enabled = true;
-  }
+  policy.config.env.action_mask = parse_mask_flag(f.mask, policy.config.env.action_mask);
   if (f.map_slot_edge) policy.config.env.map_slot_edge = true;
   if (f.map_lot_bounds) policy.config.env.map_lot_bounds = true;
   const ScenarioSpec spec = load_scenario_spec(f.scenario_file);

@@ -33,6 +33,8 @@ const std::vector<MaskKey>& mask_keys() {
 std::string mask_flag_keys() { return describe_keys(number_keys_of(mask_keys())); }
 
 ActionMaskConfig parse_mask_flag(const std::string& text, ActionMaskConfig base) {
+  if (text.empty()) return base;
+  base.enabled = true;
   return apply_key_values("--mask", text, mask_keys(), base);
 }
 

@@ -10,9 +10,9 @@
 
 namespace parkrl {
 
-// `base` with the settings of `text` (empty: base). Throws InputError
-// naming --mask, the key and the value for an unknown key, a malformed pair
-// or a value out of bounds.
+// `base` with the settings of `text` and the mask on (empty: base as it
+// is). Throws InputError naming --mask, the key and the value for an
+// unknown key, a malformed pair or a value out of bounds.
 ActionMaskConfig parse_mask_flag(const std::string& text, ActionMaskConfig base);
 
 // The keys it takes with their bounds, for the help text and errors.

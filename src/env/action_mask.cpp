@@ -126,13 +126,17 @@ ActionMaskConfig mask_near_slot(const ActionMaskConfig& mask, const ScenarioTarg
   return out;
 }
 
+double margin_at_speed_m(const ActionMaskConfig& mask, double speed_m_s) {
+  return mask.margin_m + mask.speed_margin_s * std::abs(speed_m_s);
+}
+
 MaskedCommand masked_command(const Scan& scan, const VehicleParams& vehicle, const ActionMaskConfig& mask_at_rest,
                              double current_steer_rad, double current_speed_m_s, double steer_rad, double speed_m_s,
                              double period_s) {
   MaskedCommand out{steer_rad, 0.0, false};
   if (speed_m_s == 0.0) return out;
   ActionMaskConfig mask = mask_at_rest;
-  mask.margin_m += mask.speed_margin_s * std::abs(current_speed_m_s);
+  mask.margin_m = margin_at_speed_m(mask_at_rest, current_speed_m_s);
   const double floor = blocked_below_m(scan, vehicle, mask);
   // The free travel of an arc looked at as far as `needed_m`: the lesser of
   // its own and the actuator's current angle's (`current_m`, asked for only
@@ -186,14 +190,15 @@ MaskedCommand mask_command_at(const Scan& scan, const RayLayout& layout, const S
                               const VehicleParams& vehicle, const ActionMaskConfig& mask, const VehicleState& now,
                               double steer_rad, double speed_m_s, double period_s) {
   const ActionMaskConfig here = mask_near_slot(mask, scenario.target, now.pose);
-  if (!here.lot_bounds) {
-    return masked_command(scan, vehicle, here, now.steer_rad, now.speed_m_s, steer_rad, speed_m_s, period_s);
-  }
   // The lot's bounds for the mask alone: the observation keeps the rays as they were.
-  Scan bounded = scan;
-  draw_lot_bounds(scenario.bounds, scenario.target.box, std::numeric_limits<double>::infinity(), now.pose, layout,
-                  &bounded);
-  return masked_command(bounded, vehicle, here, now.steer_rad, now.speed_m_s, steer_rad, speed_m_s, period_s);
+  std::optional<Scan> bounded;
+  if (here.lot_bounds) {
+    bounded = scan;
+    draw_lot_bounds(scenario.bounds, scenario.target.box, std::numeric_limits<double>::infinity(), now.pose, layout,
+                    &*bounded);
+  }
+  return masked_command(bounded ? *bounded : scan, vehicle, here, now.steer_rad, now.speed_m_s, steer_rad, speed_m_s,
+                        period_s);
 }
 
 }  // namespace parkrl

@@ -37,6 +37,10 @@ double free_travel_m(const Scan& scan, const VehicleParams& vehicle, double stee
 // There, slot_speed_margin_s (when set) replaces speed_margin_s.
 ActionMaskConfig mask_near_slot(const ActionMaskConfig& mask, const ScenarioTarget& target, const Pose2& body);
 
+// The mask's margin for a car at `speed_m_s`: margin_m plus speed_margin_s
+// times the speed's magnitude.
+double margin_at_speed_m(const ActionMaskConfig& mask, double speed_m_s);
+
 struct MaskedCommand {
   double steer_rad = 0.0;
   double speed_m_s = 0.0;  // signed; 0: a stop
@@ -52,8 +56,8 @@ struct MaskedCommand {
 // min_travel_m and what the commanded speed needs to brake becomes the
 // nearest free one (the steering's share of full lock apart, a gear change
 // counting as 2) at no more than redirect_speed_m_s, or a stop if none is
-// free. A stop is always allowed. The margin is mask_at_rest's plus
-// speed_margin_s times |current_speed_m_s|.
+// free. A stop is always allowed. The margin is mask_at_rest's at the
+// current speed (margin_at_speed_m).
 MaskedCommand masked_command(const Scan& scan, const VehicleParams& vehicle, const ActionMaskConfig& mask_at_rest,
                              double current_steer_rad, double current_speed_m_s, double steer_rad, double speed_m_s,
                              double period_s);

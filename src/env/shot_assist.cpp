@@ -27,9 +27,9 @@ PlannerConfig shot_planner_config(const ShotAssistConfig& config, const ParkingE
   // The mask keeps more room from a faster car: the shot keeps what the
   // mask asks at the fastest the tracker drives it.
   const double top_m_s = std::max(config.tracker.cruise_forward_m_s, config.tracker.cruise_reverse_m_s);
-  const ActionMaskConfig at_slot = mask_near_slot(mask, target, in_slot);
-  p.margin_m = std::max(p.margin_m, mask.margin_m + mask.speed_margin_s * top_m_s + allow_m);
-  p.slot_margin_m = std::max(p.slot_margin_m, at_slot.margin_m + at_slot.speed_margin_s * top_m_s + allow_m);
+  p.margin_m = std::max(p.margin_m, margin_at_speed_m(mask, top_m_s) + allow_m);
+  p.slot_margin_m =
+      std::max(p.slot_margin_m, margin_at_speed_m(mask_near_slot(mask, target, in_slot), top_m_s) + allow_m);
   return p;
 }
 

@@ -4,18 +4,13 @@
 
 #include <gtest/gtest.h>
 
-#include "core/error.h"
+#include "test_paths.h"
 
 namespace parkrl {
 namespace {
 
 std::string error_of(const std::string& text) {
-  try {
-    parse_mask_flag(text, ActionMaskConfig{});
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
+  return test::message_of([&] { parse_mask_flag(text, ActionMaskConfig{}); });
 }
 
 TEST(MaskFlagTest, SetsTheNamedSettingsAndKeepsTheRest) {
@@ -30,6 +25,9 @@ TEST(MaskFlagTest, SetsTheNamedSettingsAndKeepsTheRest) {
   EXPECT_DOUBLE_EQ(c.speed_margin_s, 0.0);
   EXPECT_FALSE(parse_mask_flag("redirect=0", base).redirect);
   EXPECT_DOUBLE_EQ(parse_mask_flag("", base).slot_speed_margin_s, base.slot_speed_margin_s);
+  // Settings turn the mask on; none leave it as it was.
+  EXPECT_TRUE(c.enabled);
+  EXPECT_FALSE(parse_mask_flag("", base).enabled);
 }
 
 TEST(MaskFlagTest, RefusesUnknownKeysAndValuesOutOfBounds) {

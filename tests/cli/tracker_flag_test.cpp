@@ -4,18 +4,13 @@
 
 #include <gtest/gtest.h>
 
-#include "core/error.h"
+#include "test_paths.h"
 
 namespace parkrl {
 namespace {
 
 std::string error_of(const std::string& text) {
-  try {
-    parse_tracker_flag(text, TrackerConfig{});
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
+  return test::message_of([&] { parse_tracker_flag(text, TrackerConfig{}); });
 }
 
 TEST(TrackerFlagTest, SetsTheNamedSettingsAndKeepsTheRest) {
