@@ -38,6 +38,7 @@ add_executable(parkrl_tests
   env/map_lines_test.cpp
   env/scripted_driver_test.cpp
   env/controller_test.cpp
+  env/stall_escape_test.cpp
   trainer/rl/math_test.cpp
   trainer/rl/ppo_test.cpp
   trainer/rl/gear_head_test.cpp

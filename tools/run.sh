@@ -26,8 +26,9 @@ steps=${PARKRL_RUN_STEPS:-1500000}
 model=${PARKRL_MODEL:-models/guided_parker}
 free_model=models/planner_free_masked_edge_half  # the planner-free parker the report sets beside it
 # ... evaluated with its action mask set as it did not train with: a margin that grows with the car's speed
-# and the lot's bounds from the map (docs/planner_free_parker.md, "The mask at evaluation").
-free_flags="--mask margin_m=0.03,speed_margin_s=0.03,slot_speed_margin_s=0.04,lot_bounds=1"
+# and the lot's bounds from the map (docs/planner_free_parker.md, "The mask at evaluation"), and with seeded
+# noise on its action after it has stood or shuttled on one spot for 4 s ("The stall escape").
+free_flags="--mask margin_m=0.03,speed_margin_s=0.03,slot_speed_margin_s=0.04,lot_bounds=1 --stall-escape"
 tier_episodes=${PARKRL_TIER_EPISODES:-20}
 out="$root/runs/default"
 mkdir -p "$out"
@@ -127,7 +128,7 @@ planner_free_longer_steps=$(total_steps models/planner_free_longer)
   echo "Parked % (collisions %) on $tier_episodes held-out episodes per tier (seed 1000), from the aisle lane, the strict"
   echo "criterion (95 % of the footprint in the slot, within 5 deg, stopped), deterministic actions. The learned parker"
   echo "(\`$model\`) drives the planner's route: Hybrid A* plans at every reset and replan. The planner-free parker"
-  echo "(\`$free_model\`, its action mask set by \`$free_flags\`) calls no planner when it decides. The planner is"
+  echo "(\`$free_model\`, evaluated with \`$free_flags\`) calls no planner when it decides. The planner is"
   echo "Hybrid A* and its tracker."
   echo "Each cell comes from \`tiers/TIER/CONTROLLER/metrics.json\` of this run; the sections below say how each was made."
   echo
@@ -203,7 +204,8 @@ planner_free_longer_steps=$(total_steps models/planner_free_longer)
   echo "the bay tiers, then angled started on the planner's path, the bay lot without its walls, parallel_normal with the"
   echo "mask's margin 0.03 m at the slot, aisles up to 2.5 m narrower, then parallel_complex and bay_easy too, then"
   echo "with the target slot's back edge from the map drawn into its low rays as a curb (\`env.map_slot_edge\`);"
-  echo "evaluated with \`$free_flags\`: the mask's margin grows with the car's speed, and it stops the car at the lot's bounds;"
+  echo "evaluated with \`$free_flags\`: the mask's margin grows with the car's speed, it stops the car at the lot's bounds,"
+  echo "and a car that has stood or shuttled on one spot for 4 s gets seeded noise on its action for 1.5 s;"
   echo "\`tools/train_planner_free.sh\` runs the whole chain)"
   echo "it parks $(rate_of planner_free_masked success_rate) %, collides in $(rate_of planner_free_masked collision_rate) % and leaves the lot in $(rate_of planner_free_masked out_of_bounds_rate) %."
   echo "On parallel_normal it parks $(rate_of planner_free_masked success_rate parallel_normal) % and collides in $(rate_of planner_free_masked collision_rate parallel_normal) % (50 held-out scenarios,"

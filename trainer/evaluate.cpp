@@ -45,8 +45,10 @@ std::vector<EvalEpisode> evaluate(LoadedPolicy& policy, const ScenarioSpec& spec
       agent.act_sampled(o, 1, action_rng, a);
     }
   });
-  ShotAssisted assisted(policy_controller);
-  Controller& controller = opt.shot_assist ? static_cast<Controller&>(assisted) : policy_controller;
+  StallEscape escape(policy_controller, opt.stall_escape);
+  Controller& policy_part = opt.stall_escape.enabled ? static_cast<Controller&>(escape) : policy_controller;
+  ShotAssisted assisted(policy_part);
+  Controller& controller = opt.shot_assist ? static_cast<Controller&>(assisted) : policy_part;
   std::vector<EvalEpisode> out;
   for (int i = 0; i < opt.episodes; ++i) {
     const uint64_t scenario_seed = eval_scenario_seed(seed, i);
@@ -68,6 +70,7 @@ std::vector<EvalEpisode> evaluate(LoadedPolicy& policy, const ScenarioSpec& spec
       e.shots_given_up = a.given_up();
       e.shot_finished = a.driving();
     }
+    if (opt.stall_escape.enabled) e.stall_escapes = escape.escapes();
     out.push_back(std::move(e));
   }
   return out;

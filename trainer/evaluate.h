@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "env/env_config.h"
+#include "env/stall_escape.h"
 #include "scenario/episode.h"
 #include "scenario/scenario.h"
 #include "scenario/spec.h"
@@ -28,6 +29,7 @@ struct EvalEpisode {
   int shots = 0;            // shot_assist: shots taken, and of them given up
   int shots_given_up = 0;
   bool shot_finished = false;  // shot_assist: a shot was driving at the end
+  int stall_escapes = 0;       // stall_escape: escapes the episode ran
 };
 
 // A trained agent from a run folder's checkpoint (its configuration decides
@@ -50,6 +52,9 @@ struct EvalOptions {
   // HOPE's hybrid (env/shot_assist.h): a Reeds-Shepp shot, once one is
   // collision-free, drives the rest (full control mode only).
   bool shot_assist = false;
+  // The stall escape (env/stall_escape.h) around the policy, under the shot
+  // when both are on.
+  StallEscapeConfig stall_escape;
 };
 
 // Runs the episodes in the policy's env configuration; scenario seeds are

@@ -5,6 +5,7 @@ add_library(parkrl_cli_lib
   tracker_flag.cpp
   traffic_flag.cpp
   mask_flag.cpp
+  escape_flag.cpp
   atomic_dir.cpp
   generate_cmd.cpp
   bench_cmd.cpp

@@ -12,6 +12,7 @@
 #include "cli/commands.h"
 #include "cli/flag_checks.h"
 #include "cli/episode_caption.h"
+#include "cli/escape_flag.h"
 #include "cli/mask_flag.h"
 #include "core/error.h"
 #include "render/episode_view.h"
@@ -43,6 +44,8 @@ struct EvalFlags {
   bool map_slot_edge = false;
   bool map_lot_bounds = false;
   std::string mask;  // the mask's settings for this evaluation (cli/mask_flag.h); turns it on
+  bool stall_escape = false;
+  std::string escape;  // the stall escape's settings (cli/escape_flag.h); turns it on
 };
 
 std::string print_estimate(const Estimate& e, double scale) {
@@ -70,6 +73,8 @@ MetricsContext eval_context(const EvalFlags& f, const LoadedPolicy& policy) {
   add(f.map_slot_edge, "--map-slot-edge");
   add(f.map_lot_bounds, "--map-lot-bounds");
   add(f.shot_assist, "--shot-assist");
+  add(f.stall_escape, "--stall-escape");
+  add(!f.escape.empty(), "--escape " + f.escape);
   const std::filesystem::path log = std::filesystem::path(f.run_dir) / "progress.csv";
   if (std::filesystem::exists(log)) {
     try {
@@ -88,6 +93,26 @@ MetricsContext eval_context(const EvalFlags& f, const LoadedPolicy& policy) {
     }
   }
   return ctx;
+}
+
+// How often the stall escape ran, and how many of its episodes then parked:
+// printed, and written beside the metrics.
+void report_stall_escape(const EvalFlags& f, const std::vector<EvalEpisode>& eps, StagedDir* out) {
+  int escapes = 0, episodes = 0, parked = 0;
+  for (const EvalEpisode& e : eps) {
+    escapes += e.stall_escapes;
+    episodes += e.stall_escapes > 0 ? 1 : 0;
+    parked += e.stall_escapes > 0 && e.success ? 1 : 0;
+  }
+  std::printf("eval: the stall escape ran %d times in %d of %d episodes, %d of which parked\n", escapes, episodes,
+              f.episodes, parked);
+  if (!out) return;
+  const nlohmann::ordered_json stats{{"format", "parkrl.stall_escape.v1"},
+                                     {"episodes", f.episodes},
+                                     {"escapes", escapes},
+                                     {"episodes_with_escapes", episodes},
+                                     {"of_them_parked", parked}};
+  write_text(out->path() / "stall_escape.json", stats.dump() + "\n");
 }
 
 // How often HOPE's shot took over and finished: printed, and written beside the metrics.
@@ -146,7 +171,11 @@ int run_eval(const EvalFlags& f) {
   const ScenarioSpec spec = load_scenario_spec(f.scenario_file);
   std::unique_ptr<StagedDir> out;
   if (!f.out_dir.empty()) out = std::make_unique<StagedDir>(f.out_dir, f.overwrite);
-  const std::vector<EvalEpisode> eps = evaluate(policy, spec, {f.episodes, f.seed, f.deterministic, f.shot_assist});
+  StallEscapeConfig escape;
+  escape.enabled = f.stall_escape;
+  escape = parse_escape_flag(f.escape, escape);
+  const std::vector<EvalEpisode> eps =
+      evaluate(policy, spec, {f.episodes, f.seed, f.deterministic, f.shot_assist, escape});
   std::vector<EpisodeSummary> summaries;
   for (const EvalEpisode& e : eps) summaries.push_back(summarize(e.episode));
   const EvalMetrics m = compute_metrics(summaries, f.seed);
@@ -162,6 +191,7 @@ int run_eval(const EvalFlags& f) {
               m.final_heading_error_deg.value, m.steps.value, m.episode_return.value);
   if (m.with_traffic) std::printf("eval: collisions with moving traffic %.1f %%\n", 100 * m.moving_collision_rate.value);
   if (f.shot_assist) report_shot_assist(f, eps, out.get());
+  if (escape.enabled) report_stall_escape(f, eps, out.get());
   if (out) {
     write_eval_files(f, eps, m, summaries, ctx, *out);
     out->commit();
@@ -197,10 +227,17 @@ CommandRun add_eval_command(CLI::App& app) {
                "the lot's bounds from the map drawn into every ray as a wall (env.map_lot_bounds)");
   app.add_flag("--shot-assist", f->shot_assist,
                "HOPE's hybrid: a collision-free Reeds-Shepp shot to the target, once there is one, drives the rest");
+  app.add_flag("--stall-escape", f->stall_escape,
+               "seeded noise on the policy's action for a while when the car has stood or shuttled on one spot "
+               "(env/stall_escape.h; no planner)");
+  app.add_option("--escape", f->escape,
+                 "the stall escape, on, with these settings for this evaluation, KEY=VALUE,... (" + escape_flag_keys() +
+                     ")");
   app.parse_complete_callback([f] {
     require_flag_in("--episodes", f->episodes, 1, kMaxEpisodesFlag);
     require_flag_in("--images", f->images, 0, kMaxEpisodesFlag);
     parse_mask_flag(f->mask, ActionMaskConfig{});  // a bad key or value ends here, before any work
+    parse_escape_flag(f->escape, StallEscapeConfig{});
   });
   return [f] { return run_eval(*f); };
 }

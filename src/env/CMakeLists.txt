@@ -18,6 +18,7 @@ add_library(parkrl_env
   standing_traffic.cpp
   traffic_wait.cpp
   shot_assist.cpp
+  stall_escape.cpp
   demonstrations.cpp
   replan_teacher.cpp
 )

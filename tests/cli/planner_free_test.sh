@@ -43,6 +43,19 @@ if ! grep -q '"settings": "--mask slot_speed_margin_s=0.04,redirect=1"' "$tmp/ev
 fi
 expect_error eval_mask "parkrl: error: --mask: slot_speed_margin_s must be a number in [0, 2], found '9'" \
   eval --checkpoint "$tmp/gear" --scenario scenarios/bay_easy.yaml --mask slot_speed_margin_s=9
+# --escape sets the stall escape's settings and turns it on; the eval says how often it ran and the
+# metrics record it; a bad value ends before any work.
+out=$("$parkrl" eval --checkpoint "$tmp/gear" --scenario scenarios/bay_easy.yaml --episodes 1 --deterministic \
+  --escape window_steps=5,escape_steps=3 --out "$tmp/eval_escape" 2>&1)
+if [[ $? -ne 0 ]] || ! grep -Eq '^eval: the stall escape ran [0-9]+ times in [01] of 1 episodes, [01] of which parked$' <<<"$out"; then
+  echo "FAIL eval --escape: $out"; fail=1
+fi
+if ! grep -q '"settings": "--escape window_steps=5,escape_steps=3"' "$tmp/eval_escape/metrics.json" ||
+   ! grep -q '"format":"parkrl.stall_escape.v1","episodes":1,' "$tmp/eval_escape/stall_escape.json"; then
+  echo "FAIL eval --escape: the metrics do not say it: $(head -c 400 "$tmp/eval_escape/metrics.json")"; fail=1
+fi
+expect_error eval_escape "parkrl: error: --escape: window_steps must be a whole number in [1, 10000], found '2.5'" \
+  eval --checkpoint "$tmp/gear" --scenario scenarios/bay_easy.yaml --escape window_steps=2.5
 out=$("$parkrl" bench decide --checkpoint "$tmp/run" --scenario scenarios/bay_easy.yaml --episodes 1 \
   --mask lot_bounds=1,speed_margin_s=0.03 2>&1)
 code=$?
