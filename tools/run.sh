@@ -38,6 +38,8 @@ cd "$root"
 "$parkrl" generate --scenario scenarios/default.yaml --count 32 --seed 7 --out "$out/lots" --preview --export-sumo --overwrite
 "$parkrl" generate --scenario scenarios/rarlap.yaml --count 1 --seed 1 --out "$out/rarlap" --preview --export-sumo --overwrite
 "$parkrl" generate --scenario scenarios/bay_sumo.yaml --count 16 --seed 7 --out "$out/lots_sumo_occupancy" --preview --overwrite
+"$parkrl" generate --scenario scenarios/bay_pedestrians.yaml --count 8 --seed 7 --out "$out/lots_pedestrians" --preview \
+  --export-sumo --overwrite
 # 2. The scripted driver, for reference.
 "$parkrl" drive --controller scripted --scenario scenarios/bay_easy.yaml --mode full --episodes 8 --out "$out/drive_bay_easy" --overwrite >/dev/null
 # 2b. The classical parker (Hybrid A* + tracker) from the aisle lane of the

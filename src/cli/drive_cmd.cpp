@@ -168,8 +168,8 @@ int run_drive(const DriveConfig& cfg) {
 
   std::vector<float> obs(env.spec().observation_size);
   int successes = 0;
-  int collisions = 0, moving_collisions = 0;  // told apart on lots with traffic
-  bool traffic = false;
+  int collisions = 0, moving_collisions = 0, pedestrian_collisions = 0;  // told apart on lots with traffic
+  bool traffic = false, pedestrians = false;
   double total_steps = 0.0;
   double planning_s = 0.0;  // the planner's search time, replans included
   std::vector<EpisodeSummary> summaries;
@@ -183,12 +183,14 @@ int run_drive(const DriveConfig& cfg) {
     successes += r.info.success ? 1 : 0;
     collisions += e.outcome == EpisodeOutcome::kCollision ? 1 : 0;
     moving_collisions += e.collision_moving ? 1 : 0;
+    pedestrian_collisions += e.collision_pedestrian ? 1 : 0;
     traffic = traffic || e.with_traffic;
+    pedestrians = pedestrians || e.with_pedestrians;
     total_steps += r.info.episode_length;
     std::printf("episode %3d  seed %20llu  %-13s  %4d steps  return %9.2f  position error %5.2f m  heading error %5.1f deg%s%s\n",
                 ep, static_cast<unsigned long long>(e.scenario_seed), to_string(e.outcome), r.info.episode_length,
                 e.episode_return, e.final_position_error_m, e.final_heading_error_deg, e.parked ? "  parked" : "",
-                e.collision_moving ? "  (moving traffic)" : "");
+                e.collision_pedestrian ? "  (a pedestrian)" : e.collision_moving ? "  (moving traffic)" : "");
     if (controller->plans()) {
       planning_s += controller->planning_time_s();
       std::printf("             %s\n", controller->planning_note().c_str());
@@ -198,7 +200,12 @@ int run_drive(const DriveConfig& cfg) {
   std::printf("drive: %s controller, %s mode, %s reward: %d/%d successes (%.0f %%), %.1f steps per episode\n",
               cfg.controller.c_str(), cfg.mode.c_str(), to_string(env_cfg.reward), successes, cfg.episodes,
               100.0 * successes / cfg.episodes, total_steps / cfg.episodes);
-  if (traffic) std::printf("drive: %d collisions, %d of them with moving traffic\n", collisions, moving_collisions);
+  if (traffic && pedestrians) {
+    std::printf("drive: %d collisions, %d of them with moving traffic, %d of those with pedestrians\n", collisions,
+                moving_collisions, pedestrian_collisions);
+  } else if (traffic) {
+    std::printf("drive: %d collisions, %d of them with moving traffic\n", collisions, moving_collisions);
+  }
   if (controller->plans()) std::printf("drive: planning %.1f ms per episode\n", 1e3 * planning_s / cfg.episodes);
   if (out) {
     write_drive_metrics(*out, cfg, summaries, *controller, planning_s);

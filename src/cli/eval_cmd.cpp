@@ -190,6 +190,7 @@ int run_eval(const EvalFlags& f) {
               100 * m.out_of_bounds_rate.value, 100 * m.timeout_rate.value, m.final_distance_m.value,
               m.final_heading_error_deg.value, m.steps.value, m.episode_return.value);
   if (m.with_traffic) std::printf("eval: collisions with moving traffic %.1f %%\n", 100 * m.moving_collision_rate.value);
+  if (m.with_pedestrians) std::printf("eval: collisions with pedestrians %.1f %%\n", 100 * m.pedestrian_collision_rate.value);
   if (f.shot_assist) report_shot_assist(f, eps, out.get());
   if (escape.enabled) report_stall_escape(f, eps, out.get());
   if (out) {

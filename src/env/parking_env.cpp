@@ -201,6 +201,8 @@ void ParkingEnv::start_episode(const Scenario& scenario, uint64_t scenario_seed,
   episode_.scenario_seed = scenario_seed;
   episode_.spec_name = scenario.spec_name;
   episode_.with_traffic = !scenario.traffic.empty();
+  episode_.with_pedestrians = std::any_of(scenario.traffic.vehicles.begin(), scenario.traffic.vehicles.end(),
+                                          [](const TrafficVehicle& v) { return v.pedestrian; });
   if (recording_) episode_.rays = layout_;
   level_ = scenario.spec_name;
   if (recording_) record(0.0);
@@ -271,6 +273,10 @@ StepResult ParkingEnv::step(const float* action, float* observation) {
       episode_.trigger_touched = e.trigger_touched;
       episode_.milestone_reached = e.milestone_reached;
       episode_.collision_moving = crashed && e.collision_moving;
+      const auto& traffic = world_->scenario().traffic.vehicles;
+      episode_.collision_pedestrian = episode_.collision_moving && e.collision_vehicle >= 0 &&
+                                      static_cast<size_t>(e.collision_vehicle) < traffic.size() &&
+                                      traffic[static_cast<size_t>(e.collision_vehicle)].pedestrian;
     }
   }
   return out;

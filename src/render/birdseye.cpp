@@ -4,6 +4,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -45,18 +46,27 @@ void draw_metre_bar(cv::Mat& img, const PixelFrame& f) {
 }
 
 // Each vehicle's track as a thin line of its centre, then its car at time_s
-// (or at its own track time, where `track_s` holds one per vehicle).
+// (or at its own track time, where `track_s` holds one per vehicle); a
+// pedestrian's in yellow, and the pedestrian as a disc (a box of half a
+// metre would not show its heading anyway).
 void draw_traffic(cv::Mat& img, const PixelFrame& f, const ScenarioTraffic& traffic, double time_s,
                   const std::vector<double>& track_s) {
   for (const TrafficVehicle& v : traffic.vehicles) {
     std::vector<cv::Point> track;
     for (const Pose2& p : v.poses) track.push_back(fixed(f.to_px(p.position())));
-    cv::polylines(img, track, false, colour(palette::kTrafficTrack), 1, cv::LINE_8, kShift);
+    const Image::Bgr& c = v.pedestrian ? palette::kPedestrianTrack : palette::kTrafficTrack;
+    cv::polylines(img, track, false, colour(c), 1, cv::LINE_8, kShift);
   }
   const bool own_times = track_s.size() == traffic.vehicles.size();
   for (size_t i = 0; i < traffic.vehicles.size(); ++i) {
     const TrafficVehicle& v = traffic.vehicles[i];
-    if (const std::optional<OrientedBox> box = traffic_box_at(v, traffic.period_s, own_times ? track_s[i] : time_s)) {
+    const std::optional<OrientedBox> box = traffic_box_at(v, traffic.period_s, own_times ? track_s[i] : time_s);
+    if (!box) continue;
+    if (v.pedestrian) {
+      const int radius_px = std::max(2, static_cast<int>(std::lround(0.5 * box->width_m * f.style.px_per_m)));
+      cv::circle(img, fixed(f.to_px(box->centre_m)), radius_px << kShift, colour(palette::kPedestrian), cv::FILLED,
+                 cv::LINE_AA, kShift);
+    } else {
       draw_car(img, f, *box, palette::kTrafficCar);
     }
   }

@@ -38,6 +38,8 @@ inline constexpr Image::Bgr kMilestone{0, 170, 255};
 inline constexpr Image::Bgr kStart{60, 60, 230};
 inline constexpr Image::Bgr kTrafficTrack{170, 110, 230};
 inline constexpr Image::Bgr kTrafficCar{210, 150, 255};
+inline constexpr Image::Bgr kPedestrianTrack{60, 190, 230};
+inline constexpr Image::Bgr kPedestrian{0, 230, 255};
 }  // namespace palette
 
 // Maps ground-frame metres to pixel coordinates of a drawing of `bounds`.

@@ -44,6 +44,10 @@ struct Episode {
   // episode (if one did) was with one of its vehicles.
   bool with_traffic = false;
   bool collision_moving = false;
+  // ... and among its traffic were pedestrians, and that collision was
+  // with one of them.
+  bool with_pedestrians = false;
+  bool collision_pedestrian = false;
   RayLayout rays;                  // the sensor that produced EpisodeStep::ranges_m
   std::vector<EpisodeStep> steps;  // steps[0] is the start pose (no action, reward 0)
 };

@@ -46,6 +46,7 @@ std::string episode_to_json(const Episode& e) {
   j["trigger_touched"] = e.trigger_touched;
   j["milestone_reached"] = e.milestone_reached;
   if (e.with_traffic) j["traffic"] = {{"collision_moving", e.collision_moving}};  // absent for a static lot
+  if (e.with_pedestrians) j["traffic"]["collision_pedestrian"] = e.collision_pedestrian;  // absent without pedestrians
   Json steps = Json::array();
   for (const EpisodeStep& s : e.steps) {
     steps.push_back({{"t", s.time_s},
@@ -88,6 +89,10 @@ Episode episode_from_json(const std::string& text, const std::string& file) {
     if (j.contains("traffic")) {
       e.with_traffic = true;
       e.collision_moving = j.at("traffic").at("collision_moving").get<bool>();
+      if (j.at("traffic").contains("collision_pedestrian")) {
+        e.with_pedestrians = true;
+        e.collision_pedestrian = j.at("traffic").at("collision_pedestrian").get<bool>();
+      }
     }
     // "rays", "clearance" and "ranges" came after the first episodes were
     // written; files without them still read.

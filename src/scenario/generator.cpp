@@ -405,6 +405,7 @@ void add_traffic(Scenario& sc, const LotSpec& lot, const ScenarioSpec& spec, con
   if (spec.traffic.parking_manoeuvres) {
     manoeuvres = draw_parking_manoeuvres(sc, spec.traffic, spec.parked_cars, manoeuvre_path, rng, &departures);
   }
+  append_pedestrian_departures(sc, spec.traffic, rng, &departures);
   ScenarioTraffic traffic =
       simulate_traffic(lot, departures, {spec.traffic.horizon_s, spec.traffic.period_s}, rng.next_u64());
   join_parking_manoeuvres(manoeuvres, spec.traffic, &traffic);

@@ -82,7 +82,8 @@ SumoFiles export_scenario_to_sumo(const Scenario& sc, const std::string& dir, co
     const double start_s = traffic_start_s(sc);
     for (const TrafficVehicle& v : sc.traffic.vehicles) {
       out.traffic.push_back({v.id, v.edge_id, start_s + v.depart_s, v.depart_pos_m, v.length_m, v.width_m,
-                             v.max_speed_m_s, v.depart_standing, v.stop_pos_m, v.stop_s});
+                             v.max_speed_m_s, v.depart_standing, v.stop_pos_m, v.stop_s, v.pedestrian,
+                             v.walk_to_pos_m});
     }
     std::stable_sort(out.traffic.begin(), out.traffic.end(),
                      [](const ExportTraffic& a, const ExportTraffic& b) { return a.depart_s < b.depart_s; });
@@ -93,6 +94,8 @@ SumoFiles export_scenario_to_sumo(const Scenario& sc, const std::string& dir, co
     times.end_s = std::max(times.end_s, start_s + horizon_s + 1.0);
     times.step_length_s = sc.traffic.period_s;
     times.drop_late_departures = true;
+    times.steady_pedestrians = std::any_of(sc.traffic.vehicles.begin(), sc.traffic.vehicles.end(),
+                                           [](const TrafficVehicle& v) { return v.pedestrian; });
   }
   write_file(fs::path(dir) / files.additional, additional_xml(out));
   write_file(fs::path(dir) / files.routes, routes_xml(out));

@@ -61,6 +61,7 @@ Json traffic_json(const ScenarioTraffic& traffic) {
     Json jv = {{"id", v.id}, {"length_m", v.length_m}, {"width_m", v.width_m}, {"edge_id", v.edge_id},
                {"depart_s", v.depart_s}, {"depart_pos_m", v.depart_pos_m}, {"max_speed_m_s", v.max_speed_m_s},
                {"start_s", v.start_s}, {"poses", poses}};
+    if (v.pedestrian) jv["walk"] = {{"to_pos_m", v.walk_to_pos_m}};  // absent for a vehicle
     if (v.depart_standing) jv["depart_standing"] = true;  // these three absent for a vehicle that only drives a lane
     if (v.stop_pos_m >= 0.0) jv["stop"] = {{"pos_m", v.stop_pos_m}, {"duration_s", v.stop_s}};
     if (v.manoeuvre != TrafficManoeuvre::kNone) {
@@ -98,6 +99,11 @@ ScenarioTraffic traffic_from(const Json& j) {
     t.max_speed_m_s = number(v.at("max_speed_m_s"));
     t.start_s = number(v.at("start_s"));
     t.depart_standing = v.value("depart_standing", false);
+    if (v.contains("walk")) {
+      t.pedestrian = true;
+      t.walk_to_pos_m = number(v.at("walk").at("to_pos_m"));
+      if (!(t.walk_to_pos_m >= 0.0)) throw std::invalid_argument("traffic pedestrian '" + t.id + "': walk.to_pos_m must be >= 0");
+    }
     if (v.contains("stop")) {
       t.stop_pos_m = number(v.at("stop").at("pos_m"));
       t.stop_s = number(v.at("stop").at("duration_s"));

@@ -135,6 +135,13 @@ struct TrafficSpec {
   bool parking_manoeuvres = false;
   Range leaving{1.0, 2.0};
   Range entering{1.0, 2.0};
+  // Pedestrians that SUMO walks along the lot's lanes (docs/traffic.md,
+  // "Pedestrians"): how many, drawn per scenario, and their walking speed.
+  // Each walks one lane between two drawn points, from a drawn time; none
+  // appears within pedestrian_clearance_m of the car's start or its target.
+  Range pedestrians{0.0, 0.0};
+  Range walking_speed_m_s{0.8, 1.5};
+  double pedestrian_clearance_m = 5.0;
 };
 
 struct ScenarioSpec {

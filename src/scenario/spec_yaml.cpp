@@ -248,7 +248,14 @@ void read_traffic(MapReader& m, TrafficSpec& out) {
   m.boolean("parking_manoeuvres", out.parking_manoeuvres);
   m.range("leaving", out.leaving);
   m.range("entering", out.entering);
+  m.range("pedestrians", out.pedestrians);
+  m.range("walking_speed_m_s", out.walking_speed_m_s);
+  m.number("pedestrian_clearance_m", out.pedestrian_clearance_m);
   check_within(m, "vehicles", out.vehicles, 0.0, lim::kMaxTrafficVehicles);
+  check_within(m, "pedestrians", out.pedestrians, 0.0, lim::kMaxTrafficVehicles);
+  check(out.walking_speed_m_s.lo > 0.0, m, "walking_speed_m_s", "must be > 0");
+  check_within(m, "walking_speed_m_s", out.walking_speed_m_s, 0.0, lim::kMaxWalkingSpeedM_S);
+  check_within(m, "pedestrian_clearance_m", out.pedestrian_clearance_m, 0.0, lim::kMaxDistanceM);
   check_within(m, "leaving", out.leaving, 0.0, lim::kMaxTrafficVehicles);
   check_within(m, "entering", out.entering, 0.0, lim::kMaxTrafficVehicles);
   check_within(m, "departures_s", out.departures_s, 0.0, lim::kMaxTrafficHorizonS);
@@ -259,7 +266,8 @@ void read_traffic(MapReader& m, TrafficSpec& out) {
   check(out.horizon_s > 0.0, m, "horizon_s", "must be > 0");
   check_within(m, "horizon_s", out.horizon_s, 0.0, lim::kMaxTrafficHorizonS);
   check_within(m, "period_s", out.period_s, lim::kMinTrafficPeriodS, 1.0);
-  const double most = out.vehicles.hi + (out.parking_manoeuvres ? out.leaving.hi + out.entering.hi : 0.0);
+  const double most = out.vehicles.hi + out.pedestrians.hi +
+                      (out.parking_manoeuvres ? out.leaving.hi + out.entering.hi : 0.0);
   const double poses = most * out.horizon_s / out.period_s;
   check(poses <= lim::kMaxTrafficPoses, m, "horizon_s",
         "vehicles x horizon_s / period_s must be at most 200000 poses (docs/input_limits.md), found " +
@@ -462,6 +470,11 @@ std::string scenario_spec_to_yaml(const ScenarioSpec& spec) {
       out << YAML::Key << "parking_manoeuvres" << YAML::Value << true;
       emit_range(out, "leaving", t.leaving);
       emit_range(out, "entering", t.entering);
+    }
+    if (t.pedestrians.hi > 0.0) {  // absent otherwise, as above
+      emit_range(out, "pedestrians", t.pedestrians);
+      emit_range(out, "walking_speed_m_s", t.walking_speed_m_s);
+      out << YAML::Key << "pedestrian_clearance_m" << YAML::Value << t.pedestrian_clearance_m;
     }
     out << YAML::EndMap;
   }

@@ -1,6 +1,7 @@
 // Moving traffic from a real SUMO run: vehicles depart onto the lot's
 // lanes where and when they are told, SUMO drives them (car following,
-// lane speeds), and their poses are recorded at a fixed period. Runs under
+// lane speeds) and walks its pedestrians (the striping model, without
+// dawdling), and their poses are recorded at a fixed period. Runs under
 // the libsumo lock that occupancy_sim.h describes.
 #pragma once
 
@@ -28,6 +29,11 @@ struct TrafficDeparture {
   bool depart_standing = false;
   double stop_pos_m = -1.0;
   double stop_s = 0.0;
+  // A pedestrian instead (length_m x width_m its footprint, max_speed_m_s
+  // its walking speed): from depart_pos_m along the lane to walk_to_pos_m,
+  // either way round; depart_standing and the stop do not apply.
+  bool pedestrian = false;
+  double walk_to_pos_m = 0.0;
 };
 
 struct TrafficRun {

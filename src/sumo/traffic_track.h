@@ -19,13 +19,19 @@ namespace parkrl {
 enum class TrafficManoeuvre { kNone, kLeave, kEnter };
 const char* to_string(TrafficManoeuvre m);
 
-// One vehicle: its body-centre poses every ScenarioTraffic::period_s from
-// start_s (seconds after the episode's reset). Before start_s and after
-// its last pose it is not in the lot (not yet departed, or arrived).
+// One vehicle, or one pedestrian: its body-centre poses every
+// ScenarioTraffic::period_s from start_s (seconds after the episode's
+// reset). Before start_s and after its last pose it is not in the lot (not
+// yet departed, or arrived).
 struct TrafficVehicle {
   std::string id;
   double length_m = 4.6;
   double width_m = 1.85;
+  // A pedestrian: SUMO walked it along edge_id from depart_pos_m to
+  // walk_to_pos_m at up to max_speed_m_s (the stop fields unused). The
+  // world treats it as any moving box; images draw it apart.
+  bool pedestrian = false;
+  double walk_to_pos_m = 0.0;
   // How SUMO was asked to drive it, so that an export replays it: its
   // edge, departure time and position (front bumper, along the lane),
   // whether it departs standing, its stop (front bumper along the lane,

@@ -128,6 +128,22 @@ std::string routes_xml(const SumoExport& lot) {
   for (const ExportTraffic& t : lot.traffic) {
     pugi::xml_node type = root.append_child("vType");
     set(type, "id", "type_" + t.id);
+    if (t.pedestrian) {
+      set(type, "vClass", std::string("pedestrian"));
+      set(type, "length", t.length_m);
+      set(type, "width", t.width_m);
+      set(type, "maxSpeed", t.max_speed_m_s);
+      set(type, "speedDev", 0.0);
+      pugi::xml_node person = root.append_child("person");
+      set(person, "id", t.id);
+      set(person, "type", "type_" + t.id);
+      set(person, "depart", t.depart_s);
+      set(person, "departPos", t.depart_pos_m);
+      pugi::xml_node walk = person.append_child("walk");
+      set(walk, "edges", t.edge_id);
+      set(walk, "arrivalPos", t.walk_to_pos_m);
+      continue;
+    }
     set(type, "length", t.length_m);
     set(type, "width", t.width_m);
     set(type, "maxSpeed", t.max_speed_m_s);
@@ -163,7 +179,11 @@ std::string sumocfg_xml(const std::string& net_file, const std::string& addition
   pugi::xml_node time = root.append_child("time");
   set(time.append_child("end"), "value", times.end_s);
   if (times.step_length_s > 0.0) set(time.append_child("step-length"), "value", times.step_length_s);
-  if (times.drop_late_departures) set(root.append_child("processing").append_child("max-depart-delay"), "value", 0.0);
+  if (times.drop_late_departures || times.steady_pedestrians) {
+    pugi::xml_node processing = root.append_child("processing");
+    if (times.drop_late_departures) set(processing.append_child("max-depart-delay"), "value", 0.0);
+    if (times.steady_pedestrians) set(processing.append_child("pedestrian.striping.dawdling"), "value", 0.0);
+  }
   return to_text(doc);
 }
 

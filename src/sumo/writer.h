@@ -43,6 +43,10 @@ struct ExportTraffic {
   bool depart_standing = false;
   double stop_pos_m = -1.0;
   double stop_s = 0.0;
+  // A pedestrian: a <person> that walks edge_id from depart_pos_m to
+  // walk_to_pos_m (depart_standing and the stop unused).
+  bool pedestrian = false;
+  double walk_to_pos_m = 0.0;
 };
 
 struct SumoExport {
@@ -59,6 +63,7 @@ struct SumoTimes {
   double end_s = 0.0;
   double step_length_s = 0.0;  // 0: SUMO's default (1 s), not written
   bool drop_late_departures = false;
+  bool steady_pedestrians = false;  // pedestrians without the striping model's random dawdling
 };
 
 std::string additional_xml(const SumoExport& lot);

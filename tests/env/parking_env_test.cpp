@@ -59,6 +59,39 @@ TEST(ParkingEnvTest, RayVelocitiesShowMovingTrafficAndNothingElse) {
             "env: ray_velocities extends the ego, guided and slot observations, not the paper's rarlap one");
 }
 
+// A pedestrian that walks into the standing car ends the episode as a
+// collision with moving traffic, and with a pedestrian; a vehicle's does not
+// count as one.
+TEST(ParkingEnvTest, TellsACollisionWithAPedestrianApart) {
+  for (bool pedestrian : {true, false}) {
+    auto sampler = sampler_for("scenarios/bay_easy.yaml");
+    ParkingEnv env(EnvConfig{}, sampler, 1);
+    env.set_recording(true);  // the episode's record is where the outcome is told apart
+    Scenario sc = sampler->sample(5);
+    TrafficVehicle walker;
+    walker.id = "traffic0";
+    walker.pedestrian = pedestrian;
+    walker.length_m = 0.5;
+    walker.width_m = 0.6;
+    const Vec2 ahead = sc.start.position() + 4.0 * heading_dir(sc.start.heading_rad);
+    for (int k = 0; k <= 60; ++k) {  // from 4 m ahead towards the car at 1 m/s
+      const Vec2 p = ahead - 0.1 * k * heading_dir(sc.start.heading_rad);
+      walker.poses.push_back({p.x(), p.y(), sc.start.heading_rad + kPi});
+    }
+    sc.traffic.period_s = 0.1;
+    sc.traffic.vehicles = {walker};
+    std::vector<float> obs(env.spec().observation_size);
+    env.reset_to(sc, 5, obs.data());
+    const float stand[2] = {0.0f, 0.0f};
+    StepResult r;
+    for (int t = 0; t < 60 && !r.terminated; ++t) r = env.step(stand, obs.data());
+    ASSERT_TRUE(r.info.collision) << pedestrian;
+    EXPECT_TRUE(env.episode().collision_moving);
+    EXPECT_EQ(env.episode().with_pedestrians, pedestrian);
+    EXPECT_EQ(env.episode().collision_pedestrian, pedestrian);
+  }
+}
+
 TEST(ParkingEnvTest, TheStepLimitTruncatesAndACrashTerminates) {
   EnvConfig cfg;
   cfg.max_steps = 5;

@@ -48,7 +48,14 @@ TEST(EpisodeJsonTest, RoundTripsEveryField) {
   EXPECT_EQ(back.steps[1].traffic_track_s, (std::vector<double>{0.1, 0.05}));  // reactive traffic's track times
   EXPECT_TRUE(back.with_traffic);
   EXPECT_TRUE(back.collision_moving);
+  EXPECT_FALSE(back.with_pedestrians);  // and the file has no pedestrian key
+  EXPECT_EQ(episode_to_json(e).find("pedestrian"), std::string::npos);
   EXPECT_EQ(back.rays, e.rays);
+  Episode walked = e;
+  walked.with_pedestrians = walked.collision_pedestrian = true;
+  const Episode walked_back = episode_from_json(episode_to_json(walked), "e.json");
+  EXPECT_TRUE(walked_back.with_pedestrians);
+  EXPECT_TRUE(walked_back.collision_pedestrian);
 }
 
 TEST(EpisodeJsonTest, FilesWithoutRaysAndClearanceStillRead) {

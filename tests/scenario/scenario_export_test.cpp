@@ -61,7 +61,7 @@ TEST_P(Export, SumoLoadsAndParksTheCars) {
 
 INSTANTIATE_TEST_SUITE_P(Lots, Export, ::testing::Values("bay", "rarlap", "parallel"));
 
-// SUMO itself, on the exported files, drives the scenario's moving traffic
+// SUMO itself, on the exported files, drives (and walks) the scenario's moving traffic
 // along the tracks parkrl recorded (0.05 m), from traffic_start_s on: the
 // lane parts of cars that park or unpark too (SUMO has no path between the
 // lane and a space: a leaving car appears on the lane where its path ends,
@@ -106,6 +106,15 @@ TEST_P(ExportTraffic, SumoReplaysTheRecordedTracks) {
     const double t_s = static_cast<double>(k) * period_s;  // the pose after the step from t is recorded at t
     for (const TrafficVehicle& v : sc.traffic.vehicles) {
       const auto box = traffic_box_at(v, period_s, t_s);
+      if (v.pedestrian) {  // SUMO's person position is the track's centre
+        const std::vector<std::string> people = libsumo::Person::getIDList();
+        ASSERT_EQ(box.has_value(), std::find(people.begin(), people.end(), v.id) != people.end()) << v.id << " at " << t_s;
+        if (!box) continue;
+        const libsumo::TraCIPosition p = libsumo::Person::getPosition(v.id);
+        ASSERT_LT((Vec2(p.x, p.y) - box->centre_m).norm(), 0.05) << v.id << " at " << t_s << " s";
+        ++compared;
+        continue;
+      }
       const std::vector<std::string> ids = libsumo::Vehicle::getIDList();
       const bool in_sumo = std::find(ids.begin(), ids.end(), v.id) != ids.end();
       const double eps_s = 1e-6;
@@ -129,7 +138,8 @@ TEST_P(ExportTraffic, SumoReplaysTheRecordedTracks) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Tiers, ExportTraffic,
-                         ::testing::Values("bay_traffic", "parallel_traffic", "bay_sumo_traffic", "bay_manoeuvres"));
+                         ::testing::Values("bay_traffic", "parallel_traffic", "bay_sumo_traffic", "bay_manoeuvres",
+                                           "bay_pedestrians"));
 
 }  // namespace
 }  // namespace parkrl

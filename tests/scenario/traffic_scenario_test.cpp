@@ -99,13 +99,83 @@ TEST(TrafficScenario, NoVehicleComesNearTheStartOrFromBehindInTheCarsLane) {
   }
 }
 
+TEST(TrafficSpec, ReadsThePedestriansAndWritesThemBackOnlyWhenThereAreAny) {
+  const ScenarioSpec s = parse_scenario_spec(
+      "lot: {dir: x}\ntraffic: {source: sumo, pedestrians: [1, 4], walking_speed_m_s: [0.9, 1.1], "
+      "pedestrian_clearance_m: 3}\n",
+      "s.yaml");
+  EXPECT_EQ(s.traffic.pedestrians, (Range{1, 4}));
+  EXPECT_EQ(s.traffic.walking_speed_m_s, (Range{0.9, 1.1}));
+  const ScenarioSpec back = parse_scenario_spec(scenario_spec_to_yaml(s), "s.yaml");
+  EXPECT_EQ(back.traffic.pedestrians, s.traffic.pedestrians);
+  EXPECT_EQ(back.traffic.pedestrian_clearance_m, 3.0);
+  EXPECT_EQ(scenario_spec_to_yaml(spec_of("bay_traffic")).find("pedestrian"), std::string::npos);
+  auto error_of = [](const std::string& yaml) { return message_of([&] { parse_scenario_spec(yaml, "s.yaml"); }); };
+  EXPECT_EQ(error_of("lot: {dir: x}\ntraffic:\n  walking_speed_m_s: [0, 1]\n"),
+            "s.yaml:3: key 'traffic.walking_speed_m_s': must be > 0");
+  EXPECT_EQ(error_of("lot: {dir: x}\ntraffic:\n  pedestrians: [1, 60]\n").rfind("s.yaml:3: key 'traffic.pedestrians'", 0), 0u);
+}
+
+// The lane the car starts in, by its edge: the lane nearest the start.
+std::string start_edge(const Scenario& sc) {
+  const ScenarioLane* best = nullptr;
+  for (const ScenarioLane& lane : sc.lanes) {
+    if (!best || polyline_project(lane.shape_m, sc.start.position()).distance_m <
+                     polyline_project(best->shape_m, sc.start.position()).distance_m) {
+      best = &lane;
+    }
+  }
+  return best ? best->edge_id : std::string();
+}
+
+// bay_pedestrians: its people walk the aisle from time 0, never near the
+// car's start nor from behind it in its lane, beside SUMO's cars (which
+// brake for them); the rest of the scenario is bay_traffic's, seed for seed.
+TEST(TrafficScenario, PedestriansWalkFromTheStartClearOfTheCar) {
+  const ScenarioGenerator gen(spec_of("bay_pedestrians"));
+  const ScenarioGenerator cars(spec_of("bay_traffic"));
+  int pedestrians = 0, vehicles = 0;
+  for (uint64_t seed = 1; seed <= 20; ++seed) {
+    Scenario sc = gen.generate(seed);
+    const OrientedBox start = start_box(sc);
+    const Vec2 forward = heading_dir(sc.start.heading_rad);
+    const std::string own_edge = start_edge(sc);
+    for (const TrafficVehicle& v : sc.traffic.vehicles) {
+      if (!v.pedestrian) {
+        ++vehicles;
+        continue;
+      }
+      ++pedestrians;
+      EXPECT_EQ(v.start_s, 0.0) << seed << " " << v.id;
+      EXPECT_GE((v.poses.front().position() - sc.start.position()).norm(), 5.0) << seed << " " << v.id;
+      for (const Pose2& p : v.poses) {
+        ASSERT_GE(box_distance_m(start, {p.position(), p.heading_rad, v.length_m, v.width_m}), 0.3) << seed << " " << v.id;
+      }
+      if (v.edge_id == own_edge) {  // ahead of the car, walking on away from it
+        EXPECT_GT((v.poses.front().position() - sc.start.position()).dot(forward), 5.0) << seed << " " << v.id;
+        EXPECT_GT(heading_dir(v.poses.front().heading_rad).dot(forward), 0.9) << seed << " " << v.id;
+      }
+    }
+    Scenario same = cars.generate(seed);
+    sc.traffic = same.traffic = ScenarioTraffic{};
+    same.spec_name = sc.spec_name;
+    EXPECT_EQ(scenario_to_json(sc), scenario_to_json(same)) << seed;
+  }
+  EXPECT_GT(pedestrians, 40);  // 2-5 drawn a scenario; some are left out by the rules
+  EXPECT_GT(vehicles, 40);
+}
+
 TEST(TrafficScenario, JsonRoundTripIsExactAndBoundsThePoses) {
+  for (const char* name : {"parallel_traffic", "bay_pedestrians"}) {
+    const Scenario sc = ScenarioGenerator(spec_of(name)).generate(3);
+    ASSERT_FALSE(sc.traffic.empty());
+    const std::string text = scenario_to_json(sc);
+    const Scenario back = scenario_from_json(text, "s.json");
+    EXPECT_EQ(back.traffic, sc.traffic) << name;
+    EXPECT_EQ(scenario_to_json(back), text) << name;
+  }
   const Scenario sc = ScenarioGenerator(spec_of("parallel_traffic")).generate(3);
-  ASSERT_FALSE(sc.traffic.empty());
   const std::string text = scenario_to_json(sc);
-  const Scenario back = scenario_from_json(text, "s.json");
-  EXPECT_EQ(back.traffic, sc.traffic);
-  EXPECT_EQ(scenario_to_json(back), text);
   std::string bad = text;
   const size_t at = bad.find("\"period_s\"");
   ASSERT_NE(at, std::string::npos);

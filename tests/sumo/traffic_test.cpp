@@ -78,6 +78,49 @@ TEST(TrafficSim, SumoDrivesEachDepartureAlongItsLaneAtMostAtItsSpeed) {
   }
 }
 
+// Two pedestrians beside a car: SUMO walks each along its lane, within the
+// lane, at most at its speed, the way it was told (with the lane or against
+// it), to its arrival point.
+TEST(TrafficSim, SumoWalksEachPedestrianAlongItsLaneToItsArrival) {
+  const LotSpec lot = load_lot_dir(test::lot_dir("bay"));
+  TrafficDeparture car{"aisle_e", 0.0, 5.0, 4.5, 1.8, 2.5};
+  TrafficDeparture with{"aisle_e", 0.0, 10.0, 0.5, 0.6, 1.2};
+  with.pedestrian = true;
+  with.walk_to_pos_m = 30.0;
+  TrafficDeparture against = with;
+  against.edge_id = "aisle_w";
+  against.depart_pos_m = 40.0;
+  against.walk_to_pos_m = 25.0;
+  against.max_speed_m_s = 1.0;
+  const std::vector<TrafficDeparture> departures = {car, with, against};
+  const ScenarioTraffic t = simulate_traffic(lot, departures, {30.0, 0.1}, 7);
+  ASSERT_EQ(t.vehicles.size(), 3u);
+  EXPECT_FALSE(t.vehicles[0].pedestrian);
+  for (size_t i = 1; i < 3; ++i) {
+    const TrafficVehicle& v = t.vehicles[i];
+    const TrafficDeparture& d = departures[i];
+    const LaneSpec& lane = lane_of_edge(lot, d.edge_id);
+    EXPECT_TRUE(v.pedestrian) << v.id;
+    EXPECT_EQ(v.walk_to_pos_m, d.walk_to_pos_m);
+    EXPECT_EQ(v.width_m, 0.6);
+    ASSERT_GT(v.poses.size(), 20u) << v.id;
+    const double sign = d.walk_to_pos_m > d.depart_pos_m ? 1.0 : -1.0;
+    for (size_t k = 0; k < v.poses.size(); ++k) {
+      const PolylineProjection on = polyline_project(lane.shape_m, v.poses[k].position());
+      EXPECT_LE(on.distance_m, 0.5 * lane.width_m) << v.id << " pose " << k;  // on its lane, beside the centre line
+      if (k == 0) EXPECT_NEAR(on.s_m, d.depart_pos_m, 0.2) << v.id;
+      if (k > 0) {
+        const PolylineProjection was = polyline_project(lane.shape_m, v.poses[k - 1].position());
+        EXPECT_LE(std::abs(on.s_m - was.s_m), d.max_speed_m_s * t.period_s + 1e-6) << v.id << " pose " << k;
+        EXPECT_GE(sign * (on.s_m - was.s_m), -1e-6) << v.id << " walks the way it was told, pose " << k;
+      }
+    }
+    // 15-20 m in 30 s at 1-1.2 m/s: it arrived, and its track ends there.
+    EXPECT_NEAR(polyline_project(lane.shape_m, v.poses.back().position()).s_m, d.walk_to_pos_m, 0.5) << v.id;
+    EXPECT_LT(v.start_s + t.period_s * static_cast<double>(v.poses.size()), 29.0) << v.id;
+  }
+}
+
 TEST(TrafficSim, TheSameSeedGivesTheSameTracks) {
   const LotSpec lot = load_lot_dir(test::lot_dir("parallel"));
   const std::vector<TrafficDeparture> departures = {{"street_e", 0.0, 5.0}, {"street_e", 3.0, 5.0}, {"street_w", 1.0, 5.0}};

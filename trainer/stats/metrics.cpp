@@ -32,6 +32,8 @@ EpisodeSummary summarize(const Episode& e) {
   s.parked = e.parked;
   s.with_traffic = e.with_traffic;
   s.collision_moving = e.collision_moving;
+  s.with_pedestrians = e.with_pedestrians;
+  s.collision_pedestrian = e.collision_pedestrian;
   return s;
 }
 
@@ -62,6 +64,8 @@ EvalMetrics compute_metrics(const std::vector<EpisodeSummary>& eps, uint64_t see
   m.timeout_rate = rate(EpisodeOutcome::kTimeout);
   m.with_traffic = std::any_of(eps.begin(), eps.end(), [](const EpisodeSummary& e) { return e.with_traffic; });
   m.moving_collision_rate = estimate(all, [](const EpisodeSummary& e) { return e.collision_moving ? 1.0 : 0.0; });
+  m.with_pedestrians = std::any_of(eps.begin(), eps.end(), [](const EpisodeSummary& e) { return e.with_pedestrians; });
+  m.pedestrian_collision_rate = estimate(all, [](const EpisodeSummary& e) { return e.collision_pedestrian ? 1.0 : 0.0; });
   m.out_of_bounds_rate = rate(EpisodeOutcome::kOutOfBounds);
   m.trigger_rate = estimate(all, [](const EpisodeSummary& e) { return e.trigger_touched ? 1.0 : 0.0; });
   m.parked_rate = estimate(all, [](const EpisodeSummary& e) { return e.parked ? 1.0 : 0.0; });

@@ -27,6 +27,8 @@ struct EpisodeSummary {
   bool parked = false;              // the strict criterion at the end
   bool with_traffic = false;        // the scenario had moving traffic
   bool collision_moving = false;    // ended by a collision with it
+  bool with_pedestrians = false;    // its traffic had pedestrians
+  bool collision_pedestrian = false;  // ended by a collision with one
   bool success() const { return outcome == EpisodeOutcome::kSuccess; }
 };
 
@@ -47,6 +49,9 @@ struct EvalMetrics {
   // only when some episode's scenario had traffic.
   bool with_traffic = false;
   Estimate moving_collision_rate;
+  // Of those, with pedestrians; reported only when some episode had them.
+  bool with_pedestrians = false;
+  Estimate pedestrian_collision_rate;
   Estimate trigger_rate;  // the paper's 0.4 m trigger touched at the end
   Estimate parked_rate;   // the strict criterion: inside, aligned, stopped
   Estimate final_distance_m;              // all episodes (the paper's column)

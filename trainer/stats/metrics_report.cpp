@@ -45,6 +45,9 @@ std::vector<Row> rows(const EvalMetrics& m) {
           {"return_mean", "episode return", &m.episode_return, 1, ""}};
   // Static lots keep the rows (and bytes) they always had.
   if (m.with_traffic) r.insert(r.begin() + 2, {"moving_collision_rate", "collision with moving traffic", &m.moving_collision_rate, 100, "%"});
+  if (m.with_pedestrians) {
+    r.insert(r.begin() + 3, {"pedestrian_collision_rate", "collision with a pedestrian", &m.pedestrian_collision_rate, 100, "%"});
+  }
   return r;
 }
 

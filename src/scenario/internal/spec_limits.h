@@ -33,6 +33,7 @@ inline constexpr int kMaxTrafficVehicles = 50;
 inline constexpr double kMaxTrafficHorizonS = 600.0;
 inline constexpr double kMinTrafficPeriodS = 0.02;
 inline constexpr double kMaxTrafficSpeedM_S = 30.0;
+inline constexpr double kMaxWalkingSpeedM_S = 5.0;  // a runner
 inline constexpr double kMaxTrafficPoses = 200'000;
 // Positions and distances: within the lot's largest extent.
 inline constexpr double kMaxCoordinateM = sumo_limits::kMaxCoordinateM;

@@ -21,6 +21,19 @@ namespace parkrl {
 std::vector<TrafficDeparture> draw_traffic_departures(const Scenario& scenario, const TrafficSpec& spec,
                                                       const ParkedCarSpec& cars, Rng& rng);
 
+// spec.pedestrians departures appended to `out`, each on a lane drawn
+// uniformly, all at time 0 so that the car can see them from its start.
+// One on the car's own lane starts at least pedestrian_clearance_m ahead of
+// the car's front and walks on away from it, to the lane's end; one on any
+// other lane starts at a drawn point at least pedestrian_clearance_m from
+// the car's start and its target and walks to either end. A pedestrian is
+// 0.5 m x 0.6 m (a person's depth and shoulders, SUMO's own pedestrian
+// being 0.2 m x 0.5 m: the rays would miss that between them); speeds are
+// drawn from spec.walking_speed_m_s. Draws nothing, and leaves the stream
+// as it was, when spec.pedestrians is [0, 0].
+void append_pedestrian_departures(const Scenario& scenario, const TrafficSpec& spec, Rng& rng,
+                                  std::vector<TrafficDeparture>* out);
+
 // A lane's arc length along its drawn shape as SUMO's lane position.
 double to_sumo_pos_m(const ScenarioLane& lane, double s_m);
 
