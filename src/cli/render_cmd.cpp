@@ -129,7 +129,11 @@ int run_render(const RenderFlags& f) {
   } else {
     LoadedPolicy policy = load_policy(f.run_dir);
     const ScenarioSpec spec = load_scenario_spec(f.scenario_file);
-    for (EvalEpisode& e : evaluate(policy, spec, {f.episodes, f.seed, f.deterministic})) {
+    EvalOptions options;  // no shot, no stall escape
+    options.episodes = f.episodes;
+    options.seed = f.seed;
+    options.deterministic = f.deterministic;
+    for (EvalEpisode& e : evaluate(policy, spec, options)) {
       drawn.push_back({std::move(e.episode), std::move(e.scenario)});
     }
   }

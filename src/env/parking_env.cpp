@@ -201,8 +201,7 @@ void ParkingEnv::start_episode(const Scenario& scenario, uint64_t scenario_seed,
   episode_.scenario_seed = scenario_seed;
   episode_.spec_name = scenario.spec_name;
   episode_.with_traffic = !scenario.traffic.empty();
-  episode_.with_pedestrians = std::any_of(scenario.traffic.vehicles.begin(), scenario.traffic.vehicles.end(),
-                                          [](const TrafficVehicle& v) { return v.pedestrian; });
+  episode_.with_pedestrians = has_pedestrians(scenario.traffic);
   if (recording_) episode_.rays = layout_;
   level_ = scenario.spec_name;
   if (recording_) record(0.0);

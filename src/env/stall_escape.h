@@ -35,7 +35,6 @@ class StallEscape : public Controller {
   void reset(const ParkingEnv& env) override;
   void act(const ParkingEnv& env, const float* observation, float* action) override;
   int escapes() const { return escapes_; }  // in this episode
-  bool escaping() const { return escape_left_ > 0; }
 
  private:
   // Whether the car stayed within radius_m of its pose window_steps decisions ago.

@@ -94,8 +94,7 @@ SumoFiles export_scenario_to_sumo(const Scenario& sc, const std::string& dir, co
     times.end_s = std::max(times.end_s, start_s + horizon_s + 1.0);
     times.step_length_s = sc.traffic.period_s;
     times.drop_late_departures = true;
-    times.steady_pedestrians = std::any_of(sc.traffic.vehicles.begin(), sc.traffic.vehicles.end(),
-                                           [](const TrafficVehicle& v) { return v.pedestrian; });
+    times.steady_pedestrians = has_pedestrians(sc.traffic);
   }
   write_file(fs::path(dir) / files.additional, additional_xml(out));
   write_file(fs::path(dir) / files.routes, routes_xml(out));

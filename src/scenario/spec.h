@@ -137,8 +137,9 @@ struct TrafficSpec {
   Range entering{1.0, 2.0};
   // Pedestrians that SUMO walks along the lot's lanes (docs/traffic.md,
   // "Pedestrians"): how many, drawn per scenario, and their walking speed.
-  // Each walks one lane between two drawn points, from a drawn time; none
-  // appears within pedestrian_clearance_m of the car's start or its target.
+  // Each starts at time 0 at a drawn point of one lane and walks to one of
+  // its ends; none starts within pedestrian_clearance_m of the car's start
+  // or its target (in the car's lane, of its front, walking away from it).
   Range pedestrians{0.0, 0.0};
   Range walking_speed_m_s{0.8, 1.5};
   double pedestrian_clearance_m = 5.0;

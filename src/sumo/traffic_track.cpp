@@ -53,4 +53,8 @@ Vec2 traffic_velocity_at(const TrafficVehicle& v, double period_s, double time_s
   return (v.poses[p.k + 1].position() - v.poses[p.k].position()) / period_s;
 }
 
+bool has_pedestrians(const ScenarioTraffic& traffic) {
+  return std::any_of(traffic.vehicles.begin(), traffic.vehicles.end(), [](const TrafficVehicle& v) { return v.pedestrian; });
+}
+
 }  // namespace parkrl

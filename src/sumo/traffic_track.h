@@ -75,4 +75,7 @@ std::optional<OrientedBox> traffic_box_at(const TrafficVehicle& vehicle, double 
 // Its velocity (ground frame) at time_s, from the recorded poses; zero while absent.
 Vec2 traffic_velocity_at(const TrafficVehicle& vehicle, double period_s, double time_s);
 
+// Whether any of its tracks is a pedestrian's.
+bool has_pedestrians(const ScenarioTraffic& traffic);
+
 }  // namespace parkrl

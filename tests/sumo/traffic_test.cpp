@@ -108,7 +108,9 @@ TEST(TrafficSim, SumoWalksEachPedestrianAlongItsLaneToItsArrival) {
     for (size_t k = 0; k < v.poses.size(); ++k) {
       const PolylineProjection on = polyline_project(lane.shape_m, v.poses[k].position());
       EXPECT_LE(on.distance_m, 0.5 * lane.width_m) << v.id << " pose " << k;  // on its lane, beside the centre line
-      if (k == 0) EXPECT_NEAR(on.s_m, d.depart_pos_m, 0.2) << v.id;
+      if (k == 0) {
+        EXPECT_NEAR(on.s_m, d.depart_pos_m, 0.2) << v.id;
+      }
       if (k > 0) {
         const PolylineProjection was = polyline_project(lane.shape_m, v.poses[k - 1].position());
         EXPECT_LE(std::abs(on.s_m - was.s_m), d.max_speed_m_s * t.period_s + 1e-6) << v.id << " pose " << k;
