@@ -39,6 +39,8 @@ add_executable(parkrl_tests
   env/scripted_driver_test.cpp
   env/controller_test.cpp
   env/stall_escape_test.cpp
+  env/pose_history_test.cpp
+  trainer/widen_inputs_test.cpp
   trainer/rl/math_test.cpp
   trainer/rl/ppo_test.cpp
   trainer/rl/gear_head_test.cpp

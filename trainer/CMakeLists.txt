@@ -49,6 +49,7 @@ add_library(parkrl_trainer
   imitation.cpp
   trainer.cpp
   run_state.cpp
+  widen_inputs.cpp
   progress_reporter.cpp
   evaluate.cpp
 )

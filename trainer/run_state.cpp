@@ -13,6 +13,7 @@
 #include "core/stale_files.h"
 #include "scenario/vehicle_presets.h"
 #include "trainer/rl/rank_payload.h"
+#include "trainer/widen_inputs.h"
 
 namespace parkrl {
 
@@ -184,10 +185,15 @@ Checkpoint load_warm_start(const TrainConfig& cfg) {
   }
   same("env.steer_input", to_string(was.env.steer_input), to_string(cfg.env.steer_input));
   same("env.speed_input", to_string(was.env.speed_input), to_string(cfg.env.speed_input));
+  // More inputs than the checkpoint's, appended: apply_warm_start widens it.
+  if (widens_inputs(was.env, cfg.env, where) && cfg.algo != Algo::kPpo) {
+    throw InputError(where + ": init_from onto more inputs (env.ray_velocities, env.pose_history_steps) needs algo: ppo");
+  }
   return from;
 }
 
-void apply_warm_start(const Checkpoint& from, const fs::path& init_dir, const std::string& vehicle, Agent& agent) {
+void apply_warm_start(const Checkpoint& from, const fs::path& init_dir, const std::string& vehicle,
+                      const EnvConfig& env, int observation_size, Agent& agent) {
   const std::string file = state_file(init_dir);
   std::string agent_state, was_vehicle;
   read_state_fields(file, [&] {
@@ -198,7 +204,19 @@ void apply_warm_start(const Checkpoint& from, const fs::path& init_dir, const st
   if (!was_vehicle.empty() && was_vehicle != vehicle) {
     throw InputError(file + ": init_from's vehicle '" + was_vehicle + "' differs from this run's '" + vehicle + "'");
   }
-  agent.restore(from.tensors, agent_state, weights_file(init_dir), file);
+  const EnvConfig was = checkpoint_config(from.state_json, init_dir).env;
+  if (!widens_inputs(was, env, file)) {
+    agent.restore(from.tensors, agent_state, weights_file(init_dir), file);
+    return;
+  }
+  int was_observation_size = 0;
+  read_state_fields(file, [&] {
+    was_observation_size = integer_at<int>(Json::parse(from.state_json), "observation_size", file);
+  });
+  TensorMap wide = from.tensors;
+  widen_ppo_inputs(widened_input_columns(was, was_observation_size, env, observation_size, file), &wide,
+                   &agent_state, file);
+  agent.restore(wide, agent_state, weights_file(init_dir), file);
 }
 
 void save_run_checkpoint(const fs::path& run, const TrainConfig& cfg, const std::string& config_text,

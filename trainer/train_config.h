@@ -37,6 +37,9 @@ constexpr int kMaxImitationEpochs = 1000;
 constexpr int kMaxDaggerRounds = 100;
 constexpr int kMaxDaggerEpisodes = 100000;
 constexpr int kMaxEpisodeSteps = 100000;  // env.max_steps, drive --max-steps
+// env.pose_history_steps: the ring holds one pose per decision back.
+constexpr size_t kMaxPoseHistoryEntries = 16;
+constexpr int kMaxPoseHistoryDecisions = 10000;
 constexpr int64_t kMaxSeed = int64_t{1} << 53;  // exact in a double (YAML numbers are read as doubles)
 constexpr int64_t kMaxTotalSteps = 1'000'000'000'000;
 

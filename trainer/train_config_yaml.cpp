@@ -261,6 +261,19 @@ void read_env(MapReader& r, EnvConfig& e) {
   r.number("ray_collision_m", e.ray_collision_m);
   r.boolean("rarlap_observe_heading", e.rarlap_observe_heading);
   r.boolean("ray_velocities", e.ray_velocities);
+  std::vector<double> history;
+  r.numbers("pose_history_steps", history);
+  check(history.size() <= kMaxPoseHistoryEntries, r, "pose_history_steps",
+        "must have at most " + std::to_string(kMaxPoseHistoryEntries) + " entries (docs/input_limits.md), found " +
+            std::to_string(history.size()));
+  e.pose_history_steps.clear();
+  for (double back : history) {
+    const int64_t decisions = whole(r, "pose_history_steps", back, 1, kMaxPoseHistoryDecisions);
+    check(e.pose_history_steps.empty() || decisions > e.pose_history_steps.back(), r, "pose_history_steps",
+          "must increase (decisions back, each once), found " + yaml_number(back) + " after " +
+              std::to_string(e.pose_history_steps.empty() ? 0 : e.pose_history_steps.back()));
+    e.pose_history_steps.push_back(static_cast<int>(decisions));
+  }
   r.boolean("map_slot_edge", e.map_slot_edge);
   r.boolean("map_lot_bounds", e.map_lot_bounds);
   r.boolean("map_lot_bounds_at_parallel", e.map_lot_bounds_at_parallel);

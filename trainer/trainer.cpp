@@ -155,7 +155,8 @@ TrainingSession start_session(const TrainConfig& cfg, const TrainOptions& opt, C
   s.agent = make_agent(cfg, s.env->observation_size(), s.env->action_size());
   s.agent->set_communicator(&comm);
   if (!warm.state_json.empty()) {
-    apply_warm_start(warm, cfg.init_from, driven_vehicle(cfg.env, s.curriculum->vehicle_preset()), *s.agent);
+    apply_warm_start(warm, cfg.init_from, driven_vehicle(cfg.env, s.curriculum->vehicle_preset()), cfg.env,
+                     s.env->observation_size(), *s.agent);
     if (!std::isnan(cfg.init_from_log_std) && s.agent->ppo()) s.agent->ppo()->set_log_std(cfg.init_from_log_std);
   }
   // After the warm start, whose RNG state is rank 0's.

@@ -50,6 +50,7 @@ class DecisionTimer : public Controller {
     const ObservationInput in{&env.world().state(), &env.world().scenario().target, &scan_, &env.vehicle(), &env_cfg_,
                               env.last_action().data(), act_n, &env.last_stop_pose()};
     build_observation(env_cfg_.observation, in, timed_obs_.data());
+    env.write_extra_inputs(scan_, timed_obs_.data());
     policy_.agent->act_deterministic(timed_obs_.data(), 1, timed_action_.data());
     if (env_cfg_.action_mask.enabled && act_n == 2) {  // the mask is part of a masked policy's decision
       masked_speed_m_s_ = mask_command_at(scan_, layout_, env.world().scenario(), env.vehicle(), env_cfg_.action_mask,

@@ -19,6 +19,7 @@ add_library(parkrl_env
   traffic_wait.cpp
   shot_assist.cpp
   stall_escape.cpp
+  pose_history.cpp
   demonstrations.cpp
   replan_teacher.cpp
 )

@@ -5,6 +5,7 @@
 
 #include <limits>
 #include <string>
+#include <vector>
 
 #include "sim/sim_config.h"
 
@@ -156,6 +157,12 @@ struct EnvConfig {
   // (Scan::radial_velocity_m_s) / kMaxRayVelocityM_S, clipped to [-1, 1]:
   // how the car can tell moving traffic from parked cars (docs/traffic.md).
   bool ray_velocities = false;
+  // Every observation layout but rarlap: after the ray velocities, the
+  // car's pose this many decisions ago, for each entry, in its body frame
+  // now (env/pose_history.h, kPoseHistoryFeatures values each): its own
+  // history, so that a policy can tell a car that has stood for seconds
+  // from one that has just arrived. Empty: none.
+  std::vector<int> pose_history_steps;
   // A parallel target slot's back edge (the side away from its aisle end),
   // taken from the map, drawn into the rays as a curb (env/map_slot_edge.h):
   // the rays below curb height and the action mask see it as they would the

@@ -75,14 +75,23 @@ ParkingEnv::ParkingEnv(const EnvConfig& config, std::shared_ptr<const ScenarioSa
   spec_.observation_size = observation_size(config_.observation, rays, spec_.action_size);
   observation_bounds(config_.observation, rays, spec_.action_size, layout_.max_range_m, &spec_.observation_low,
                      &spec_.observation_high);
-  if (config_.ray_velocities) {
-    if (config_.observation == ObservationKind::kRarlap) {
-      throw InputError("env: ray_velocities extends the ego, guided and slot observations, not the paper's rarlap one");
-    }
-    spec_.observation_size += rays;
-    spec_.observation_low.insert(spec_.observation_low.end(), rays, -1.0f);
-    spec_.observation_high.insert(spec_.observation_high.end(), rays, 1.0f);
+  extra_inputs_at_ = spec_.observation_size;
+  const bool extra_inputs = config_.ray_velocities || !config_.pose_history_steps.empty();
+  if (extra_inputs && config_.observation == ObservationKind::kRarlap) {
+    throw InputError(std::string("env: ") + (config_.ray_velocities ? "ray_velocities" : "pose_history_steps") +
+                     " extends the ego, guided and slot observations, not the paper's rarlap one");
   }
+  int history_depth = 0;
+  for (int back : config_.pose_history_steps) {
+    if (back < 1) throw InputError("env: pose_history_steps must be >= 1, found " + std::to_string(back));
+    history_depth = std::max(history_depth, back);
+  }
+  pose_history_ = PoseHistory(history_depth);
+  const int extra = (config_.ray_velocities ? rays : 0) +
+                    kPoseHistoryFeatures * static_cast<int>(config_.pose_history_steps.size());
+  spec_.observation_size += extra;
+  spec_.observation_low.insert(spec_.observation_low.end(), extra, -1.0f);
+  spec_.observation_high.insert(spec_.observation_high.end(), extra, 1.0f);
   spec_.control_period_s = config_.control_period_s;
   spec_.max_steps = config_.max_steps;
   action_.assign(spec_.action_size, 0.0);
@@ -184,6 +193,7 @@ void ParkingEnv::start_episode(const Scenario& scenario, uint64_t scenario_seed,
   }
   world_->reset(scenario.start);
   last_stop_ = world_->state().pose;
+  pose_history_.reset(last_stop_);
   scanner_->reseed(scenario_seed ^ 0x5ca9'5eedULL);
   scan();
   if (guide_) {
@@ -219,6 +229,7 @@ StepResult ParkingEnv::step(const float* action, float* observation) {
   // 3. Sensors, the route, events, reward, flags.
   scan();
   if (standing()) last_stop_ = world_->state().pose;
+  pose_history_.push(world_->state().pose);
   if (guide_) guide_->update(world_->state(), config_.control_period_s);
   const SimEvents& e = world_->events();
   const bool ray_crash = config_.ray_collision_m >= 0.0 &&
@@ -345,13 +356,19 @@ void ParkingEnv::observe(float* observation) const {
     const int ego = observation_size(ObservationKind::kEgo, static_cast<int>(scan_.range_m.size()), spec_.action_size);
     guide_->write_features(world_->state().pose, observation + ego);
   }
+  write_extra_inputs(scan_, observation);
+}
+
+void ParkingEnv::write_extra_inputs(const Scan& scan, float* observation) const {
+  float* extra = observation + extra_inputs_at_;
   if (config_.ray_velocities) {
-    const size_t rays = scan_.radial_velocity_m_s.size();
-    float* v = observation + spec_.observation_size - static_cast<int>(rays);
+    const size_t rays = scan.radial_velocity_m_s.size();
     for (size_t i = 0; i < rays; ++i) {
-      v[i] = static_cast<float>(std::clamp(scan_.radial_velocity_m_s[i] / kMaxRayVelocityM_S, -1.0, 1.0));
+      extra[i] = static_cast<float>(std::clamp(scan.radial_velocity_m_s[i] / kMaxRayVelocityM_S, -1.0, 1.0));
     }
+    extra += rays;
   }
+  write_pose_history(world_->state().pose, pose_history_, config_.pose_history_steps, extra);
 }
 
 bool ParkingEnv::expert_action(float* action) const {

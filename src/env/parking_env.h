@@ -16,6 +16,7 @@
 #include "core/rng.h"
 #include "env/env_config.h"
 #include "env/env_spec.h"
+#include "env/pose_history.h"
 #include "env/scenario_sampler.h"
 #include "scenario/episode.h"
 #include "sim/ray_scanner.h"
@@ -107,6 +108,10 @@ class ParkingEnv {
   // The car's pose at the last decision it stood still at (the episode's
   // start at first): the slot layout's memory.
   const Pose2& last_stop_pose() const { return last_stop_; }
+  // The inputs after the layout's own (and the guide's route): the ray
+  // velocities of `scan`, then the pose history (EnvConfig's ray_velocities
+  // and pose_history_steps), written at their place in `observation`.
+  void write_extra_inputs(const Scan& scan, float* observation) const;
 
   const World& world() const { return *world_; }
   const Scan& scan() const { return scan_; }
@@ -152,6 +157,8 @@ class ParkingEnv {
   double speed_command_m_s_ = 0.0;
   double potential_ = 0.0;
   Pose2 last_stop_;
+  PoseHistory pose_history_;  // EnvConfig::pose_history_steps
+  int extra_inputs_at_ = 0;    // where the ray velocities, then the pose history, start
   double return_ = 0.0;
   int length_ = 0;
   bool recording_ = false;

@@ -57,6 +57,10 @@ TEST(ParkingEnvTest, RayVelocitiesShowMovingTrafficAndNothingElse) {
   paper.ray_velocities = true;
   EXPECT_EQ(test::message_of([&] { ParkingEnv(paper, sampler_for("scenarios/rarlap.yaml"), 1); }),
             "env: ray_velocities extends the ego, guided and slot observations, not the paper's rarlap one");
+  paper.ray_velocities = false;
+  paper.pose_history_steps = {10};
+  EXPECT_EQ(test::message_of([&] { ParkingEnv(paper, sampler_for("scenarios/rarlap.yaml"), 1); }),
+            "env: pose_history_steps extends the ego, guided and slot observations, not the paper's rarlap one");
 }
 
 // A pedestrian that walks into the standing car ends the episode as a

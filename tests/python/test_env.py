@@ -85,6 +85,12 @@ class OverridesTest(unittest.TestCase):
         ego = parkrl.make("bay_normal").observation_space.shape[0]
         slot = parkrl.make("bay_normal", env={"observation": "slot", "sensor": "lidar120"}).observation_space.shape[0]
         self.assertGreater(slot, ego + 100)  # 120 rays instead of 10, and the slot's corners
+        # The car's poses 1 and 4 s back, 4 values each, after the layout's own.
+        env = parkrl.make("bay_normal", env={"observation": "slot", "sensor": "lidar120",
+                                             "pose_history_steps": [10, 40]})
+        self.assertEqual(env.observation_space.shape[0], slot + 8)
+        obs, _ = env.reset(seed=3)
+        self.assertEqual(list(obs[-8:]), [0.0, 0.0, 1.0, 0.0] * 2)  # at the start: where the car is
 
     def test_scenario_keys_override_the_spec(self):
         sc = parkrl.generate("bay_normal", seed=4, occupancy={"probability": 0.0})[0]

@@ -21,6 +21,8 @@
 #include "env/held_out_seeds.h"
 #include "trainer/evaluate.h"
 #include "trainer/io/checkpoint.h"
+#include "trainer/agent.h"
+#include "trainer/widen_inputs.h"
 
 namespace parkrl {
 namespace {
@@ -284,6 +286,65 @@ TEST(TrainTest, WarmStartKeepsTheRaysNotTheMountHeight) {
   EXPECT_FALSE(fs::exists(other));
 }
 
+// A warm start onto more inputs (the ray velocities and the pose history)
+// widens the checkpoint: the widened network decides as the checkpoint
+// did, whatever the new inputs read, and with the actor frozen the run
+// keeps the old inputs' weights and zero for the new ones.
+TEST(TrainTest, AWarmStartOntoMoreInputsDecidesAsTheCheckpointDid) {
+  auto bay_run = [](const std::string& extra_env, const std::string& init_dir, const fs::path& out) {
+    const std::string text = "name: tiny\nalgo: ppo\nscenario: " + test::source_path("scenarios/bay_easy.yaml") +
+                             "\nenv: {control: full, observation: slot, max_steps: 50" + extra_env + "}" +
+                             "\nppo: {buffer_size: 64, minibatch_size: 32, epochs: 1, hidden_units: 16}" +
+                             "\nenvs: 2\nthreads: 1\ntotal_steps: 128\n" +
+                             (init_dir.empty() ? "" : "init_from: " + init_dir +
+                                                          "\nimitation: {critic_warmup_steps: 100000}\n");
+    return train_text(text, out);
+  };
+  const fs::path from = temp("inputs_from");
+  bay_run("", "", from);
+  const std::string wider_env = ", ray_velocities: true, pose_history_steps: [10, 40]";
+  const fs::path wide = temp("inputs_wide");
+  EXPECT_EQ(bay_run(wider_env, from.string(), wide).steps, 128);
+
+  // The checkpoint widened as the warm start widens it, against itself.
+  const LoadedPolicy before = load_policy(from), after = load_policy(wide);
+  const int n = before.observation_size, wide_n = after.observation_size;
+  ASSERT_GT(wide_n, n);
+  Checkpoint ckpt = load_checkpoint(from);
+  std::string agent_state = nlohmann::json::parse(ckpt.state_json).at("agent").dump();
+  widen_ppo_inputs(widened_input_columns(before.config.env, n, after.config.env, wide_n, "x"), &ckpt.tensors,
+                   &agent_state, "x");
+  std::unique_ptr<Agent> widened = make_agent(before.config, wide_n, 2);
+  widened->restore(ckpt.tensors, agent_state, "x", "x");
+  Rng rng(5);
+  for (int trial = 0; trial < 5; ++trial) {
+    std::vector<float> obs(static_cast<size_t>(wide_n));
+    for (float& x : obs) x = static_cast<float>(rng.uniform(-1.0, 1.0));
+    std::vector<float> a(2), b(2);
+    before.agent->act_deterministic(obs.data(), 1, a.data());  // its first n inputs
+    widened->act_deterministic(obs.data(), 1, b.data());
+    EXPECT_NEAR(a[0], b[0], 1e-6);
+    EXPECT_NEAR(a[1], b[1], 1e-6);
+  }
+  // The run: the frozen actor's first layer is the checkpoint's, then zeros.
+  const std::vector<float> w0 = load_checkpoint(from).tensors.at("actor.0.weight").as_f32();
+  const std::vector<float> w1 = load_checkpoint(wide).tensors.at("actor.0.weight").as_f32();
+  ASSERT_EQ(w1.size() * static_cast<size_t>(n), w0.size() * static_cast<size_t>(wide_n));
+  for (size_t r = 0; r < w0.size() / static_cast<size_t>(n); ++r) {
+    for (int c = 0; c < wide_n; ++c) {
+      const float want = c < n ? w0[r * static_cast<size_t>(n) + static_cast<size_t>(c)] : 0.0f;
+      ASSERT_EQ(w1[r * static_cast<size_t>(wide_n) + static_cast<size_t>(c)], want) << "row " << r << " input " << c;
+    }
+  }
+  // Back to fewer inputs is refused, before the run folder is made.
+  const fs::path narrow = temp("inputs_narrow");
+  fs::remove_all(narrow);
+  EXPECT_EQ(test::message_of([&] { bay_run(", pose_history_steps: [10]", wide.string(), narrow); }),
+            (wide / "checkpoint" / "state.json").string() +
+                ": init_from observes env.ray_velocities, which this run's env drops");
+  EXPECT_FALSE(fs::exists(narrow));
+}
+
 TEST(TrainConfigTest, ErrorsNameTheFileLineAndKey) {
   EXPECT_EQ(test::message_of([] { parse_train_config("name: x\nalgo: dqn\nscenario: a.yaml\n", "run.yaml"); }),
             "run.yaml:2: key 'algo': must be one of ppo, sac, found 'dqn'");
@@ -335,6 +396,10 @@ TEST(TrainConfigTest, ErrorsNameTheFileLineAndKey) {
       {"env: {max_steps: 100000000}", "run.yaml:2: key 'env.max_steps': must be in [1, 100000] (docs/input_limits.md), found 100000000"},
       {"env: {sim: {substeps: 100000}}", "run.yaml:2: key 'env.sim.substeps': must be in [1, 1000] (docs/input_limits.md), found 100000"},
       {"env: {control_period_s: 0}", "run.yaml:2: key 'env.control_period_s': must be above 0 (docs/input_limits.md), found 0"},
+      {"env: {pose_history_steps: [10, 0]}", "run.yaml:2: key 'env.pose_history_steps': must be in [1, 10000] (docs/input_limits.md), found 0"},
+      {"env: {pose_history_steps: [10, 2.5]}", "run.yaml:2: key 'env.pose_history_steps': must be a whole number, found 2.5"},
+      {"env: {pose_history_steps: [20, 10]}", "run.yaml:2: key 'env.pose_history_steps': must increase (decisions back, each once), found 10 after 20"},
+      {"env: {pose_history_steps: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17]}", "run.yaml:2: key 'env.pose_history_steps': must have at most 16 entries (docs/input_limits.md), found 17"},
       {"env: {parking: {min_inside_fraction: -0.5}}", "run.yaml:2: key 'env.parking.min_inside_fraction': must be in [0, 1] (docs/input_limits.md), found -0.5"},
       {"imitation: {dagger_rounds: 1000000}", "run.yaml:2: key 'imitation.dagger_rounds': must be in [0, 100] (docs/input_limits.md), found 1000000"},
       {"envs: 100000", "run.yaml:2: key 'envs': must be in [1, 4096] (docs/input_limits.md), found 100000"},

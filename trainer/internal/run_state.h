@@ -66,8 +66,10 @@ RunCounters restore_run(const ResumePoint& from, const std::filesystem::path& ru
 Checkpoint load_warm_start(const TrainConfig& config);
 // The agent takes the checkpoint's weights, statistics and optimiser state;
 // an InputError when the checkpoint drove another vehicle than `vehicle`.
+// When this run's `env` observes more (observation_size inputs), the
+// checkpoint is widened to them first (widen_inputs.h).
 void apply_warm_start(const Checkpoint& from, const std::filesystem::path& init_dir, const std::string& vehicle,
-                      Agent& agent);
+                      const EnvConfig& env, int observation_size, Agent& agent);
 
 // Every rank's part goes to rank 0, which writes the checkpoint
 // (io/checkpoint.h). Collective: every rank calls it.
