@@ -89,12 +89,15 @@ void widen_weight(TensorMap* t, const std::string& name, const std::vector<int>&
   (*t)[name] = Tensor::f32({rows, now_inputs}, wide.data());
 }
 
-void widen_stats(TensorMap* t, const std::string& name, const std::vector<int>& columns, double fill,
+void widen_stats(TensorMap* t, const std::string& name, const std::vector<int>& columns, int was_inputs, double fill,
                  const std::string& where) {
   const std::vector<double> old = tensor_at(*t, name, where).as_f64();
+  if (old.size() != static_cast<size_t>(was_inputs)) {
+    throw InputError(where + ": tensor '" + name + "' does not hold the checkpoint's " + std::to_string(was_inputs) +
+                     " inputs");
+  }
   std::vector<double> wide(columns.size(), fill);
   for (size_t c = 0; c < columns.size(); ++c) {
-    if (columns[c] >= static_cast<int>(old.size())) throw InputError(where + ": tensor '" + name + "' is too short");
     if (columns[c] >= 0) wide[c] = old[static_cast<size_t>(columns[c])];
   }
   (*t)[name] = Tensor::f64({static_cast<int64_t>(wide.size())}, wide.data());
@@ -110,12 +113,21 @@ void widen_ppo_inputs(const std::vector<int>& columns, TensorMap* tensors, std::
     throw InputError(where + ": the first layers' weights are not matrices");
   }
   const int was_inputs = static_cast<int>(actor_in.shape[1]);
+  // Every column read must be one of the checkpoint's inputs: its state's
+  // observation_size, from which the columns were mapped, could disagree
+  // with its tensors.
+  for (int from : columns) {
+    if (from >= was_inputs) {
+      throw InputError(where + ": observation_size does not match tensor 'actor.0.weight', which takes " +
+                       std::to_string(was_inputs) + " inputs");
+    }
+  }
   const int64_t added = static_cast<int64_t>(columns.size()) - was_inputs;
   const int64_t hidden = actor_in.shape[0] + critic_in.shape[0];
   widen_weight(tensors, "actor.0.weight", columns, was_inputs, where);
   widen_weight(tensors, "critic.0.weight", columns, was_inputs, where);
-  widen_stats(tensors, "obs_stats.mean", columns, 0.0, where);
-  widen_stats(tensors, "obs_stats.var", columns, 1.0, where);
+  widen_stats(tensors, "obs_stats.mean", columns, was_inputs, 0.0, where);
+  widen_stats(tensors, "obs_stats.var", columns, was_inputs, 1.0, where);
   const int64_t params = tensor_at(*tensors, "adam.m", where).elements() + added * hidden;
   const std::vector<float> zeros(static_cast<size_t>(params), 0.0f);
   (*tensors)["adam.m"] = Tensor::f32({params}, zeros.data());

@@ -27,7 +27,7 @@ class PoseHistory {
   void reset(const Pose2& start);
   // The pose after one more decision.
   void push(const Pose2& now);
-  // The pose `decisions_ago` decisions back (1 <= decisions_ago <= depth);
+  // The pose `decisions_ago` decisions back (0: the newest, at most depth);
   // the episode's start when it began later than that.
   const Pose2& ago(int decisions_ago) const;
 

@@ -10,10 +10,7 @@
 #include <memory>
 #include <vector>
 
-#include "plan/checked_generator.h"
-#include "env/parking_env.h"
-#include "scenario/spec_yaml.h"
-#include "test_paths.h"
+#include "support/spec_env.h"
 
 namespace parkrl {
 namespace {
@@ -51,9 +48,7 @@ std::unique_ptr<ParkingEnv> bay_env(const std::vector<int>& history) {
   EnvConfig cfg;
   cfg.observation = ObservationKind::kSlot;
   cfg.pose_history_steps = history;
-  auto sampler =
-      std::make_shared<GeneratorSampler>(make_generator(load_scenario_spec(test::source_path("scenarios/bay_easy.yaml"))));
-  return std::make_unique<ParkingEnv>(cfg, sampler, 7);
+  return test::spec_env(cfg, "scenarios/bay_easy.yaml", 7);
 }
 
 TEST(PoseHistory, TheEnvAppendsItAfterTheLayoutsOwnInputs) {

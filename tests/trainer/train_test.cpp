@@ -55,6 +55,15 @@ std::vector<uint8_t> weights_of(const fs::path& dir, const std::string& name) {
   return load_checkpoint(dir).tensors.at(name).bytes;
 }
 
+// A tiny PPO run on bay_easy in full control, with `env_keys` (", key: value"
+// pairs) in its env mapping; `tail` ends the file (init_from and the like).
+std::string tiny_bay_run_yaml(const std::string& env_keys, int total_steps, const std::string& tail) {
+  return "name: tiny\nalgo: ppo\nscenario: " + test::source_path("scenarios/bay_easy.yaml") +
+         "\nenv: {control: full, max_steps: 50" + env_keys + "}" +
+         "\nppo: {buffer_size: 64, minibatch_size: 32, epochs: 1, hidden_units: 16}" +
+         "\nenvs: 2\nthreads: 1\ntotal_steps: " + std::to_string(total_steps) + "\n" + tail;
+}
+
 // Trains the run file `text` (read as if it were scenarios/runs/tiny.yaml) into `out`, replacing it.
 TrainResult train_text(const std::string& text, const fs::path& out) {
   TrainOptions opt;
@@ -267,12 +276,9 @@ TEST(TrainTest, AWarmStartBeginsFromTheCheckpointsWeights) {
 // stay the same rays and range), not its rays.
 TEST(TrainTest, WarmStartKeepsTheRaysNotTheMountHeight) {
   auto sensor_run = [](const std::string& sensor, const std::string& init_dir, const fs::path& out) {
-    const std::string text = "name: tiny\nalgo: ppo\nscenario: " + test::source_path("scenarios/bay_easy.yaml") +
-                             "\nenv: {control: full, observation: ego, sensor: " + sensor + ", max_steps: 50}" +
-                             "\nppo: {buffer_size: 64, minibatch_size: 32, epochs: 1, hidden_units: 16}" +
-                             "\nenvs: 2\nthreads: 1\ntotal_steps: 64\n" +
-                             (init_dir.empty() ? "" : "init_from: " + init_dir + "\n");
-    return train_text(text, out);
+    return train_text(tiny_bay_run_yaml(", observation: ego, sensor: " + sensor, 64,
+                                        init_dir.empty() ? "" : "init_from: " + init_dir + "\n"),
+                      out);
   };
   const fs::path from = temp("sensor_from");
   sensor_run("lidar120", "", from);
@@ -292,13 +298,10 @@ TEST(TrainTest, WarmStartKeepsTheRaysNotTheMountHeight) {
 // keeps the old inputs' weights and zero for the new ones.
 TEST(TrainTest, AWarmStartOntoMoreInputsDecidesAsTheCheckpointDid) {
   auto bay_run = [](const std::string& extra_env, const std::string& init_dir, const fs::path& out) {
-    const std::string text = "name: tiny\nalgo: ppo\nscenario: " + test::source_path("scenarios/bay_easy.yaml") +
-                             "\nenv: {control: full, observation: slot, max_steps: 50" + extra_env + "}" +
-                             "\nppo: {buffer_size: 64, minibatch_size: 32, epochs: 1, hidden_units: 16}" +
-                             "\nenvs: 2\nthreads: 1\ntotal_steps: 128\n" +
-                             (init_dir.empty() ? "" : "init_from: " + init_dir +
-                                                          "\nimitation: {critic_warmup_steps: 100000}\n");
-    return train_text(text, out);
+    return train_text(tiny_bay_run_yaml(", observation: slot" + extra_env, 128,
+                                        init_dir.empty() ? "" : "init_from: " + init_dir +
+                                                                    "\nimitation: {critic_warmup_steps: 100000}\n"),
+                      out);
   };
   const fs::path from = temp("inputs_from");
   bay_run("", "", from);

@@ -71,6 +71,11 @@ TEST(WidenInputs, GivesTheNewInputsZeroWeightsAndRestartsAdam) {
   t["adam.m"] = Tensor::f32({40}, adam.data());
   t["adam.v"] = Tensor::f32({40}, adam.data());
   std::string state = R"({"adam_t": 1234, "obs_count": 5000000})";
+  // A map past the checkpoint's 2 inputs (a state.json whose
+  // observation_size disagrees with its tensors) is refused, not read.
+  TensorMap bad = t;
+  EXPECT_EQ(test::message_of([&] { widen_ppo_inputs({0, -1, 2}, &bad, &state, "x"); }),
+            "x: observation_size does not match tensor 'actor.0.weight', which takes 2 inputs");
   widen_ppo_inputs({0, -1, 1}, &t, &state, "x");
   EXPECT_EQ(t.at("actor.0.weight").shape, (std::vector<int64_t>{3, 3}));
   EXPECT_EQ(t.at("actor.0.weight").as_f32(), (std::vector<float>{1, 0, 2, 3, 0, 4, 5, 0, 6}));
